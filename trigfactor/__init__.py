@@ -1,0 +1,20 @@
+"""trigfactor: exact algebraic geometry of trigonometric polynomials.
+
+The ring :class:`TrigRing` owns angle and variable names; its elements
+:class:`TrigPoly` are exact, immutable trig polynomials with conversions to the
+multiple-angle, ``(c, s)`` and half-tangent forms.  See ``docs/`` for the concepts.
+"""
+
+from .errors import (IdealError, IncompatibleRingError, SizeLimitError, TimeoutExceeded,
+                     TrigFactorError, TrigParseError, VerificationError)
+from .element import TrigPoly
+from .ring import TrigRing
+from .factor import Factorization, factor, gcd, sqf_list
+
+__all__ = [
+    "TrigRing", "TrigPoly", "Factorization", "factor", "gcd", "sqf_list",
+    "TrigFactorError", "TrigParseError", "IncompatibleRingError", "VerificationError",
+    "IdealError", "SizeLimitError", "TimeoutExceeded",
+]
+
+__version__ = "0.1.0"

@@ -1,0 +1,91 @@
+"""The algebraic ``(c, s)`` representation: polynomials in ``c_k = cos u_k``, ``s_k = sin u_k``.
+
+``to_cs`` prints the canonical form (degree at most one in every ``s_k``);
+``from_cs`` reads any polynomial in the generators and the variables and
+reduces it modulo the circle relations.
+"""
+
+from __future__ import annotations
+
+import flint
+import sympy
+from sympy.parsing.sympy_parser import parse_expr, standard_transformations
+
+from .errors import TrigParseError
+
+__all__ = ["to_cs", "to_cs_text", "from_cs", "flint_to_sympy", "sympy_to_flint"]
+
+
+def flint_to_sympy(poly, names):
+    """A flint polynomial as a sympy expression in Symbols ``names`` (flint generator order)."""
+    syms = [sympy.Symbol(n) for n in names]
+    terms = []
+    for e, c in poly.to_dict().items():
+        t = sympy.Rational(int(c.p), int(c.q))
+        factors = [s ** k for s, k in zip(syms, e) if k]
+        terms.append(sympy.Mul(t, *factors))
+    return sympy.Add(*terms)
+
+
+def sympy_to_flint(expr, ctx, what="polynomial"):
+    """A sympy polynomial in the generator names of ``ctx`` as a flint polynomial, checking it is one."""
+    names = ctx.names()
+    syms = [sympy.Symbol(n) for n in names]
+    try:
+        poly = sympy.Poly(expr, *syms, domain="QQ")
+    except (sympy.PolynomialError, sympy.GeneratorsNeeded, sympy.CoercionFailed) as exc:
+        raise TrigParseError(f"{expr} is not a {what} in {list(names)} over Q: {exc}", expr) from None
+    data = {}
+    for monom, coeff in poly.terms():
+        q = sympy.Rational(coeff)
+        data[tuple(monom)] = flint.fmpq(int(q.p), int(q.q))
+    return ctx.from_dict(data) if data else ctx.constant(0)
+
+
+def _names(ring, names):
+    """Generator names in flint order, with optional per-angle renaming."""
+    names = dict(names or {})
+    out = []
+    for a, (c, s) in zip(ring.angles, ring.cs_pairs):
+        c2, s2 = names.get(a, (c, s))
+        out += [s2, c2]
+    return out + list(ring.variables)
+
+
+def to_cs(p, names=None):
+    """``p`` as a sympy polynomial in ``c_*``, ``s_*`` and the variables (canonical form)."""
+    return flint_to_sympy(p._poly, _names(p.ring, names))
+
+
+def to_cs_text(p):
+    """The canonical ``(c, s)`` form as sympy-parsable text."""
+    return str(to_cs(p))
+
+
+def from_cs(ring, expr):
+    """Element of ``ring`` from a polynomial in its ``c_*``/``s_*`` generators and variables."""
+    from .element import TrigPoly, _as_fmpq
+    if isinstance(expr, TrigPoly):
+        ring.check_same(expr.ring)
+        return expr
+    q = _as_fmpq(expr)
+    if q is not None:
+        return ring._element(ring.ctx.constant(q))
+    if isinstance(expr, str):
+        text = expr.strip()
+        if not text:
+            raise TrigParseError("empty input: expected a polynomial in the c/s generators", expr)
+        local = {n: sympy.Symbol(n) for n in ring.generator_names}
+        try:
+            expr = parse_expr(text, local_dict=local, transformations=standard_transformations)
+        except Exception as exc:
+            raise TrigParseError(f"cannot read {text!r}: {exc}", text) from None
+    if not isinstance(expr, sympy.Expr):
+        raise TrigParseError(f"cannot read {expr!r} as a polynomial", expr)
+    if expr.has(sympy.Float):
+        raise TrigParseError(f"floating-point coefficient in {expr}; give exact rationals", expr)
+    unknown = {s.name for s in expr.free_symbols} - set(ring.generator_names)
+    if unknown:
+        raise TrigParseError(
+            f"unknown symbols {sorted(unknown)} in {expr}; expected {list(ring.generator_names)}", expr)
+    return ring.from_flint(sympy_to_flint(expr, ring.ctx, "polynomial"))

@@ -1,0 +1,424 @@
+"""Exact factorization of trig polynomials: :func:`factor`, :func:`sqf_list`, :func:`gcd`.
+
+Semantics (``docs/factorization.md``): the circle is rational over Q through
+``t = tan(u/2)``, so an element ``p`` of trig degrees ``d`` is
+``N(t) / prod (1 + t_k^2)^d_k`` and factors as ``N`` does over Q.  An
+irreducible factor ``F`` of ``N`` of degree ``e_k`` in ``t_k`` gives the
+half-angle trig polynomial ``F(tan(u/2)) * prod cos(u_k/2)^e_k``; when every
+``e_k`` is even it lies in the full-angle ring and is printed in full angles.
+A drop of ``deg_t N`` below ``2 d_k`` is the factor ``cos(u_k/2)`` (the point
+``u_k = pi``, which the chart misses) to that power.
+
+Normalisation: every factor has, in multiple-angle form, rational... in fact
+integer coefficients with greatest common divisor 1, and its leading term
+(highest total frequency, then largest frequency vector, cosine before sine,
+then flint's leading monomial of the coefficient) positive; factors are sorted
+by total trig degree, then trig degrees, then variable degree, then text.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+
+import flint
+import sympy
+
+from .errors import TrigFactorError, VerificationError
+from .half_tangent import numerator, numerator_to_full_angles, numerator_to_half_angles, tangent_context
+from .multiple_angle import coarsen, refine
+
+__all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
+
+
+@dataclass(frozen=True)
+class Factorization:
+    """``constant * prod factor**multiplicity``, exact.
+
+    Attributes
+    ----------
+    ring : TrigRing
+        Ring of the factored element.
+    constant : sympy.Rational
+        The rational constant.
+    factors : tuple of (TrigPoly, int)
+        Normalised factors (see the module docstring) with multiplicities; a
+        factor lies in ``ring`` when it is a full-angle trig polynomial, and in
+        ``ring.half_angle_ring()`` otherwise.
+    """
+
+    ring: object
+    constant: sympy.Rational
+    factors: tuple
+
+    def expand(self):
+        """The product, as an element of :attr:`ring` (equal to the factored input)."""
+        return coarsen(self._expand_half(), self.ring)
+
+    def _expand_half(self):
+        half = self.ring.half_angle_ring()
+        acc = half.constant(self.constant)
+        for f, m in self.factors:
+            g = f if f.ring is half else refine(f, half)
+            acc = acc * g ** m
+        return acc
+
+    def check(self, p):
+        """True when the product equals ``p`` exactly.
+
+        The product is formed in :attr:`ring` when every factor lies there, in
+        the half-angle ring otherwise.
+        """
+        if all(f.ring is self.ring for f, _ in self.factors):
+            acc = self.ring.constant(self.constant)
+            for f, m in self.factors:
+                acc = acc * f ** m
+            return acc == p
+        return self._expand_half() == refine(p, self.ring.half_angle_ring())
+
+    def to_sympy(self):
+        """The product as a sympy expression (factors unexpanded)."""
+        return sympy.Mul(self.constant, *[sympy.Pow(f.to_sympy(), m) for f, m in self.factors])
+
+    def __str__(self):
+        parts = []
+        c = self.constant
+        alone = len(self.factors) == 1 and self.factors[0][1] == 1 and c == 1
+        for f, m in self.factors:
+            text = str(f)
+            if not alone and (len(sympy.Add.make_args(f.to_sympy())) > 1 or text.startswith("-")):
+                text = f"({text})"
+            parts.append(text if m == 1 else f"{text}**{m}")
+        if not parts:
+            return str(c)
+        if c == 1:
+            return "*".join(parts)
+        if c == -1:
+            return "-" + "*".join(parts)
+        return f"{c}*" + "*".join(parts)
+
+    def __repr__(self):
+        return f"Factorization({str(self)!r})"
+
+    def _repr_latex_(self):
+        return "$" + sympy.latex(self.to_sympy()) + "$"
+
+    def __iter__(self):
+        return iter((self.constant, list(self.factors)))
+
+    def to_json(self):
+        """``{"constant": "-2", "factors": [{"expr": ..., "multiplicity": 1}, ...]}``."""
+        return {"constant": str(self.constant),
+                "factors": [{"expr": str(f), "multiplicity": m,
+                             "half_angle": f.ring is not self.ring} for f, m in self.factors]}
+
+
+def _rational_content(p):
+    """gcd of numerators over lcm of denominators of all coefficients, as Fraction."""
+    num, den = 0, 1
+    for c in p._poly.coeffs():
+        num = math.gcd(num, int(c.p))
+        den = den * int(c.q) // math.gcd(den, int(c.q))
+    return Fraction(num, den)
+
+
+def normalize(p):
+    """``(lam, q)`` with ``q = lam * p`` normalised: integer multiple-angle coefficients
+    with gcd 1 and a positive leading term.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing
+    >>> R = TrigRing(["x"])
+    >>> lam, q = normalize(R("-cos(x)/2 + 1/4"))
+    >>> lam, str(q)
+    (Fraction(-4, 1), '2*cos(x) - 1')
+    """
+    terms = p.fourier()
+    if not terms:
+        raise TrigFactorError("cannot normalise zero", p)
+    num, den = 0, 1
+    for coef in terms.values():
+        for c in coef.coeffs():
+            num = math.gcd(num, int(c.p))
+            den = den * int(c.q) // math.gcd(den, int(c.q))
+    lead = next(iter(terms.values())).leading_coefficient()
+    lam = Fraction(den, num)
+    if lead < 0:
+        lam = -lam
+    if lam == 1:
+        return lam, p
+    q = p * lam
+    scale = flint.fmpq(lam.numerator, lam.denominator)
+    q._fourier = {key: coef * scale for key, coef in terms.items()}
+    return lam, q
+
+
+def _factor_key(f):
+    degs = tuple(int(x) * 2 // d for x, d in zip(f.degrees(), f.ring.denominators))
+    vdeg = sum(int(x) for x in f._poly.degrees()[2 * f.ring.nangles:])
+    freqs = tuple(sorted((tuple(x * 2 // d for x, d in zip(m, f.ring.denominators)), w)
+                         for m, w in f.fourier()))
+    return (sum(degs), degs, vdeg, len(f.fourier()), freqs, str(f._poly))
+
+
+def _to_integer(N):
+    """Primitive part over Z of a flint fmpq polynomial, and the rational content."""
+    ctx = N.context()
+    zctx = flint.fmpz_mpoly_ctx.get(ctx.names(), "lex")
+    den = 1
+    for c in N.coeffs():
+        den = den * int(c.q) // math.gcd(den, int(c.q))
+    data = {e: int(c * den) for e, c in N.to_dict().items()}
+    return zctx.from_dict(data), Fraction(1, den)
+
+
+def _numerator_factors(p, squarefree=False):
+    """``(content, [(F, mult)], pi_mult, d)`` of the half-tangent numerator of ``p``."""
+    N, d = numerator(p)
+    Nz, scale = _to_integer(N)
+    content, facs = Nz.factor_squarefree() if squarefree else Nz.factor()
+    content = Fraction(int(content)) * scale
+    n = p.ring.nangles
+    used = [0] * n
+    out = []
+    for F, m in facs:
+        e = [int(x) for x in F.degrees()[:n]]
+        for k in range(n):
+            used[k] += int(m) * e[k]
+        out.append((F, int(m)))
+    pi_mult = [2 * d[k] - used[k] for k in range(n)]
+    # Exact check in the half-tangent chart: content * prod F^m == N.
+    prod = Nz.context().constant(1)
+    for F, m in facs:
+        prod = prod * F ** m
+    if any(x < 0 for x in pi_mult) or prod * int(content / scale) != Nz:
+        raise VerificationError(f"half-tangent factorization of {p} failed its product check", p)
+    return content, out, pi_mult, d
+
+
+def _trig_factor(ring, F, e):
+    """Half-angle element of an integer numerator factor ``F`` with t-degrees ``e``."""
+    tctx = tangent_context(ring)
+    Fq = tctx.from_dict({k: flint.fmpq(int(v)) for k, v in F.to_dict().items()})
+    if all(x % 2 == 0 for x in e):
+        return numerator_to_full_angles(ring, Fq, e)
+    return numerator_to_half_angles(ring, Fq, e)
+
+
+def _cos_half(ring, k):
+    """``cos(u_k/2)``, the factor of a degree drop in ``t_k`` (a zero at ``u_k = pi``)."""
+    return ring.half_angle_ring().cos(ring.angles[k])
+
+
+def _assemble(p, content, facs, pi_mult, half_angles, verify):
+    ring = p.ring
+    n = ring.nangles
+    constant = Fraction(content)
+    items = []
+    for F, m in facs:
+        e = tuple(int(x) for x in F.degrees()[:n])
+        elem = _trig_factor(ring, F, e)
+        items.append((elem, m, tuple(x % 2 for x in e)))
+    for k, r in enumerate(pi_mult):
+        if r:
+            items.append((_cos_half(ring, k), r, tuple(int(j == k) for j in range(n))))
+    if not half_angles:
+        items = _group_full_angle(ring, items)
+    factors = []
+    for elem, m, _ in items:
+        lam, q = normalize(elem)
+        constant /= lam ** m
+        factors.append((q, m))
+    factors.sort(key=lambda fm: _factor_key(fm[0]))
+    result = Factorization(ring, sympy.Rational(constant.numerator, constant.denominator), tuple(factors))
+    if verify and not result.check(p):
+        raise VerificationError(f"factorization of {p} failed its product check: {result}", p)
+    return result
+
+
+def _group_full_angle(ring, items):
+    """Group half-angle factors into full-angle products.
+
+    Rule: the half-angle factors are taken in sorted order; the first one is
+    grouped with the smallest set of partners (itself included, when its
+    multiplicity allows a square) whose half-angle parities cancel its own,
+    choosing among those the product with the fewest multiple-angle terms
+    (then the earliest partners); the group is used as often as the
+    multiplicities allow, and the process repeats.
+    """
+    half = ring.half_angle_ring()
+    full, rest = [], []
+    for elem, m, parity in items:
+        if not any(parity):
+            full.append((elem, m, parity))
+        else:
+            rest.append([elem if elem.ring is half else refine(elem, half), parity, m])
+    rest.sort(key=lambda r: _factor_key(r[0]))
+    zero = (0,) * ring.nangles
+    while rest:
+        g0, p0, m0 = rest[0]
+        # candidate partner sets: the smallest whose parities cancel p0; the
+        # factor itself counts as a partner when its multiplicity allows a square
+        pool = list(range(1 if m0 < 2 else 0, len(rest)))
+        best = None
+        for size in range(1, len(pool) + 1):
+            for combo in itertools.combinations(pool, size):
+                par = list(p0)
+                for i in combo:
+                    par = [(a + b) % 2 for a, b in zip(par, rest[i][1])]
+                if any(par):
+                    continue
+                prod = g0
+                for i in combo:
+                    prod = prod * rest[i][0]
+                prod = coarsen(prod, ring)
+                score = (len(prod.fourier()), 0 in combo)
+                if best is None or score < best[0]:
+                    best = (score, combo, prod)
+            if best is not None:
+                break
+        if best is None:
+            raise VerificationError("half-angle factors do not group into full-angle ones", g0)
+        _, combo, prod = best
+        uses = {0: 1}
+        for i in combo:
+            uses[i] = uses.get(i, 0) + 1
+        k = min(rest[i][2] // u for i, u in uses.items())
+        full.append((prod, k, zero))
+        for i, u in uses.items():
+            rest[i][2] -= k * u
+        rest = [r for r in rest if r[2] > 0]
+    return full
+
+
+def factor(p, *, half_angles=True, verify=True):
+    """Factor a trig polynomial over Q.
+
+    Parameters
+    ----------
+    p : TrigPoly
+        The element to factor (its ring's variables may occur).
+    half_angles : bool
+        With True (default) factors are irreducible and may be half-angle trig
+        polynomials; with False half-angle factors are grouped into full-angle
+        ones by the rule of :func:`_group_full_angle`.
+    verify : bool
+        Check ``constant * prod f**m == p`` exactly before returning (default;
+        a failure raises :class:`VerificationError`).
+
+    Returns
+    -------
+    Factorization
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing, factor
+    >>> R = TrigRing(["phi", "psi"])
+    >>> print(factor(R("cos(phi) - cos(psi)")))
+    -2*sin(phi/2 - psi/2)*sin(phi/2 + psi/2)
+    >>> print(factor(R("1 - cos(phi)")))
+    2*sin(phi/2)**2
+    >>> print(factor(R("sin(phi)")))
+    2*sin(phi/2)*cos(phi/2)
+    >>> print(factor(R("cos(phi) - cos(psi)"), half_angles=False))
+    cos(phi) - cos(psi)
+    """
+    from .element import TrigPoly
+    if not isinstance(p, TrigPoly):
+        raise TrigFactorError(f"factor expects a TrigPoly, not {type(p).__name__}; parse it with a TrigRing", p)
+    ring = p.ring
+    if p.is_zero:
+        return Factorization(ring, sympy.Integer(0), ())
+    content, facs, pi_mult, _ = _numerator_factors(p)
+    return _assemble(p, content, facs, pi_mult, half_angles, verify)
+
+
+def sqf_list(p, *, verify=True):
+    """Square-free decomposition: ``constant * prod g_i**i`` with the ``g_i`` square-free and coprime.
+
+    Each ``g_i`` is the product of the irreducible factors of multiplicity ``i``
+    (half-angle ones included); the result is a :class:`Factorization`.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing, sqf_list
+    >>> R = TrigRing(["x"])
+    >>> print(sqf_list(R("(1 - cos(x))*cos(x)**2")))
+    -2*sin(x/2)**2*cos(x)**2
+    """
+    from .element import TrigPoly
+    if not isinstance(p, TrigPoly):
+        raise TrigFactorError(f"sqf_list expects a TrigPoly, not {type(p).__name__}", p)
+    ring = p.ring
+    if p.is_zero:
+        return Factorization(ring, sympy.Integer(0), ())
+    content, facs, pi_mult, _ = _numerator_factors(p, squarefree=True)
+    # fold the cos(u/2) powers into the square-free part of their multiplicity
+    result = _assemble(p, content, facs, pi_mult, True, False)
+    by_mult = {}
+    for f, m in result.factors:
+        by_mult.setdefault(m, []).append(f)
+    half = ring.half_angle_ring()
+    constant = Fraction(int(result.constant.p), int(result.constant.q))
+    merged = []
+    for m in sorted(by_mult):
+        acc = half.one()
+        for f in by_mult[m]:
+            acc = acc * (f if f.ring is half else refine(f, half))
+        try:
+            acc = coarsen(acc, ring)
+        except TrigFactorError:
+            pass
+        lam, q = normalize(acc)
+        constant /= lam ** m
+        merged.append((q, m))
+    out = Factorization(ring, sympy.Rational(constant.numerator, constant.denominator), tuple(merged))
+    if verify and not out.check(p):
+        raise VerificationError(f"square-free decomposition of {p} failed its product check", p)
+    return out
+
+
+def gcd(p, q):
+    """Greatest common divisor: the product of the common irreducible factors, minimal multiplicities.
+
+    The result is normalised like a factor; it lies in the full-angle ring when
+    it can, in the half-angle ring otherwise.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing, gcd
+    >>> R = TrigRing(["phi", "psi"])
+    >>> print(gcd(R("cos(phi) - cos(psi)"), R("sin(phi) - sin(psi)")))
+    sin(phi/2 - psi/2)
+    """
+    from .element import TrigPoly
+    for x in (p, q):
+        if not isinstance(x, TrigPoly):
+            raise TrigFactorError(f"gcd expects TrigPoly arguments, not {type(x).__name__}", x)
+    p.ring.check_same(q.ring)
+    ring = p.ring
+    if p.is_zero:
+        return q if q.is_zero else normalize(q)[1]
+    if q.is_zero:
+        return normalize(p)[1]
+    Np, dp = numerator(p)
+    Nq, dq = numerator(q)
+    G = Np.gcd(Nq)
+    n = ring.nangles
+    e = [int(x) for x in G.degrees()[:n]]
+    # common zeros at u_k = pi: the smaller degree drop of the two numerators
+    drop = [min(2 * dp[k] - int(Np.degrees()[k]), 2 * dq[k] - int(Nq.degrees()[k])) for k in range(n)]
+    elem = numerator_to_half_angles(ring, G, tuple(e))
+    half = ring.half_angle_ring()
+    for k, r in enumerate(drop):
+        if r:
+            elem = elem * _cos_half(ring, k) ** r
+            e[k] += r
+    if all(x % 2 == 0 for x in e):
+        elem = coarsen(elem, ring)
+    elif elem.ring is not half:
+        elem = refine(elem, half)
+    return normalize(elem)[1]

@@ -1,0 +1,395 @@
+"""The ring of trigonometric polynomials: :class:`TrigRing`.
+
+A :class:`TrigRing` owns the names of its angles and ordinary variables, the
+names of the algebraic generators ``c_<angle>``, ``s_<angle>`` that stand for
+``cos`` and ``sin`` of each angle, and the python-flint context in which its
+elements live.  Rings are interned: equal arguments give the same object.
+
+The canonical form of an element (see ``docs/concepts.md``) is a polynomial
+over Q in ``s_1, c_1, ..., s_n, c_n`` and the variables, of degree at most one
+in every ``s_k``: the remainder modulo the circle relations
+``s_k**2 + c_k**2 - 1``, which form a Gröbner basis for any order with
+``s_k**2 > c_k**2``.  Two elements are equal exactly when their canonical
+forms are.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+from fractions import Fraction
+
+import flint
+
+from .errors import IncompatibleRingError, TrigParseError
+
+__all__ = ["TrigRing"]
+
+_NAME_OK = set("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_")
+
+
+def _check_name(name, what):
+    if not isinstance(name, str) or not name or not set(name) <= _NAME_OK or name[0].isdigit():
+        raise TrigParseError(
+            f"{what} name must be an identifier (letters, digits, '_'), not {name!r}", name)
+    if name in ("cos", "sin", "pi", "I", "E", "oo", "S", "N", "O", "Q"):
+        raise TrigParseError(f"{what} name {name!r} clashes with a sympy name; pick another", name)
+    return name
+
+
+class TrigRing:
+    """Trigonometric polynomials in some angles, polynomial in some variables, over Q.
+
+    Parameters
+    ----------
+    angles : sequence of str
+        Names of the angle symbols, e.g. ``["phi_a", "psi_a"]``.
+    variables : sequence of str, optional
+        Names of ordinary polynomial variables (link lengths, ``L``, ...).
+    denominators : dict or sequence of int, optional
+        Angle unit of each angle: with ``{"phi": 2}`` the generators stand for
+        ``cos(phi/2)`` and ``sin(phi/2)``, so half-angle expressions such as
+        ``sin(phi/2)`` are elements.  Default 1 for every angle.
+    cs_names : dict, optional
+        ``{angle: (c_name, s_name)}`` to rename the algebraic generators
+        (default ``c_<angle>``, ``s_<angle>``, with ``_d<k>`` appended when the
+        angle unit is ``angle/k``).
+
+    Examples
+    --------
+    >>> R = TrigRing(["phi", "psi"], variables=["L"])
+    >>> R
+    TrigRing(['phi', 'psi'], variables=['L'])
+    >>> R is TrigRing(["phi", "psi"], ["L"])
+    True
+    >>> p = R.parse("cos(phi)**2 + L*sin(phi - psi)")
+    >>> print(p)
+    L*sin(phi - psi) + cos(2*phi)/2 + 1/2
+    >>> R.cs_names
+    ('c_phi', 's_phi', 'c_psi', 's_psi')
+    """
+
+    _cache: dict = {}
+    _lock = threading.Lock()
+
+    def __new__(cls, angles, variables=(), *, denominators=None, cs_names=None):
+        angles = tuple(angles) if not isinstance(angles, str) else (angles,)
+        variables = tuple(variables) if not isinstance(variables, str) else (variables,)
+        for a in angles:
+            _check_name(a, "angle")
+        for v in variables:
+            _check_name(v, "variable")
+        if len(set(angles + variables)) != len(angles) + len(variables):
+            raise TrigParseError(f"repeated name among angles {angles} and variables {variables}")
+        if not angles and not variables:
+            raise TrigParseError("a ring needs at least one angle or variable")
+        dens = cls._normalise_denominators(angles, denominators)
+        names = cls._generator_names(angles, dens, cs_names)
+        clash = set(sum(names, ())) & set(angles + variables)
+        if clash or len(set(sum(names, ()))) != 2 * len(angles):
+            raise TrigParseError(f"generator names {names} clash with each other or with {sorted(clash)}")
+        key = (angles, variables, dens, names)
+        with cls._lock:
+            ring = cls._cache.get(key)
+            if ring is None:
+                ring = object.__new__(cls)
+                ring._init(angles, variables, dens, names)
+                cls._cache[key] = ring
+        return ring
+
+    @staticmethod
+    def _normalise_denominators(angles, denominators):
+        if denominators is None:
+            return (1,) * len(angles)
+        if isinstance(denominators, dict):
+            unknown = set(denominators) - set(angles)
+            if unknown:
+                raise TrigParseError(f"denominators given for unknown angles {sorted(unknown)}", unknown)
+            dens = tuple(denominators.get(a, 1) for a in angles)
+        else:
+            dens = tuple(denominators)
+            if len(dens) != len(angles):
+                raise TrigParseError(f"{len(dens)} denominators for {len(angles)} angles", dens)
+        for d in dens:
+            if not isinstance(d, int) or isinstance(d, bool) or d < 1:
+                raise TrigParseError(f"angle denominators must be positive integers, not {d!r}", d)
+        return dens
+
+    @staticmethod
+    def _generator_names(angles, dens, cs_names):
+        cs_names = dict(cs_names or {})
+        unknown = set(cs_names) - set(angles)
+        if unknown:
+            raise TrigParseError(f"cs_names given for unknown angles {sorted(unknown)}", unknown)
+        out = []
+        for a, d in zip(angles, dens):
+            if a in cs_names:
+                c, s = cs_names[a]
+                _check_name(c, "generator")
+                _check_name(s, "generator")
+            else:
+                suffix = "" if d == 1 else f"_d{d}"
+                c, s = f"c_{a}{suffix}", f"s_{a}{suffix}"
+            out.append((c, s))
+        return tuple(out)
+
+    def _init(self, angles, variables, dens, names):
+        self._angles = angles
+        self._variables = variables
+        self._denominators = dens
+        self._pairs = names
+        # flint generator order: s_1, c_1, ..., s_n, c_n, variables.  With lex and
+        # s_k before c_k the leading term of s_k^2 + c_k^2 - 1 is s_k^2, so flint's
+        # division remainder is exactly the canonical form.
+        gen_names = []
+        for c, s in names:
+            gen_names += [s, c]
+        gen_names += list(variables)
+        self._gen_names = tuple(gen_names)
+        self._ctx = flint.fmpq_mpoly_ctx.get(self._gen_names, "lex")
+        self._circles = None
+        self._memo = {}
+
+    # -- basic attributes -------------------------------------------------
+    @property
+    def angles(self):
+        """Names of the angles, in ring order."""
+        return self._angles
+
+    @property
+    def variables(self):
+        """Names of the ordinary polynomial variables."""
+        return self._variables
+
+    @property
+    def denominators(self):
+        """Angle unit of each angle: generator ``k`` stands for ``cos(angle_k/denominators[k])``."""
+        return self._denominators
+
+    @property
+    def cs_names(self):
+        """Names of the generators, ``(c_1, s_1, c_2, s_2, ...)``."""
+        return tuple(x for pair in self._pairs for x in pair)
+
+    @property
+    def cs_pairs(self):
+        """``((c_1, s_1), ...)``, one pair of generator names per angle."""
+        return self._pairs
+
+    @property
+    def generator_names(self):
+        """Names of the flint generators, in flint order (``s_1, c_1, ..., variables``)."""
+        return self._gen_names
+
+    @property
+    def ctx(self):
+        """The python-flint ``fmpq_mpoly_ctx`` of canonical forms."""
+        return self._ctx
+
+    @property
+    def nangles(self):
+        return len(self._angles)
+
+    def __repr__(self):
+        parts = [repr(list(self._angles))]
+        if self._variables:
+            parts.append(f"variables={list(self._variables)!r}")
+        if any(d != 1 for d in self._denominators):
+            parts.append(f"denominators={dict(zip(self._angles, self._denominators))!r}")
+        return f"TrigRing({', '.join(parts)})"
+
+    def __reduce__(self):
+        return (_rebuild_ring, (self._angles, self._variables, self._denominators, self._pairs))
+
+    # -- index helpers ------------------------------------------------------
+    def angle_index(self, name):
+        """Position of angle ``name``; a :class:`TrigParseError` if it is not one."""
+        try:
+            return self._angles.index(name)
+        except ValueError:
+            raise TrigParseError(f"unknown angle {name!r}; the ring's angles are {list(self._angles)}", name) from None
+
+    def variable_index(self, name):
+        """Position of variable ``name`` among the flint generators."""
+        try:
+            return 2 * len(self._angles) + self._variables.index(name)
+        except ValueError:
+            raise TrigParseError(
+                f"unknown variable {name!r}; the ring's variables are {list(self._variables)}", name) from None
+
+    # -- derived rings ------------------------------------------------------
+    def with_denominators(self, denominators):
+        """The ring with the same names whose angle units are divided further.
+
+        ``denominators`` multiplies the current ones: ``R.with_denominators({"phi": 2})``
+        has ``cos(phi/2)`` as a generator when ``R`` has ``cos(phi)``.
+        """
+        extra = self._normalise_denominators(self._angles, denominators)
+        return TrigRing(self._angles, self._variables,
+                        denominators=tuple(a * b for a, b in zip(self._denominators, extra)))
+
+    def half_angle_ring(self):
+        """The ring whose generators are cos and sin of half of this ring's angle units."""
+        return self.memo("half_ring", lambda: self.with_denominators((2,) * len(self._angles)))
+
+    def unit_ring(self):
+        """The ring with the same angles and variables and angle unit 1."""
+        return TrigRing(self._angles, self._variables)
+
+    def check_same(self, other):
+        if other is not self:
+            raise IncompatibleRingError(f"cannot combine elements of {self!r} and {other!r}", other)
+
+    # -- element construction ----------------------------------------------
+    def _element(self, poly):
+        from .element import TrigPoly
+        return TrigPoly._new(self, poly)
+
+    def _reduce(self, poly):
+        """Canonical form of a flint polynomial of this ring's context."""
+        for s_flint, c_flint, circle in self._circle_data():
+            if poly.degrees()[s_flint] >= 2:
+                poly = poly % circle
+        return poly
+
+    def _circle_data(self):
+        if self._circles is None:
+            gens = self._ctx.gens()
+            data = []
+            for k in range(len(self._angles)):
+                s, c = gens[2 * k], gens[2 * k + 1]
+                data.append((2 * k, 2 * k + 1, s * s + c * c - 1))
+            self._circles = tuple(data)
+        return self._circles
+
+    def from_flint(self, poly):
+        """Element from a flint polynomial in :attr:`ctx` (reduced to canonical form)."""
+        if poly.context() is not self._ctx:
+            raise IncompatibleRingError(f"polynomial is not in the context of {self!r}", poly)
+        return self._element(self._reduce(poly))
+
+    def constant(self, value):
+        """The constant element ``value`` (int, Fraction or sympy Rational)."""
+        from .element import _as_fmpq
+        q = _as_fmpq(value)
+        if q is None:
+            raise TrigParseError(f"not an exact rational: {value!r}", value)
+        return self._element(self._ctx.constant(q))
+
+    def zero(self):
+        return self.constant(0)
+
+    def one(self):
+        return self.constant(1)
+
+    def cos(self, angle):
+        """``cos`` of the angle unit of ``angle`` (the generator ``c_<angle>``)."""
+        k = self.angle_index(angle)
+        return self._element(self._ctx.gens()[2 * k + 1])
+
+    def sin(self, angle):
+        """``sin`` of the angle unit of ``angle`` (the generator ``s_<angle>``)."""
+        k = self.angle_index(angle)
+        return self._element(self._ctx.gens()[2 * k])
+
+    def var(self, name):
+        """The ordinary variable ``name`` as an element."""
+        return self._element(self._ctx.gens()[self.variable_index(name)])
+
+    def __call__(self, x, **kwargs):
+        """Same as :meth:`parse`."""
+        return self.parse(x, **kwargs)
+
+    def parse(self, x, *, floats="error"):
+        """Element from a string, a sympy expression, a number or an element of this ring.
+
+        Parameters
+        ----------
+        x : str, sympy.Expr, int, Fraction or TrigPoly
+            ``cos``/``sin`` of integer linear combinations of the angles (rational
+            ones where the whole expression is a trig polynomial in the angle
+            units), the variables polynomially, ``+ - *``, non-negative integer
+            powers and division by nonzero rationals.
+        floats : {"error", "exact", "decimal"}
+            What to do with floating-point numbers: raise (default), take their
+            exact binary value, or take the shortest decimal that prints them.
+
+        Raises
+        ------
+        TrigParseError
+            Naming the offending piece, for anything that is not such an expression.
+
+        Examples
+        --------
+        >>> R = TrigRing(["phi"])
+        >>> print(R.parse("sin(phi/2)**2"))
+        1/2 - cos(phi)/2
+        >>> R.parse("tan(phi)")
+        Traceback (most recent call last):
+        ...
+        trigfactor.errors.TrigParseError: tan(phi) is not a polynomial in cos/sin: the function tan is not supported
+        """
+        from .parsing import parse
+        return parse(self, x, floats=floats)
+
+    def from_cs(self, expr):
+        """Element from a polynomial in the generators ``c_*``, ``s_*`` and the variables.
+
+        Inverse of :meth:`TrigPoly.to_cs`.
+
+        Examples
+        --------
+        >>> R = TrigRing(["phi"])
+        >>> print(R.from_cs("c_phi**2 + s_phi**2"))
+        1
+        """
+        from .cs_form import from_cs
+        return from_cs(self, expr)
+
+    def from_half_tangent(self, numerator, exponents):
+        """Element ``numerator / prod (1 + t_k**2)**exponents[k]`` with ``t_k = tan(angle_k/2)``.
+
+        Inverse of :meth:`TrigPoly.to_half_tangent`.
+        """
+        from .half_tangent import from_half_tangent
+        return from_half_tangent(self, numerator, exponents)
+
+    def from_fourier(self, terms):
+        """Element from ``{(m, "cos"|"sin"): coefficient}`` (see :meth:`TrigPoly.fourier`)."""
+        from .multiple_angle import from_fourier
+        return from_fourier(self, terms)
+
+    def ideal(self, polys):
+        """The ideal generated by ``polys`` and the circle relations (a :class:`~trigfactor.TrigIdeal`)."""
+        from .ideal import TrigIdeal
+        return TrigIdeal(self, polys)
+
+    def symbols(self):
+        """sympy Symbols of the angles and variables, as a dict name -> Symbol."""
+        import sympy
+        return {n: sympy.Symbol(n) for n in self._angles + self._variables}
+
+    def memo(self, key, build):
+        """Per-ring cache for conversion tables (internal)."""
+        try:
+            return self._memo[key]
+        except KeyError:
+            value = self._memo[key] = build()
+            return value
+
+
+def _rebuild_ring(angles, variables, dens, pairs):
+    return TrigRing(angles, variables, denominators=dens,
+                    cs_names={a: p for a, p in zip(angles, pairs)})
+
+
+def lcm_all(values):
+    out = 1
+    for v in values:
+        out = out * v // math.gcd(out, v)
+    return out
+
+
+def as_fraction(q):
+    """flint fmpq -> Fraction."""
+    return Fraction(int(q.p), int(q.q))
