@@ -10,9 +10,11 @@ from .errors import (IdealError, IncompatibleRingError, SizeLimitError, TimeoutE
 from .element import TrigPoly
 from .ring import TrigRing
 from .factor import Factorization, factor, gcd, sqf_list
+from .resultant import resultant
+from .ideal import TrigIdeal
 
 __all__ = [
-    "TrigRing", "TrigPoly", "Factorization", "factor", "gcd", "sqf_list",
+    "TrigRing", "TrigPoly", "TrigIdeal", "Factorization", "factor", "gcd", "sqf_list", "resultant",
     "TrigFactorError", "TrigParseError", "IncompatibleRingError", "VerificationError",
     "IdealError", "SizeLimitError", "TimeoutExceeded",
 ]

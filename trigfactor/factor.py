@@ -159,7 +159,7 @@ def normalize(p):
 def _factor_key(f):
     degs = tuple(int(x) * 2 // d for x, d in zip(f.degrees(), f.ring.denominators))
     vdeg = sum(int(x) for x in f._poly.degrees()[2 * f.ring.nangles:])
-    freqs = tuple(sorted((tuple(x * 2 // d for x, d in zip(m, f.ring.denominators)), w)
+    freqs = tuple(sorted((tuple(x * 2 // d for x, d in zip(m, f.ring.denominators)), w == "cos")
                          for m, w in f.fourier()))
     return (sum(degs), degs, vdeg, len(f.fourier()), freqs, str(f._poly))
 
@@ -346,8 +346,8 @@ def sqf_list(p, *, verify=True):
     --------
     >>> from trigfactor import TrigRing, sqf_list
     >>> R = TrigRing(["x"])
-    >>> print(sqf_list(R("(1 - cos(x))*cos(x)**2")))
-    -2*sin(x/2)**2*cos(x)**2
+    >>> print(sqf_list(R("(1 - cos(x))**2*cos(x)")))
+    4*cos(x)*sin(x/2)**4
     """
     from .element import TrigPoly
     if not isinstance(p, TrigPoly):

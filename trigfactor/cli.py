@@ -1,0 +1,148 @@
+"""Command line: ``trigfactor convert|factor|decompose|example``.
+
+Errors of the package become one line on stderr and exit status 2, never a
+traceback; ``--json`` prints exactly one JSON document on stdout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from .errors import TrigFactorError
+
+__all__ = ["main", "APPENDIX_B_G"]
+
+#: Eq. (8) of the paper: g(phi_a, psi_a) whose factorization is Appendix B's result.
+APPENDIX_B_G = ("72900*cos(phi_a)**4 - 5940*cos(phi_a)**3*cos(psi_a) - 215280*cos(phi_a)**2*cos(psi_a)**2"
+                " - 5940*cos(phi_a)*cos(psi_a)**3 + 72900*cos(psi_a)**4 + 63661*cos(phi_a)**2"
+                " + 12122*cos(phi_a)*cos(psi_a) + 63661*cos(psi_a)**2 - 57600")
+
+
+def _names(text):
+    return [x.strip() for x in text.split(",") if x.strip()] if text else []
+
+
+def _ring(args):
+    from .ring import TrigRing
+    angles = _names(args.angles)
+    if not angles and not _names(args.vars):
+        raise TrigFactorError("give the angles with --angles (comma-separated)")
+    return TrigRing(angles, _names(args.vars))
+
+
+def _cmd_convert(args):
+    ring = _ring(args)
+    p = ring.parse(args.expr, floats=args.floats)
+    if args.to == "multiple-angle":
+        result = {"form": "multiple-angle", "expr": str(p)}
+    elif args.to == "cs":
+        result = {"form": "cs", "expr": str(p.to_cs()), "generators": list(ring.cs_names)}
+    else:
+        h = p.to_half_tangent()
+        result = {"form": "half-tangent", "numerator": str(h.numerator),
+                  "exponents": h.exponents, "t": list(h.t_names)}
+    if args.json:
+        return result
+    if args.to == "half-tangent":
+        den = " * ".join(f"(1 + {t}**2)**{d}" for t, d in zip(result["t"], result["exponents"].values()) if d)
+        return f"({result['numerator']}) / ({den or 1})"
+    return result["expr"]
+
+
+def _cmd_factor(args):
+    from .factor import factor
+    ring = _ring(args)
+    p = ring.parse(args.expr, floats=args.floats)
+    f = factor(p, half_angles=not args.full_angles)
+    return f.to_json() if args.json else str(f)
+
+
+def _cmd_decompose(args):
+    ring = _ring(args)
+    ideal = ring.ideal([ring.parse(e, floats=args.floats) for e in args.exprs])
+    comps = ideal.primary_decomposition() if args.primary else ideal.minimal_primes()
+    out = []
+    for comp in comps:
+        prime = comp[1] if args.primary else comp
+        entry = {"dimension": prime.dimension(),
+                 "groebner_basis": [str(g.to_cs()) for g in prime.groebner()],
+                 "trig_generators": [str(g) for g in prime.trig_generators()]}
+        if args.primary:
+            entry["primary_groebner_basis"] = [str(g.to_cs()) for g in comp[0].groebner()]
+        out.append(entry)
+    if args.json:
+        return {"components": out, "strategy": getattr(comps, "strategy", None)}
+    lines = []
+    for i, entry in enumerate(out, 1):
+        lines.append(f"component {i}: dimension {entry['dimension']}")
+        lines += [f"    {g} = 0" for g in entry["trig_generators"]]
+    return "\n".join(lines)
+
+
+def _cmd_example(args):
+    from .factor import factor
+    from .ring import TrigRing
+    ring = TrigRing(["phi_a", "psi_a"])
+    g = ring.parse(APPENDIX_B_G)
+    f = factor(g)
+    if args.json:
+        return {"input": str(g), "factorization": f.to_json()}
+    lines = ["Appendix B of the 8-link paper: factor g(phi_a, psi_a) of Eq. (8)", "",
+             f"g = {g}", "", "g = " + str(f)]
+    for i, (h, m) in enumerate(f.factors, 1):
+        lines.append(f"  g{i} = {h}")
+    return "\n".join(lines)
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(prog="trigfactor", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command")
+
+    def common(p):
+        p.add_argument("--angles", default="", help="comma-separated angle names, e.g. phi,psi")
+        p.add_argument("--vars", default="", help="comma-separated polynomial variables, e.g. L")
+        p.add_argument("--json", action="store_true", help="print one JSON document")
+        p.add_argument("--floats", choices=["error", "exact", "decimal"], default="error",
+                       help="how to read floating-point numbers (default: refuse them)")
+
+    p = sub.add_parser("convert", help="convert a trig polynomial between representations")
+    p.add_argument("expr")
+    p.add_argument("--to", choices=["multiple-angle", "cs", "half-tangent"], default="multiple-angle")
+    common(p)
+    p = sub.add_parser("factor", help="factor a trig polynomial exactly over Q")
+    p.add_argument("expr")
+    p.add_argument("--full-angles", action="store_true", help="group half-angle factors into full-angle ones")
+    common(p)
+    p = sub.add_parser("decompose", help="minimal primes (or primary decomposition) of a trig ideal")
+    p.add_argument("exprs", nargs="+")
+    p.add_argument("--primary", action="store_true", help="primary decomposition instead of minimal primes")
+    common(p)
+    p = sub.add_parser("example", help="factor the paper's Appendix B example (the default command)")
+    p.add_argument("--json", action="store_true")
+    return parser
+
+
+def main(argv=None):
+    """Entry point of the ``trigfactor`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        args = parser.parse_args(["example"] + (argv if argv is not None else sys.argv[1:]))
+    handler = {"convert": _cmd_convert, "factor": _cmd_factor,
+               "decompose": _cmd_decompose, "example": _cmd_example}[args.command]
+    try:
+        result = handler(args)
+    except TrigFactorError as exc:
+        print(f"trigfactor {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    if getattr(args, "json", False):
+        print(json.dumps(result, indent=2))
+    else:
+        print(result)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,138 @@
+"""Resultants of trig polynomials: eliminating a variable or an angle.
+
+``resultant(p, q, "L")`` is the Sylvester resultant in an ordinary variable,
+computed by flint on the canonical forms.  ``resultant(p, q, "phi")``
+eliminates an angle through the half-tangent chart: it is the resultant in
+``t = tan(phi/2)`` of the two numerators, turned back into a trig polynomial
+in the remaining angles.  Where the chart misses ``phi = pi`` (both leading
+coefficients vanish there) the resultant says nothing about that point; the
+result records it in :attr:`Resultant.misses_pi`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .errors import TrigFactorError, TrigParseError
+
+__all__ = ["resultant", "Resultant"]
+
+
+@dataclass(frozen=True)
+class Resultant:
+    """Result of eliminating an angle: ``value`` in the ring without that angle.
+
+    Attributes
+    ----------
+    value : TrigPoly
+        The resultant as a trig polynomial of the remaining angles.
+    misses_pi : bool
+        True when both inputs keep their degree drop at ``angle = pi``, so a
+        common zero there is not detected by ``value``.
+    """
+
+    value: object
+    misses_pi: bool
+
+
+def resultant(p, q, name):
+    """Resultant of ``p`` and ``q`` with respect to a variable or an angle.
+
+    Parameters
+    ----------
+    p, q : TrigPoly
+        Elements of one ring.
+    name : str
+        An ordinary variable (result in the same ring) or an angle (result in
+        the ring of the other angles and the variables, via ``t = tan(name/2)``).
+
+    Returns
+    -------
+    TrigPoly
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing, resultant
+    >>> R = TrigRing(["x"], ["L"])
+    >>> print(resultant(R("L - cos(x)"), R("L**2 - 1/4"), "L"))
+    cos(2*x)/2 + 1/4
+    >>> R2 = TrigRing(["x", "y"])
+    >>> print(resultant(R2("cos(x) - cos(y)"), R2("sin(x)"), "x"))
+    2*cos(2*y) - 2
+    """
+    from .element import TrigPoly
+    for x in (p, q):
+        if not isinstance(x, TrigPoly):
+            raise TrigFactorError(f"resultant expects TrigPoly arguments, not {type(x).__name__}", x)
+    p.ring.check_same(q.ring)
+    ring = p.ring
+    if name in ring.variables:
+        j = ring.variable_index(name)
+        var = ring.generator_names[j]
+        return ring.from_flint(p._poly.resultant(q._poly, var))
+    if name in ring.angles:
+        return _angle_resultant(p, q, name).value
+    raise TrigParseError(f"unknown name {name!r}; the ring has angles {list(ring.angles)} "
+                         f"and variables {list(ring.variables)}", name)
+
+
+def angle_resultant(p, q, name):
+    """Like :func:`resultant` for an angle, returning a :class:`Resultant` with the chart caveat."""
+    return _angle_resultant(p, q, name)
+
+
+def _top_coefficient(N, k, degree):
+    """Coefficient of ``t_k**degree`` in ``N`` (a polynomial in the other generators)."""
+    ctx = N.context()
+    data = {}
+    for e, c in N.to_dict().items():
+        if int(e[k]) == degree:
+            e = list(e)
+            e[k] = 0
+            data[tuple(e)] = c
+    return ctx.from_dict(data) if data else ctx.constant(0)
+
+
+def _angle_resultant(p, q, name):
+    from .half_tangent import numerator, numerator_to_full_angles, tangent_context
+    from .ring import TrigRing
+    ring = p.ring
+    k = ring.angle_index(name)
+    Np, dp = numerator(p)
+    Nq, dq = numerator(q)
+    tctx = tangent_context(ring)
+    t = tctx.names()[k]
+    res = Np.resultant(Nq, t)
+    drop_p = 2 * dp[k] - int(Np.degrees()[k])
+    drop_q = 2 * dq[k] - int(Nq.degrees()[k])
+    misses = bool(drop_p and drop_q)
+    if not misses:
+        # The resultant of the numerators with their formal degrees 2*d also
+        # sees the point name = pi (t infinite): multiply by the top coefficient
+        # of the other numerator (its value at pi) to the power of the drop.
+        if drop_p:
+            res = res * _top_coefficient(Nq, k, 2 * dq[k]) ** drop_p
+        if drop_q:
+            res = res * _top_coefficient(Np, k, 2 * dp[k]) ** drop_q
+    others = [a for a in ring.angles if a != name]
+    sub = TrigRing(others, ring.variables,
+                   denominators=tuple(d for a, d in zip(ring.angles, ring.denominators) if a != name) or None)
+    from .half_tangent import tangent_context as tc
+    sctx = tc(sub)
+    data = {}
+    for e, c in res.to_dict().items():
+        e = tuple(int(x) for x in e)
+        data[e[:k] + e[k + 1:]] = c
+    N = sctx.from_dict(data) if data else sctx.constant(0)
+    # Res is homogeneous: Res(N_p / D_p, N_q / D_q) = Res(N_p, N_q) / (D_p^(2 d_q) D_q^(2 d_p))
+    # in the formal degrees 2*d of the eliminated t, so each remaining angle
+    # carries the exponent d_p,j * 2 d_q,k + d_q,j * 2 d_p,k.
+    ek_p = 2 * dp[k] if not misses else int(Np.degrees()[k])
+    ek_q = 2 * dq[k] if not misses else int(Nq.degrees()[k])
+    e = []
+    for j in range(ring.nangles):
+        if j == k:
+            continue
+        e.append(2 * (dp[j] * ek_q + dq[j] * ek_p))
+    value = numerator_to_full_angles(sub, N, tuple(e))
+    return Resultant(value, misses)
