@@ -13,6 +13,8 @@ __all__ = [
     "IdealError",
     "SizeLimitError",
     "TimeoutExceeded",
+    "BackendError",
+    "BackendUnavailableError",
 ]
 
 
@@ -54,3 +56,12 @@ class SizeLimitError(TrigFactorError):
 
 class TimeoutExceeded(TrigFactorError):
     """A computation ran past the time it was allowed."""
+
+
+class BackendError(TrigFactorError):
+    """A reference system (Singular, Macaulay2) failed: it printed an error, crashed,
+    or its output was unreadable.  ``.piece`` holds the script that was run."""
+
+
+class BackendUnavailableError(BackendError):
+    """The reference system is not installed (its program is not on ``PATH``)."""
