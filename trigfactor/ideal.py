@@ -370,9 +370,57 @@ class TrigIdeal:
             a ``strategy`` attribute naming the strategy that produced it.
         """
         from .decompose import minimal_primes
+        if strategy in ("auto", "factor"):
+            primes = self._principal_primes()
+            if primes is not None:
+                return _ComponentList(primes, "factor")
+            if strategy == "factor":
+                raise IdealError("strategy 'factor' needs a principal ideal whose factors are "
+                                 "full-angle trig polynomials", self)
         dec = minimal_primes(self.flint_generators(), self.circles(), strategy=strategy,
                              deadline=_deadline(timeout))
         return _ComponentList([self._component(c) for c in dec.components], dec.strategy)
+
+    def _principal_primes(self):
+        """Minimal primes of ``<p> + circles`` read off the factorization of ``p``, or None.
+
+        ``A = Q[c, s, variables]/circles`` is a regular complete intersection, and
+        away from ``c_k = -1`` it is the localisation ``Q[t, variables][1/(1+t^2)]``
+        of the half-tangent chart.  So the minimal primes of ``p A`` are the
+        closures of the ``V(F)`` for the irreducible factors ``F`` of the
+        numerator, and ``<c_k + 1, s_k>`` for a factor ``cos(u_k/2)``.  When the
+        factor ``F~ = F(t) prod cos(u_k/2)^e_k`` is full-angle (every ``e_k``
+        even), ``F~ A`` is that prime itself: it is unmixed (a hypersurface of a
+        Cohen-Macaulay ring), reduced (``F`` is square-free), and has no component
+        inside ``{u_k = pi}`` (``F~`` does not vanish identically there: the top
+        coefficient of ``F`` in ``t_k`` is not zero).  Half-angle factors (odd
+        ``e_k``) are left to the decomposition engine: the method returns None.
+        """
+        from .factor import factor
+        if len(self._gens) != 1 or any(d != 1 for d in self._ring.denominators):
+            return None
+        (p,) = self._gens
+        if p.is_constant:
+            return []
+        fz = factor(p)
+        ring = self._ring
+        half = ring.half_angle_ring()
+        primes = []
+        for f, _ in fz.factors:
+            if f.ring is ring:
+                primes.append(TrigIdeal(ring, [f], _prime=True))
+                continue
+            # a cos(u_k/2) factor: the point u_k = pi of the circle
+            if f.ring is half and len(f.fourier()) == 1:
+                (m, which), = f.fourier().items()
+                if which == "cos" and sum(abs(x) for x in m) == 1:
+                    k = [abs(x) for x in m].index(1)
+                    a = ring.angles[k]
+                    primes.append(TrigIdeal(ring, [ring.cos(a) + 1, ring.sin(a)], _prime=True))
+                    continue
+            return None
+        primes.sort(key=lambda P: (-P.dimension(), [str(g) for g in P._basis()]))
+        return primes
 
     def primary_decomposition(self, *, strategy="auto", timeout=None):
         """Primary decomposition over Q, verified: a list of ``(primary, associated prime)``."""
