@@ -1,0 +1,44 @@
+"""mechanisms: reconfiguration analysis of variable-DOF (kinematotropic) planar linkages.
+
+Modules
+-------
+model            links, joints, frames, loop-closure equations (:class:`Linkage`)
+base             the plug-in protocol (:class:`LinkagePlugin`, :class:`MechanismSystem`)
+registry         built-in plug-ins and the ``mechanisms.linkages`` entry-point group
+linkages         one module per built-in linkage (``eight_link``)
+characteristics  parallelograms, anti-parallelograms, symmetries, inactive joints
+numerics         Jacobians, instantaneous DOF, residuals, curve tracing
+analysis         :func:`analyze` on top of :mod:`trigfactor` (imported lazily)
+plotting         the angle-plane figure, mechanism drawings, the animation
+cli              ``mechanisms list`` / ``mechanisms analyze NAME``
+
+Examples
+--------
+>>> import mechanisms
+>>> system = mechanisms.get_linkage("eight-link").build(a1="40", a2=70, L1=20)
+>>> system.parameter_dict
+{'a1': 40, 'a2': 70, 'L1': 20}
+"""
+
+from .errors import (AnalysisError, LinkageError, MechanismError, NumericsError,
+                     ParameterError, PluginError)
+from .model import FloatingFrame, GroundFrame, JointSpec, Link, Linkage, LoopConstraints
+from .base import LinkagePlugin, MechanismSystem, system_from_linkage
+from .registry import Registry, default_registry, get_linkage
+
+__all__ = [
+    "AnalysisError", "LinkageError", "MechanismError", "NumericsError", "ParameterError",
+    "PluginError",
+    "Link", "Linkage", "GroundFrame", "FloatingFrame", "JointSpec", "LoopConstraints",
+    "LinkagePlugin", "MechanismSystem", "system_from_linkage",
+    "Registry", "default_registry", "get_linkage",
+    "analyze",
+]
+
+
+def __getattr__(name):
+    """Lazy access to :func:`mechanisms.analysis.analyze` (it needs the engine)."""
+    if name == "analyze":
+        from .analysis import analyze
+        return analyze
+    raise AttributeError(f"module 'mechanisms' has no attribute {name!r}")

@@ -1,0 +1,305 @@
+"""The plug-in protocol: a linkage plug-in builds a :class:`MechanismSystem`.
+
+A :class:`MechanismSystem` is everything the analysis, the numerics and the plotting need:
+coordinate names, trig-polynomial equations (sympy expressions in ``cos``/``sin`` of the
+angles and in ordinary variables), inequalities (``expr > 0``), the joints with their
+relative angles, the world position of every point, the links (for drawing), and optional
+hooks that name motion modes from their computed characteristics.
+
+Examples
+--------
+>>> from mechanisms.model import Link, Linkage
+>>> lk = Linkage("four-bar", [Link("g", {"O": (0, 0), "C": (4, 0)}),
+...     Link("crank", {"O": (0, 0), "P": (2, 0)}), Link("coupler", {"P": (0, 0), "Q": (4, 0)}),
+...     Link("rocker", {"C": (0, 0), "Q": (2, 0)})], frame={"ground": "g"})
+>>> sys = system_from_linkage(lk, distances=True)
+>>> sys.coordinates
+('theta_crank', 'theta_coupler')
+>>> [round(float(r), 12) for r in sys.residuals({"theta_crank": 0, "theta_coupler": 0})]
+[0.0]
+>>> sys.positions({"theta_crank": 0, "theta_coupler": 0})["Q"].tolist()
+[6.0, 0.0]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Callable, Mapping
+
+import numpy as np
+import sympy as sp
+
+from .errors import ParameterError
+from .model import JointSpec, Linkage, exact_number
+from .errors import LinkageError
+
+__all__ = ["MechanismSystem", "LinkagePlugin", "JointSpec", "system_from_linkage",
+           "numeric_function", "numeric_jacobian"]
+
+
+def numeric_function(exprs, angles, variables):
+    """Compile sympy expressions in cos/sin of ``angles`` and ``variables`` for numpy.
+
+    Parameters
+    ----------
+    exprs : sequence of sympy.Expr
+    angles, variables : sequence of str
+
+    Returns
+    -------
+    callable
+        ``f(values) -> numpy.ndarray`` where ``values`` is a sequence in the order
+        ``angles + variables``.
+
+    Examples
+    --------
+    >>> f = numeric_function([sp.cos(sp.Symbol("t")) * sp.Symbol("L")], ["t"], ["L"])
+    >>> f([0.0, 2.0]).tolist()
+    [2.0]
+    """
+    symbols = [sp.Symbol(n) for n in list(angles) + list(variables)]
+    fn = sp.lambdify(symbols, list(exprs), modules="numpy")
+
+    def call(values):
+        return np.array(fn(*[float(v) for v in values]), dtype=float)
+
+    return call
+
+
+def numeric_jacobian(exprs, angles, variables):
+    """Compile the exact Jacobian of ``exprs`` w.r.t. ``angles + variables`` for numpy.
+
+    Returns
+    -------
+    callable
+        ``J(values) -> numpy.ndarray`` of shape ``(len(exprs), len(angles) + len(variables))``.
+
+    Examples
+    --------
+    >>> J = numeric_jacobian([sp.cos(sp.Symbol("t")) * sp.Symbol("L")], ["t"], ["L"])
+    >>> J([0.0, 2.0]).tolist()
+    [[-0.0, 1.0]]
+    """
+    names = list(angles) + list(variables)
+    symbols = [sp.Symbol(n) for n in names]
+    rows = [[sp.diff(e, s) for s in symbols] for e in exprs]
+    flat = numeric_function([d for row in rows for d in row], angles, variables)
+    shape = (len(rows), len(names))
+
+    def call(values):
+        return flat(values).reshape(shape)
+
+    return call
+
+
+@dataclass(frozen=True)
+class MechanismSystem:
+    """Equations and geometry of one linkage at fixed parameters.
+
+    Attributes
+    ----------
+    name : str
+        Linkage name (``"eight-link"``).
+    parameters : tuple of (str, sympy.Rational)
+        Exact parameter values used.
+    angles, variables : tuple of str
+        Coordinates: angles enter through cos/sin, variables polynomially.
+    equations : tuple of sympy.Expr
+        Loop-closure trig polynomials (each vanishes on every configuration).
+    inequalities : tuple of sympy.Expr
+        Each is positive on admissible configurations (``L`` means ``L > 0``).
+    joints : tuple of JointSpec
+        Relative angle (cos, sin) of each pair of links at each joint.
+    points : tuple of (str, (sympy.Expr, sympy.Expr))
+        World position of every named point.
+    links : tuple of (str, tuple of str)
+        Links and their points, for drawing (binary links included).
+    chains : tuple of tuple of str
+        4R sub-chains to classify (points in cyclic order); empty: detect them.
+    frame_points : tuple of str
+        Two points defining the reference line (``("A", "B")``) for symmetry tests.
+    plane : tuple of str or None
+        Two angles onto which 1-DOF modes are projected and plotted.
+    mode_namer : callable or None
+        ``mode_namer(mode_dict) -> (id or None, name or None)``; ``mode_dict`` has keys
+        ``dof``, ``characteristics``, ``inactive_joints``, ``equations``.
+    characteristic_hook : callable or None
+        ``hook(system, coords) -> dict`` of extra characteristics at a configuration.
+    description : str
+    """
+
+    name: str
+    parameters: tuple
+    angles: tuple
+    variables: tuple
+    equations: tuple
+    inequalities: tuple = ()
+    joints: tuple = ()
+    points: tuple = ()
+    links: tuple = ()
+    chains: tuple = ()
+    frame_points: tuple = ()
+    plane: tuple | None = None
+    mode_namer: Callable | None = None
+    characteristic_hook: Callable | None = None
+    description: str = ""
+
+    @property
+    def coordinates(self):
+        """All coordinate names, angles first."""
+        return tuple(self.angles) + tuple(self.variables)
+
+    @property
+    def parameter_dict(self):
+        """``{name: Rational}``."""
+        return dict(self.parameters)
+
+    def vector(self, coords):
+        """Coordinate dict -> numpy vector in :attr:`coordinates` order."""
+        try:
+            return np.array([float(coords[n]) for n in self.coordinates], dtype=float)
+        except KeyError as exc:
+            raise ParameterError(f"configuration lacks coordinate {exc.args[0]!r} (needs "
+                                 f"{', '.join(self.coordinates)})", piece=exc.args[0]) from None
+
+    @cached_property
+    def _residual_fn(self):
+        return numeric_function(self.equations, self.angles, self.variables)
+
+    @cached_property
+    def _position_fn(self):
+        exprs = [c for _, xy in self.points for c in xy]
+        return numeric_function(exprs, self.angles, self.variables)
+
+    @cached_property
+    def _joint_fn(self):
+        exprs = [e for j in self.joints for e in (j.cos, j.sin)]
+        return numeric_function(exprs, self.angles, self.variables)
+
+    @cached_property
+    def _joint_grad_fn(self):
+        exprs = [e for j in self.joints for e in (j.cos, j.sin)]
+        return numeric_jacobian(exprs, self.angles, self.variables)
+
+    @cached_property
+    def _jacobian_fn(self):
+        return numeric_jacobian(self.equations, self.angles, self.variables)
+
+    def jacobian(self, coords):
+        """Constraint Jacobian (equations x coordinates) at a configuration, exact derivatives."""
+        x = coords if not isinstance(coords, Mapping) else self.vector(coords)
+        return self._jacobian_fn(x)
+
+    def residuals(self, coords):
+        """Values of the equations at a configuration (a dict or a vector)."""
+        x = coords if not isinstance(coords, Mapping) else self.vector(coords)
+        return self._residual_fn(x)
+
+    def positions(self, coords):
+        """``{point: numpy.array([x, y])}`` at a configuration (a dict or a vector)."""
+        x = coords if not isinstance(coords, Mapping) else self.vector(coords)
+        flat = self._position_fn(x)
+        return {name: flat[2 * i:2 * i + 2] for i, (name, _) in enumerate(self.points)}
+
+    def point_expressions(self):
+        """``{point: (x, y)}`` sympy expressions."""
+        return dict(self.points)
+
+
+class LinkagePlugin:
+    """Base class of linkage plug-ins.
+
+    Subclasses set :attr:`name`, :attr:`description`, :attr:`parameters` (defaults as
+    exact numbers) and implement :meth:`build`.  They may override :meth:`name_mode` and
+    :meth:`characteristics`.
+
+    Examples
+    --------
+    >>> class Demo(LinkagePlugin):
+    ...     name, description, parameters = "demo", "a demo", {"a": 2}
+    ...     def build(self, **params):
+    ...         p = self.resolve(params)
+    ...         return MechanismSystem("demo", tuple(p.items()), ("t",), (),
+    ...                                (sp.cos(sp.Symbol("t")) - 1 / p["a"],))
+    >>> Demo().build(a="7/2").equations
+    (cos(t) - 2/7,)
+    >>> Demo().build(b=1)
+    Traceback (most recent call last):
+    ...
+    mechanisms.errors.ParameterError: demo: unknown parameter 'b' (parameters: a)
+    """
+
+    name: str = ""
+    description: str = ""
+    parameters: Mapping = {}
+
+    def defaults(self):
+        """Default parameter values as ``{name: sympy.Rational}``."""
+        return {k: exact_number(v, f"{self.name}: parameter '{k}'")
+                for k, v in dict(self.parameters).items()}
+
+    def resolve(self, overrides=None):
+        """Defaults updated with ``overrides`` (strings like ``"7/2"`` accepted).
+
+        Raises
+        ------
+        ParameterError
+            For an unknown name or a value that is not an exact number.
+        """
+        values = self.defaults()
+        for key, val in dict(overrides or {}).items():
+            if key not in values:
+                raise ParameterError(f"{self.name}: unknown parameter '{key}' (parameters: "
+                                     f"{', '.join(values) or 'none'})", piece=key)
+            try:
+                values[key] = exact_number(val, f"{self.name}: parameter '{key}'")
+            except LinkageError as exc:
+                raise ParameterError(str(exc), piece=val) from None
+        return values
+
+    def build(self, **params):  # pragma: no cover - abstract
+        """Return the :class:`MechanismSystem` at the given parameters."""
+        raise NotImplementedError
+
+    def name_mode(self, mode):
+        """``(id, name)`` of a motion mode from its computed data, or ``(None, None)``."""
+        return None, None
+
+    def characteristics(self, system, coords):
+        """Extra characteristics at a configuration (``{}`` by default)."""
+        return {}
+
+
+def system_from_linkage(linkage: Linkage, *, distances=True, angle_map=None, angles=None,
+                        plane=None, mode_namer=None, characteristic_hook=None,
+                        chains=(), description=""):
+    """Build a :class:`MechanismSystem` from a :class:`~mechanisms.model.Linkage`.
+
+    Parameters
+    ----------
+    linkage : Linkage
+    distances : bool
+        Binary links become distance equations where possible.
+    angle_map, angles
+        Passed to :meth:`Linkage.constraints`.
+    plane : tuple of two str, optional
+        Angles for the projection and the plane plot; default: the first two angles.
+
+    Returns
+    -------
+    MechanismSystem
+    """
+    con = linkage.constraints(distances=distances, angle_map=angle_map, angles=angles)
+    frame = linkage.frame
+    frame_points = ((frame.origin, frame.x_axis) if hasattr(frame, "origin") else
+                    tuple(p for p, ks in linkage.point_links().items()
+                          if frame.link in ks and len(ks) > 1)[:2])
+    if plane is None and len(con.angles) >= 2:
+        plane = tuple(con.angles[:2])
+    return MechanismSystem(
+        name=linkage.name, parameters=linkage.parameters, angles=con.angles,
+        variables=con.variables, equations=con.equations, inequalities=con.inequalities,
+        joints=con.joints, points=con.points, links=con.links, chains=tuple(chains),
+        frame_points=frame_points, plane=plane, mode_namer=mode_namer,
+        characteristic_hook=characteristic_hook, description=description)

@@ -1,0 +1,138 @@
+"""Command line: ``mechanisms list`` and ``mechanisms analyze NAME``.
+
+::
+
+    mechanisms list
+    mechanisms analyze eight-link [--set a1=40 --set L1=7/2 ...] [--json] [--out DIR]
+
+``--json`` prints exactly one JSON document on stdout; progress goes to stderr; errors are
+one line on stderr with exit status 1 (2 for usage errors), never a traceback (set
+``MECHANISMS_DEBUG=1`` to see one).
+
+Examples
+--------
+>>> main(["list"])  # doctest: +ELLIPSIS
+eight-link  8-link variable-DOF planar mechanism ...
+0
+>>> main(["analyze", "eight-link", "--set", "a1"])  # message on stderr
+1
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+
+from .errors import ParameterError
+
+__all__ = ["main", "parse_settings"]
+
+
+def parse_settings(items):
+    """``["a1=40", "L1=7/2"]`` -> ``{"a1": "40", "L1": "7/2"}``.
+
+    Raises
+    ------
+    ParameterError
+        For an item without ``=`` or a name given twice.
+
+    Examples
+    --------
+    >>> parse_settings(["a1=40", "L1 = 7/2"])
+    {'a1': '40', 'L1': '7/2'}
+    """
+    out = {}
+    for item in items or ():
+        key, sep, value = item.partition("=")
+        key, value = key.strip(), value.strip()
+        if not sep or not key or not value:
+            raise ParameterError(f"--set expects key=value, not {item!r}", piece=item)
+        if key in out:
+            raise ParameterError(f"--set gives {key!r} twice", piece=key)
+        out[key] = value
+    return out
+
+
+def _parser():
+    p = argparse.ArgumentParser(prog="mechanisms",
+                                description="Reconfiguration analysis of variable-DOF planar "
+                                            "linkages.")
+    sub = p.add_subparsers(dest="command", required=True)
+    sub.add_parser("list", help="list the available linkages")
+    a = sub.add_parser("analyze", help="motion modes and transitions of a linkage")
+    a.add_argument("name", help="linkage name (see 'mechanisms list')")
+    a.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a parameter (exact numbers: 40, 7/2)")
+    a.add_argument("--json", action="store_true", help="print one JSON document on stdout")
+    a.add_argument("--out", metavar="DIR", help="write report.json, tables.txt and figures here")
+    a.add_argument("--no-gif", action="store_true", help="with --out: skip the animation")
+    return p
+
+
+def _progress(start):
+    def say(msg):
+        print(f"[{time.perf_counter() - start:6.1f}s] {msg}", file=sys.stderr, flush=True)
+    return say
+
+
+def _list(registry):
+    infos = registry.infos()
+    width = max([len(i.name) for i in infos] + [4])
+    for info in infos:
+        print(f"{info.name.ljust(width)}  {info.description}")
+    for name, msg in registry.problems().items():
+        print(f"mechanisms: warning: plug-in {name} unavailable: {msg}", file=sys.stderr)
+    return 0
+
+
+def _analyze(args, registry):
+    from .analysis import analyze
+    say = _progress(time.perf_counter())
+    plugin = registry.get(args.name)
+    settings = parse_settings(args.set)
+    say(f"building {args.name}")
+    system = plugin.build(**settings)
+    report = analyze(system, progress=say)
+    if args.out:
+        from .plotting import write_figures
+        os.makedirs(args.out, exist_ok=True)
+        with open(os.path.join(args.out, "report.json"), "w") as fh:
+            fh.write(report.to_json() + "\n")
+        with open(os.path.join(args.out, "tables.txt"), "w") as fh:
+            fh.write(report.text() + "\n")
+        for path in write_figures(report, args.out, gif=not args.no_gif, progress=say):
+            say(f"wrote {path}")
+    if args.json:
+        print(report.to_json())
+    else:
+        print(report.text())
+    say(f"done in {report.timings.get('total', 0):.2f}s (analysis)")
+    return 0
+
+
+def main(argv=None, registry=None):
+    """Entry point of the ``mechanisms`` command; returns the exit status."""
+    from .registry import default_registry
+    parser = _parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:
+        return int(exc.code or 0)
+    registry = registry or default_registry()
+    try:
+        if args.command == "list":
+            return _list(registry)
+        return _analyze(args, registry)
+    except Exception as exc:  # one line, no traceback, unless debugging
+        if os.environ.get("MECHANISMS_DEBUG"):
+            raise
+        kind = "" if isinstance(exc, ValueError) else f"internal error ({type(exc).__name__}): "
+        msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        print(f"mechanisms: error: {kind}{msg}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,3 @@
+"""Built-in linkage plug-ins, one module per linkage (loaded lazily by the registry)."""
+
+__all__ = []

@@ -1,0 +1,274 @@
+"""Numerics on linkage configurations: Jacobians, instantaneous DOF, residuals, curves.
+
+Numbers here are floats (numpy); exact results come from :mod:`trigfactor`.  The Jacobian
+is exact (``sympy.diff`` of the trig polynomials, compiled with ``lambdify``).
+
+Rank tolerance
+--------------
+:func:`instantaneous_dof` counts the singular values of the constraint Jacobian that
+exceed ``rtol * max(1, sigma_max)`` with ``rtol = 1e-6`` by default.  Configurations from
+the engine carry 10 correct digits, which perturbs a zero singular value by about
+``1e-10 * sigma_max``; the smallest non-zero singular values at the 8-link's transitions
+are about ``1e-2 * sigma_max``.  ``1e-6`` sits between the two with four orders of
+magnitude to spare on either side.
+
+Examples
+--------
+>>> from mechanisms.linkages.eight_link import EightLink
+>>> import math
+>>> s = EightLink().build()
+>>> t123 = {"phi_a": 0.0, "phi_b": math.pi, "psi_a": 0.0, "psi_b": math.pi, "L": 25.0}
+>>> float(max_residual(s, t123)) < 1e-12, instantaneous_dof(s, t123)
+(True, 4)
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Mapping
+
+import numpy as np
+
+from .base import numeric_function, numeric_jacobian
+from .errors import NumericsError
+
+__all__ = [
+    "DEFAULT_RTOL",
+    "loop_residuals",
+    "max_residual",
+    "singular_values",
+    "instantaneous_dof",
+    "tangent_space",
+    "wrap_angles",
+    "newton_project",
+    "CurveTracer",
+    "trace_curve",
+]
+
+DEFAULT_RTOL = 1e-6
+
+
+def _vec(system, coords):
+    return system.vector(coords) if isinstance(coords, Mapping) else np.asarray(coords, float)
+
+
+def loop_residuals(system, coords):
+    """Values of the system's loop equations at a configuration."""
+    return system.residuals(_vec(system, coords))
+
+
+def max_residual(system, coords):
+    """Largest absolute loop residual at a configuration."""
+    r = loop_residuals(system, coords)
+    return float(np.max(np.abs(r))) if r.size else 0.0
+
+
+def singular_values(system, coords):
+    """Singular values of the constraint Jacobian, largest first."""
+    return np.linalg.svd(system.jacobian(_vec(system, coords)), compute_uv=False)
+
+
+def _rank(sv, rtol):
+    if sv.size == 0:
+        return 0
+    return int(np.sum(sv > rtol * max(1.0, float(sv[0]))))
+
+
+def instantaneous_dof(system, coords, rtol=DEFAULT_RTOL):
+    """Kernel dimension of the constraint Jacobian (the instantaneous DOF).
+
+    Parameters
+    ----------
+    system : MechanismSystem
+    coords : dict or array
+    rtol : float
+        See the module docstring.
+
+    Returns
+    -------
+    int
+    """
+    x = _vec(system, coords)
+    return len(x) - _rank(singular_values(system, x), rtol)
+
+
+def tangent_space(jac, x, dim=None, rtol=DEFAULT_RTOL):
+    """Orthonormal basis (columns) of the kernel of ``jac(x)``.
+
+    Parameters
+    ----------
+    jac : callable
+        Jacobian function (``MechanismSystem.jacobian`` or :func:`numeric_jacobian`).
+    x : array
+    dim : int, optional
+        Kernel dimension to return (default: from the rank with ``rtol``).
+    """
+    J = np.atleast_2d(jac(np.asarray(x, float)))
+    n = J.shape[1]
+    if J.size == 0:
+        return np.eye(n)
+    _, sv, vt = np.linalg.svd(J)
+    if dim is None:
+        dim = n - _rank(sv, rtol)
+    return vt[n - dim:].T if dim else np.zeros((n, 0))
+
+
+def wrap_angles(x, n_angles):
+    """Angles (the first ``n_angles`` entries of the last axis) reduced to (-pi, pi].
+
+    Examples
+    --------
+    >>> wrap_angles([4.0, -3.5, 7.0], 2).round(4).tolist()
+    [-2.2832, 2.7832, 7.0]
+    >>> wrap_angles([[math.pi, 0.0], [-math.pi, 1.0]], 1).tolist()
+    [[3.141592653589793, 0.0], [3.141592653589793, 1.0]]
+    """
+    y = np.array(x, float)
+    a = np.mod(y[..., :n_angles] + math.pi, 2 * math.pi) - math.pi
+    a = np.where(np.isclose(a, -math.pi, rtol=0, atol=1e-12), math.pi, a)
+    y[..., :n_angles] = a
+    return y
+
+
+def _row_scales(jac, x):
+    J = np.atleast_2d(jac(x))
+    return np.maximum(1.0, np.linalg.norm(J, axis=1)) if J.size else np.ones(0)
+
+
+def newton_project(fun, jac, x0, tol=1e-11, maxit=30):
+    """Gauss-Newton (minimal-norm steps) from ``x0`` onto ``fun = 0``.
+
+    Each equation is divided by the norm of its gradient at ``x0`` (at least 1), so
+    equations of very different sizes (``L**4`` next to ``cos(phi)``) weigh alike.
+    Converged when the scaled residual is below ``tol * (1 + |x|)`` or the step is below
+    ``tol * (1 + |x|)`` with a residual below ``1e-6``.
+
+    Returns
+    -------
+    numpy.ndarray
+
+    Raises
+    ------
+    NumericsError
+        If Newton does not converge within ``maxit`` steps.
+    """
+    x = np.array(x0, float)
+    w = _row_scales(jac, x)
+    for _ in range(maxit):
+        r = fun(x) / w
+        size = tol * (1 + np.max(np.abs(x)))
+        if r.size == 0 or np.max(np.abs(r)) < size:
+            return x
+        dx = np.linalg.lstsq(np.atleast_2d(jac(x)) / w[:, None], -r, rcond=None)[0]
+        x = x + dx
+        if np.linalg.norm(dx) < size and np.max(np.abs(fun(x) / w)) < 1e-6:
+            return x
+    raise NumericsError(f"Newton projection did not converge from {np.round(x0, 6).tolist()}",
+                        piece=x0)
+
+
+class CurveTracer:
+    """Pseudo-arclength continuation along a 1-dimensional solution set.
+
+    Parameters
+    ----------
+    equations : sequence of sympy.Expr
+        Equations whose real solutions near the start form a curve (for example the
+        trig generators of a 1-DOF motion mode).
+    angles, variables : sequence of str
+        Coordinate names (angles first).
+    admissible : callable, optional
+        ``admissible(x) -> bool``; tracing stops when it turns False (``L > 0`` ...).
+    """
+
+    def __init__(self, equations, angles, variables, admissible=None):
+        self.n_angles = len(angles)
+        self.fun = numeric_function(equations, angles, variables)
+        self.jac = numeric_jacobian(equations, angles, variables)
+        self.admissible = admissible or (lambda x: True)
+
+    def _tangent(self, x, w, prev=None):
+        J = np.atleast_2d(self.jac(x)) / w / self._rows[:, None]
+        t = np.linalg.svd(J)[2][-1]
+        if prev is not None and t @ prev < 0:
+            t = -t
+        return t
+
+    def _correct(self, y_pred, t, w):
+        y = y_pred.copy()
+        rows = self._rows
+        for it in range(12):
+            x = y / w
+            r = np.concatenate([self.fun(x) / rows, [t @ (y - y_pred)]])
+            J = np.vstack([np.atleast_2d(self.jac(x)) / w / rows[:, None], t])
+            dy = np.linalg.lstsq(J, -r, rcond=None)[0]
+            y = y + dy
+            if np.linalg.norm(dy) < 1e-10 * (1 + np.linalg.norm(y)):
+                if np.max(np.abs(self.fun(y / w) / rows)) < 1e-7:
+                    return y, it
+                return None, it
+        return None, 12
+
+    def trace(self, x0, step=0.04, max_points=3000, both_ways=True):
+        """Points of the curve through ``x0``.
+
+        Returns
+        -------
+        (numpy.ndarray, bool)
+            Points (rows, unwrapped angles) and whether the curve closed up.
+        """
+        x0 = newton_project(self.fun, self.jac, x0)
+        self._rows = _row_scales(self.jac, x0)
+        w = np.ones(len(x0))
+        w[self.n_angles:] = 1.0 / np.maximum(1.0, np.abs(x0[self.n_angles:]))
+        t0 = self._tangent(x0, w)
+        fwd, closed = self._walk(x0, t0, w, step, max_points)
+        if closed or not both_ways:
+            return np.array(fwd), closed
+        back, _ = self._walk(x0, -t0, w, step, max_points)
+        return np.array(back[::-1][:-1] + fwd), False
+
+    def _walk(self, x0, t, w, step, max_points):
+        y0 = x0 * w
+        pts, y, h = [x0], y0.copy(), step
+        travelled = 0.0
+        while len(pts) < max_points:
+            y_new, its = self._correct(y + h * t, t, w)
+            if y_new is None or np.linalg.norm(y_new - y) > 2.5 * h:
+                h /= 2
+                if h < step * 1e-4:
+                    break
+                continue
+            x_new = y_new / w
+            if not self.admissible(x_new):
+                break
+            travelled += np.linalg.norm(y_new - y)
+            t = self._tangent(x_new, w, t)
+            y = y_new
+            pts.append(x_new)
+            na = self.n_angles
+            delta = x_new - x0
+            d = wrap_angles(delta, na)
+            d[na:] *= w[na:]
+            if travelled > 4 * step and np.linalg.norm(d) < 0.75 * step:
+                x_close = x0.copy()
+                x_close[:na] = x0[:na] + (delta[:na] - d[:na])
+                pts.append(x_close)
+                return pts, True
+            h = min(step, h * 1.5) if its <= 4 else h
+        return pts, False
+
+
+def trace_curve(equations, angles, variables, x0, admissible=None, step=0.04, max_points=3000):
+    """Trace the curve through ``x0`` (see :class:`CurveTracer`).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> t = sp.Symbol("t"); u = sp.Symbol("u")
+    >>> pts, closed = trace_curve([sp.cos(t) - sp.cos(u)], ["t", "u"], [], [0.3, 0.3], step=0.1)
+    >>> closed, bool(np.allclose(pts[:, 0], pts[:, 1]))
+    (True, True)
+    """
+    return CurveTracer(equations, angles, variables, admissible).trace(
+        np.asarray(x0, float), step=step, max_points=max_points)
