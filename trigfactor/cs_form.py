@@ -7,13 +7,47 @@ reduces it modulo the circle relations.
 
 from __future__ import annotations
 
+import re
+
 import flint
 import sympy
 from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
 from .errors import TrigParseError
 
-__all__ = ["to_cs", "to_cs_text", "from_cs", "flint_to_sympy", "sympy_to_flint"]
+__all__ = ["to_cs", "to_cs_text", "from_cs", "flint_to_sympy", "sympy_to_flint", "parse_long_expr"]
+
+_FLOAT_MANTISSA = re.compile(r"(?:\d+\.?\d*|\.\d+)[eE]\Z")
+
+
+def parse_long_expr(text, local_dict, transformations=standard_transformations):
+    """``parse_expr`` that also reads sums of thousands of terms.
+
+    Python's compiler recurses once per ``+`` of a flat sum, so ``parse_expr``
+    (and ``sympify``) fail with ``RecursionError`` beyond about 3000 terms --
+    the size of the ``(c, s)`` or half-tangent text of a modest trig polynomial
+    in four angles.  Long texts are split at their top-level ``+``/``-`` signs
+    and read in chunks; short ones go to ``parse_expr`` unchanged.
+    """
+    if text.count("+") + text.count("-") < 400:
+        return parse_expr(text, local_dict=local_dict, transformations=transformations)
+    parts, depth, start, prev = [], 0, 0, ""
+    for i, ch in enumerate(text):
+        if ch in "([":
+            depth += 1
+        elif ch in ")]":
+            depth -= 1
+        elif ch in "+-" and depth == 0 and i > start and (prev.isalnum() or prev in "_)]."):
+            word = re.search(r"[\w.]*\Z", text[start:i]).group(0)
+            if not _FLOAT_MANTISSA.match(word):          # not the exponent of 1e-3
+                parts.append(text[start:i])
+                start = i
+        if not ch.isspace():
+            prev = ch
+    parts.append(text[start:])
+    chunks = ["".join(parts[k:k + 200]) for k in range(0, len(parts), 200)]
+    return sympy.Add(*[parse_expr(chunk, local_dict=local_dict, transformations=transformations)
+                       for chunk in chunks])
 
 
 def flint_to_sympy(poly, names):
@@ -77,7 +111,7 @@ def from_cs(ring, expr):
             raise TrigParseError("empty input: expected a polynomial in the c/s generators", expr)
         local = {n: sympy.Symbol(n) for n in ring.generator_names}
         try:
-            expr = parse_expr(text, local_dict=local, transformations=standard_transformations)
+            expr = parse_long_expr(text, local)
         except Exception as exc:
             raise TrigParseError(f"cannot read {text!r}: {exc}", text) from None
     if not isinstance(expr, sympy.Expr):

@@ -27,7 +27,7 @@ import flint
 import sympy
 
 from .errors import TrigFactorError, VerificationError
-from .half_tangent import numerator, numerator_to_full_angles, numerator_to_half_angles, tangent_context
+from .half_tangent import numerator, numerator_normal_factor, numerator_to_half_angles
 from .multiple_angle import coarsen, refine
 
 __all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
@@ -71,12 +71,19 @@ class Factorization:
         The product is formed in :attr:`ring` when every factor lies there, in
         the half-angle ring otherwise.
         """
-        if all(f.ring is self.ring for f, _ in self.factors):
-            acc = self.ring.constant(self.constant)
+        from .element import TrigPoly
+        ring = self.ring
+        if not isinstance(p, TrigPoly):
+            return self.expand() == p
+        if p.ring is not ring:
+            return False              # elements of different rings are never equal
+        if all(f.ring is ring for f, _ in self.factors):
+            # one product of the canonical forms, reduced once at the end
+            acc = ring.ctx.constant(flint.fmpq(int(self.constant.p), int(self.constant.q)))
             for f, m in self.factors:
-                acc = acc * f ** m
-            return acc == p
-        return self._expand_half() == refine(p, self.ring.half_angle_ring())
+                acc = acc * (f._poly if m == 1 else f._poly ** m)
+            return ring._reduce(acc) == p._poly
+        return self._expand_half() == refine(p, ring.half_angle_ring())
 
     def to_sympy(self):
         """The product as a sympy expression (factors unexpanded)."""
@@ -124,6 +131,21 @@ def _rational_content(p):
     return Fraction(num, den)
 
 
+def _normaliser(terms):
+    """The rational ``lam`` that makes the multiple-angle terms ``terms`` normalised."""
+    num, den = 0, 1
+    for coef in terms.values():
+        for c in coef.coeffs():
+            num = math.gcd(num, int(c.p))
+            q = int(c.q)
+            if q != 1:
+                den = den * q // math.gcd(den, q)
+    lam = Fraction(den, num)
+    if next(iter(terms.values())).leading_coefficient() < 0:
+        lam = -lam
+    return lam
+
+
 def normalize(p):
     """``(lam, q)`` with ``q = lam * p`` normalised: integer multiple-angle coefficients
     with gcd 1 and a positive leading term.
@@ -139,15 +161,7 @@ def normalize(p):
     terms = p.fourier()
     if not terms:
         raise TrigFactorError("cannot normalise zero", p)
-    num, den = 0, 1
-    for coef in terms.values():
-        for c in coef.coeffs():
-            num = math.gcd(num, int(c.p))
-            den = den * int(c.q) // math.gcd(den, int(c.q))
-    lead = next(iter(terms.values())).leading_coefficient()
-    lam = Fraction(den, num)
-    if lead < 0:
-        lam = -lam
+    lam = _normaliser(terms)
     if lam == 1:
         return lam, p
     q = p * lam
@@ -157,55 +171,58 @@ def normalize(p):
 
 
 def _factor_key(f):
-    degs = tuple(int(x) * 2 // d for x, d in zip(f.degrees(), f.ring.denominators))
-    vdeg = sum(int(x) for x in f._poly.degrees()[2 * f.ring.nangles:])
-    freqs = tuple(sorted((tuple(x * 2 // d for x, d in zip(m, f.ring.denominators)), w == "cos")
-                         for m, w in f.fourier()))
-    return (sum(degs), degs, vdeg, len(f.fourier()), freqs, str(f._poly))
-
-
-def _to_integer(N):
-    """Primitive part over Z of a flint fmpq polynomial, and the rational content."""
-    ctx = N.context()
-    zctx = flint.fmpz_mpoly_ctx.get(ctx.names(), "lex")
-    den = 1
-    for c in N.coeffs():
-        den = den * int(c.q) // math.gcd(den, int(c.q))
-    data = {e: int(c * den) for e, c in N.to_dict().items()}
-    return zctx.from_dict(data), Fraction(1, den)
+    # trig degrees from the multiple-angle terms (the definition of TrigPoly.degree),
+    # which a factor carries already; frequencies in units of half the ring's units
+    terms = f.fourier()
+    n = f.ring.nangles
+    dens = f.ring.denominators
+    tdeg = [0] * n
+    for m, _ in terms:
+        for k in range(n):
+            x = abs(m[k])
+            if x > tdeg[k]:
+                tdeg[k] = x
+    degs = tuple([x * 2 // d for x, d in zip(tdeg, dens)])
+    vdeg = sum(map(int, f._poly.degrees()[2 * n:]))
+    freqs = tuple(sorted((tuple([x * 2 // d for x, d in zip(m, dens)]), w == "cos") for m, w in terms))
+    return (sum(degs), degs, vdeg, len(terms), freqs, str(f._poly))
 
 
 def _numerator_factors(p, squarefree=False):
-    """``(content, [(F, mult)], pi_mult, d)`` of the half-tangent numerator of ``p``."""
+    """``(content, [(F, mult, e)], pi_mult, d)`` of the half-tangent numerator of ``p``.
+
+    ``F`` are flint's factors of the numerator over Q (primitive, integer
+    coefficients), ``e`` their degrees in the ``t_k``; ``pi_mult[k]`` is the
+    drop of the numerator's ``t_k``-degree below ``2 d_k`` (the power of
+    ``cos(u_k/2)``).  The product is checked exactly on the trig side, in
+    :func:`_assemble`, so no check is repeated in the chart here.
+    """
     N, d = numerator(p)
-    Nz, scale = _to_integer(N)
-    content, facs = Nz.factor_squarefree() if squarefree else Nz.factor()
-    content = Fraction(int(content)) * scale
+    content, facs = N.factor_squarefree() if squarefree else N.factor()
+    content = Fraction(int(content.p), int(content.q))
     n = p.ring.nangles
     used = [0] * n
     out = []
     for F, m in facs:
-        e = [int(x) for x in F.degrees()[:n]]
+        m = int(m)
+        e = tuple(int(x) for x in F.degrees()[:n])
         for k in range(n):
-            used[k] += int(m) * e[k]
-        out.append((F, int(m)))
+            used[k] += m * e[k]
+        out.append((F, m, e))
     pi_mult = [2 * d[k] - used[k] for k in range(n)]
-    # Exact check in the half-tangent chart: content * prod F^m == N.
-    prod = Nz.context().constant(1)
-    for F, m in facs:
-        prod = prod * F ** m
-    if any(x < 0 for x in pi_mult) or prod * int(content / scale) != Nz:
-        raise VerificationError(f"half-tangent factorization of {p} failed its product check", p)
+    if any(x < 0 for x in pi_mult):
+        raise VerificationError(f"half-tangent factorization of {p} has degrees {used} above {d}", p)
     return content, out, pi_mult, d
 
 
-def _trig_factor(ring, F, e):
-    """Half-angle element of an integer numerator factor ``F`` with t-degrees ``e``."""
-    tctx = tangent_context(ring)
-    Fq = tctx.from_dict({k: flint.fmpq(int(v)) for k, v in F.to_dict().items()})
-    if all(x % 2 == 0 for x in e):
-        return numerator_to_full_angles(ring, Fq, e)
-    return numerator_to_half_angles(ring, Fq, e)
+def _normal_factor(ring, F, e):
+    """``(lam, q)``: the normalised factor ``q = lam * F(t) prod cos(u_k/2)^e_k`` (see :func:`normalize`).
+
+    The element and its multiple-angle terms come from one rewriting of ``F``
+    (:func:`~trigfactor.half_tangent.numerator_normal_factor`), so normalising
+    needs no second conversion; ``q`` carries its terms.
+    """
+    return numerator_normal_factor(ring, F, e)
 
 
 def _cos_half(ring, k):
@@ -217,22 +234,27 @@ def _assemble(p, content, facs, pi_mult, half_angles, verify):
     ring = p.ring
     n = ring.nangles
     constant = Fraction(content)
+    factors = []
     items = []
-    for F, m in facs:
-        e = tuple(int(x) for x in F.degrees()[:n])
-        elem = _trig_factor(ring, F, e)
-        items.append((elem, m, tuple(x % 2 for x in e)))
+    for F, m, e in facs:
+        parity = tuple(x % 2 for x in e)
+        if half_angles or not any(parity):
+            lam, q = _normal_factor(ring, F, e)
+            constant /= lam ** m
+            factors.append((q, m))
+        else:
+            items.append((numerator_to_half_angles(ring, F, e), m, parity))
     for k, r in enumerate(pi_mult):
         if r:
             items.append((_cos_half(ring, k), r, tuple(int(j == k) for j in range(n))))
     if not half_angles:
         items = _group_full_angle(ring, items)
-    factors = []
     for elem, m, _ in items:
         lam, q = normalize(elem)
         constant /= lam ** m
         factors.append((q, m))
-    factors.sort(key=lambda fm: _factor_key(fm[0]))
+    if len(factors) > 1:
+        factors.sort(key=lambda fm: _factor_key(fm[0]))
     result = Factorization(ring, sympy.Rational(constant.numerator, constant.denominator), tuple(factors))
     if verify and not result.check(p):
         raise VerificationError(f"factorization of {p} failed its product check: {result}", p)

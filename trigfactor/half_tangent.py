@@ -23,7 +23,8 @@ import sympy
 from .errors import TrigParseError
 
 __all__ = ["HalfTangentForm", "to_half_tangent", "from_half_tangent", "tangent_context",
-           "numerator", "numerator_to_half_angles", "numerator_to_full_angles"]
+           "numerator", "numerator_to_half_angles", "numerator_to_full_angles", "numerator_fourier",
+           "numerator_element_fourier", "numerator_normal_factor"]
 
 
 @dataclass(frozen=True)
@@ -90,31 +91,31 @@ def numerator(p, degrees=None):
     ring = p.ring
     n = ring.nangles
     tctx = tangent_context(ring)
-    terms = [(tuple(map(int, e)), c) for e, c in p._poly.to_dict().items()]
-    d = [0] * n
-    for e, _ in terms:
-        for k in range(n):
-            t = e[2 * k] + e[2 * k + 1]
-            if t > d[k]:
-                d[k] = t
+    poly = p._poly
+    if poly.is_zero():
+        monoms = []
+        d = [0] * n
+    else:
+        monoms = [tuple(map(int, e)) for e in poly.monoms()]
+        d = [max(e[2 * k] + e[2 * k + 1] for e in monoms) for k in range(n)]
     if degrees is not None:
         for k, x in enumerate(degrees):
             if x < d[k]:
                 raise TrigParseError(f"degree {x} below the trig degree {d[k]} of {ring.angles[k]!r}", x)
             d[k] = x
-    if not terms:
+    if not monoms:
         return tctx.constant(0), tuple(d)
     if n == 0:
-        return tctx.from_dict(dict(terms)), ()
+        return tctx.from_dict(dict(zip(monoms, poly.coeffs()))), ()
     hctx, subs = _hom_context(ring)
+    n2 = 2 * n
     hom = {}
-    for e, coef in terms:
+    for e, coef in zip(monoms, poly.coeffs()):
         he = []
         for k in range(n):
             b, a = e[2 * k], e[2 * k + 1]
-            he += [b, a, d[k] - a - b]
-        he += e[2 * n:]
-        hom[tuple(he)] = coef
+            he += (b, a, d[k] - a - b)
+        hom[tuple(he) + e[n2:]] = coef
     return hctx.from_dict(hom).compose(*subs, ctx=tctx), tuple(d)
 
 
@@ -131,6 +132,75 @@ def to_half_tangent(p, names=None):
     return HalfTangentForm(expr, dict(zip(ring.angles, d)), tuple(t_names))
 
 
+def _check_degrees(ring, N, e):
+    if N.is_zero():
+        return
+    degs = N.degrees()
+    for k in range(ring.nangles):
+        if degs[k] > e[k]:
+            raise TrigParseError(f"numerator degree {degs[k]} in t_{ring.angles[k]} exceeds {e[k]}", N)
+
+
+def _tables(ring, e, full):
+    """Per angle, the exponent block that ``t^j`` becomes, for ``j = 0..e_k`` (memoised).
+
+    Half-angle form: ``(j, e-j)`` (``sin^j cos^(e-j)`` of the half angle);
+    full-angle form (``e`` even): ``(b, e/2-b-o, o)`` in ``X, Y, W`` for ``j = 2b+o``.
+    """
+    key = ("numerator_tables", tuple(e), full)
+
+    def build():
+        out = []
+        for ek in e:
+            if full:
+                out.append([(j // 2, ek // 2 - j // 2 - j % 2, j % 2) for j in range(ek + 1)])
+            else:
+                out.append([(j, ek - j) for j in range(ek + 1)])
+        return out
+    return ring.memo(key, build)
+
+
+def _numerator_poly(ring, N, e):
+    """``(full, P)``: ``N`` rewritten homogeneously, before the substitution (internal).
+
+    With every ``e_k`` even (``full``) ``P`` lives in the ``X, Y, W`` context of
+    :func:`_even_context` (``sin^2``, ``cos^2``, ``sin cos`` of the half angle);
+    otherwise ``P`` is the half-angle ring's ``sin^j cos^(e-j)`` polynomial,
+    not yet reduced by the circle relations.  (A loop-free variant in flint --
+    ``t -> w/y``, then division by ``w^2 - x y`` and ``y v - 1`` -- measured
+    slower here, right after a factorization, than this table walk.)
+    """
+    n = ring.nangles
+    full = all(x % 2 == 0 for x in e)
+    _check_degrees(ring, N, e)
+    ctx = _even_context(ring)[0] if full else ring.half_angle_ring().ctx
+    if N.is_zero():
+        return full, ctx.constant(0)
+    tables = _tables(ring, e, full)
+    out = {}
+    monoms, coeffs = N.monoms(), N.coeffs()
+    # flint exponents are fmpz, which index lists directly (__index__)
+    if ring.variables:
+        rests = [tuple(map(int, te[n:])) for te in monoms]
+    else:
+        rests = [()] * len(monoms)
+    if n == 1:
+        (tab,) = tables
+        for te, rest, coef in zip(monoms, rests, coeffs):
+            out[tab[te[0]] + rest] = coef
+    elif n == 2:
+        tab0, tab1 = tables
+        for te, rest, coef in zip(monoms, rests, coeffs):
+            out[tab0[te[0]] + tab1[te[1]] + rest] = coef
+    else:
+        for te, rest, coef in zip(monoms, rests, coeffs):
+            he = ()
+            for k in range(n):
+                he += tables[k][te[k]]
+            out[he + rest] = coef
+    return full, ctx.from_dict(out)
+
+
 def numerator_to_half_angles(ring, N, e):
     """``N(t) * prod cos(u_k/2)**e_k`` as a canonical flint polynomial of ``ring.half_angle_ring()``.
 
@@ -138,20 +208,27 @@ def numerator_to_half_angles(ring, N, e):
     least the degree of ``N`` in ``t_k``.  The result is homogeneous of degree
     ``e_k`` in ``(cos(u_k/2), sin(u_k/2))``: ``t^j`` becomes ``sin^j cos^(e-j)``.
     """
-    half = ring.half_angle_ring()
     n = ring.nangles
+    _check_degrees(ring, N, e)
+    tables = _tables(ring, e, False)
     out = {}
-    for te, coef in N.to_dict().items():
-        he = []
+    for te, coef in zip(N.monoms(), N.coeffs()):
+        he = ()
         for k in range(n):
-            j = te[k]
-            if j > e[k]:
-                raise TrigParseError(f"numerator degree {j} in t_{ring.angles[k]} exceeds {e[k]}", N)
-            he += [j, e[k] - j]
-        he += te[n:]
-        out[tuple(he)] = coef
-    poly = half.ctx.from_dict(out) if out else half.ctx.constant(0)
-    return half.from_flint(poly)
+            he += tables[k][te[k]]
+        out[he + tuple(map(int, te[n:]))] = coef
+    return _half_element(ring, out)
+
+
+def _half_element(ring, P):
+    half = ring.half_angle_ring()
+    if isinstance(P, dict):
+        P = half.ctx.from_dict(P) if P else half.ctx.constant(0)
+    return half.from_flint(P)
+
+
+def _full_element(ring, P):
+    return ring._element(P.compose(*_even_context(ring)[1], ctx=ring.ctx))
 
 
 def _even_context(ring):
@@ -182,23 +259,98 @@ def numerator_to_full_angles(ring, N, e):
     ``compose`` then substitutes ``X, Y, W``, and the result is already in
     canonical form (``W`` occurs at most once per angle).
     """
-    n = ring.nangles
     if any(x % 2 for x in e):
         raise TrigParseError(f"degrees {tuple(e)} are not all even: not a full-angle element", e)
-    ectx, subs = _even_context(ring)
-    out = {}
-    for te, coef in N.to_dict().items():
-        he = []
+    _, poly = _numerator_poly(ring, N, e)
+    return _full_element(ring, poly)
+
+
+def _series_subs(ring, full):
+    """Substitutions taking :func:`_numerator_poly` to the Fourier series (internal).
+
+    Full angles, ``z = exp(i u)``: ``X = sin^2(u/2) = -(z-1)^2/(4z)``,
+    ``Y = cos^2(u/2) = (z+1)^2/(4z)``, ``W = sin(u)/2 = -i (z^2-1)/(4z)``.
+    Half angles, ``W = exp(i u)`` again but frequencies in units of ``u/2``:
+    ``T = sin(u/2) = -i (W-1)/(2w)``, ``H = cos(u/2) = (W+1)/(2w)`` with
+    ``w^2 = W``.  The denominators ``(4z)^(e/2)``, ``(2w)^e`` become the scale
+    ``2^-sum(e)`` and the shift of the frequencies.
+    """
+    def build():
+        from .multiple_angle import series_context
+        zctx, _ = series_context(ring)
+        zg = zctx.gens()
+        unit = zg[-1]
+        n = ring.nangles
+        subs = []
         for k in range(n):
-            j = int(te[k])
-            if j > e[k]:
-                raise TrigParseError(f"numerator degree {j} in t_{ring.angles[k]} exceeds {e[k]}", N)
-            b, odd = divmod(j, 2)
-            he += [b, e[k] // 2 - b - odd, odd]
-        he += te[n:]
-        out[tuple(he)] = coef
-    poly = ectx.from_dict(out) if out else ectx.constant(0)
-    return ring._element(poly.compose(*subs, ctx=ring.ctx))
+            z = zg[k]
+            if full:
+                subs += [-(z - 1) ** 2, (z + 1) ** 2, -unit * (z * z - 1)]
+            else:
+                subs += [-unit * (z - 1), z + 1]
+        subs += list(zg[n:-1])
+        return zctx, subs
+    return ring.memo(("series_subs", full), build)
+
+
+def _series_terms(ring, full, poly, e, normalise=False):
+    from .multiple_angle import collect_fourier
+    zctx, subs = _series_subs(ring, full)
+    series = poly.compose(*subs, ctx=zctx)
+    if full:
+        target, shift, step = ring, [x // 2 for x in e], 1
+    else:
+        target, shift, step = ring.half_angle_ring(), list(e), 2
+    return collect_fourier(target, series, shift, step, flint.fmpq(1, 2 ** sum(e)), normalise)
+
+
+def numerator_fourier(ring, N, e):
+    """Multiple-angle terms of ``N(t) * prod cos(u_k/2)**e_k``, straight from ``N`` (internal).
+
+    The element lies in ``ring`` when every ``e_k`` is even and in
+    ``ring.half_angle_ring()`` otherwise; the result is the dict
+    :meth:`TrigPoly.fourier` of that element, in that ring's angle units.
+    One flint ``compose`` (:func:`_series_subs`) of the homogeneous form gives
+    the whole series; no element and no ``(c, s)`` form is built on the way.
+    """
+    if N.is_zero():
+        return {}
+    full, poly = _numerator_poly(ring, N, e)
+    return _series_terms(ring, full, poly, e)
+
+
+def numerator_element_fourier(ring, N, e):
+    """``(element, terms)`` of ``N(t) * prod cos(u_k/2)**e_k`` from one walk over ``N`` (internal).
+
+    ``element`` is :func:`numerator_to_full_angles` (every ``e_k`` even) or
+    :func:`numerator_to_half_angles` as a :class:`TrigPoly`; ``terms`` is
+    :func:`numerator_fourier`, the element's multiple-angle terms.  The
+    factorization calls this once per factor: one homogeneous rewriting of
+    ``N``, then one flint ``compose`` for the element and one for its series.
+    """
+    full, poly = _numerator_poly(ring, N, e)
+    element = _full_element(ring, poly) if full else _half_element(ring, poly)
+    if N.is_zero():
+        return element, {}
+    return element, _series_terms(ring, full, poly, e)
+
+
+def numerator_normal_factor(ring, N, e):
+    """``(lam, q)``: ``q = lam * N(t) prod cos(u_k/2)**e_k`` normalised, with its terms (internal).
+
+    The factorization's per-factor step: one homogeneous rewriting of ``N``, one
+    ``compose`` for the multiple-angle terms, from which ``lam`` (integer
+    coefficients with gcd 1, positive leading term) is read, and one ``compose``
+    of ``lam`` times the rewriting for the element, which carries its terms.
+    ``N`` must be nonzero.
+    """
+    full, poly = _numerator_poly(ring, N, e)
+    terms, lam = _series_terms(ring, full, poly, e, normalise=True)
+    if lam != 1:
+        poly = poly * flint.fmpq(lam.numerator, lam.denominator)
+    element = _full_element(ring, poly) if full else _half_element(ring, poly)
+    element._fourier = terms
+    return lam, element
 
 
 def from_half_tangent(ring, numerator_expr, exponents):
@@ -224,9 +376,12 @@ def from_half_tangent(ring, numerator_expr, exponents):
         N = numerator_expr
     else:
         if isinstance(numerator_expr, str):
+            from sympy.parsing.sympy_parser import convert_xor, standard_transformations
+            from .cs_form import parse_long_expr
             local = {nm: sympy.Symbol(nm) for nm in tctx.names()}
             try:
-                numerator_expr = sympy.sympify(numerator_expr, locals=local)
+                numerator_expr = parse_long_expr(numerator_expr.strip() or "0", local,
+                                                 standard_transformations + (convert_xor,))
             except Exception as exc:
                 raise TrigParseError(f"cannot read {numerator_expr!r}: {exc}", numerator_expr) from None
         N = sympy_to_flint(numerator_expr, tctx, "half-tangent numerator")

@@ -103,8 +103,8 @@ class TrigIdeal:
     >>> I = R.ideal(["cos(x) - cos(y)"])
     >>> I.dimension()
     1
-    >>> [str(P.trig_generators()[0]) for P in I.minimal_primes()]
-    ['sin(x/2 - y/2)', 'sin(x/2 + y/2)']
+    >>> [[str(g) for g in P.trig_generators()] for P in I.minimal_primes()]
+    [['cos(x) - cos(y)', 'sin(x) + sin(y)'], ['cos(x) - cos(y)', 'sin(x) - sin(y)']]
     """
 
     def __init__(self, ring, polys, *, _basis=None, _prime=None):

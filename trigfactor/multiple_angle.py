@@ -6,10 +6,11 @@ units, the coefficients polynomials in the ordinary variables.
 
 The conversion from the canonical ``(c, s)`` form goes through complex
 exponentials without sympy: with ``z_k = exp(i u_k)``, ``c_k = (z_k^2+1)/(2 z_k)``
-and ``s_k = (z_k^2-1)/(2 i z_k)``.  Homogenising every monomial to the trig
-degree ``d_k`` of its angle (with a third generator ``h_k -> 2 z_k``) turns the
-substitution into one flint ``compose`` per parity class of the total
-``s``-degree, which fixes the power of ``i``.
+and ``s_k = -i (z_k^2-1)/(2 z_k)``.  Homogenising every monomial to the trig
+degree ``d_k`` of its angle (with a third generator ``h_k -> 2 z_k``) and
+letting one more generator ``I`` stand for ``i`` turns the substitution into
+one flint ``compose`` followed by one division by ``I^2 + 1``; the terms free
+of ``I`` are the cosine part, those with ``I`` the sine part.
 """
 
 from __future__ import annotations
@@ -26,24 +27,40 @@ def variable_context(ring):
     return ring.memo("vctx", lambda: flint.fmpq_mpoly_ctx.get(ring.variables, "lex"))
 
 
+def series_context(ring):
+    """``(zctx, I^2 + 1)``: flint context ``(z_1..z_n, variables, I)`` of Fourier series (internal).
+
+    ``z_k = exp(i u_k)`` and ``I`` stands for the imaginary unit; lex order with
+    the ``z`` first, so the terms of a series come in decreasing lex order of
+    their frequencies.
+    """
+    def build():
+        names = [f"_z{k}" for k in range(ring.nangles)]
+        names += [f"_v{j}" for j in range(len(ring.variables))]
+        zctx = flint.fmpq_mpoly_ctx.get(tuple(names + ["_I"]), "lex")
+        unit = zctx.gens()[-1]
+        return zctx, unit * unit + 1
+    return ring.memo("series_ctx", build)
+
+
 def _contexts(ring):
     def build():
         n = ring.nangles
-        hnames, znames = [], []
+        hnames = []
         for k in range(n):
             hnames += [f"_s{k}", f"_c{k}", f"_h{k}"]
-            znames.append(f"_z{k}")
         vnames = [f"_v{j}" for j in range(len(ring.variables))]
         hctx = flint.fmpq_mpoly_ctx.get(tuple(hnames + vnames), "lex")
-        zctx = flint.fmpq_mpoly_ctx.get(tuple(znames + vnames), "lex")
+        zctx, _ = series_context(ring)
         zg = zctx.gens()
+        unit = zg[-1]
         subs = []
         for k in range(n):
             z = zg[k]
-            subs += [z * z - 1, z * z + 1, 2 * z]
-        subs += list(zg[n:])
-        return hctx, zctx, subs
-    return ring.memo("fourier_ctx", build)
+            subs += [-unit * (z * z - 1), z * z + 1, 2 * z]
+        subs += list(zg[n:-1])
+        return hctx, subs
+    return ring.memo("fourier_hom_ctx", build)
 
 
 def _canonical(m):
@@ -54,76 +71,129 @@ def _canonical(m):
     return 0
 
 
+def _exponents(poly):
+    """Exponent vectors of a flint polynomial as tuples of Python ints (faster than ``to_dict``)."""
+    return [tuple(map(int, e)) for e in poly.monoms()]
+
+
 def fourier_terms(p):
     """``{(m, "cos"|"sin"): coefficient}`` of ``p`` (see :meth:`TrigPoly.fourier`)."""
     ring = p.ring
     n = ring.nangles
-    nv = len(ring.variables)
+    poly = p._poly
     vctx = variable_context(ring)
-    raw = p._poly.to_dict()
-    if not raw:
+    if poly.is_zero():
         return {}
     if n == 0:
-        return {((), "cos"): vctx.from_dict(raw)}
-    terms = {tuple(map(int, e)): c for e, c in raw.items()}
-    d = [0] * n
-    for e in terms:
-        for k in range(n):
-            t = e[2 * k] + e[2 * k + 1]
-            if t > d[k]:
-                d[k] = t
-    hctx, zctx, subs = _contexts(ring)
-    classes = [{}, {}, {}, {}]
-    for e, coef in terms.items():
+        return {((), "cos"): vctx.from_dict(poly.to_dict())}
+    monoms = _exponents(poly)
+    d = [max(e[2 * k] + e[2 * k + 1] for e in monoms) for k in range(n)]
+    hom = {}
+    n2 = 2 * n
+    for e, coef in zip(monoms, poly.coeffs()):
         he = []
-        sdeg = 0
         for k in range(n):
             b, a = e[2 * k], e[2 * k + 1]
-            sdeg += b
-            he += [b, a, d[k] - a - b]
-        he += e[2 * n:]
-        classes[sdeg % 4][tuple(he)] = coef
-    parts = [hctx.from_dict(cl).compose(*subs, ctx=zctx) if cl else zctx.constant(0) for cl in classes]
-    real = parts[0] - parts[2]
-    imag = parts[3] - parts[1]
-    scale = flint.fmpq(1, 2 ** sum(d))
+            he += (b, a, d[k] - a - b)
+        hom[tuple(he) + e[n2:]] = coef
+    hctx, subs = _contexts(ring)
+    series = hctx.from_dict(hom).compose(*subs, ctx=series_context(ring)[0])
+    return collect_fourier(ring, series, d, 1, flint.fmpq(1, 2 ** sum(d)))
+
+
+def collect_fourier(ring, series, shift, step, scale, normalise=False):
+    """Fourier terms of the real trig polynomial ``scale * series`` (internal).
+
+    ``series`` is a flint polynomial of :func:`series_context` of any degree in
+    ``I``; it is reduced by ``I^2 + 1`` here, and is then ``R + I*Q`` with the
+    exponent ``K`` of ``z`` the frequency ``m = step*K - shift`` in the ring's
+    angle units.  A real function's series is conjugate-symmetric, so only
+    canonical ``m`` are read: the cosine coefficient is ``2*scale*R_K``
+    (``scale*R_K`` at ``m = 0``), the sine coefficient ``-2*scale*Q_K``.
+    Returns the dict of :func:`fourier_terms`, sorted the same way; with
+    ``normalise``, ``(terms, lam)`` where ``lam`` makes the terms integer with
+    gcd 1 and a positive leading term (``terms`` are then those of ``lam`` times
+    the series, see :func:`trigfactor.factor.normalize`).
+    """
+    n = ring.nangles
+    nv = len(ring.variables)
+    vctx = variable_context(ring)
+    if series.degrees()[-1] >= 2:
+        series = series % series_context(ring)[1]
+    factors = (2 * scale, -2 * scale)
     grouped = {}
-    for which, poly in (("cos", real), ("sin", imag)):
-        for e, coef in poly.to_dict().items():
-            e = tuple(map(int, e))
-            m = tuple(e[k] - d[k] for k in range(n))
-            sign = _canonical(m)
-            if sign < 0:
-                continue  # the conjugate term m -> -m carries the same information
-            if sign == 0:
-                if which == "sin":
-                    continue
-                factor = scale
-            else:
-                factor = 2 * scale if which == "cos" else -2 * scale
-            grouped.setdefault((m, which), {})[tuple(e[n:])] = coef * factor
+    rng = range(n)
+    # Terms come in decreasing lex order of (z, variables, I) and m is
+    # increasing in z, so the canonical terms are a prefix: stop at the first
+    # m < 0 (its conjugate -m, already read, carries the same information).
+    for e, coef in zip(series.monoms(), series.coeffs()):
+        m = tuple([step * int(e[k]) - shift[k] for k in rng])
+        for x in m:
+            if x:
+                break
+        else:
+            x = 0
+        if x < 0:
+            break
+        is_sin = int(e[-1])
+        if x == 0:
+            if is_sin:
+                continue
+            value = coef * scale
+        else:
+            value = coef * factors[is_sin]
+        key = (m, "sin" if is_sin else "cos")
+        if nv:
+            grouped.setdefault(key, {})[tuple(map(int, e[n:-1]))] = value
+        else:
+            grouped[key] = value
+    keys = sorted(grouped, key=_term_key, reverse=True)
+    lam = None
+    if normalise and keys:
+        lam = _normaliser(grouped, keys[0], nv)
+        factor = flint.fmpq(lam.numerator, lam.denominator)
+        if nv:
+            grouped = {k: {e: c * factor for e, c in v.items()} for k, v in grouped.items()}
+        else:
+            grouped = {k: v * factor for k, v in grouped.items()}
     out = {}
-    for key in sorted(grouped, key=_term_key, reverse=True):
-        out[key] = vctx.from_dict(grouped[key]) if nv else vctx.constant(grouped[key][()])
-    return out
+    for key in keys:
+        out[key] = vctx.from_dict(grouped[key]) if nv else vctx.constant(grouped[key])
+    return (out, lam) if normalise else out
+
+
+def _normaliser(grouped, lead, nv):
+    """``lam`` making the (rational) values of ``grouped`` integers with gcd 1, the lead positive."""
+    import math
+    from fractions import Fraction
+    num, den = 0, 1
+    for value in grouped.values():
+        for c in (value.values() if nv else (value,)):
+            num = math.gcd(num, int(c.p))
+            q = int(c.q)
+            if q != 1:
+                den = den * q // math.gcd(den, q)
+    lam = Fraction(den, num)
+    first = grouped[lead]
+    if nv:
+        first = first[max(first)]         # flint's (lex) leading monomial of the coefficient
+    return -lam if first < 0 else lam
 
 
 def _term_key(key):
     m, which = key
-    return (sum(abs(x) for x in m), m, which == "cos")
+    return (sum(map(abs, m)), m, which == "cos")
 
 
 def _coefficient_to_sympy(coef, ring):
     import sympy
     syms = [sympy.Symbol(v) for v in ring.variables]
-    out = sympy.Integer(0)
-    for e, c in coef.to_dict().items():
-        term = sympy.Rational(int(c.p), int(c.q))
-        for s, k in zip(syms, e):
-            if k:
-                term *= s ** k
-        out += term
-    return out
+    terms = []
+    # one Add at the end: adding term by term is quadratic in sympy
+    for e, c in zip(coef.monoms(), coef.coeffs()):
+        factors = [s ** int(k) for s, k in zip(syms, e) if k]
+        terms.append(sympy.Mul(sympy.Rational(int(c.p), int(c.q)), *factors))
+    return sympy.Add(*terms)
 
 
 def angle_argument(ring, m):
@@ -254,3 +324,4 @@ def refine(p, target):
         gens += [sin_r, cos_r]
     gens += list(ctx.gens()[2 * target.nangles:])
     return target.from_flint(p._poly.compose(*gens, ctx=ctx))
+

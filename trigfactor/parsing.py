@@ -11,8 +11,8 @@ from fractions import Fraction
 
 import flint
 import sympy
-from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
+from .cs_form import parse_long_expr
 from .errors import IncompatibleRingError, TrigParseError
 
 __all__ = ["parse", "to_expr"]
@@ -30,7 +30,7 @@ def to_expr(ring, x):
     names = {n: sympy.Symbol(n) for n in ring.angles + ring.variables}
     names.update(cos=sympy.cos, sin=sympy.sin)
     try:
-        return parse_expr(text, local_dict=names, transformations=standard_transformations)
+        return parse_long_expr(text, names)
     except (SyntaxError, TypeError, ValueError, AttributeError, sympy.SympifyError) as exc:
         raise TrigParseError(f"cannot read {text!r}: {type(exc).__name__}: {exc}", x) from None
     except Exception as exc:  # tokenizer errors and the like

@@ -1,0 +1,343 @@
+"""Tests of :mod:`trigfactor.groebner`: reduced bases against Singular, and
+Hypothesis properties of the basis (membership, reducedness, the GB criterion)."""
+
+import re
+import shutil
+import subprocess
+import time
+
+import flint
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from trigfactor.errors import IdealError, TimeoutExceeded
+from trigfactor.groebner import (
+    MonomialOrder,
+    groebner,
+    is_groebner,
+    leading_monomial,
+    leading_term,
+    reduce,
+)
+
+SINGULAR = shutil.which("Singular") or ("/usr/bin/Singular"
+                                        if shutil.which("/usr/bin/Singular") else None)
+needs_singular = pytest.mark.skipif(
+    SINGULAR is None, reason="Singular is not installed (looked for Singular on PATH "
+                             "and /usr/bin/Singular); the reference bases come from it")
+
+
+# ---------------------------------------------------------------------------
+# Example ideals
+# ---------------------------------------------------------------------------
+
+def _zero(ctx):
+    return ctx.from_dict({})
+
+
+def katsura(n):
+    names = tuple(f"x{i}" for i in range(n + 1))
+    ctx = flint.fmpq_mpoly_ctx.get(names, "degrevlex")
+    X = ctx.gens()
+
+    def u(i):
+        i = abs(i)
+        return X[i] if i <= n else _zero(ctx)
+
+    polys = [sum((u(i) for i in range(-n, n + 1)), _zero(ctx)) - 1]
+    for m in range(n):
+        polys.append(sum((u(k) * u(m - k) for k in range(-n, n + 1)), _zero(ctx)) - u(m))
+    return ctx, polys
+
+
+def cyclic(n):
+    names = tuple(f"z{i}" for i in range(n))
+    ctx = flint.fmpq_mpoly_ctx.get(names, "degrevlex")
+    X = ctx.gens()
+    polys = []
+    for d in range(1, n):
+        s = _zero(ctx)
+        for i in range(n):
+            t = ctx.constant(1)
+            for k in range(d):
+                t = t * X[(i + k) % n]
+            s += t
+        polys.append(s)
+    prod = ctx.constant(1)
+    for x in X:
+        prod *= x
+    polys.append(prod - 1)
+    return ctx, polys
+
+
+def circles():
+    """Two unit circles (cos/sin of two angles) and a loop-closure equation."""
+    ctx = flint.fmpq_mpoly_ctx.get(("sa", "ca", "sb", "cb"), "degrevlex")
+    sa, ca, sb, cb = ctx.gens()
+    return ctx, [ca**2 + sa**2 - 1, cb**2 + sb**2 - 1,
+                 2 * ca + 3 * cb - 4, 2 * sa + 3 * sb - 1]
+
+
+def circles_positive_dim():
+    ctx = flint.fmpq_mpoly_ctx.get(("sa", "ca", "sb", "cb", "s"), "degrevlex")
+    sa, ca, sb, cb, s = ctx.gens()
+    return ctx, [ca**2 + sa**2 - 1, cb**2 + sb**2 - 1,
+                 ca * cb - sa * sb - s, 3 * sa + sb * s - 2]
+
+
+def twisted_cubic():
+    ctx = flint.fmpq_mpoly_ctx.get(("t", "x", "y", "z"), "degrevlex")
+    t, x, y, z = ctx.gens()
+    return ctx, [x - t, y - t**2, z - t**3]
+
+
+# ---------------------------------------------------------------------------
+# Singular reference
+# ---------------------------------------------------------------------------
+
+def _singular_ordering(order):
+    code = {"lex": "lp", "deglex": "Dp", "grevlex": "dp"}
+    if len(order.blocks) == 1:
+        return code[order.blocks[0][0]]
+    return "(" + ",".join(f"{code[k]}({len(v)})" for k, v in order.blocks) + ")"
+
+
+def _parse(text, ctx):
+    env = dict(zip(ctx.names(), ctx.gens()))
+    env["Q"] = flint.fmpq
+    src = re.sub(r"(?<![\w*])(\d+)", r"Q(\1)", text.replace("^", "**"))
+    return eval(src, {"__builtins__": {}}, env)   # Singular's own output, trusted
+
+
+def singular_std(polys, ctx, order, command="std"):
+    """Singular's reduced basis (``option(redSB)``), made monic, as strings.
+
+    ``command="stdfglm"`` for zero-dimensional ideals under lex or block orders,
+    where Singular's own ``std`` takes minutes."""
+    gens = ",".join(str(p).replace("**", "^") for p in polys)
+    script = (f"ring r=0,({','.join(order.variables)}),{_singular_ordering(order)};\n"
+              f"short=0; option(redSB); option(redTail);\nideal i = {gens};\nideal g = {command}(i);\n"
+              "int k; for (k=1; k<=size(g); k++) { print(g[k]); }\nquit;\n")
+    out = subprocess.run([SINGULAR, "-q", "--no-rc"], input=script, capture_output=True,
+                         text=True, timeout=60, check=True).stdout
+    basis = [_parse(line.strip(), ctx) for line in out.splitlines() if line.strip()]
+    return sorted(str(g / leading_term(g, order)[0]) for g in basis)
+
+
+def _orders(names):
+    h = len(names) // 2
+    return [
+        MonomialOrder.grevlex(names),
+        MonomialOrder.grevlex(names[::-1]),
+        MonomialOrder.deglex(names),
+        MonomialOrder.block([names[:h], names[h:]]),
+        MonomialOrder.block([names[:1], names[1:]]),
+        MonomialOrder.block([names[:h], names[h:]], inner=["lex", "grevlex"]),
+        MonomialOrder.block([names[:h], names[h:]], inner=["deglex", "grevlex"]),
+    ]
+
+
+CASES = {
+    "katsura4": katsura(4),
+    "katsura5": katsura(5),
+    "cyclic4": cyclic(4),
+    "cyclic5": cyclic(5),
+    "circles": circles(),
+    "circles-pos-dim": circles_positive_dim(),
+    "twisted-cubic": twisted_cubic(),
+}
+
+# All orders on the small cases; katsura-5 and cyclic-5 only under graded
+# orders, since Singular's own std needs 30 s for katsura-5 under (dp(3),dp(3)).
+_SMALL = ["katsura4", "cyclic4", "circles", "circles-pos-dim", "twisted-cubic"]
+_REFERENCE_CASES = [(name, i) for name in _SMALL for i in range(7)] + [
+    (name, i) for name in ("katsura5", "cyclic5") for i in range(3)] + [
+    (name, "lex") for name in _SMALL]
+
+
+@needs_singular
+@pytest.mark.parametrize("name,which", _REFERENCE_CASES)
+def test_reduced_basis_matches_singular(name, which):
+    ctx, polys = CASES[name]
+    names = ctx.names()
+    order = MonomialOrder.lex(names) if which == "lex" else _orders(names)[which]
+    basis = groebner(polys, order, deadline=time.monotonic() + 20)
+    assert sorted(str(g) for g in basis) == singular_std(polys, ctx, order)
+    # The documented shape: monic, ascending leading monomials, same context.
+    key = order.sort_key(names)
+    lms = [leading_monomial(g, order) for g in basis]
+    assert lms == sorted(lms, key=key)
+    assert all(leading_term(g, order)[0] == 1 for g in basis)
+    assert all(g.context() is ctx for g in basis)
+
+
+@needs_singular
+@pytest.mark.parametrize("name", ["katsura5", "cyclic5", "circles"])
+@pytest.mark.parametrize("which", ["lex", 3, 5])
+def test_fglm_path_matches_singular_stdfglm(name, which):
+    ctx, polys = CASES[name]
+    names = ctx.names()
+    order = MonomialOrder.lex(names) if which == "lex" else _orders(names)[which]
+    basis = groebner(polys, order, deadline=time.monotonic() + 20)
+    assert sorted(str(g) for g in basis) == singular_std(polys, ctx, order, "stdfglm")
+
+
+# ---------------------------------------------------------------------------
+# Interface
+# ---------------------------------------------------------------------------
+
+def test_unit_and_zero_ideals():
+    ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    x, y = ctx.gens()
+    assert groebner([x * y - 1, x], "grevlex") == [ctx.constant(1)]
+    assert groebner([ctx.constant(3)], "lex") == [ctx.constant(1)]
+    assert groebner([_zero(ctx), _zero(ctx)], "lex") == []
+    assert groebner([], "lex") == []
+
+
+def test_order_variables_subset_and_errors():
+    ctx = flint.fmpq_mpoly_ctx.get(("x", "y", "z"), "lex")
+    x, y, z = ctx.gens()
+    # z is a generator of the context but unused: an order on x, y is enough.
+    assert groebner([x - y**2, y**3 - 1], MonomialOrder.lex(["x", "y"])) == \
+        groebner([x - y**2, y**3 - 1], MonomialOrder.lex(["x", "y", "z"]))
+    with pytest.raises(IdealError, match="does not list"):
+        groebner([x - z], MonomialOrder.lex(["x", "y"]))
+    with pytest.raises(IdealError, match="not generators"):
+        groebner([x], MonomialOrder.lex(["x", "w"]))
+    other = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    with pytest.raises(IdealError, match="different contexts"):
+        groebner([x, other.gen(0)], "lex")
+    with pytest.raises(IdealError, match="twice"):
+        MonomialOrder.lex(["x", "x"])
+    with pytest.raises(IdealError, match="inner order"):
+        MonomialOrder.block([["x"], ["y"]], inner="revlex")
+    with pytest.raises(IdealError):
+        groebner([x], "revlex")
+
+
+def test_order_value_semantics():
+    a = MonomialOrder.block([["x", "y"], ["z"]])
+    b = MonomialOrder.block([["x", "y"], ["z"]], inner="grevlex")
+    assert a == b and hash(a) == hash(b) and len({a, b}) == 1
+    assert MonomialOrder.block([["x", "y"]]) == MonomialOrder.grevlex(["x", "y"])
+    assert MonomialOrder.grevlex(["x"]) == MonomialOrder.lex(["x"])
+    assert MonomialOrder.lex(["x", "y"]) != MonomialOrder.lex(["y", "x"])
+    with pytest.raises(AttributeError):
+        a.foo = 1
+    assert eval(repr(a), {"MonomialOrder": MonomialOrder}) == a
+
+
+def test_grevlex_is_maple_tdeg():
+    # tdeg(sa, ca, sb, cb): total degree, then reverse lex with cb least.
+    ctx = flint.fmpq_mpoly_ctx.get(("sa", "ca", "sb", "cb"), "lex")
+    sa, ca, sb, cb = ctx.gens()
+    o = MonomialOrder.grevlex(["sa", "ca", "sb", "cb"])
+    assert leading_monomial(sa * cb + ca * sb + ca**2, o) == (0, 2, 0, 0)
+    assert leading_monomial(sa * cb + ca * sb, o) == (0, 1, 1, 0)
+    assert leading_monomial(sb**3 + sa * ca, o) == (0, 0, 3, 0)
+
+
+def test_block_order_is_a_product_order():
+    ctx = flint.fmpq_mpoly_ctx.get(("a", "b", "c", "d"), "lex")
+    a, b, c, d = ctx.gens()
+    o = MonomialOrder.block([["a", "b"], ["c", "d"]])
+    # the first block decides, whatever the degree in the second
+    assert leading_monomial(b + c**5 * d**5, o) == (0, 1, 0, 0)
+    # then grevlex inside the first block: a*b^2 < a^2*b ... both degree 3
+    assert leading_monomial(a * b**2 * c**4 + a**2 * b, o) == (2, 1, 0, 0)
+    # grevlex, not deglex: a*c^2 (rev-lex bigger) vs b^2 is decided in block 1
+    assert leading_monomial(b * c * d + b * c**2, o) == (0, 1, 2, 0)
+
+
+def test_reduce_is_exact_normal_form():
+    ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
+    x, y = ctx.gens()
+    for order in ("grevlex", "lex", MonomialOrder.block([["x"], ["y"]]),
+                  MonomialOrder.block([["y"], ["x"]])):
+        G = groebner([2 * x**2 + 3 * y - 1, x * y - 5], order)
+        f = 7 * x**3 * y / 3 + x**2 - y**4 + 1
+        r = reduce(f, G, order)
+        # f - r is in the ideal, r is irreducible, and the result is linear.
+        assert reduce(f - r, G, order).is_zero()
+        assert reduce(r, G, order) == r
+        assert reduce(5 * f, G, order) == 5 * r
+        lms = [leading_monomial(g, order) for g in G]
+        assert not any(all(a <= b for a, b in zip(m, t)) for t in r.monoms() for m in lms)
+    assert reduce(x, [ctx.constant(2)], "lex").is_zero()
+    assert reduce(x, [], "lex") == x
+
+
+def test_deadline():
+    ctx, polys = katsura(6)
+    with pytest.raises(TimeoutExceeded):
+        groebner(polys, MonomialOrder.lex(ctx.names()), deadline=time.monotonic() + 0.05)
+
+
+def test_rational_coefficients_and_fmpz_input():
+    ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
+    x, y = ctx.gens()
+    G = groebner([x**2 / 3 - y / 7, x * y - flint.fmpq(2, 5)], "grevlex")
+    assert is_groebner(G, "grevlex")
+    zctx = flint.fmpz_mpoly_ctx.get(("x", "y"), "degrevlex")
+    X, Y = zctx.gens()
+    Gz = groebner([7 * X**2 - 3 * Y, 5 * X * Y - 2], "grevlex")
+    assert [str(g) for g in Gz] == [str(g) for g in G]
+
+
+# ---------------------------------------------------------------------------
+# Properties
+# ---------------------------------------------------------------------------
+
+_PCTX = flint.fmpq_mpoly_ctx.get(("x", "y", "z"), "degrevlex")
+
+_terms = st.dictionaries(
+    st.tuples(*[st.integers(0, 2)] * 3),
+    st.integers(-3, 3).filter(bool),
+    min_size=1, max_size=3)
+_polys = st.lists(_terms.map(_PCTX.from_dict), min_size=1, max_size=3)
+_orders_st = st.sampled_from([
+    MonomialOrder.grevlex(["x", "y", "z"]),
+    MonomialOrder.grevlex(["z", "x", "y"]),
+    MonomialOrder.deglex(["y", "z", "x"]),
+    MonomialOrder.lex(["x", "y", "z"]),
+    MonomialOrder.block([["x"], ["y", "z"]]),
+    MonomialOrder.block([["z", "y"], ["x"]]),
+])
+_PROP = settings(max_examples=60, deadline=None,
+                 suppress_health_check=[HealthCheck.too_slow])
+
+
+@_PROP
+@given(_polys, _orders_st)
+def test_property_basis_is_reduced_groebner_basis_of_the_ideal(polys, order):
+    G = groebner(polys, order)
+    assert G, "nonzero generators give a nonzero ideal"
+    # every generator reduces to zero
+    assert all(reduce(p, G, order).is_zero() for p in polys)
+    # the Buchberger criterion holds, and the basis is reduced and monic
+    assert is_groebner(G, order)
+    lms = [leading_monomial(g, order) for g in G]
+    for i, g in enumerate(G):
+        assert leading_term(g, order)[0] == 1
+        for j, m in enumerate(lms):
+            if i != j:
+                assert not any(all(a <= b for a, b in zip(m, t)) for t in g.monoms())
+    # basis elements lie in the ideal: they reduce to zero modulo a basis of
+    # the generators for an unrelated order
+    other = MonomialOrder.grevlex(["y", "z", "x"])
+    H = groebner(polys, other)
+    assert all(reduce(g, H, other).is_zero() for g in G)
+
+
+@_PROP
+@given(_polys, _orders_st, st.randoms(use_true_random=False))
+def test_property_generators_do_not_matter(polys, order, rnd):
+    G = groebner(polys, order)
+    shuffled = list(polys)
+    rnd.shuffle(shuffled)
+    x, y, z = _PCTX.gens()
+    combo = shuffled + [shuffled[0] * (x - 2 * z) + shuffled[-1] * 3]
+    assert groebner(combo, order) == G
+    assert groebner(G, order) == G

@@ -1,0 +1,578 @@
+"""Minimal primes and primary decomposition of circle ideals over Q.
+
+A *circle ideal* is an ideal of ``Q[x_1..x_n]`` (python-flint ``fmpq_mpoly``)
+that contains the circle relations ``c_k**2 + s_k**2 - 1`` of declared pairs
+``(c_k, s_k)``; the other generators are ordinary variables.  It is the
+algebraic form of a system of trigonometric polynomial equations.
+
+Strategies
+----------
+``"halftangent"`` (default for circle ideals)
+    The ``2**n`` half-tangent charts (:mod:`trigfactor.decompose_charts`): in the
+    chart where every angle has a finite ``t_k = tan(θ_k/2)`` the system is
+    polynomial in ``t`` with no circle relations (half as many variables); the
+    other charts fix some angles at ``θ_k = π``.  Each chart is decomposed by the
+    factor-first engine (:class:`trigfactor.decompose_split.SplitEngine`: FLINT
+    factorisation, resultants, Gröbner bases, GTZ finish), each chart prime is
+    lifted to the prime of its closure, and closures that contain another
+    component are dropped.
+``"gtz"``
+    The same engine directly on the ``(c, s)`` ideal (no charts).
+``"auto"``
+    ``"halftangent"`` when circles are declared, otherwise ``"gtz"``.
+
+:func:`primary_decomposition` uses GTZ (:mod:`trigfactor.decompose_primary`).
+
+Every result is verified before it is returned (:func:`verify_minimal_primes`,
+:func:`verify_primary`); a failed check raises
+:class:`~trigfactor.errors.VerificationError`.
+
+Examples
+--------
+>>> import flint
+>>> ctx = flint.fmpq_mpoly_ctx.get(("c", "s"), "degrevlex")
+>>> c, s = ctx.gens()
+>>> dec = minimal_primes([s**2], [("c", "s")])
+>>> [comp.prime for comp in dec], dec.strategy, dec.verified
+([[s, c + 1], [s, c - 1]], 'halftangent', True)
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import flint
+
+from trigfactor.decompose_charts import charts
+from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of, gb, intersect,
+                                      is_unit, radical_contains, reduces_to_zero, to_context,
+                                      working_context)
+from trigfactor.decompose_split import SplitEngine, certify_prime
+from trigfactor.errors import IdealError, VerificationError
+
+__all__ = ["Component", "Decomposition", "minimal_primes", "primary_decomposition",
+           "verify_minimal_primes", "verify_primary", "check_lift_certificate", "krull_bound",
+           "STRATEGIES"]
+
+#: Strategies accepted by :func:`minimal_primes`.
+STRATEGIES = ("auto", "halftangent", "gtz")
+
+
+@dataclass(frozen=True)
+class Component:
+    """One component of a decomposition.
+
+    Attributes
+    ----------
+    prime : list of flint.fmpq_mpoly
+        Reduced grevlex Gröbner basis (generator order of the input context) of
+        the prime, in the input context.
+    dimension : int
+        Krull dimension of ``Q[x]/prime``.
+    primary : list of flint.fmpq_mpoly or None
+        For a primary decomposition, the reduced grevlex basis of the primary
+        component (radical ``prime``); ``None`` for minimal primes.
+    """
+
+    prime: list
+    dimension: int
+    primary: list = None
+
+    @property
+    def basis(self):
+        """The primary basis for a primary component, else the prime basis."""
+        return self.primary if self.primary is not None else self.prime
+
+    def __iter__(self):
+        # (primary, prime) unpacking for primary components, the basis otherwise
+        if self.primary is not None:
+            return iter((self.primary, self.prime))
+        return iter(self.prime)
+
+
+@dataclass
+class Decomposition:
+    """The result of :func:`minimal_primes` or :func:`primary_decomposition`.
+
+    Attributes
+    ----------
+    components : list of Component
+        Sorted by decreasing dimension, then by text.
+    strategy : str
+        The strategy that produced the result (``"halftangent"``, ``"gtz"``).
+    verified : bool
+        Always ``True`` on a returned result (a failed check raises).
+    kind : str
+        ``"minimal_primes"`` or ``"primary"``.
+    stats : dict
+        Counters of the run (nodes, Gröbner bases, splits, timings in seconds).
+    """
+
+    components: list
+    strategy: str
+    verified: bool
+    kind: str = "minimal_primes"
+    stats: dict = field(default_factory=dict)
+
+    def __len__(self):
+        return len(self.components)
+
+    def __iter__(self):
+        return iter(self.components)
+
+    def __getitem__(self, i):
+        return self.components[i]
+
+    def dimensions(self):
+        """The component dimensions, in order."""
+        return [c.dimension for c in self.components]
+
+
+# --------------------------------------------------------------------------- input
+
+
+def _prepare(polys, circles):
+    polys = list(polys)
+    if not polys:
+        raise IdealError("Argument 'polys' must hold at least one polynomial, got none.", polys)
+    ctx = None
+    conv = []
+    for p in polys:
+        if isinstance(p, flint.fmpz_mpoly):
+            pctx = p.context()
+            qctx = flint.fmpq_mpoly_ctx.get(pctx.names(), pctx.ordering())
+            p = qctx.from_dict({e: flint.fmpq(c) for e, c in p.to_dict().items()})
+        if not isinstance(p, flint.fmpq_mpoly):
+            raise IdealError(f"Argument 'polys' must hold fmpq_mpoly polynomials, not "
+                             f"{type(p).__name__}.", p)
+        if ctx is None:
+            ctx = p.context()
+        elif p.context() is not ctx:
+            raise IdealError(f"All polynomials must share one context: {ctx} and {p.context()}.", p)
+        conv.append(p)
+    names = ctx.names()
+    pairs, seen = [], set()
+    for pair in circles:
+        if len(pair) != 2:
+            raise IdealError(f"A circle must be a (c_name, s_name) pair, not {pair!r}.", pair)
+        c, s = (str(x) for x in pair)
+        for x in (c, s):
+            if x not in names:
+                raise IdealError(f"Circle generator {x!r} is not a generator of the context "
+                                 f"{names!r}.", pair)
+            if x in seen:
+                raise IdealError(f"Generator {x!r} occurs in two circles.", pair)
+            seen.add(x)
+        if c == s:
+            raise IdealError(f"A circle needs two distinct generators, got {pair!r}.", pair)
+        pairs.append((names.index(c), names.index(s)))
+    wctx = working_context(names)
+    gens = [to_context(p, wctx) for p in conv]
+    g = wctx.gens()
+    gens += [g[c] ** 2 + g[s] ** 2 - 1 for c, s in pairs]
+    gens = [p for p in gens if not p.is_zero()]
+    return ctx, wctx, pairs, gens
+
+
+def _deadline_ok(deadline):
+    if deadline is not None and not isinstance(deadline, (int, float)):
+        raise IdealError(f"Argument 'deadline' must be a time.monotonic() value or None, not "
+                         f"{deadline!r}.", deadline)
+
+
+# --------------------------------------------------------------------------- strategies
+
+
+def krull_bound(nvars, ngens):
+    """Every minimal prime of an ideal with ``ngens`` generators in ``nvars`` variables
+    has dimension at least ``nvars - ngens`` (Krull's height theorem).
+
+    >>> krull_bound(4, 3)
+    1
+    """
+    return max(nvars - ngens, 0)
+
+
+def _halftangent(wctx, pairs, gens, deadline, stats):
+    found = []                     # certificates: dicts with basis, dim, chart, tbasis, ci
+    e = krull_bound(wctx.nvars(), len(gens))
+    nodes = 0
+    for chart in charts(wctx, pairs):
+        check_deadline(deadline)
+        if chart.tctx.nvars() < e:
+            continue
+        T = [chart.forward(p) for p in gens]
+        T = [q for q in T if not q.is_zero()]
+        if any(q.is_constant() for q in T):
+            continue
+        filters = []
+        for cert in found:
+            img = [chart.forward(q) for q in cert["basis"]]
+            img = [q for q in img if not q.is_zero()]
+            if img and not any(q.is_constant() for q in img):
+                filters.append(img)
+        eng = SplitEngine(chart.tctx, chart.inequations(), filters, deadline, min_dim=e)
+        for Pt, d in eng.run(T) if T else [([], chart.tctx.nvars())]:
+            P, ci = chart.lift(Pt, d, deadline)
+            if not is_unit(P):
+                found.append({"basis": P, "dim": d, "chart": chart, "tbasis": Pt, "ci": ci})
+        for k, v in eng.stats.items():
+            stats[k] = stats.get(k, 0) + v
+        nodes += 1
+    stats["charts"] = nodes
+    keep = _minimal_set([(c["basis"], c["dim"]) for c in found], wctx)
+    kept = {id(P) for P, _ in keep}
+    return [c for c in found if id(c["basis"]) in kept]
+
+
+def check_lift_certificate(cert, ctx, deadline=None):
+    """Whether a chart certificate proves its closure basis prime.
+
+    The certificate holds the chart, the chart prime ``tbasis`` (a principal
+    irreducible or a GTZ-certified prime of the chart ring, containing no
+    ``1 + t_k**2``) and the closure basis ``basis``.  With ``A`` the lift
+    generators: ``forward(basis) ⊆ tbasis`` gives ``P ⊆ C`` (``C`` the closure
+    prime), ``A ⊆ P``, and ``A`` saturated -- as a complete intersection with
+    ``dim(A + <1 + c_k>) < dim`` or by a saturation check -- gives ``C ⊆ P``.
+
+    Examples
+    --------
+    >>> from trigfactor.decompose_charts import Chart
+    >>> ctx = working_context(["c", "s"]); c, s = ctx.gens()
+    >>> ch = Chart(ctx, [(0, 1)])
+    >>> Pt = [ch.forward(c)]           # c = 0: t**2 = 1, two points over Q
+    >>> Pt
+    [-t_c^2 + 1]
+    >>> check_lift_certificate({"basis": gb([c, s**2 - 1], ctx), "dim": 0, "chart": ch,
+    ...                         "tbasis": Pt}, ctx)
+    False
+    """
+    from trigfactor.decompose_ops import dimension_of, reduces_to_zero, saturate
+    from trigfactor.decompose_split import normalize
+    chart, P, Pt, dim = cert["chart"], cert["basis"], cert["tbasis"], cert["dim"]
+    tctx = chart.tctx
+    if not Pt:
+        return False
+    # the chart prime
+    if len(Pt) == 1:
+        facs = Pt[0].factor()[1]
+        if len(facs) != 1 or facs[0][1] != 1 or Pt[0].is_constant():
+            return False
+        Ptb = [normalize(Pt[0])]
+        tdim = tctx.nvars() - 1
+    else:
+        Ptb = gb(Pt, tctx, deadline=deadline)
+        if not certify_prime(Ptb, tctx, deadline):
+            return False
+        tdim = dimension_of(Ptb, tctx)
+    if tdim != dim:
+        return False
+    for q in chart.inequations():
+        if reduces_to_zero(q, Ptb, tctx):
+            return False
+    # P ⊆ C
+    if not all(reduces_to_zero(chart.forward(p), Ptb, tctx) for p in P):
+        return False
+    # A ⊆ P
+    A = chart.lift_generators(Ptb)
+    if not contains_all(P, A, ctx):
+        return False
+    # C ⊆ P: A (or P) saturated by the 1 + c_k of the free angles
+    g = ctx.gens()
+    N = ctx.nvars()
+    if len(A) == N - dim:
+        ok = True
+        for k in chart.free:
+            sub = gb(chart.at_pi_substitution(A, k), ctx, deadline=deadline)
+            if not is_unit(sub) and dimension_of(sub, ctx) - 2 >= dim:
+                ok = False
+                break
+        if ok:
+            return True
+    # modulo the linear angle relations (which P must contain) the check runs in
+    # fewer variables: P is h-saturated iff its image P' is h'-saturated
+    rel = chart.angle_relations(Ptb)
+    subs = chart._substitution(rel) if rel else None
+    lin = []
+    for k, (ce, se) in rel.items():
+        lin += [g[chart.circles[k][0]] - ce, g[chart.circles[k][1]] - se]
+    if not contains_all(P, lin, ctx):
+        return False
+    Pr = gb([p.compose(*subs) for p in P], ctx, deadline=deadline) if rel else P
+    for k in chart.free:
+        check_deadline(deadline, "verification")
+        h = g[chart.circles[k][0]] + 1
+        if rel:
+            h = h.compose(*subs)
+        if h.is_constant():
+            continue
+        if is_unit(gb(list(Pr) + [h], ctx, deadline=deadline)):
+            continue                        # h is a unit modulo P
+        if not contains_all(Pr, saturate(Pr, h, ctx, deadline), ctx):
+            return False
+    return True
+
+
+def _gtz(wctx, gens, deadline, stats):
+    eng = SplitEngine(wctx, (), (), deadline, min_dim=krull_bound(wctx.nvars(), len(gens)))
+    out = eng.run(gens)
+    stats.update(eng.stats)
+    return [{"basis": P, "dim": d} for P, d in out]
+
+
+def _minimal_set(items, ctx):
+    uniq = {}
+    for P, d in items:
+        uniq.setdefault(str(sorted(str(p) for p in P)), (P, d))
+    items = sorted(uniq.values(), key=lambda pd: -pd[1])
+    keep = []
+    for P, d in items:
+        if any(dq >= d and contains_all(P, Q, ctx) for Q, dq in keep):
+            continue
+        keep.append((P, d))
+    return keep
+
+
+# --------------------------------------------------------------------------- verification
+
+
+def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None):
+    """Check a list of minimal primes of the ideal generated by ``gens``.
+
+    Checks that every prime is prime (:func:`~trigfactor.decompose_split.certify_prime`),
+    contains the input, that none contains another, and that every generator of
+    their intersection lies in the radical of the input.
+
+    Parameters
+    ----------
+    gens : list of fmpq_mpoly
+        Generators of the ideal, in the working context ``ctx``.
+    primes : list of list of fmpq_mpoly
+        Reduced grevlex bases in ``ctx``.
+    certificates : list of dict, optional
+        Chart certificates (:func:`check_lift_certificate`), one per prime or
+        ``None``; a prime whose certificate fails is checked by
+        :func:`~trigfactor.decompose_split.certify_prime`.
+
+    Raises
+    ------
+    VerificationError
+        Naming the failed check.
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> verify_minimal_primes([x*y], [gb([x], ctx), gb([y], ctx)], ctx)
+    >>> verify_minimal_primes([x*y], [gb([x], ctx)], ctx)
+    Traceback (most recent call last):
+    ...
+    trigfactor.errors.VerificationError: the intersection of the components is not in the radical of the input (x)
+    """
+    G = gb(gens, ctx, deadline=deadline)
+    if is_unit(G):
+        if primes:
+            raise VerificationError("the unit ideal has no component", primes)
+        return
+    if not primes:
+        raise VerificationError("a proper ideal has at least one minimal prime", gens)
+    certificates = certificates or [None] * len(primes)
+    for P, cert in zip(primes, certificates):
+        check_deadline(deadline, "verification")
+        if not contains_all(P, gens, ctx):
+            raise VerificationError(f"component {P} does not contain the input", P)
+        if cert is not None and cert.get("chart") is not None and cert["basis"] is P \
+                and check_lift_certificate(cert, ctx, deadline):
+            continue
+        if not certify_prime(P, ctx, deadline):
+            raise VerificationError(f"component {P} could not be proved prime", P)
+    for i, P in enumerate(primes):
+        for j, Q in enumerate(primes):
+            if i != j and contains_all(P, Q, ctx):
+                raise VerificationError(f"component {P} is redundant: it contains {Q}", P)
+    inter = list(primes[0])
+    for P in primes[1:]:
+        inter = intersect(inter, P, ctx, deadline)
+    for q in inter:
+        # exact membership of a small power first (cheap), Rabinowitsch otherwise
+        power, ok = q, False
+        for _ in range(3):
+            if reduces_to_zero(power, G, ctx):
+                ok = True
+                break
+            power = power * q
+        if ok:
+            continue
+        if not radical_contains(G, q, ctx, deadline):
+            raise VerificationError(
+                f"the intersection of the components is not in the radical of the input ({q})", q)
+
+
+def verify_primary(gens, pairs, ctx, deadline=None):
+    """Check a primary decomposition ``[(primary, prime), ...]`` of the ideal of ``gens``.
+
+    Checks each prime (:func:`~trigfactor.decompose_split.certify_prime`), each
+    primary (radical equal to its prime, no embedded part:
+    :func:`~trigfactor.decompose_primary.is_primary_to`), distinct primes, no
+    redundant component, and that the intersection equals the input ideal.
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> X, Y = gb([x], ctx), gb([x**2, y], ctx)
+    >>> verify_primary([x**2, x*y], [(X, X), (Y, gb([x, y], ctx))], ctx)
+    """
+    from trigfactor.decompose_primary import is_primary_to
+    G = gb(gens, ctx, deadline=deadline)
+    if is_unit(G):
+        if pairs:
+            raise VerificationError("the unit ideal has no component", pairs)
+        return
+    keys = set()
+    for Q, P in pairs:
+        check_deadline(deadline, "verification")
+        if not certify_prime(P, ctx, deadline):
+            raise VerificationError(f"associated prime {P} could not be proved prime", P)
+        if not is_primary_to(Q, P, ctx, deadline):
+            raise VerificationError(f"component {Q} is not primary to {P}", Q)
+        k = str(P)
+        if k in keys:
+            raise VerificationError(f"two components have the radical {P}", P)
+        keys.add(k)
+    full = list(pairs[0][0])
+    for Q, _ in pairs[1:]:
+        full = intersect(full, Q, ctx, deadline)
+    if not (contains_all(G, full, ctx) and contains_all(full, G, ctx)):
+        raise VerificationError("the intersection of the primary components is not the input", full)
+    if len(pairs) > 1:
+        for i, (Q, _) in enumerate(pairs):
+            rest = None
+            for j, (Q2, _) in enumerate(pairs):
+                if j != i:
+                    rest = list(Q2) if rest is None else intersect(rest, Q2, ctx, deadline)
+            if contains_all(Q, rest, ctx):
+                raise VerificationError(f"component {Q} is redundant", Q)
+
+
+# --------------------------------------------------------------------------- public API
+
+
+def _to_input(basis, ctx):
+    return [to_context(p, ctx) for p in basis]
+
+
+def _sorted_components(items):
+    return sorted(items, key=lambda c: (-c.dimension, len(c.prime), [str(p) for p in c.prime]))
+
+
+def minimal_primes(polys, circles=(), *, strategy="auto", deadline=None, verify=True):
+    """Minimal primes over Q of the ideal generated by ``polys`` and the circle relations.
+
+    Parameters
+    ----------
+    polys : sequence of flint.fmpq_mpoly
+        Generators, all in one context.
+    circles : sequence of (str, str)
+        ``(c_name, s_name)`` pairs of generators of the context; their relations
+        ``c**2 + s**2 - 1`` are added to the ideal.
+    strategy : {"auto", "halftangent", "gtz"}
+        See the module docstring.
+    deadline : float, optional
+        A :func:`time.monotonic` value; past it :class:`TimeoutExceeded` is raised.
+    verify : bool
+        Run :func:`verify_minimal_primes` (default).  Only benchmarks that time the
+        search alone turn it off; such a result has ``verified=False``.
+
+    Returns
+    -------
+    Decomposition
+        Components with ``prime`` (reduced grevlex basis in the input context, its
+        generator order) and ``dimension``; ``[]`` for the unit ideal.
+
+    Raises
+    ------
+    IdealError
+        Bad arguments (mixed contexts, unknown circle names, unknown strategy).
+    VerificationError
+        The result failed its check.
+    TimeoutExceeded
+        The deadline passed.
+
+    Examples
+    --------
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("c1", "s1", "c2", "s2"), "degrevlex")
+    >>> c1, s1, c2, s2 = ctx.gens()
+    >>> dec = minimal_primes([c1 - c2], [("c1", "s1"), ("c2", "s2")])
+    >>> [comp.prime for comp in dec]
+    [[s1 + s2, c1 - c2, c2^2 + s2^2 - 1], [s1 - s2, c1 - c2, c2^2 + s2^2 - 1]]
+    >>> dec.dimensions()
+    [1, 1]
+    """
+    if strategy not in STRATEGIES:
+        raise IdealError(f"Argument 'strategy' must be one of {', '.join(map(repr, STRATEGIES))}, "
+                         f"not {strategy!r}.", strategy)
+    _deadline_ok(deadline)
+    ctx, wctx, pairs, gens = _prepare(polys, circles)
+    if strategy == "auto":
+        strategy = "halftangent" if pairs else "gtz"
+    stats = {}
+    t0 = time.perf_counter()
+    if strategy == "halftangent":
+        found = _halftangent(wctx, pairs, gens, deadline, stats)
+    else:
+        found = _gtz(wctx, gens, deadline, stats)
+    stats["search_seconds"] = time.perf_counter() - t0
+    if verify:
+        t1 = time.perf_counter()
+        verify_minimal_primes(gens, [c["basis"] for c in found], wctx, deadline, found)
+        stats["verify_seconds"] = time.perf_counter() - t1
+    comps = [Component(_to_input(c["basis"], ctx), c["dim"]) for c in found]
+    return Decomposition(_sorted_components(comps), strategy, bool(verify), "minimal_primes", stats)
+
+
+def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, verify=True):
+    """Primary decomposition over Q (embedded components included), GTZ.
+
+    Parameters
+    ----------
+    polys, circles, deadline, verify
+        As for :func:`minimal_primes`.
+    strategy : {"auto", "gtz"}
+        ``"auto"`` is ``"gtz"``.
+
+    Returns
+    -------
+    Decomposition
+        ``kind="primary"``; each component has ``primary`` and ``prime`` (reduced
+        grevlex bases in the input context) and ``dimension``; an irredundant
+        decomposition with distinct associated primes.
+
+    Raises
+    ------
+    IdealError, VerificationError, TimeoutExceeded
+        As for :func:`minimal_primes`.
+
+    Examples
+    --------
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
+    >>> x, y = ctx.gens()
+    >>> [(c.primary, c.prime) for c in primary_decomposition([x**2, x*y])]
+    [([x], [x]), ([y, x^2], [y, x])]
+    """
+    if strategy not in ("auto", "gtz"):
+        raise IdealError(f"Argument 'strategy' must be 'auto' or 'gtz', not {strategy!r}.", strategy)
+    _deadline_ok(deadline)
+    from trigfactor.decompose_primary import gtz_primary
+    ctx, wctx, pairs, gens = _prepare(polys, circles)
+    stats = {}
+    t0 = time.perf_counter()
+    found = gtz_primary(gens, wctx, deadline, stats)
+    stats["search_seconds"] = time.perf_counter() - t0
+    if verify:
+        t1 = time.perf_counter()
+        verify_primary(gens, [(Q, P) for Q, P, _ in found], wctx, deadline)
+        stats["verify_seconds"] = time.perf_counter() - t1
+    comps = [Component(_to_input(P, ctx), d, _to_input(Q, ctx)) for Q, P, d in found]
+    return Decomposition(_sorted_components(comps), "gtz", bool(verify), "primary", stats)

@@ -1,0 +1,356 @@
+"""Small ideal operations used by the decomposition engine.
+
+Everything here is a thin layer over :func:`trigfactor.groebner.groebner`: no
+Gröbner engine of its own.  The decomposition works in *working contexts*:
+``fmpq_mpoly`` contexts whose FLINT ordering is ``degrevlex`` on the working
+generator order, so that the first term FLINT stores is the grevlex leading
+term and a grevlex basis needs no realisation of the order.
+
+Functions
+---------
+working_context, to_context
+    Contexts and conversions by generator name.
+gb, grevlex_of, is_unit, reduces_to_zero, contains_all
+    Gröbner bases in the working order and membership.
+saturate, quotient, intersect, radical_contains
+    The classical constructions with one auxiliary variable.
+independent_set, dimension_of
+    Krull dimension and a maximal independent set from leading monomials.
+
+These helpers are internal to :mod:`trigfactor.decompose` (they assume their
+inputs are already in one working context) but documented and tested like the
+rest.
+"""
+
+import time
+from functools import lru_cache
+
+import flint
+
+from trigfactor.errors import TimeoutExceeded
+from trigfactor.groebner import MonomialOrder, groebner, leading_monomial
+from trigfactor.groebner import reduce as _gb_reduce
+
+__all__ = [
+    "working_context", "to_context", "fresh_name", "grevlex_of", "gb", "is_unit",
+    "reduces_to_zero", "contains_all", "saturate", "quotient", "intersect",
+    "radical_contains", "independent_set", "dimension_of", "check_deadline",
+    "leading_exponents", "same_ideal", "block_order",
+]
+
+
+def check_deadline(deadline, what="decomposition"):
+    """Raise :class:`~trigfactor.errors.TimeoutExceeded` once ``deadline`` has passed.
+
+    >>> check_deadline(None)
+    >>> check_deadline(time.monotonic() + 60)
+    """
+    if deadline is not None and time.monotonic() > deadline:
+        raise TimeoutExceeded(f"{what} ran past its deadline")
+
+
+def working_context(names):
+    """The interned ``degrevlex`` ``fmpq_mpoly`` context on ``names``.
+
+    >>> working_context(["x", "y"]).ordering()
+    <Ordering.degrevlex: 'degrevlex'>
+    """
+    return flint.fmpq_mpoly_ctx.get(tuple(names), "degrevlex")
+
+
+def to_context(p, ctx):
+    """``p`` rewritten in ``ctx``, generators matched by name (absent ones must not occur).
+
+    >>> a = working_context(["x", "y"]); b = working_context(["z", "y", "x"])
+    >>> x, y = a.gens()
+    >>> to_context(x**2 + y, b)
+    x^2 + y
+    """
+    if p.context() is ctx:
+        return p
+    return p.project_to_context(ctx)
+
+
+def fresh_name(base, taken):
+    """A name starting with ``base`` that is not in ``taken``.
+
+    >>> fresh_name("z", ["z", "_z"])
+    '__z'
+    """
+    name = base
+    taken = set(taken)
+    while name in taken:
+        name = "_" + name
+    return name
+
+
+@lru_cache(maxsize=256)
+def _grevlex(names):
+    return MonomialOrder.grevlex(list(names))
+
+
+@lru_cache(maxsize=1024)
+def _block(blocks):
+    return MonomialOrder.block([list(b) for b in blocks])
+
+
+def block_order(blocks):
+    """The (cached) block order of name blocks, grevlex inside every block.
+
+    >>> block_order([["x"], ["y", "z"]]) is block_order((("x",), ("y", "z")))
+    True
+    """
+    return _block(tuple(tuple(b) for b in blocks))
+
+
+def grevlex_of(ctx):
+    """The grevlex :class:`~trigfactor.groebner.MonomialOrder` on ``ctx``'s generator order.
+
+    >>> grevlex_of(working_context(["a", "b"]))
+    MonomialOrder.grevlex(['a', 'b'])
+    """
+    return _grevlex(tuple(ctx.names()))
+
+
+def gb(polys, ctx, order=None, deadline=None):
+    """Reduced Gröbner basis of ``polys`` (in ``ctx``), grevlex unless ``order`` is given.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> gb([x**2 - y, x*y - 1], ctx)
+    [y^2 - x, x*y - 1, x^2 - y]
+    """
+    check_deadline(deadline)
+    polys = [p for p in polys if not p.is_zero()]
+    if not polys:
+        return []
+    if ctx.nvars() == 1:
+        # univariate: the monic gcd.  (Also works around groebner() recursing
+        # forever on one-variable contexts, where grevlex is canonically lex.)
+        g = polys[0]
+        for p in polys[1:]:
+            g = g.gcd(p)
+        return [g / g.leading_coefficient()]
+    return groebner(polys, order if order is not None else grevlex_of(ctx), deadline=deadline)
+
+
+def is_unit(basis):
+    """Whether a reduced basis is that of the unit ideal.
+
+    >>> ctx = working_context(["x"]); x, = ctx.gens()
+    >>> is_unit(gb([x, x - 1], ctx)), is_unit(gb([x], ctx))
+    (True, False)
+    """
+    return len(basis) == 1 and basis[0].is_constant() and not basis[0].is_zero()
+
+
+_ZCACHE = {}
+
+
+def _zvec(basis, ctx):
+    """FLINT integer vector of a grevlex basis in the working context (cached by identity)."""
+    hit = _ZCACHE.get(id(basis))
+    if hit is not None and hit[0] is basis:
+        return hit[1]
+    zctx = flint.fmpz_mpoly_ctx.get(tuple(ctx.names()), "degrevlex")
+    vec = flint.fmpz_mpoly_vec([_zpoly(g, zctx) for g in basis], zctx)
+    if len(_ZCACHE) > 512:
+        _ZCACHE.clear()
+    _ZCACHE[id(basis)] = (basis, vec)
+    return vec
+
+
+def _zpoly(p, zctx):
+    d = p.to_dict()
+    den = flint.fmpz(1)
+    for c in d.values():
+        q = c.q
+        if q != 1:
+            den = den * q // den.gcd(q)
+    return zctx.from_dict({e: (c * den).p for e, c in d.items()})
+
+
+def reduces_to_zero(p, basis, ctx, order=None):
+    """Whether ``p`` lies in the ideal of the Gröbner basis ``basis`` (for ``order``).
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> G = gb([x - y, y**2 - 1], ctx)
+    >>> reduces_to_zero(x**2 - 1, G, ctx), reduces_to_zero(x - 1, G, ctx)
+    (True, False)
+    """
+    if p.is_zero():
+        return True
+    if not basis:
+        return False
+    if is_unit(basis):
+        return True
+    if order is None and ctx.ordering() == flint.Ordering.degrevlex and p.context() is ctx:
+        vec = _zvec(basis, ctx)
+        return _zpoly(p, vec[0].context() if len(vec) else None).reduction_primitive_part(vec).is_zero()
+    return _gb_reduce(p, basis, order if order is not None else grevlex_of(ctx)).is_zero()
+
+
+def contains_all(basis, polys, ctx, order=None):
+    """Whether every polynomial of ``polys`` lies in the ideal of ``basis``.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> contains_all(gb([x, y], ctx), [x*y, x + y], ctx)
+    True
+    """
+    return all(reduces_to_zero(p, basis, ctx, order) for p in polys)
+
+
+def same_ideal(a, b):
+    """Whether two reduced bases (same order, same context) are equal as ideals.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> same_ideal(gb([x + y, x - y], ctx), gb([x, y], ctx))
+    True
+    """
+    return len(a) == len(b) and all(p == q for p, q in zip(sorted(a, key=str), sorted(b, key=str)))
+
+
+def leading_exponents(basis, ctx, order=None):
+    """Exponent tuples (context order) of the leading monomials of ``basis``.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> leading_exponents([x + y**2, y], ctx)
+    [(0, 2), (0, 1)]
+    """
+    if order is None and ctx.ordering() == flint.Ordering.degrevlex:
+        return [p.monoms()[0] for p in basis if not p.is_zero()]
+    order = order if order is not None else grevlex_of(ctx)
+    return [leading_monomial(p, order) for p in basis if not p.is_zero()]
+
+
+def independent_set(lead_exps, nvars, among=None):
+    """A largest set of variable indices containing the support of no leading monomial.
+
+    Its size is the Krull dimension of ``Q[x]/I`` when ``lead_exps`` are the leading
+    monomials of a Gröbner basis of ``I``.  Variables of ``among`` (default: all)
+    are tried, latest first, so the set prefers the least significant variables.
+
+    >>> independent_set([(2, 0, 0), (0, 1, 1)], 3)
+    (2,)
+    >>> independent_set([(1, 0), (0, 1)], 2)
+    ()
+    """
+    supports = [frozenset(i for i, e in enumerate(m) if e) for m in lead_exps]
+    if any(not s for s in supports):
+        return None                       # unit ideal
+    cand = list(range(nvars)) if among is None else list(among)
+    cand.reverse()
+    best = ()
+
+    def ok(chosen):
+        return all(not s <= chosen for s in supports)
+
+    def dfs(start, chosen):
+        nonlocal best
+        if len(chosen) > len(best):
+            best = tuple(sorted(chosen))
+        if len(chosen) + (len(cand) - start) <= len(best):
+            return
+        for pos in range(start, len(cand)):
+            nxt = chosen | {cand[pos]}
+            if ok(nxt):
+                dfs(pos + 1, nxt)
+
+    dfs(0, frozenset())
+    return best
+
+
+def dimension_of(basis, ctx):
+    """Krull dimension of ``Q[x]/I`` from a grevlex basis; ``-1`` for the unit ideal.
+
+    >>> ctx = working_context(["x", "y", "z"]); x, y, z = ctx.gens()
+    >>> dimension_of(gb([x*y, x*z], ctx), ctx)
+    2
+    """
+    if not basis:
+        return ctx.nvars()
+    if is_unit(basis):
+        return -1
+    return len(independent_set(leading_exponents(basis, ctx), ctx.nvars()))
+
+
+def _extended(ctx, extra, first=True):
+    names = list(ctx.names())
+    new = []
+    for base in extra:
+        n = fresh_name(base, names + new)
+        new.append(n)
+    big = working_context(new + names if first else names + new)
+    return big, new
+
+
+def saturate(basis, h, ctx, deadline=None):
+    """Reduced grevlex basis of ``I : h**oo`` (``I`` given by generators ``basis``).
+
+    Uses ``I : h^oo = (I + <1 - y h>) ∩ Q[x]`` with an elimination order for ``y``.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> saturate([x*y, x**2], x, ctx)
+    [1]
+    >>> saturate([x*y - y, y**2], x - 1, ctx)
+    [y]
+    """
+    if h.is_constant():
+        return gb(basis, ctx, deadline=deadline)
+    big, (y,) = _extended(ctx, ["_y"])
+    yv = big.gens()[0]
+    polys = [to_context(p, big) for p in basis] + [1 - yv * to_context(h, big)]
+    order = block_order([[y], list(ctx.names())])
+    G = groebner(polys, order, deadline=deadline)
+    # the y-free part of a reduced block basis is the reduced grevlex basis of the
+    # elimination ideal
+    return [to_context(g, ctx) for g in G if g.degrees()[0] == 0]
+
+
+def intersect(a, b, ctx, deadline=None):
+    """Reduced grevlex basis of the intersection of the ideals generated by ``a`` and ``b``.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> intersect([x], [y], ctx)
+    [x*y]
+    """
+    if not a or not b:
+        return []
+    big, (t,) = _extended(ctx, ["_t"])
+    tv = big.gens()[0]
+    polys = [tv * to_context(p, big) for p in a] + [(1 - tv) * to_context(p, big) for p in b]
+    order = block_order([[t], list(ctx.names())])
+    G = groebner(polys, order, deadline=deadline)
+    return [to_context(g, ctx) for g in G if g.degrees()[0] == 0]
+
+
+def quotient(basis, h, ctx, deadline=None):
+    """Reduced grevlex basis of ``I : h`` for one polynomial ``h``.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> quotient([x**2, x*y], x, ctx)
+    [y, x]
+    """
+    if h.is_constant():
+        return gb(basis, ctx, deadline=deadline)
+    inter = intersect(basis, [h], ctx, deadline=deadline)
+    out = []
+    for g in inter:
+        q, r = divmod(g, h)
+        assert r.is_zero()
+        out.append(q)
+    return gb(out, ctx, deadline=deadline)
+
+
+def radical_contains(basis, f, ctx, deadline=None):
+    """Whether ``f`` lies in the radical of the ideal generated by ``basis`` (Rabinowitsch).
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> radical_contains([x**2, y], x, ctx), radical_contains([x**2], y, ctx)
+    (True, False)
+    """
+    if f.is_zero():
+        return True
+    big, (y,) = _extended(ctx, ["_r"])
+    yv = big.gens()[0]
+    polys = [to_context(p, big) for p in basis] + [1 - yv * to_context(f, big)]
+    return is_unit(gb(polys, big, deadline=deadline))

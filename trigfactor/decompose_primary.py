@@ -1,0 +1,216 @@
+"""Primary decomposition over Q by the Gianni–Trager–Zacharias algorithm.
+
+For an ideal ``I`` with a maximal independent set ``U`` (so ``I^e`` is
+zero-dimensional in ``K[x']``, ``K = Q(U)``):
+
+1. the minimal polynomial ``mu`` of a variable or linear form ``l`` over ``K``
+   is factored, ``mu = prod f_j**e_j``;
+2. ``l`` separates the points of ``V(I^e)`` when every ``R_j``, the radical over
+   ``K`` of ``I + <f_j(l)>`` (Seidenberg: add the square-free parts of the
+   minimal polynomials of the variables), has ``dim_K = deg f_j``; then
+   ``I^e = ∩ (I^e + <f_j(l)**e_j>)`` is the primary decomposition of ``I^e``
+   with primes ``R_j^e`` (the Chinese remainder theorem);
+3. contractions are saturations by the leading coefficients in ``Q[U]``;
+4. ``I = (I : h^oo) ∩ (I + h^s)`` with ``h`` the product of the leading
+   coefficients of the block basis and ``s`` the first exponent with
+   ``I : h^s = I : h^oo``; the second ideal is decomposed recursively;
+5. components with equal primes are intersected and redundant embedded
+   components dropped.
+
+References: Gianni, Trager, Zacharias (1988); Becker, Weispfenning,
+*Gröbner Bases*, §8.7; Decker, Greuel, Pfister, *Primary decomposition:
+algorithms and comparisons* (1999).
+"""
+
+import random
+
+from trigfactor.decompose_ops import (check_deadline, contains_all, gb, independent_set,
+                                      intersect, is_unit, leading_exponents, quotient,
+                                      radical_contains, same_ideal, saturate)
+from trigfactor.decompose_split import _minpoly, _z_factors, normalize, zero_dim_data
+from trigfactor.errors import IdealError
+
+__all__ = ["gtz_primary", "is_primary_to", "contract"]
+
+
+def contract(polys, ctx, U, deadline=None):
+    """``I^e ∩ Q[x]`` for the extension of ``I`` to ``Q(U)[x']``: saturation by the
+    leading coefficients of the block basis.
+
+    >>> from trigfactor.decompose_ops import working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> contract([x*y, x**2], ctx, (1,))
+    [x]
+    """
+    _, _, _, hs = zero_dim_data(polys, ctx, U, deadline)
+    P = gb(polys, ctx, deadline=deadline)
+    for h in hs:
+        P = saturate(P, h, ctx, deadline)
+    return P
+
+
+def _power(p, e):
+    out = p
+    for _ in range(e - 1):
+        out = out * p
+    return out
+
+
+def _radical_over_k(polys, ctx, U, xs, deadline):
+    """Seidenberg: add the square-free parts (over K) of the minimal polynomials of
+    the variables ``xs``; returns a reduced grevlex basis."""
+    G = gb(polys, ctx, deadline=deadline)
+    extra = []
+    for i in xs:
+        mu, zctx, zi = _minpoly(G, ctx, U, xs, i, deadline)
+        facs = _z_factors(mu, zi)
+        if any(e > 1 for _, e in facs):
+            prod = facs[0][0]
+            for f, _ in facs[1:]:
+                prod = prod * f
+            extra.append(prod)
+    return gb(list(G) + extra, ctx, deadline=deadline) if extra else G
+
+
+def _form_poly(ctx, form):
+    g = ctx.gens()
+    if isinstance(form, int):
+        return g[form]
+    return sum((c * g[i] for i, c in form.items()), ctx.from_dict({}))
+
+
+def _zero_dim_primary(G, ctx, U, deadline, rng):
+    """Pairs ``(Q', R)`` (generator lists in ``Q[x]``) whose extensions are the primary
+    components of ``I^e`` and their primes."""
+    n = ctx.nvars()
+    xs = tuple(i for i in range(n) if i not in U)
+    B, _, D, _ = zero_dim_data(G, ctx, U, deadline)
+    forms = sorted(xs, key=lambda i: -i)
+    forms += [{i: 1, j: c} for c in (1, -1, 2) for i in xs for j in xs if i < j]
+    forms = forms[:3 * len(xs) + 3] + [None] * 6
+    for form in forms:
+        check_deadline(deadline)
+        if form is None:
+            form = {i: rng.randint(-9, 9) or 1 for i in xs}
+        mu, zctx, zi = _minpoly(B, ctx, U, xs, form, deadline)
+        facs = _z_factors(mu, zi)
+        lin = _form_poly(ctx, form)
+        pieces, ok = [], True
+        for f, e in facs:
+            fl = f if zctx is ctx else f.compose(*(list(ctx.gens()) + [lin]), ctx=ctx)
+            fl = normalize(fl)
+            R = _radical_over_k(list(G) + [fl], ctx, U, xs, deadline)
+            if is_unit(R):
+                ok = False
+                break
+            _, _, DR, _ = zero_dim_data(R, ctx, U, deadline)
+            if DR != f.degrees()[zi]:
+                ok = False
+                break
+            pieces.append((list(G) + [_power(fl, e)], R))
+        if ok and pieces:
+            return pieces
+    raise IdealError("GTZ primary decomposition: no separating linear form found", G)
+
+
+def _decompose(gens, ctx, deadline, rng, stats, depth=0):
+    check_deadline(deadline)
+    G = gb(gens, ctx, deadline=deadline)
+    if is_unit(G):
+        return []
+    stats["primary_nodes"] = stats.get("primary_nodes", 0) + 1
+    n = ctx.nvars()
+    U = independent_set(leading_exponents(G, ctx), n)
+    _, _, _, hs = zero_dim_data(G, ctx, U, deadline)
+    out = []
+    for Qg, Rg in _zero_dim_primary(G, ctx, U, deadline, rng):
+        Q = contract(Qg, ctx, U, deadline)
+        P = contract(Rg, ctx, U, deadline)
+        out.append((Q, P, len(U)))
+    if not hs:
+        return out
+    h = hs[0]
+    for q in hs[1:]:
+        h = h * q
+    sat = saturate(G, h, ctx, deadline)
+    s, hp = 1, h
+    while True:
+        check_deadline(deadline)
+        if same_ideal(quotient(G, hp, ctx, deadline), sat):
+            break
+        s += 1
+        hp = hp * h
+    rest = _decompose(list(G) + [hp], ctx, deadline, rng, stats, depth + 1)
+    return out + rest
+
+
+def _clean(items, ctx, deadline):
+    # 1. equal primes: intersect their primaries
+    groups = {}
+    for Q, P, d in items:
+        key = str(P)
+        if key in groups:
+            Q0, P0, d0 = groups[key]
+            groups[key] = (intersect(Q0, Q, ctx, deadline), P0, d0)
+        else:
+            groups[key] = (Q, P, d)
+    comps = list(groups.values())
+    # 2. drop redundant components (only embedded ones can be)
+    changed = True
+    while changed and len(comps) > 1:
+        changed = False
+        for i, (Q, P, d) in enumerate(comps):
+            embedded = any(j != i and contains_all(P, P2, ctx) for j, (_, P2, _) in enumerate(comps))
+            if not embedded:
+                continue
+            rest = None
+            for j, (Q2, _, _) in enumerate(comps):
+                if j != i:
+                    rest = list(Q2) if rest is None else intersect(rest, Q2, ctx, deadline)
+            if contains_all(Q, rest, ctx):
+                del comps[i]
+                changed = True
+                break
+    return comps
+
+
+def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1):
+    """Irredundant primary decomposition ``[(primary, prime, dim), ...]`` of ``<gens>``.
+
+    Bases are reduced grevlex bases in the working context ``ctx``.
+
+    Examples
+    --------
+    >>> from trigfactor.decompose_ops import working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> [(Q, P) for Q, P, d in gtz_primary([x**2, x*y], ctx)]
+    [([x], [x]), ([y, x^2], [y, x])]
+    """
+    stats = {} if stats is None else stats
+    rng = random.Random(seed)
+    items = _decompose(list(gens), ctx, deadline, rng, stats)
+    return _clean(items, ctx, deadline)
+
+
+def is_primary_to(Q, P, ctx, deadline=None):
+    """Whether the ideal of the basis ``Q`` is primary with radical the prime ``P``.
+
+    ``Q ⊆ P ⊆ sqrt(Q)``, and with ``U`` a maximal independent set of ``P``,
+    ``Q = Q^e ∩ Q[x]`` (``Q^e`` in ``Q(U)[x']`` has the maximal radical ``P^e``,
+    so it is primary, and so is its contraction).
+
+    Examples
+    --------
+    >>> from trigfactor.decompose_ops import working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> is_primary_to(gb([y, x**2], ctx), gb([x, y], ctx), ctx)
+    True
+    >>> is_primary_to(gb([x**2, x*y], ctx), gb([x], ctx), ctx)
+    False
+    """
+    if not contains_all(P, Q, ctx):
+        return False
+    if not all(radical_contains(Q, p, ctx, deadline) for p in P):
+        return False
+    U = independent_set(leading_exponents(P, ctx), ctx.nvars())
+    return contains_all(Q, contract(Q, ctx, U, deadline), ctx)

@@ -1,0 +1,653 @@
+"""Minimal primes of polynomial ideals over Q: factor-first splitting finished by GTZ.
+
+This is the engine behind :mod:`trigfactor.decompose`; it knows nothing about
+circles.  It works in one working context (see :mod:`trigfactor.decompose_ops`)
+and finds the minimal primes of ``I : (prod of inequations)^oo``:
+
+1. **Factor splitting.**  Every generator is factored with FLINT; inequation
+   factors (polynomials known to be nonzero on every wanted component, such as
+   ``1 + t**2`` in a half-tangent chart) are dropped, powers are reduced to the
+   radical.  A generator with several factors splits the ideal,
+   ``sqrt(I) = ∩ sqrt(I + p_i)``; in branch ``i`` the earlier factors become
+   inequations (a prime containing ``p_j``, ``j < i``, is found in branch ``j``).
+2. **Linear substitution.**  A generator ``a*x + b`` with ``a`` constant and ``x``
+   absent from ``b`` eliminates ``x`` from the other generators.
+3. **Resultants.**  FLINT resultants of pairs of generators are elements of the
+   ideal in fewer variables; they are factored and split on like generators, and
+   an irreducible new one is kept as a generator.
+4. **Gröbner basis**, factoring its elements and splitting again.
+5. **GTZ finish** on a leaf whose basis elements are all irreducible: a maximal
+   independent set ``U`` makes the ideal zero-dimensional over ``K = Q(U)``; the
+   minimal polynomial over ``K`` of a variable or of a random linear form is
+   factored (over ``Q[U][z]``, by Gauss' lemma), its factors split the ideal,
+   and an irreducible one of degree ``dim_K K[x]/I^e`` proves ``I^e`` maximal,
+   so that its contraction ``I : h^oo`` (``h`` the product of the leading
+   coefficients in ``Q[U]``) is prime.  The rest lies in ``I + h`` (recursion,
+   pruned by the primes already found).
+
+References: Gianni, Trager, Zacharias, *Gröbner bases and primary decomposition
+of polynomial ideals* (1988); Becker, Weispfenning, *Gröbner Bases* ch. 8.
+"""
+
+import random
+
+import flint
+
+from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, gb, grevlex_of, is_unit,
+                                      independent_set, leading_exponents, radical_contains,
+                                      reduces_to_zero, saturate, to_context, working_context,
+                                      fresh_name)
+from trigfactor.errors import IdealError
+from trigfactor.groebner import MonomialOrder, leading_monomial
+
+__all__ = ["SplitEngine", "normalize", "poly_key", "variables_of", "zero_dim_data",
+           "certify_prime"]
+
+
+def poly_key(p):
+    """A hashable key of a polynomial (its text); equal polynomials, equal keys.
+
+    >>> ctx = working_context(["x"]); x, = ctx.gens()
+    >>> poly_key(2*x + 1) == poly_key(1 + x + x)
+    True
+    """
+    return str(p)
+
+
+def normalize(p):
+    """``p`` divided by its leading coefficient (context order), ``0`` stays ``0``.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> normalize(3*x - 6*y)
+    x - 2*y
+    """
+    if p.is_zero():
+        return p
+    return p / p.leading_coefficient()
+
+
+def variables_of(p):
+    """Indices of the generators that occur in ``p``.
+
+    >>> ctx = working_context(["x", "y", "z"]); x, y, z = ctx.gens()
+    >>> variables_of(x*z + 1)
+    (0, 2)
+    """
+    return tuple(i for i, d in enumerate(p.degrees()) if d)
+
+
+def _lc_in(g, order, xs):
+    """Leading ``x'``-monomial exponents of ``g`` (block order, ``x'`` first) and its
+    coefficient, a polynomial in the remaining variables."""
+    lm = leading_monomial(g, order)
+    xpart = tuple(lm[i] for i in xs)
+    ctx = g.context()
+    terms = {}
+    for e, c in zip(g.monoms(), g.coeffs()):
+        if tuple(e[i] for i in xs) == xpart:
+            e2 = list(e)
+            for i in xs:
+                e2[i] = 0
+            terms[tuple(e2)] = c
+    return xpart, ctx.from_dict(terms)
+
+
+def _standard_count(leads, nx, limit=100000):
+    """Number of monomials in ``nx`` variables divisible by none of ``leads``."""
+    leads = [m for m in leads]
+    if any(all(v == 0 for v in m) for m in leads):
+        return 0
+    seen = {(0,) * nx}
+    frontier = [(0,) * nx]
+    while frontier:
+        nxt = []
+        for m in frontier:
+            for i in range(nx):
+                m2 = m[:i] + (m[i] + 1,) + m[i + 1:]
+                if m2 in seen:
+                    continue
+                if any(all(a <= b for a, b in zip(lm, m2)) for lm in leads):
+                    continue
+                seen.add(m2)
+                nxt.append(m2)
+        if len(seen) > limit:
+            raise IdealError("quotient is not zero-dimensional over K (too many standard monomials)")
+        frontier = nxt
+    return len(seen)
+
+
+def zero_dim_data(G, ctx, U, deadline=None):
+    """Block basis of ``I`` for ``x' > U``, ``dim_K K[x']/I^e`` and the leading coefficients.
+
+    Parameters
+    ----------
+    G : list of fmpq_mpoly
+        Generators (any basis) of ``I`` in ``ctx``.
+    U : tuple of int
+        A maximal independent set of variable indices.
+
+    Returns
+    -------
+    (list, MonomialOrder, int, list)
+        The reduced block basis, its order, the ``K``-dimension and the distinct
+        normalised irreducible factors of the leading coefficients (in ``Q[U]``).
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> B, order, D, h = zero_dim_data([x**2*y - 1], ctx, (1,))
+    >>> D, h
+    (2, [y])
+    """
+    names = ctx.names()
+    xs = tuple(i for i in range(ctx.nvars()) if i not in U)
+    if U:
+        order = block_order([[names[i] for i in xs], [names[i] for i in U]])
+    else:
+        order = grevlex_of(ctx)
+    B = gb(G, ctx, order, deadline=deadline)
+    leads, hfac = [], {}
+    for g in B:
+        xpart, lc = _lc_in(g, order, xs)
+        leads.append(xpart)
+        if not lc.is_constant():
+            for f, _ in lc.factor()[1]:
+                f = normalize(f)
+                hfac.setdefault(poly_key(f), f)
+    D = _standard_count(leads, len(xs))
+    return B, order, D, list(hfac.values())
+
+
+def _minpoly(B, ctx, U, xs, form, deadline=None):
+    """Minimal polynomial over ``Q(U)`` of ``form`` (a variable index or a dict of
+    coefficients ``{index: int}``) modulo the ideal of ``B``.
+
+    Returns ``(mu, zctx, zvar)``: ``mu`` in ``zctx`` (primitive over ``Q[U]``),
+    where the form is the generator ``zvar`` of ``zctx``.
+    """
+    names = ctx.names()
+    if isinstance(form, int):
+        rest = [names[i] for i in xs if i != form]
+        blocks = ([rest] if rest else []) + [[names[form]]] + ([[names[i] for i in U]] if U else [])
+        order = block_order(blocks)
+        G = gb(B, ctx, order, deadline=deadline)
+        zctx, zi = ctx, form
+        polys = G
+    else:
+        z = fresh_name("_z", names)
+        zctx = working_context(list(names) + [z])
+        zi = ctx.nvars()
+        zg = zctx.gens()
+        lin = zg[zi] - sum((c * zg[i] for i, c in form.items()), zctx.from_dict({}))
+        blocks = [[names[i] for i in xs], [z]] + ([[names[i] for i in U]] if U else [])
+        order = block_order(blocks)
+        polys = gb([to_context(g, zctx) for g in B] + [lin], zctx, order, deadline=deadline)
+    xother = [i for i in xs if i != zi]
+    best = None
+    for g in polys:
+        d = g.degrees()
+        if any(d[i] for i in xother):
+            continue
+        if d[zi] == 0:
+            raise IdealError("the ideal meets Q[U]: U is not independent", g)
+        if best is None or d[zi] < best.degrees()[zi]:
+            best = g
+    if best is None:
+        raise IdealError("no univariate element: the ideal is not zero-dimensional over K", B)
+    return best, zctx, zi
+
+
+def _z_factors(mu, zi):
+    """Distinct irreducible factors of ``mu`` of positive degree in generator ``zi``,
+    with multiplicities."""
+    out = []
+    for f, e in mu.factor()[1]:
+        if f.degrees()[zi] > 0:
+            out.append((normalize(f), int(e)))
+    return out
+
+
+def certify_prime(P, ctx, deadline=None, tries=6, rng=None):
+    """Prove that the ideal of the reduced grevlex basis ``P`` is prime; ``False`` if no proof found.
+
+    The proof: ``U`` a maximal independent set, ``K = Q(U)``; ``K[x']/P^e`` is a
+    field (dimension 1, or the minimal polynomial of a variable or linear form is
+    irreducible over ``K`` of degree ``dim_K``), and ``P = P : h^oo`` for the
+    leading coefficients ``h`` of the block basis, so ``P`` is the contraction of
+    a maximal ideal of ``K[x']``.
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> certify_prime(gb([x**2 - 2, y], ctx), ctx), certify_prime(gb([x**2 - 1], ctx), ctx)
+    (True, False)
+    """
+    rng = rng or random.Random(1)
+    if not P or is_unit(P):
+        return bool(not P)
+    n = ctx.nvars()
+    U = independent_set(leading_exponents(P, ctx), n)
+    xs = tuple(i for i in range(n) if i not in U)
+    B, order, D, hs = zero_dim_data(P, ctx, U, deadline)
+    field = D == 1
+    if not field:
+        forms = list(xs) + [None] * tries
+        for form in forms:
+            if form is None:
+                form = {i: rng.randint(-7, 7) or 1 for i in xs}
+            mu, zctx, zi = _minpoly(B, ctx, U, xs, form, deadline)
+            facs = _z_factors(mu, zi)
+            if len(facs) != 1 or facs[0][1] != 1:
+                return False
+            if facs[0][0].degrees()[zi] == D:
+                field = True
+                break
+    if not field:
+        return False
+    for h in hs:
+        if not contains_all(P, saturate(P, h, ctx, deadline), ctx):
+            return False
+    return True
+
+
+class SplitEngine:
+    """Minimal primes over Q of ``I : (prod inequations)^oo`` in one working context.
+
+    Parameters
+    ----------
+    ctx : flint.fmpq_mpoly_ctx
+        A working (``degrevlex``) context.
+    inequations : sequence of fmpq_mpoly
+        Irreducible polynomials that vanish on no wanted component.
+    filters : sequence of list of fmpq_mpoly
+        Ideals (generator lists) whose over-ideals are not wanted: a branch whose
+        ideal contains one of them is dropped (used for components already known).
+    deadline : float, optional
+        :func:`time.monotonic` deadline.
+    resultants : bool
+        Use resultant splitting (step 3).
+    min_dim : int
+        Primes of smaller dimension are not wanted (a Krull bound: every minimal
+        prime of an ideal with ``r`` generators in ``N`` variables has dimension
+        at least ``N - r``); nodes of smaller dimension are dropped.
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> eng = SplitEngine(ctx)
+    >>> sorted(str(P) for P, d in eng.run([x**2 - y**2, x*y - 1]))
+    ['[x + y, y^2 + 1]', '[y + 1, x + 1]', '[y - 1, x - 1]']
+    """
+
+    def __init__(self, ctx, inequations=(), filters=(), deadline=None, resultants=True,
+                 seed=1, min_dim=0):
+        self.ctx = ctx
+        self.min_dim = min_dim
+        self.ineqs = {}
+        for q in inequations:
+            for f, _ in q.factor()[1]:
+                f = normalize(f)
+                self.ineqs[poly_key(f)] = f
+        self.filters = [list(F) for F in filters]
+        self.deadline = deadline
+        self.use_resultants = resultants
+        self.rng = random.Random(seed)
+        self._fcache = {}
+        self.primes = []
+        self._leaf_filters = []
+        self.stats = {"nodes": 0, "gb": 0, "factor_splits": 0, "resultant_splits": 0,
+                      "gtz_leaves": 0, "pruned": 0}
+
+    # -- helpers ---------------------------------------------------------------------
+    def _factors(self, p):
+        k = poly_key(p)
+        got = self._fcache.get(k)
+        if got is None:
+            got = [normalize(f) for f, _ in p.factor()[1]]
+            self._fcache[k] = got
+        return got
+
+    def _clean(self, p, local):
+        """Distinct non-inequation irreducible factors of ``p`` (``[]``: p is a unit here)."""
+        out = []
+        for f in self._factors(p):
+            if f.is_constant():
+                continue
+            k = poly_key(f)
+            if k in self.ineqs or k in local:
+                continue
+            out.append(f)
+        return out
+
+    def _pruned(self, G, local):
+        for q in list(self.ineqs.values()) + list(local.values()):
+            if reduces_to_zero(q, G, self.ctx):
+                return True
+        for F in self.filters + self._leaf_filters:
+            if contains_all(G, F, self.ctx):
+                return True
+        return False
+
+    # -- driver ----------------------------------------------------------------------
+    def run(self, gens):
+        """All minimal primes as ``[(reduced grevlex basis, dimension), ...]``."""
+        gens = [to_context(g, self.ctx) for g in gens]
+        gens = [g for g in gens if not g.is_zero()]
+        if not gens:
+            # The zero ideal: prime of dimension n unless an inequation is zero.
+            self.primes.append(([], self.ctx.nvars()))
+        else:
+            self._node(gens, {}, frozenset())
+        return self._minimal()
+
+    def _minimal(self):
+        uniq = {}
+        for P, d in self.primes:
+            uniq.setdefault(str(P), (P, d))
+        items = sorted(uniq.values(), key=lambda pd: -pd[1])
+        keep = []
+        for P, d in items:
+            if any(dq >= d and contains_all(P, Q, self.ctx) for Q, dq in keep):
+                continue
+            keep.append((P, d))
+        return keep
+
+    def _split(self, base, factors, local, tried, raw=True):
+        for i, f in enumerate(factors):
+            loc = dict(local)
+            for g in factors[:i]:
+                loc[poly_key(g)] = g
+            self._node(base + [f], loc, tried, raw)
+
+    def _node(self, gens, local, tried, raw=True):
+        """Search below the ideal of ``gens``; ``raw=False`` after a Gröbner basis on the
+        path: the generators are a basis plus one new polynomial, so go to step 4."""
+        check_deadline(self.deadline)
+        self.stats["nodes"] += 1
+        if not raw:
+            self._after_gb(gens, local, tried)
+            return
+        # 1. factor the generators
+        cleaned, best = [], None
+        for g in gens:
+            fs = self._clean(g, local)
+            if not fs:
+                return                      # a unit on the wanted open set
+            cleaned.append(fs)
+            if len(fs) > 1 and (best is None or (len(fs), sum(f.total_degree() for f in fs))
+                                < (len(cleaned[best]), sum(f.total_degree() for f in cleaned[best]))):
+                best = len(cleaned) - 1
+        if best is not None:
+            self.stats["factor_splits"] += 1
+            rest = [fs[0] if len(fs) == 1 else _prod(fs)
+                    for j, fs in enumerate(cleaned) if j != best]
+            self._split(rest, cleaned[best], local, tried)
+            return
+        gens = _dedupe([fs[0] for fs in cleaned])
+        if self.ctx.nvars() - 1 < self.min_dim:
+            self.stats["pruned"] += 1
+            return
+        # 2. linear substitution
+        gens, changed = self._substitute(gens)
+        if changed is None:
+            return
+        if changed:
+            self._node(gens, local, tried)
+            return
+        if len(gens) == 1:
+            # a principal prime: no Gröbner basis needed
+            g = gens[0]
+            for F in self.filters + self._leaf_filters:
+                if all(_divisible(f, g) for f in F):
+                    self.stats["pruned"] += 1
+                    return
+            self._record([g], self.ctx.nvars() - 1, local)
+            return
+        # 3. resultants
+        if self.use_resultants and len(gens) > 1:
+            res = self._resultant_step(gens, local, tried)
+            if res is not None:
+                kind, payload, tried2 = res
+                if kind == "split":
+                    self.stats["resultant_splits"] += 1
+                    self._split(gens, payload, local, tried2)
+                else:
+                    self._node(gens + [payload], local, tried2)
+                return
+        self._after_gb(gens, local, tried)
+
+    def _after_gb(self, gens, local, tried):
+        # 4. Gröbner basis and its factors
+        self.stats["gb"] += 1
+        G = gb(gens, self.ctx, deadline=self.deadline)
+        if is_unit(G) or self._pruned(G, local):
+            self.stats["pruned"] += 1
+            return
+        if self.min_dim > 0:
+            lead = leading_exponents(G, self.ctx)
+            if len(independent_set(lead, self.ctx.nvars())) < self.min_dim:
+                self.stats["pruned"] += 1
+                return
+        for j, g in enumerate(G):
+            fs = self._clean(g, local)
+            if not fs:
+                return
+            if len(fs) > 1:
+                self.stats["factor_splits"] += 1
+                self._split([h for i, h in enumerate(G) if i != j], fs, local, tried, False)
+                return
+            if fs[0] != normalize(g):
+                # g was a power of an irreducible: replace it by its radical
+                self._node([h for i, h in enumerate(G) if i != j] + fs, local, tried, False)
+                return
+        # 5. GTZ finish
+        self._gtz(G, local, tried)
+
+    def _substitute(self, gens):
+        """Eliminate variables that occur linearly with a constant coefficient."""
+        ctx = self.ctx
+        n = ctx.nvars()
+        for k, g in enumerate(gens):
+            degs = g.degrees()
+            present = [i for i in range(n) if degs[i]]
+            # only the most significant variable of g: no substitution can undo another
+            for i in present[:1]:
+                if degs[i] != 1:
+                    continue
+                coeff = g.derivative(i)
+                if not coeff.is_constant():
+                    continue
+                others = [h for j, h in enumerate(gens) if j != k and h.degrees()[i] > 0]
+                if not others:
+                    continue
+                # x_i = -(g - a x_i)/a
+                a = coeff.leading_coefficient()
+                gi = ctx.gens()
+                value = gi[i] - g / a
+                subs = list(gi)
+                subs[i] = value
+                out = []
+                for j, h in enumerate(gens):
+                    if j == k or h.degrees()[i] == 0:
+                        out.append(h)
+                        continue
+                    h2 = h.compose(*subs)
+                    if h2.is_zero():
+                        continue
+                    if h2.is_constant():
+                        return None, None
+                    out.append(h2)
+                return out, True
+        return gens, False
+
+    def _resultant_step(self, gens, local, tried, max_terms=400, max_deg=36, per_node=6,
+                        per_path=24):
+        """The most useful resultant of a pair of generators.
+
+        Returns ``("split", factors, tried)`` (a resultant with several factors;
+        ``[]`` when it is a unit on the wanted set), ``("add", poly, tried)`` (a new
+        irreducible eliminant) or ``None``.  ``tried`` bounds the work along a path.
+        """
+        if len(tried) >= per_path:
+            return None
+        names = self.ctx.names()
+        cands = []
+        vs = [set(variables_of(g)) for g in gens]
+        for a in range(len(gens)):
+            for b in range(a + 1, len(gens)):
+                for v in vs[a] & vs[b]:
+                    key = (poly_key(gens[a]), poly_key(gens[b]), v)
+                    if key in tried:
+                        continue
+                    da, db = gens[a].degrees()[v], gens[b].degrees()[v]
+                    if da * db > max_deg or len(gens[a]) * len(gens[b]) > max_terms * 20:
+                        continue
+                    rest = len(vs[a] | vs[b]) - 1
+                    if rest >= max(len(vs[a]), len(vs[b])):
+                        continue            # no variable gained
+                    cands.append((rest, da * db, len(gens[a]) + len(gens[b]), a, b, v, key))
+        if not cands:
+            return None
+        cands.sort(key=lambda c: c[:3])
+        tried = set(tried)
+        known = {poly_key(g) for g in gens}
+        splits, adds = [], []
+        for *_, a, b, v, key in cands[:min(per_node, per_path - len(tried) + len(tried & set()))]:
+            check_deadline(self.deadline)
+            tried.add(key)
+            r = gens[a].resultant(gens[b], names[v])
+            if r.is_zero():
+                continue
+            fs = self._clean(r, local)
+            if not fs:
+                return ("split", [], frozenset(tried))      # unit: the branch is empty
+            if not [f for f in fs if poly_key(f) not in known]:
+                continue
+            if len(fs) > 1:
+                splits.append(fs)
+            elif len(fs[0]) <= max_terms:
+                adds.append(fs[0])
+        if splits:
+            best = max(splits, key=lambda fs: (len(fs), -sum(f.total_degree() for f in fs)))
+            return ("split", best, frozenset(tried))
+        if adds:
+            # fewest variables, then the most connected (sharing variables with the
+            # most generators: it feeds the next elimination), then the smallest
+            def score(f):
+                fv = set(variables_of(f))
+                return (len(fv), -sum(1 for v in vs if v & fv), len(f))
+            best = min(adds, key=score)
+            return ("add", best, frozenset(tried))
+        return None
+
+    # -- GTZ -------------------------------------------------------------------------
+    def _gtz(self, G, local, tried):
+        ctx, n = self.ctx, self.ctx.nvars()
+        self.stats["gtz_leaves"] += 1
+        for F in self._leaf_filters:
+            if all(radical_contains(G, f, ctx, self.deadline) for f in F):
+                self.stats["pruned"] += 1
+                return
+        if len(G) == 1:
+            self._record(G, n - 1, local)
+            return
+        U = independent_set(leading_exponents(G, ctx), n)
+        xs = tuple(i for i in range(n) if i not in U)
+        B, order, D, hs = zero_dim_data(G, ctx, U, self.deadline)
+        hs = [h for h in hs if poly_key(h) not in self.ineqs]
+        pieces, prime_ext = None, D == 1
+        if not prime_ext:
+            forms = sorted(xs, key=lambda i: -i)
+            forms += [{i: 1, j: c} for c in (1, -1, 2) for i in xs for j in xs if i < j]
+            forms = forms[:3 * len(xs) + 3] + [None] * 6
+            for form in forms:
+                check_deadline(self.deadline)
+                if form is None:
+                    form = {i: self.rng.randint(-9, 9) or 1 for i in xs}
+                mu, zctx, zi = _minpoly(B, ctx, U, xs, form, self.deadline)
+                facs = _z_factors(mu, zi)
+                if len(facs) > 1:
+                    pieces = [self._back(f, zctx, form) for f, _ in facs]
+                    break
+                f, e = facs[0]
+                if e > 1:
+                    pieces = [self._back(f, zctx, form)]      # the radical over K
+                    break
+                if f.degrees()[zi] == D:
+                    prime_ext = True
+                    break
+            else:
+                raise IdealError("GTZ: no separating linear form found", G)
+        start = len(self.primes)
+        if prime_ext:
+            P = G
+            for h in hs:
+                P = saturate(P, h, ctx, self.deadline)
+            self._record(P, len(U), local)
+        else:
+            self.stats["gtz_splits"] = self.stats.get("gtz_splits", 0) + 1
+            loc_h = dict(local)
+            for h in hs:
+                loc_h[poly_key(h)] = h
+            for i, p in enumerate(pieces):
+                loc = dict(loc_h)
+                for q in pieces[:i]:
+                    loc[poly_key(q)] = q
+                self._node(list(G) + [p], loc, tried, False)
+        # the part where a leading coefficient vanishes, pruned by what was just found
+        if hs:
+            found = [P for P, _ in self.primes[start:]]
+            self._leaf_filters.extend(found)
+            for i, h in enumerate(hs):
+                loc = dict(local)
+                for q in hs[:i]:
+                    loc[poly_key(q)] = q
+                self._node(list(G) + [h], loc, tried, False)
+            if found:
+                del self._leaf_filters[-len(found):]
+
+    def _back(self, f, zctx, form):
+        """A factor of a minimal polynomial, with the form substituted back, in ``ctx``."""
+        if zctx is self.ctx:
+            return normalize(f)
+        subs = list(self.ctx.gens()) + [self._form_poly(form)]
+        return normalize(f.compose(*subs, ctx=self.ctx))
+
+    def _form_poly(self, form):
+        g = self.ctx.gens()
+        if isinstance(form, int):
+            return g[form]
+        return sum((c * g[i] for i, c in form.items()), self.ctx.from_dict({}))
+
+    def _record(self, P, dim, local=None):
+        if dim < self.min_dim:
+            return
+        for q in list(self.ineqs.values()) + list((local or {}).values()):
+            if reduces_to_zero(q, P, self.ctx):
+                return
+        self.primes.append((list(P), dim))
+
+
+def _divisible(f, g):
+    """Whether ``g`` divides ``f`` exactly."""
+    if f.is_zero():
+        return True
+    q, r = divmod(f, g)
+    return r.is_zero()
+
+
+def _prod(fs):
+    out = fs[0]
+    for f in fs[1:]:
+        out = out * f
+    return out
+
+
+def _dedupe(polys):
+    seen, out = set(), []
+    for p in polys:
+        k = poly_key(p)
+        if k not in seen:
+            seen.add(k)
+            out.append(p)
+    return out
