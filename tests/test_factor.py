@@ -378,7 +378,10 @@ def test_products_factor_back(data):
     rng = np.random.default_rng(data.draw(st.integers(0, 10**6)))
     point = {a: float(rng.uniform(-3, 3)) for a in R.angles + R.variables}
     want = float(p.evaluate(point))
-    assert abs(_value(F, point) - want) <= 1e-7 * max(1.0, abs(want))
+    # tolerance on the scale of p's terms (sum of |coefficients| bounds |p|): cancellation
+    scale = sum(abs(float(c)) for coef in p.fourier().values() for c in coef.coeffs())
+    scale *= max(1.0, abs(point.get("L", 0.0))) ** max(p.degree("L") if R.variables else 0, 0)
+    assert abs(_value(F, point) - want) <= 1e-9 * scale
 
 
 @settings(max_examples=20)

@@ -61,6 +61,28 @@ def flint_to_sympy(poly, names):
     return sympy.Add(*terms)
 
 
+def coefficient_of(poly, i, k):
+    """Coefficient of ``x_i**k`` in a flint polynomial, as a polynomial of the same context
+    (free of ``x_i``).
+
+    Examples
+    --------
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> coefficient_of(3*x**2*y + x**2 + y, 0, 2)
+    3*y + 1
+    """
+    ctx = poly.context()
+    data = {}
+    for e, c in poly.to_dict().items():
+        if int(e[i]) == k:
+            e = list(e)
+            e[i] = 0
+            data[tuple(e)] = c
+    return ctx.from_dict(data) if data else ctx.constant(0)
+
+
 def sympy_to_flint(expr, ctx, what="polynomial"):
     """A sympy polynomial in the generator names of ``ctx`` as a flint polynomial, checking it is one."""
     names = ctx.names()

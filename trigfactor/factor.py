@@ -194,8 +194,8 @@ def _numerator_factors(p, squarefree=False):
     ``F`` are flint's factors of the numerator over Q (primitive, integer
     coefficients), ``e`` their degrees in the ``t_k``; ``pi_mult[k]`` is the
     drop of the numerator's ``t_k``-degree below ``2 d_k`` (the power of
-    ``cos(u_k/2)``).  The product is checked exactly on the trig side, in
-    :func:`_assemble`, so no check is repeated in the chart here.
+    ``cos(u_k/2)``).  The product is checked exactly here, in the chart (a few
+    microseconds), and again on the trig side by :func:`_assemble`.
     """
     N, d = numerator(p)
     content, facs = N.factor_squarefree() if squarefree else N.factor()
@@ -210,8 +210,12 @@ def _numerator_factors(p, squarefree=False):
             used[k] += m * e[k]
         out.append((F, m, e))
     pi_mult = [2 * d[k] - used[k] for k in range(n)]
-    if any(x < 0 for x in pi_mult):
-        raise VerificationError(f"half-tangent factorization of {p} has degrees {used} above {d}", p)
+    # Exact check in the half-tangent chart: content * prod F^m == N.
+    prod = N.context().constant(flint.fmpq(content.numerator, content.denominator))
+    for F, m, _ in out:
+        prod = prod * (F if m == 1 else F ** m)
+    if any(x < 0 for x in pi_mult) or prod != N:
+        raise VerificationError(f"half-tangent factorization of {p} failed its product check", p)
     return content, out, pi_mult, d
 
 

@@ -225,28 +225,21 @@ class _Realisation:
             self.native = True
             self.ctx = flint.fmpz_mpoly_ctx.get(order.variables, _FLINT_ORDERING[kind])
             self.xpos = tuple(range(k))
-            self.rows = ()
         else:
-            # One lex context: for each block its weight rows, then its variables.
+            # One lex context: for each block its weight variables, then its
+            # own.  Every weight is a prefix sum a_1 + ... + a_c of the block:
+            # the block degree, and for grevlex s_{n-1}, ..., s_2 (reverse lex
+            # at equal degree is lex on these; s_1 = a_1 is the first variable).
             self.native = False
-            rows, xpos, work_names, col, plan = [], [], [], 0, []
+            xpos, work_names, col, plan = [], [], 0, []
             taken = set(order.variables)
             for kind, bnames in blocks:
                 width = len(bnames)
-                brows = []
-                if kind in ("deglex", "grevlex"):
-                    brows.append([1] * width)
+                cuts = [width] if kind in ("deglex", "grevlex") else []
                 if kind == "grevlex":
-                    # Reverse lex on equal degree = lex on partial sums s_{n-1}, ..., s_2;
-                    # s_1 = a_1 is the first block variable itself.
-                    for m in range(width - 1, 1, -1):
-                        brows.append([1] * m + [0] * (width - m))
-                # every weight row is a prefix sum of the block: keep its end
-                plan.append((col, col + width, tuple(col + sum(r) for r in brows)))
-                for r in brows:
-                    full = [0] * k
-                    full[col:col + width] = r
-                    rows.append(tuple(full))
+                    cuts += list(range(width - 1, 1, -1))
+                plan.append((col, col + width, tuple(col + c for c in cuts)))
+                for _ in cuts:
                     name = f"_w{len(work_names)}"
                     while name in taken:
                         name = "_" + name
@@ -256,9 +249,7 @@ class _Realisation:
                     xpos.append(len(work_names))
                     work_names.append(v)
                 col += width
-            self.rows = tuple(rows)
             self.plan = tuple(plan)
-            self.row_pos = tuple(i for i, n in enumerate(work_names) if i not in set(xpos))
             self.xpos = tuple(xpos)
             self.ctx = flint.fmpz_mpoly_ctx.get(tuple(work_names), "lex")
         self.work_key = self._make_work_key()
@@ -468,6 +459,17 @@ def _buchberger(real, work_polys, sugars, deadline):
         heapq.heapify(pairs)
         active[:] = [g for g in active if not _divides(t, lms[g])] + [idx]
         vec = None
+        # Tail-reduce the basis by h.  Reductions with stale tails breed huge
+        # coefficients (a 4-variable Rabinowitsch ideal went through 10**6-bit
+        # coefficients to a 4-bit answer).  A replaced g keeps its leading
+        # term and differs by multiples with smaller leading monomials, so
+        # the pairs and criteria already applied stay valid.
+        only_h = flint.fmpz_mpoly_vec([h], ctx)
+        for pos, g in enumerate(active[:-1]):
+            p = polys[g]
+            if p.reduction_primitive_part(only_h) != p:
+                rest = [polys[k] for k in active if k != g]
+                polys[g] = p.reduction_primitive_part(_reducers(rest, ctx))
 
     for h, s in sorted(zip(work_polys, sugars), key=lambda hs: (hs[1], key(hs[0].monomial(0)))):
         if vec is None:
@@ -523,160 +525,6 @@ def _interreduce(real, basis):
     return out
 
 
-# ---------------------------------------------------------------------------
-# FGLM: change of order for zero-dimensional ideals.
-# ---------------------------------------------------------------------------
-
-def _standard_monomials(lms, n):
-    """The monomials outside the monomial ideal of ``lms`` (a finite order ideal),
-    breadth first from 1."""
-    start = (0,) * n
-    seen, out, queue = {start}, [], [start]
-    for m in queue:
-        out.append(m)
-        for j in range(n):
-            c = m[:j] + (m[j] + 1,) + m[j + 1:]
-            if c not in seen and not any(_divides(t, c) for t in lms):
-                seen.add(c)
-                queue.append(c)
-    return out
-
-
-def _is_zero_dimensional(lms, positions):
-    return all(any(t[i] and sum(t) == t[i] for t in lms) for i in positions)
-
-
-# Primes below 2**20: products of two residues stay below 2**40, so a product
-# of a D x D matrix by a vector fits int64 for D < 2**23.
-_FGLM_PRIMES = (1048573, 1048571, 1048559, 1048549, 1048517)
-
-
-def _fglm(basis, source, target, ctx, deadline):
-    """Reduced basis for ``target`` from the reduced ``source`` basis of a
-    zero-dimensional ideal (Faugère–Gianni–Lazard–Mora).
-
-    The walk over monomials in ``target`` order decides, modulo a prime, which
-    monomials are standard; the coefficients then come exactly from one rational
-    solve against the normal forms of the new standard monomials.  The prime's
-    decisions are checked: the new staircase must have the source's size and
-    its normal forms must be independent over Q, which together make the result
-    a Gröbner basis of the ideal.
-    """
-    import numpy as np
-
-    n, names = ctx.nvars(), tuple(ctx.names())
-    skey = source.sort_key(names)
-    tkey = target.sort_key(names)
-    old = _standard_monomials([max(g.monoms(), key=skey) for g in basis], n)
-    dim = len(old)
-    col = {m: k for k, m in enumerate(old)}
-
-    def monomial(e):
-        return ctx.from_dict({e: 1})
-
-    # Multiplication matrices of Q[x]/I on the source standard basis.
-    border = sorted({m[:j] + (m[j] + 1,) + m[j + 1:] for m in old for j in range(n)} - set(col))
-    nf = dict(zip(border, _reduce_many([monomial(e) for e in border], basis, source, ctx)))
-
-    def vector(e):
-        if e in col:
-            return {col[e]: flint.fmpq(1)}
-        return {col[t]: flint.fmpq(c) for t, c in zip(nf[e].monoms(), nf[e].coeffs())}
-
-    columns = [[vector(m[:j] + (m[j] + 1,) + m[j + 1:]) for m in old] for j in range(n)]
-
-    for p in _FGLM_PRIMES:
-        if any(c.q % p == 0 for cols in columns for v in cols for c in v.values()):
-            continue
-        mats = []
-        for cols in columns:
-            a = np.zeros((dim, dim), dtype=np.int64)
-            for k, v in enumerate(cols):
-                for r, c in v.items():
-                    a[r, k] = int(c.p % p) * pow(int(c.q % p), -1, p) % p
-            mats.append(a)
-        stair, new_lms, rows = _fglm_walk(mats, p, dim, col[(0,) * n], n, tkey, deadline)
-        if len(stair) == dim:
-            break
-    else:
-        raise VerificationError("FGLM found no prime giving a staircase of the right size",
-                                basis)
-
-    # Exact normal forms along the same multiplication paths, in C (fmpq_mat).
-    qmats = [flint.fmpq_mat(dim, dim) for _ in range(n)]
-    for j, cols in enumerate(columns):
-        for k, v in enumerate(cols):
-            for r, c in v.items():
-                qmats[j][r, k] = c
-    vecs = {}
-    one = flint.fmpq_mat(dim, 1)
-    one[col[(0,) * n], 0] = 1
-    for m, (j, pred) in list(stair.items()) + new_lms:
-        vecs[m] = one if pred is None else qmats[j] * vecs[pred]
-    sm = list(stair)
-    S = flint.fmpq_mat(dim, dim)
-    R = flint.fmpq_mat(dim, len(new_lms))
-    for k, m in enumerate(sm):
-        for r in range(dim):
-            S[r, k] = vecs[m][r, 0]
-    for k, (m, _) in enumerate(new_lms):
-        for r in range(dim):
-            R[r, k] = vecs[m][r, 0]
-    try:
-        C = S.solve(R)
-    except ZeroDivisionError:
-        raise VerificationError("FGLM staircase is dependent over Q", basis) from None
-    out = []
-    for k, (m, _) in enumerate(new_lms):
-        d = {m: flint.fmpq(1)}
-        for i, b in enumerate(sm):
-            c = C[i, k]
-            if c != 0:
-                d[b] = -c
-        out.append(ctx.from_dict(d))
-    return sorted(out, key=lambda g: tkey(max(g.monoms(), key=tkey)))
-
-
-def _fglm_walk(mats, p, dim, one_col, n, tkey, deadline):
-    """The modular walk of FGLM: target staircase and new leading monomials,
-    each with the multiplication path ``(j, predecessor)`` that reaches it."""
-    import numpy as np
-
-    start = (0,) * n
-    heap = [(tkey(start), start, None, None)]
-    seen = set()
-    stair, new_lms, rows, vec = {}, [], [], {}
-    while heap:
-        if deadline is not None and time.monotonic() > deadline:
-            raise TimeoutExceeded("FGLM ran past its deadline")
-        _, m, j, pred = heapq.heappop(heap)
-        if m in seen or any(_divides(t, m) for t, _ in new_lms):
-            continue
-        seen.add(m)
-        if pred is None:
-            v = np.zeros(dim, dtype=np.int64)
-            v[one_col] = 1
-        else:
-            v = mats[j] @ vec[pred] % p
-        w = v.copy()
-        for piv, row in rows:
-            if w[piv]:
-                w = (w - w[piv] * row) % p
-        nz = np.flatnonzero(w)
-        if not len(nz):
-            new_lms.append((m, (j, pred)))
-            continue
-        piv = int(nz[0])
-        rows.append((piv, w * pow(int(w[piv]), -1, p) % p))
-        stair[m] = (j, pred)
-        vec[m] = v
-        for i in range(n):
-            c = m[:i] + (m[i] + 1,) + m[i + 1:]
-            if c not in seen:
-                heapq.heappush(heap, (tkey(c), c, i, m))
-    return stair, new_lms, rows
-
-
 def groebner(polys, order, *, deadline=None):
     """Reduced Gröbner basis over Q.
 
@@ -725,12 +573,14 @@ def groebner(polys, order, *, deadline=None):
         ctx = flint.fmpq_mpoly_ctx.get(ctx.names(), ctx.ordering())
     order = _as_order(order, ctx)
     names = tuple(ctx.names())
-    if order.kind in ("lex", "block"):
+    if order.kind in ("lex", "block") and len(order.variables) > 1:
+        # (with one variable every order is the same and Buchberger runs as is)
         # Not graded: Buchberger run directly in such an order wanders into
         # huge degrees and coefficients (a one-variable elimination that
         # Singular does in 1 ms did not finish in 60 s).  So: a grevlex basis
         # first; for a zero-dimensional ideal FGLM converts it, otherwise the
         # homogenised basis is completed, where every step keeps its degree.
+        from trigfactor.fglm import _fglm, _is_zero_dimensional
         source = MonomialOrder.grevlex(order.variables)
         polys = groebner(polys, source, deadline=deadline)
         if len(polys) == 1 and polys[0].is_constant():
@@ -740,6 +590,13 @@ def groebner(polys, order, *, deadline=None):
         if _is_zero_dimensional(lms, positions) and len(positions) == len(names):
             return _fglm(polys, source, order, ctx, deadline)
         real, work = _homogenised_basis(polys, order, ctx, deadline)
+    elif not all(_is_homogeneous(p) for p in polys):
+        # Homogeneous computations keep every reduction inside one degree; run
+        # directly, sugar or not, small random 4-variable ideals went through
+        # 10**5-bit coefficients (and past any deadline) to 100-bit answers.
+        real, work = _homogenised_basis(polys, order, ctx, deadline)
+        if any(w.is_constant() for w in work):
+            return [ctx.constant(1)]
     else:
         real = _Realisation.get(order, names)
         work = _buchberger(real, [real.to_work(p) for p in polys],
@@ -750,6 +607,11 @@ def groebner(polys, order, *, deadline=None):
         raise TimeoutExceeded("Gröbner basis computation ran past its deadline")
     reduced = sorted(_interreduce(real, work), key=lambda w: real.work_key(w.monomial(0)))
     return [real.from_work(w, ctx) for w in reduced]
+
+
+def _is_homogeneous(p):
+    degrees = {sum(e) for e in p.monoms()}
+    return len(degrees) <= 1
 
 
 def _homogenised_basis(polys, order, ctx, deadline):
@@ -767,7 +629,11 @@ def _homogenised_basis(polys, order, ctx, deadline):
     while h in names:
         h = "_" + h
     hctx = flint.fmpq_mpoly_ctx.get(names + (h,), ctx.ordering())
-    horder = MonomialOrder(list(order.blocks) + [("lex", (h,))])
+    if order.kind == "grevlex":
+        # the same order on homogeneous polynomials, and native to FLINT
+        horder = MonomialOrder.grevlex(order.variables + (h,))
+    else:
+        horder = MonomialOrder(list(order.blocks) + [("lex", (h,))])
     hreal = _Realisation.get(horder, names + (h,))
     work, degrees = [], []
     for p in polys:
@@ -777,6 +643,8 @@ def _homogenised_basis(polys, order, ctx, deadline):
         degrees.append(d)
     basis = _buchberger(hreal, work, degrees, deadline)
     real = _Realisation.get(order, names)
+    if basis is None:
+        return real, [real.ctx.constant(1)]
     wnames = tuple(real.ctx.names())
     if tuple(hreal.ctx.names()) == wnames + (hreal.ctx.names()[-1],):
         # h is the last working variable and the rest match: set h = 1 in C.

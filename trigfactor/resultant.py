@@ -81,19 +81,8 @@ def angle_resultant(p, q, name):
     return _angle_resultant(p, q, name)
 
 
-def _top_coefficient(N, k, degree):
-    """Coefficient of ``t_k**degree`` in ``N`` (a polynomial in the other generators)."""
-    ctx = N.context()
-    data = {}
-    for e, c in N.to_dict().items():
-        if int(e[k]) == degree:
-            e = list(e)
-            e[k] = 0
-            data[tuple(e)] = c
-    return ctx.from_dict(data) if data else ctx.constant(0)
-
-
 def _angle_resultant(p, q, name):
+    from .cs_form import coefficient_of
     from .half_tangent import numerator, numerator_to_full_angles, tangent_context
     from .ring import TrigRing
     ring = p.ring
@@ -111,9 +100,9 @@ def _angle_resultant(p, q, name):
         # sees the point name = pi (t infinite): multiply by the top coefficient
         # of the other numerator (its value at pi) to the power of the drop.
         if drop_p:
-            res = res * _top_coefficient(Nq, k, 2 * dq[k]) ** drop_p
+            res = res * coefficient_of(Nq, k, 2 * dq[k]) ** drop_p
         if drop_q:
-            res = res * _top_coefficient(Np, k, 2 * dp[k]) ** drop_q
+            res = res * coefficient_of(Np, k, 2 * dp[k]) ** drop_q
     others = [a for a in ring.angles if a != name]
     sub = TrigRing(others, ring.variables,
                    denominators=tuple(d for a, d in zip(ring.angles, ring.denominators) if a != name) or None)

@@ -18,6 +18,7 @@ import random
 
 import flint
 
+from .cs_form import coefficient_of
 from .errors import IdealError, VerificationError
 
 __all__ = ["real_solutions", "RealPoint"]
@@ -59,25 +60,14 @@ def _shape_position(ring, basis, rng):
                 ok = False
                 break
             g = lin[0]
-            coeff_x = _coefficient(g, i, 1)
+            coeff_x = coefficient_of(g, i, 1)
             if not coeff_x.is_constant():
                 ok = False
                 break
-            sols.append(-_coefficient(g, i, 0) / coeff_x.leading_coefficient())
+            sols.append(-coefficient_of(g, i, 0) / coeff_x.leading_coefficient())
         if ok:
             return _univariate(q, zi), [_univariate(s, zi) for s in sols]
     raise VerificationError("could not put a zero-dimensional prime in shape position", basis)
-
-
-def _coefficient(g, i, k):
-    ctx = g.context()
-    data = {}
-    for e, c in g.to_dict().items():
-        if int(e[i]) == k:
-            e = list(e)
-            e[i] = 0
-            data[tuple(e)] = c
-    return ctx.from_dict(data) if data else ctx.constant(0)
 
 
 def _univariate(p, zi):

@@ -1,0 +1,168 @@
+"""FGLM: change of monomial order for zero-dimensional ideals (used by :func:`trigfactor.groebner.groebner`).
+
+The walk over monomials in the target order decides linear dependencies modulo a
+prime, then the coefficients come from one exact rational solve, and the result is
+checked; see :func:`_fglm`.
+"""
+
+import heapq
+import time
+
+import flint
+
+from trigfactor.errors import TimeoutExceeded, VerificationError
+from trigfactor.groebner import _divides, _reduce_many
+
+__all__ = []
+
+
+def _standard_monomials(lms, n):
+    """The monomials outside the monomial ideal of ``lms`` (a finite order ideal),
+    breadth first from 1."""
+    start = (0,) * n
+    seen, out, queue = {start}, [], [start]
+    for m in queue:
+        out.append(m)
+        for j in range(n):
+            c = m[:j] + (m[j] + 1,) + m[j + 1:]
+            if c not in seen and not any(_divides(t, c) for t in lms):
+                seen.add(c)
+                queue.append(c)
+    return out
+
+
+def _is_zero_dimensional(lms, positions):
+    return all(any(t[i] and sum(t) == t[i] for t in lms) for i in positions)
+
+
+# Primes below 2**20: products of two residues stay below 2**40, so a product
+# of a D x D matrix by a vector fits int64 for D < 2**23.
+_FGLM_PRIMES = (1048573, 1048571, 1048559, 1048549, 1048517)
+
+
+def _fglm(basis, source, target, ctx, deadline):
+    """Reduced basis for ``target`` from the reduced ``source`` basis of a
+    zero-dimensional ideal (Faugère–Gianni–Lazard–Mora).
+
+    The walk over monomials in ``target`` order decides, modulo a prime, which
+    monomials are standard; the coefficients then come exactly from one rational
+    solve against the normal forms of the new standard monomials.  The prime's
+    decisions are checked: the new staircase must have the source's size and
+    its normal forms must be independent over Q, which together make the result
+    a Gröbner basis of the ideal.
+    """
+    import numpy as np
+
+    n, names = ctx.nvars(), tuple(ctx.names())
+    skey = source.sort_key(names)
+    tkey = target.sort_key(names)
+    old = _standard_monomials([max(g.monoms(), key=skey) for g in basis], n)
+    dim = len(old)
+    col = {m: k for k, m in enumerate(old)}
+
+    def monomial(e):
+        return ctx.from_dict({e: 1})
+
+    # Multiplication matrices of Q[x]/I on the source standard basis.
+    border = sorted({m[:j] + (m[j] + 1,) + m[j + 1:] for m in old for j in range(n)} - set(col))
+    nf = dict(zip(border, _reduce_many([monomial(e) for e in border], basis, source, ctx)))
+
+    def vector(e):
+        if e in col:
+            return {col[e]: flint.fmpq(1)}
+        return {col[t]: flint.fmpq(c) for t, c in zip(nf[e].monoms(), nf[e].coeffs())}
+
+    columns = [[vector(m[:j] + (m[j] + 1,) + m[j + 1:]) for m in old] for j in range(n)]
+
+    for p in _FGLM_PRIMES:
+        if any(c.q % p == 0 for cols in columns for v in cols for c in v.values()):
+            continue
+        mats = []
+        for cols in columns:
+            a = np.zeros((dim, dim), dtype=np.int64)
+            for k, v in enumerate(cols):
+                for r, c in v.items():
+                    a[r, k] = int(c.p % p) * pow(int(c.q % p), -1, p) % p
+            mats.append(a)
+        stair, new_lms, rows = _fglm_walk(mats, p, dim, col[(0,) * n], n, tkey, deadline)
+        if len(stair) == dim:
+            break
+    else:
+        raise VerificationError("FGLM found no prime giving a staircase of the right size",
+                                basis)
+
+    # Exact normal forms along the same multiplication paths, in C (fmpq_mat).
+    qmats = [flint.fmpq_mat(dim, dim) for _ in range(n)]
+    for j, cols in enumerate(columns):
+        for k, v in enumerate(cols):
+            for r, c in v.items():
+                qmats[j][r, k] = c
+    vecs = {}
+    one = flint.fmpq_mat(dim, 1)
+    one[col[(0,) * n], 0] = 1
+    for m, (j, pred) in list(stair.items()) + new_lms:
+        vecs[m] = one if pred is None else qmats[j] * vecs[pred]
+    sm = list(stair)
+    S = flint.fmpq_mat(dim, dim)
+    R = flint.fmpq_mat(dim, len(new_lms))
+    for k, m in enumerate(sm):
+        for r in range(dim):
+            S[r, k] = vecs[m][r, 0]
+    for k, (m, _) in enumerate(new_lms):
+        for r in range(dim):
+            R[r, k] = vecs[m][r, 0]
+    try:
+        C = S.solve(R)
+    except ZeroDivisionError:
+        raise VerificationError("FGLM staircase is dependent over Q", basis) from None
+    out = []
+    for k, (m, _) in enumerate(new_lms):
+        d = {m: flint.fmpq(1)}
+        for i, b in enumerate(sm):
+            c = C[i, k]
+            if c != 0:
+                d[b] = -c
+        out.append(ctx.from_dict(d))
+    return sorted(out, key=lambda g: tkey(max(g.monoms(), key=tkey)))
+
+
+def _fglm_walk(mats, p, dim, one_col, n, tkey, deadline):
+    """The modular walk of FGLM: target staircase and new leading monomials,
+    each with the multiplication path ``(j, predecessor)`` that reaches it."""
+    import numpy as np
+
+    start = (0,) * n
+    heap = [(tkey(start), start, None, None)]
+    seen = set()
+    stair, new_lms, rows, vec = {}, [], [], {}
+    while heap:
+        if deadline is not None and time.monotonic() > deadline:
+            raise TimeoutExceeded("FGLM ran past its deadline")
+        _, m, j, pred = heapq.heappop(heap)
+        if m in seen or any(_divides(t, m) for t, _ in new_lms):
+            continue
+        seen.add(m)
+        if pred is None:
+            v = np.zeros(dim, dtype=np.int64)
+            v[one_col] = 1
+        else:
+            v = mats[j] @ vec[pred] % p
+        w = v.copy()
+        for piv, row in rows:
+            if w[piv]:
+                w = (w - w[piv] * row) % p
+        nz = np.flatnonzero(w)
+        if not len(nz):
+            new_lms.append((m, (j, pred)))
+            continue
+        piv = int(nz[0])
+        rows.append((piv, w * pow(int(w[piv]), -1, p) % p))
+        stair[m] = (j, pred)
+        vec[m] = v
+        for i in range(n):
+            c = m[:i] + (m[i] + 1,) + m[i + 1:]
+            if c not in seen:
+                heapq.heappush(heap, (tkey(c), c, i, m))
+    return stair, new_lms, rows
+
+
