@@ -69,3 +69,18 @@ def test_console_script_runs_without_traceback():
     proc = subprocess.run([sys.executable, "-m", "trigfactor.cli", "factor", "exp(phi)", "--angles", "phi"],
                           capture_output=True, text=True)
     assert proc.returncode == 2 and "exp" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_decompose_json_components_contain_the_input(capsys):
+    code, out, _ = run(["decompose", "cos(x) - cos(y)", "--angles", "x,y", "--json"], capsys)
+    assert code == 0
+    doc = json.loads(out)
+    R = TrigRing(["x", "y"])
+    assert [c["dimension"] for c in doc["components"]] == [1, 1]
+    for comp in doc["components"]:
+        ideal = R.ideal(comp["trig_generators"])
+        assert ideal.contains(R("cos(x) - cos(y)"))
+        assert "c_y**2 + s_y**2 - 1" in comp["groebner_basis"]
+    # the two components are x = y and x = -y
+    signs = sorted(R.ideal(c["trig_generators"]).contains("sin(x) - sin(y)") for c in doc["components"])
+    assert signs == [False, True]
