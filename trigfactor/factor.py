@@ -68,22 +68,38 @@ class Factorization:
     def check(self, p):
         """True when the product equals ``p`` exactly.
 
-        The product is formed in :attr:`ring` when every factor lies there, in
-        the half-angle ring otherwise.
+        The product is formed in :attr:`ring`: the half-angle factors, if any,
+        are multiplied in the half-angle ring and their product brought to
+        :attr:`ring` (it lies there exactly when the factorization is right),
+        so ``p`` itself is never refined.
         """
         from .element import TrigPoly
+        from .errors import TrigFactorError
         ring = self.ring
         if not isinstance(p, TrigPoly):
             return self.expand() == p
         if p.ring is not ring:
             return False              # elements of different rings are never equal
-        if all(f.ring is ring for f, _ in self.factors):
-            # one product of the canonical forms, reduced once at the end
-            acc = ring.ctx.constant(flint.fmpq(int(self.constant.p), int(self.constant.q)))
-            for f, m in self.factors:
+        acc = ring.ctx.constant(flint.fmpq(int(self.constant.p), int(self.constant.q)))
+        half = None
+        for f, m in self.factors:
+            if f.ring is ring:
                 acc = acc * (f._poly if m == 1 else f._poly ** m)
-            return ring._reduce(acc) == p._poly
-        return self._expand_half() == refine(p, ring.half_angle_ring())
+                continue
+            if half is None:
+                H = ring.half_angle_ring()
+                half = H.one()
+            try:
+                g = f if f.ring is H else refine(f, H)
+            except TrigFactorError:
+                return False
+            half = half * (g if m == 1 else g ** m)
+        if half is not None:
+            try:
+                acc = acc * coarsen(half, ring)._poly
+            except TrigFactorError:
+                return False          # the half-angle factors do not multiply to a full-angle one
+        return ring._reduce(acc) == p._poly
 
     def to_sympy(self):
         """The product as a sympy expression (factors unexpanded)."""

@@ -88,35 +88,24 @@ def numerator(p, degrees=None):
 
     ``degrees`` may raise the ``d_k`` above the trig degrees (never lower them).
     """
+    from .multiple_angle import homogenised, trig_degrees
     ring = p.ring
     n = ring.nangles
     tctx = tangent_context(ring)
     poly = p._poly
-    if poly.is_zero():
-        monoms = []
-        d = [0] * n
-    else:
-        monoms = [tuple(map(int, e)) for e in poly.monoms()]
-        d = [max(e[2 * k] + e[2 * k + 1] for e in monoms) for k in range(n)]
+    zero = poly.is_zero()
+    d = [0] * n if zero else trig_degrees(ring, poly)
     if degrees is not None:
         for k, x in enumerate(degrees):
             if x < d[k]:
                 raise TrigParseError(f"degree {x} below the trig degree {d[k]} of {ring.angles[k]!r}", x)
             d[k] = x
-    if not monoms:
+    if zero:
         return tctx.constant(0), tuple(d)
     if n == 0:
-        return tctx.from_dict(dict(zip(monoms, poly.coeffs()))), ()
+        return tctx.from_dict(poly.to_dict()), ()
     hctx, subs = _hom_context(ring)
-    n2 = 2 * n
-    hom = {}
-    for e, coef in zip(monoms, poly.coeffs()):
-        he = []
-        for k in range(n):
-            b, a = e[2 * k], e[2 * k + 1]
-            he += (b, a, d[k] - a - b)
-        hom[tuple(he) + e[n2:]] = coef
-    return hctx.from_dict(hom).compose(*subs, ctx=tctx), tuple(d)
+    return hctx.from_dict(homogenised(ring, poly, d)).compose(*subs, ctx=tctx), tuple(d)
 
 
 def to_half_tangent(p, names=None):

@@ -76,6 +76,63 @@ def _exponents(poly):
     return [tuple(map(int, e)) for e in poly.monoms()]
 
 
+def trig_degrees(ring, poly):
+    """Trig degree of each angle of a canonical form (internal; ``poly`` nonzero).
+
+    In the canonical form ``s_k`` has degree at most one, so the degree in
+    angle ``k`` -- the largest ``deg(s_k) + deg(c_k)`` of a term -- is
+    ``max(deg_c(poly), 1 + deg_c(d poly / d s_k))``: flint calls, no loop over
+    the terms.
+    """
+    degs = poly.degrees()
+    out = []
+    for k in range(ring.nangles):
+        d = int(degs[2 * k + 1])
+        if degs[2 * k]:
+            d = max(d, 1 + int(poly.derivative(2 * k).degrees()[2 * k + 1]))
+        out.append(d)
+    return out
+
+
+def homogenised(ring, poly, d):
+    """``{(b_1, a_1, d_1-a_1-b_1, ..., variables): coefficient}`` of a canonical form (internal).
+
+    Every term ``s^b c^a`` is homogenised to degree ``d_k`` in each angle with a
+    third exponent; per-angle tables (memoised) are indexed by flint's
+    exponents directly.
+    """
+    n = ring.nangles
+    key = ("hom_tables", tuple(d))
+    tables = ring.memo(key, lambda: [
+        [[(b, a, dk - a - b) for a in range(dk + 1)] for b in (0, 1)] for dk in d])
+    monoms, coeffs = poly.monoms(), poly.coeffs()
+    n2 = 2 * n
+    if ring.variables:
+        rests = [tuple(map(int, e[n2:])) for e in monoms]
+    else:
+        rests = [()] * len(monoms)
+    hom = {}
+    if n == 1:
+        (t0,) = tables
+        for e, rest, coef in zip(monoms, rests, coeffs):
+            hom[t0[e[0]][e[1]] + rest] = coef
+    elif n == 2:
+        t0, t1 = tables
+        for e, rest, coef in zip(monoms, rests, coeffs):
+            hom[t0[e[0]][e[1]] + t1[e[2]][e[3]] + rest] = coef
+    elif n == 3:
+        t0, t1, t2 = tables
+        for e, rest, coef in zip(monoms, rests, coeffs):
+            hom[t0[e[0]][e[1]] + t1[e[2]][e[3]] + t2[e[4]][e[5]] + rest] = coef
+    else:
+        for e, rest, coef in zip(monoms, rests, coeffs):
+            he = ()
+            for k in range(n):
+                he += tables[k][e[2 * k]][e[2 * k + 1]]
+            hom[he + rest] = coef
+    return hom
+
+
 def fourier_terms(p):
     """``{(m, "cos"|"sin"): coefficient}`` of ``p`` (see :meth:`TrigPoly.fourier`)."""
     ring = p.ring
@@ -86,18 +143,9 @@ def fourier_terms(p):
         return {}
     if n == 0:
         return {((), "cos"): vctx.from_dict(poly.to_dict())}
-    monoms = _exponents(poly)
-    d = [max(e[2 * k] + e[2 * k + 1] for e in monoms) for k in range(n)]
-    hom = {}
-    n2 = 2 * n
-    for e, coef in zip(monoms, poly.coeffs()):
-        he = []
-        for k in range(n):
-            b, a = e[2 * k], e[2 * k + 1]
-            he += (b, a, d[k] - a - b)
-        hom[tuple(he) + e[n2:]] = coef
+    d = trig_degrees(ring, poly)
     hctx, subs = _contexts(ring)
-    series = hctx.from_dict(hom).compose(*subs, ctx=series_context(ring)[0])
+    series = hctx.from_dict(homogenised(ring, poly, d)).compose(*subs, ctx=series_context(ring)[0])
     return collect_fourier(ring, series, d, 1, flint.fmpq(1, 2 ** sum(d)))
 
 
