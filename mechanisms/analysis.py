@@ -21,6 +21,11 @@
    of modes ordered by their coordinates mapped to [0, 2 pi)).  Pairs with no common
    admissible real point are listed in :attr:`Report.no_transitions`.
 
+4. **Sections** -- a system may contribute extra parts of the report through a method
+   ``report_sections(report) -> [Section, ...]`` (the four-bar's real circuits, the n-RR
+   parallelogram's structure configurations).  Each :class:`Section` is its own JSON key and
+   its own titled text block, never mixed into the modes.
+
 The engine is imported when :func:`analyze` runs, so the rest of the package works without it.
 """
 
@@ -31,7 +36,7 @@ import json
 import math
 import textwrap
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
 import numpy as np
@@ -42,7 +47,7 @@ from .base import numeric_function, numeric_jacobian
 from .errors import AnalysisError, NumericsError
 from .numerics import instantaneous_dof, max_residual, newton_project, tangent_space, wrap_angles
 
-__all__ = ["Mode", "Transition", "Report", "analyze", "SLICE_VALUES", "roman"]
+__all__ = ["Mode", "Transition", "Section", "Report", "analyze", "SLICE_VALUES", "roman"]
 
 #: Half-tangents ``t = tan(a/2)`` of the rational circle points used to slice components.
 SLICE_VALUES = (Fraction(1), Fraction(-1), Fraction(1, 2), Fraction(-2), Fraction(2),
@@ -136,6 +141,33 @@ class Transition:
 
 
 @dataclass(frozen=True)
+class Section:
+    """An extra part of a report contributed by the system (``report_sections``).
+
+    Attributes
+    ----------
+    key : str
+        Its JSON key (must not be one of the standard keys).
+    title : str
+        Heading of its text block.
+    data : object
+        JSON-ready value.
+    text : str
+        Human-readable block.
+
+    Examples
+    --------
+    >>> Section("circuits", "Circuits", [], "none").key
+    'circuits'
+    """
+
+    key: str
+    title: str
+    data: object
+    text: str
+
+
+@dataclass(frozen=True)
 class Report:
     """Result of :func:`analyze`; :meth:`to_json` follows the schema of issue 5.
 
@@ -157,6 +189,8 @@ class Report:
     strategy, components
         How the loop equations were decomposed, and into how many minimal primes.
     system : MechanismSystem
+    sections : tuple of Section
+        Extra parts contributed by the system (a JSON key and a text block each).
     """
 
     mechanism: str
@@ -171,6 +205,14 @@ class Report:
     system: object = field(default=None, compare=False, repr=False)
     strategy: str = ""
     components: int = 0
+    sections: tuple = ()
+
+    def section(self, key):
+        """The :class:`Section` with a given JSON key."""
+        for sec in self.sections:
+            if sec.key == key:
+                return sec
+        raise KeyError(key)
 
     def mode(self, mode_id):
         """The mode with a given id."""
@@ -181,7 +223,7 @@ class Report:
 
     def to_dict(self):
         """JSON-ready dict (configuration values as floats, angles in (-pi, pi])."""
-        return {
+        out = {
             "mechanism": self.mechanism,
             "parameters": {k: str(v) for k, v in self.parameters.items()},
             "coordinates": list(self.coordinates),
@@ -209,6 +251,11 @@ class Report:
             "decomposition": {"strategy": self.strategy, "components": self.components},
             "timings": {k: round(v, 3) for k, v in self.timings.items()},
         }
+        for sec in self.sections:
+            if sec.key in out:
+                raise AnalysisError(f"report section key {sec.key!r} clashes with a standard key")
+            out[sec.key] = sec.data
+        return out
 
     def to_json(self, indent=2):
         """The report as one JSON document."""
@@ -238,8 +285,11 @@ class Report:
         """Human-readable report: header, Table 1, Table 2."""
         params = ", ".join(f"{k} = {v}" for k, v in self.parameters.items())
         head = f"{self.mechanism} ({params}); coordinates {', '.join(self.coordinates)}"
-        return "\n\n".join([head, "Table 1. Motion modes", self.table1(),
-                            "Table 2. Transition configurations", self.table2()])
+        parts = [head, "Table 1. Motion modes", self.table1(),
+                 "Table 2. Transition configurations", self.table2()]
+        for sec in self.sections:
+            parts += [sec.title, sec.text]
+        return "\n\n".join(parts)
 
 
 def _table(headers, rows, widths, total):
@@ -276,17 +326,24 @@ def _point_vector(system, sol):
 
 
 def _slice_points(system, R, P, dof, ineqs, budget, digits):
-    """Admissible real points of ``P`` on rational slices; ``[]`` if none within budget."""
+    """Admissible real points of ``P`` on rational slices; ``[]`` if none within budget.
+
+    Angles constant on the component (a slice gives no complex point and the projection
+    onto the angle is finite) are skipped without using the budget.  A 1-DOF component
+    whose rational slices all miss its real points (a short arc) gets a second chance at
+    its critical points (:func:`_critical_points`).
+    """
     if dof == 0:
         return list(P.real_solutions(ineqs, digits=digits))
     prefer = list(system.plane or ()) + [a for a in system.angles if a not in (system.plane or ())]
     tries = 0
+    constant = {}
     for combo in itertools.combinations(prefer, dof):
         values = itertools.permutations(SLICE_VALUES, dof) if dof > 1 else (
             (t,) for t in SLICE_VALUES)
         for ts in values:
             if tries >= budget:
-                return []
+                break
             eqs = []
             for a, t in zip(combo, ts):
                 c, s = (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)
@@ -295,12 +352,54 @@ def _slice_points(system, R, P, dof, ineqs, budget, digits):
             dim = S.dimension()
             if dim > 0:
                 break          # these angles do not cut the component: try others
+            if dim < 0 and any(_is_constant(P, a, constant) for a in combo):
+                break          # an angle of the combination is constant on the component
             tries += 1
             if dim < 0:
                 continue
             pts = S.real_solutions(ineqs, digits=digits)
             if pts:
                 return pts
+    if dof == 1:
+        return _critical_points(system, P, prefer, ineqs, digits, constant)
+    return []
+
+
+def _is_constant(P, angle, cache):
+    """True when ``angle`` takes finitely many values on ``P`` (cached per angle)."""
+    if angle not in cache:
+        cache[angle] = P.projection([angle]).dimension() == 0
+    return cache[angle]
+
+
+def _critical_points(system, P, prefer, ineqs, digits, constant, max_minors=40):
+    """Real admissible points of a 1-DOF component where its tangent is orthogonal to an angle.
+
+    On a real curve an angle that does not wind around has extreme values, at points
+    where the tangent has no component along it (or at singular points): there the
+    ``(n-1)``-minors of the generators' Jacobian without that angle's column vanish.  The
+    zero-dimensional ideal of those points is solved exactly; ``[]`` when no angle gives
+    one (or the minors are too many).
+    """
+    gens = [g for g in P.trig_generators() if not g.is_constant]
+    names = list(system.coordinates)
+    size = len(names) - 1
+    if len(gens) < size or math.comb(len(gens), size) > max_minors:
+        return []
+    exprs = [g.to_sympy() for g in gens]
+    for a in prefer:
+        if _is_constant(P, a, constant):
+            continue
+        cols = [sp.Symbol(v) for v in names if v != a]
+        J = sp.Matrix([[sp.diff(e, v) for v in cols] for e in exprs])
+        minors = [sp.expand(J.extract(list(rows), list(range(size))).det())
+                  for rows in itertools.combinations(range(len(exprs)), size)]
+        S = P + [str(m) for m in minors if m != 0]
+        if S.dimension() != 0:
+            continue
+        pts = S.real_solutions(ineqs, digits=digits)
+        if pts:
+            return pts
     return []
 
 
@@ -332,8 +431,14 @@ def _more_samples(system, gens_fn, gens_jac, x0, dof, admissible, count, rng):
 def _intersect_chars(list_of_chars):
     first = list_of_chars[0]
     chains = {}
-    for name, shape in first["chains"].items():
-        chains[name] = shape if all(c["chains"][name] == shape for c in list_of_chars) else "general"
+    for name in first["chains"]:
+        # "folded" is the common limit of parallelograms and anti-parallelograms: a sample
+        # where a chain happens to be folded does not contradict the others (the shape is
+        # then confirmed exactly on the component by _confirm)
+        seen = {c["chains"][name] for c in list_of_chars}
+        proper = seen - {"folded"}
+        chains[name] = (proper.pop() if len(proper) == 1 else "folded" if not proper
+                        else "general")
     syms = {k: v for k, v in first["symmetries"].items()
             if all(k in c["symmetries"] for c in list_of_chars)}
     coinc = [p for p in first["coincident"] if all(p in c["coincident"] for c in list_of_chars)]
@@ -555,13 +660,20 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     t3 = time.perf_counter()
     transitions, none, posdim = _transitions(system, R, modes, ineqs, digits)
     timings["transitions"] = time.perf_counter() - t3
+    report = Report(mechanism=system.name, parameters=dict(system.parameters),
+                    coordinates=system.coordinates, modes=tuple(modes),
+                    transitions=tuple(transitions), no_transitions=tuple(none),
+                    discarded=tuple(discarded), positive_dimensional_intersections=tuple(posdim),
+                    timings=timings, system=system, strategy=strategy,
+                    components=len(primes))
+    hook = getattr(system, "report_sections", None)
+    if callable(hook):
+        say("computing the linkage's own report sections")
+        t4 = time.perf_counter()
+        report = replace(report, sections=tuple(hook(report)))
+        timings["sections"] = time.perf_counter() - t4
     timings["total"] = time.perf_counter() - t0
-    return Report(mechanism=system.name, parameters=dict(system.parameters),
-                  coordinates=system.coordinates, modes=tuple(modes),
-                  transitions=tuple(transitions), no_transitions=tuple(none),
-                  discarded=tuple(discarded), positive_dimensional_intersections=tuple(posdim),
-                  timings=timings, system=system, strategy=strategy,
-                  components=len(primes))
+    return report
 
 
 def _mode_data(system, R, P, dof, gens, sol, admissible, samples, rng):

@@ -1,9 +1,13 @@
-"""Command line: ``mechanisms list`` and ``mechanisms analyze NAME``.
+"""Command line: ``mechanisms list``, ``mechanisms analyze NAME`` and ``analyze --file PATH``.
 
 ::
 
     mechanisms list
     mechanisms analyze eight-link [--set a1=40 --set L1=7/2 ...] [--json] [--out DIR]
+    mechanisms analyze --file examples/four_bar.toml [--set b=3 ...] [--json] [--out DIR]
+
+``--file`` reads a linkage description (``.toml`` or ``.json``, see
+:mod:`mechanisms.files`) instead of a registered plug-in.
 
 ``--json`` prints exactly one JSON document on stdout; progress goes to stderr; errors are
 one line on stderr with exit status 1 (2 for usage errors), never a traceback (set
@@ -11,7 +15,7 @@ one line on stderr with exit status 1 (2 for usage errors), never a traceback (s
 
 Examples
 --------
->>> main(["list"])  # doctest: +ELLIPSIS
+>>> main(["list"])  # doctest: +ELLIPSIS, +NORMALIZE_WHITESPACE
 eight-link  8-link variable-DOF planar mechanism ...
 0
 >>> main(["analyze", "eight-link", "--set", "a1"])  # message on stderr
@@ -62,7 +66,9 @@ def _parser():
     sub = p.add_subparsers(dest="command", required=True)
     sub.add_parser("list", help="list the available linkages")
     a = sub.add_parser("analyze", help="motion modes and transitions of a linkage")
-    a.add_argument("name", help="linkage name (see 'mechanisms list')")
+    a.add_argument("name", nargs="?", help="linkage name (see 'mechanisms list')")
+    a.add_argument("--file", metavar="PATH",
+                   help="analyse a linkage description file (.toml or .json) instead")
     a.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a parameter (exact numbers: 40, 7/2)")
     a.add_argument("--json", action="store_true", help="print one JSON document on stdout")
@@ -90,9 +96,16 @@ def _list(registry):
 def _analyze(args, registry):
     from .analysis import analyze
     say = _progress(time.perf_counter())
-    plugin = registry.get(args.name)
+    if (args.name is None) == (args.file is None):
+        raise ParameterError("analyze needs a linkage NAME or --file PATH (one of them, not "
+                             "both)", piece=(args.name, args.file))
+    if args.file is not None:
+        from .files import load_linkage_file
+        plugin = load_linkage_file(args.file)
+    else:
+        plugin = registry.get(args.name)
     settings = parse_settings(args.set)
-    say(f"building {args.name}")
+    say(f"building {args.name or args.file}")
     system = plugin.build(**settings)
     report = analyze(system, progress=say)
     if args.out:

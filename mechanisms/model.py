@@ -467,7 +467,7 @@ class Linkage:
         ----------
         distances : bool
             Turn binary links into distance equations where both joints are placed by the
-            remaining links.
+            remaining links (links named in ``angle_map`` keep their angle).
         angle_map : mapping, optional
             ``{link: expression}`` giving a link's orientation in the plug-in's own angles,
             an integer combination of angle symbols plus a multiple of pi/2
@@ -530,7 +530,7 @@ def _build_constraints(lk, distances, angle_map, angle_order, substitute):
         inequalities = (X,)
     # which binary links become distance equations
     candidates = [k.name for k in lk.links if distances and k.name not in fixed_links
-                  and len(k.points) == 2 and all(len(owners[p]) > 1 or p in fixed
+                  and k.name not in angle_map and len(k.points) == 2 and all(len(owners[p]) > 1 or p in fixed
                                                  for p in k.point_names)]
     converted = list(candidates)
     while True:

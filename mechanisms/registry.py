@@ -23,7 +23,7 @@ True
 >>> reg.get("nine-link")
 Traceback (most recent call last):
 ...
-mechanisms.errors.PluginError: unknown linkage 'nine-link' (available: eight-link, four-bar)
+mechanisms.errors.PluginError: unknown linkage 'nine-link' (available: eight-link, four-bar, rr-parallelogram)
 """
 
 from __future__ import annotations
@@ -44,6 +44,7 @@ ENTRY_POINT_GROUP = "mechanisms.linkages"
 BUILTINS = {
     "eight-link": "mechanisms.linkages.eight_link:EightLink",
     "four-bar": "mechanisms.linkages.four_bar:FourBar",
+    "rr-parallelogram": "mechanisms.linkages.rr_parallelogram:RRParallelogram",
 }
 _NAME = re.compile(r"^[a-z][a-z0-9]*(-[a-z0-9]+)*$")
 
