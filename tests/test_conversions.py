@@ -59,15 +59,18 @@ def test_cs_form_examples_and_errors():
 
 # ------------------------------------------------------------------------ half-tangent form
 
+def _t_symbols(ring):
+    return [sympy.Symbol(f"t_{a}" if d == 1 else f"t_{a}_d{d}")
+            for a, d in zip(ring.angles, ring.denominators)]
+
+
 def _sympy_numerator(p):
-    """Half-tangent numerator by sympy's substitution and cancel (the slow, independent route)."""
+    """Half-tangent numerator by sympy's substitution, ``together`` and ``cancel`` (slow, small inputs)."""
     ring = p.ring
     cs = p.to_cs()
     subs = {}
-    tsyms = []
-    for (c, s), a, d in zip(ring.cs_pairs, ring.angles, ring.denominators):
-        t = sympy.Symbol(f"t_{a}" if d == 1 else f"t_{a}_d{d}")
-        tsyms.append(t)
+    tsyms = _t_symbols(ring)
+    for (c, s), t in zip(ring.cs_pairs, tsyms):
         subs[sympy.Symbol(c)] = (1 - t ** 2) / (1 + t ** 2)
         subs[sympy.Symbol(s)] = 2 * t / (1 + t ** 2)
     degs = p.degrees() if not p.is_zero else (0,) * ring.nangles
@@ -75,14 +78,45 @@ def _sympy_numerator(p):
     return sympy.expand(sympy.cancel(sympy.together(cs.subs(subs)) * den)), tsyms
 
 
+def _sympy_ring_numerator(p):
+    """The same numerator with sympy's sparse polynomials: s^b c^a -> (2t)^b (1-t^2)^a (1+t^2)^(d-a-b)."""
+    ring = p.ring
+    tsyms = _t_symbols(ring)
+    gens = tsyms + [sympy.Symbol(v) for v in ring.variables]
+    P, *tg = sympy.polys.rings.ring(gens, sympy.QQ)
+    if p.is_zero:
+        return P.zero
+    cs_syms = [sympy.Symbol(x) for pair in ring.cs_pairs for x in pair]
+    cs = sympy.Poly(p.to_cs(), *cs_syms, *gens[ring.nangles:])
+    d = p.degrees()
+    n = ring.nangles
+    total = P.zero
+    for monom, coef in cs.terms():
+        term = P(coef)
+        for k in range(n):
+            a, b = monom[2 * k], monom[2 * k + 1]
+            t = tg[k]
+            term *= (2 * t) ** b * (1 - t ** 2) ** a * (1 + t ** 2) ** (d[k] - a - b)
+        for j, e in enumerate(monom[2 * n:]):
+            term *= tg[n + j] ** e
+        total += term
+    return total
+
+
 @settings(max_examples=30)
 @given(st.data())
 def test_half_tangent_numerator_matches_sympy_substitution(data):
     ring, p = _draw_poly(data, max_angles=3, max_variables=1)
-    h = p.to_half_tangent()
-    want, _ = _sympy_numerator(p)
-    assert sympy.expand(h.numerator - want) == 0
-    assert h.exponents == dict(zip(ring.angles, p.degrees() if not p.is_zero else (0,) * ring.nangles))
+    N, d = numerator(p)
+    want = _sympy_ring_numerator(p)
+    assert {tuple(map(int, e)): (int(c.p), int(c.q)) for e, c in N.to_dict().items()} == \
+        {e: (int(c.numerator), int(c.denominator)) for e, c in want.to_dict().items()}
+    if len(p.poly.monoms()) <= 30:                     # together/cancel: slow beyond that
+        h = p.to_half_tangent()
+        expr, _ = _sympy_numerator(p)
+        assert sympy.expand(h.numerator - expr) == 0
+        assert h.exponents == dict(zip(ring.angles, d))
+    assert d == (p.degrees() if not p.is_zero else (0,) * ring.nangles)
 
 
 @settings(max_examples=60)

@@ -344,12 +344,20 @@ def test_products_factor_back(data):
     n = data.draw(st.integers(2, 4))
     R = TrigRing(["phi", "psi", "theta", "chi"][:n], data.draw(st.sampled_from([(), ("L",)])))
     H = R.half_angle_ring()
-    pieces = []                                   # (element of R, power, factorization in R)
+    pieces = []                                   # (element of R, power)
+    size = [1] * n                                # trig degrees of the product so far
+
+    def fits(f, k):
+        """Keep the numerator small (prod (2 d_k + 1) <= 2000) so that every example is fast."""
+        degs = [s + k * x for s, x in zip(size, f.degrees())]
+        return math.prod(2 * x + 1 for x in degs) <= 2000
     for _ in range(data.draw(st.integers(1, 3))):
         f = data.draw(fourier_polys(R, max_terms=3, max_freq=1, nonzero=True))
-        if f.is_constant:
+        k = data.draw(st.integers(1, 3))
+        if f.is_constant or not fits(f, k):
             continue
-        pieces.append((f, data.draw(st.integers(1, 3))))
+        pieces.append((f, k))
+        size = [s + k * x for s, x in zip(size, f.degrees())]
     # half-angle factors: pure-parity elements of the half-angle ring, squared or in pairs
     parity = tuple(data.draw(st.lists(st.integers(0, 1), min_size=n, max_size=n)))
     if any(parity):
