@@ -47,7 +47,12 @@ from .base import numeric_function, numeric_jacobian
 from .errors import AnalysisError, NumericsError
 from .numerics import instantaneous_dof, max_residual, newton_project, tangent_space, wrap_angles
 
-__all__ = ["Mode", "Transition", "Section", "Report", "analyze", "SLICE_VALUES", "roman"]
+__all__ = ["Mode", "Transition", "Section", "Report", "analyze", "decompose", "angle_blocks",
+           "SLICE_VALUES", "DIRECT_BUDGET", "roman"]
+
+#: Seconds a fiber-product sum of two blocks gets before it is split by a resultant
+#: (see :func:`decompose`).
+DIRECT_BUDGET = 15.0
 
 #: Half-tangents ``t = tan(a/2)`` of the rational circle points used to slice components.
 SLICE_VALUES = (Fraction(1), Fraction(-1), Fraction(1, 2), Fraction(-2), Fraction(2),
@@ -365,10 +370,15 @@ def _slice_points(system, R, P, dof, ineqs, budget, digits):
     return []
 
 
+def _fixes(P, name):
+    """True when the coordinate ``name`` takes finitely many values on the prime ``P``."""
+    return any(not g.is_zero and not g.is_constant for g in P.projection([name]).generators)
+
+
 def _is_constant(P, angle, cache):
     """True when ``angle`` takes finitely many values on ``P`` (cached per angle)."""
     if angle not in cache:
-        cache[angle] = P.projection([angle]).dimension() == 0
+        cache[angle] = _fixes(P, angle)
     return cache[angle]
 
 
@@ -555,14 +565,22 @@ def _prune(primes):
     return kept
 
 
-def decompose(R, polys, angles, timeout=None, progress=None):
+def decompose(R, polys, angles, timeout=None, progress=None, plane=()):
     """Minimal primes of the equations, block by block when they split into groups.
 
     When the equations fall into groups sharing no angle (only ordinary variables, such
-    as the two chains of the 8-link sharing ``L``), each group is decomposed alone and the
-    minimal primes of ``I`` are the minimal ones among the minimal primes of the sums
-    ``P_1 + P_2 + ...`` of group components (``V(I) = U V(P_1 + P_2 ...)``).  Uses only
-    ``TrigIdeal.minimal_primes``, ``+``, ``is_unit`` and ``issubset``.
+    as the two chains of the 8-link sharing ``L``), each group is decomposed alone, in the
+    ring of its own angles (the other angles are free: a prime there stays prime with them
+    added), and the minimal primes of ``I`` are the minimal ones among the minimal primes
+    of the sums ``P_1 + P_2 + ...`` of group components (``V(I) = U V(P_1 + P_2 ...)``);
+    equations in the ordinary variables alone (``L - 25``) join every group.  A sum of two components that share one free variable ``v`` is a fiber product over
+    ``v``; when its direct decomposition takes more than :data:`DIRECT_BUDGET` seconds, it
+    is split by the factors ``F`` of ``Res_v(h_P, h_Q)``, where ``h_P`` and
+    ``h_Q`` generate the projections of ``P`` and ``Q`` onto one angle each (preferably
+    the ``plane``) and ``v``: every point of ``P + Q`` lies on some ``F = 0``, so the
+    minimal primes of ``P + Q`` are the minimal ones among those of the ``P + Q + F``.
+    Uses only the public API (``minimal_primes``, ``projection``, ``resultant``, ``factor``,
+    ``+``, ``is_unit``, ``issubset``).
 
     Returns
     -------
@@ -574,23 +592,69 @@ def decompose(R, polys, angles, timeout=None, progress=None):
     left = lambda: None if deadline is None else max(1e-3, deadline - time.monotonic())
     primes_of = lambda I: I.minimal_primes(timeout=left()) if deadline else I.minimal_primes()
     blocks = angle_blocks(polys, angles)
+    free = [i for b in blocks for i in b if not any(polys[i].degree(a) > 0 for a in angles)]
+    blocks = [b + free for b in blocks if not set(b) <= set(free)] or [free]
     if len(blocks) < 2:
         return list(primes_of(R.ideal(list(polys)))), "direct"
-    parts = []
+    parts, owned = [], []
     for b in blocks:
-        parts.append(list(primes_of(R.ideal([polys[i] for i in b]))))
+        mine = [a for a in angles if any(polys[i].degree(a) > 0 for i in b)]
+        sub = type(R)(mine, variables=list(R.variables)) if mine else R
+        comps = primes_of(sub.ideal([str(polys[i]) for i in b]))
+        parts.append([R.ideal([str(g) for g in P.trig_generators()]) for P in comps])
+        owned.append(mine)
         say(f"  equations {[i + 1 for i in b]}: {len(parts[-1])} components")
-    current = parts[0]
+    current, cur_angles = parts[0], owned[0]
     for k, comps in enumerate(parts[1:], 2):
         combined = []
         for P in current:
             for Q in comps:
                 S = P + Q
                 if not S.is_unit():
-                    combined += list(primes_of(S))
-        current = _prune(combined)
+                    combined += _fiber_split(R, S, P, Q, cur_angles, owned[k - 1], plane,
+                                             primes_of, left)
+        current, cur_angles = _prune(combined), cur_angles + owned[k - 1]
         say(f"  combined with group {k}: {len(current)} components")
     return current, f"blocks {len(blocks)}"
+
+
+def _fiber_split(R, S, P, Q, angles_p, angles_q, plane, primes_of, left):
+    """Minimal primes of ``S = P + Q`` (see :func:`decompose`), split by a resultant."""
+    tf = _engine()
+    if len(R.variables) != 1 or not angles_p or not angles_q:
+        return list(primes_of(S))
+    v = R.variables[0]
+    if _fixes(P, v) or _fixes(Q, v):
+        return list(primes_of(S))                  # v is fixed by one side: an easy sum
+    budget = DIRECT_BUDGET if left() is None else min(DIRECT_BUDGET, left())
+    try:
+        return list(S.minimal_primes(timeout=budget))
+    except tf.TimeoutExceeded:
+        if left() is not None and left() <= 1e-3:
+            raise
+    pick = lambda own: next((a for a in plane if a in own), own[0])
+    a, b = pick(angles_p), pick(angles_q)
+    hp = [g for g in P.projection([a, v]).trig_generators() if g.degree(v) > 0]
+    hq = [g for g in Q.projection([b, v]).trig_generators() if g.degree(v) > 0]
+    if not hp or not hq:
+        return list(primes_of(S))
+    R2 = tf.TrigRing([a, b], variables=[v])
+    r = tf.resultant(R2.parse(str(min(hp, key=lambda g: len(g.fourier())))),
+                     R2.parse(str(min(hq, key=lambda g: len(g.fourier())))), v)
+    if r.is_zero or r.is_constant:
+        return list(primes_of(S)) if r.is_zero else []
+    out = []
+    for f, _ in tf.factor(r).factors:
+        if f.ring is R2:
+            extra = [str(f)]
+        else:                 # a half-angle factor: f cos(w), f sin(w) are full-angle
+            m, _ = next(iter(f.fourier()))
+            w = " + ".join(f"{k % 2}*{x}/2" for k, x in zip(m, f.ring.angles))
+            extra = [str((f * f.ring.parse(f"{fn}({w})")).to_sympy()) for fn in ("cos", "sin")]
+        T = S + extra
+        if not T.is_unit():
+            out += list(primes_of(T))
+    return _prune(out)
 
 
 def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, timeout=None,
@@ -631,7 +695,8 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     eqs = [_to_ring(R, e) for e in system.equations]
     ineqs = [_to_ring(R, q) for q in system.inequalities]
     say(f"decomposing {len(system.equations)} loop equations in {', '.join(system.coordinates)}")
-    primes, strategy = decompose(R, eqs, system.angles, timeout=timeout, progress=say)
+    primes, strategy = decompose(R, eqs, system.angles, timeout=timeout, progress=say,
+                                  plane=tuple(system.plane or ()))
     timings["decomposition"] = time.perf_counter() - t0
     say(f"{len(primes)} components; looking for real admissible points")
     admissible = _admissible_fn(system)

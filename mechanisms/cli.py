@@ -87,7 +87,8 @@ def _list(registry):
     infos = registry.infos()
     width = max([len(i.name) for i in infos] + [4])
     for info in infos:
-        print(f"{info.name.ljust(width)}  {info.description}")
+        where = "" if info.origin.startswith("built-in") else f"  [installed: {info.origin}]"
+        print(f"{info.name.ljust(width)}  {info.description}{where}")
     for name, msg in registry.problems().items():
         print(f"mechanisms: warning: plug-in {name} unavailable: {msg}", file=sys.stderr)
     return 0

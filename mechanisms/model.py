@@ -534,7 +534,13 @@ def _build_constraints(lk, distances, angle_map, angle_order, substitute):
                                                  for p in k.point_names)]
     converted = list(candidates)
     while True:
-        placed, tree = _propagate(lk, fixed, fixed_links, set(converted))
+        try:
+            placed, tree = _propagate(lk, fixed, fixed_links, set(converted))
+        except LinkageError:
+            if not converted:
+                raise
+            converted.pop(0)        # a link is only reachable through a binary link: keep it
+            continue
         unplaced = [p for name in converted for p in by_name[name].point_names if p not in placed]
         if not unplaced:
             break

@@ -23,7 +23,7 @@ True
 >>> reg.get("nine-link")
 Traceback (most recent call last):
 ...
-mechanisms.errors.PluginError: unknown linkage 'nine-link' (available: eight-link, four-bar, rr-parallelogram)
+mechanisms.errors.PluginError: unknown linkage 'nine-link' (available: eight-link, eight-link-triangular, four-bar, rr-parallelogram)
 """
 
 from __future__ import annotations
@@ -43,6 +43,7 @@ __all__ = ["ENTRY_POINT_GROUP", "BUILTINS", "PluginInfo", "Registry", "default_r
 ENTRY_POINT_GROUP = "mechanisms.linkages"
 BUILTINS = {
     "eight-link": "mechanisms.linkages.eight_link:EightLink",
+    "eight-link-triangular": "mechanisms.linkages.eight_link_triangular:EightLinkTriangular",
     "four-bar": "mechanisms.linkages.four_bar:FourBar",
     "rr-parallelogram": "mechanisms.linkages.rr_parallelogram:RRParallelogram",
 }
@@ -104,6 +105,18 @@ def validate_plugin(obj, origin):
     return obj
 
 
+def _origin(ep):
+    """``entry point NAME = VALUE (from DIST VERSION)`` for messages and ``mechanisms list``."""
+    text = f"entry point {ep.name} = {getattr(ep, 'value', '?')}"
+    dist = getattr(ep, "dist", None)
+    try:
+        if dist is not None:
+            text += f" (from {dist.metadata['Name']} {dist.version})"
+    except Exception:  # pragma: no cover - incomplete metadata
+        pass
+    return text
+
+
 class Registry:
     """Linkage plug-ins by name.
 
@@ -135,7 +148,7 @@ class Registry:
                 self._problems["<entry points>"] = f"cannot read entry points: {exc}"
                 eps = ()
         for ep in eps:
-            self._register(ep.name, f"entry point {ep.name} = {getattr(ep, 'value', '?')}", ep.load)
+            self._register(ep.name, _origin(ep), ep.load)
 
     def _register(self, name, origin, loader):
         try:
