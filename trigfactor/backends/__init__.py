@@ -40,10 +40,12 @@ Examples
 ['macaulay2', 'singular']
 """
 
+import functools
 import importlib
 import keyword
 import os
 import re
+import shutil
 import signal
 import subprocess
 from collections import namedtuple
@@ -64,6 +66,7 @@ __all__ = [
     "format_poly",
     "to_sympy",
     "multiply_terms",
+    "ExternalProgram",
 ]
 
 #: Names accepted by :func:`get`, mapped to their modules.
@@ -523,6 +526,71 @@ def to_sympy(poly, variables):
                 term *= s**e
         out.append(term)
     return sympy.Add(*out)
+
+
+class ExternalProgram:
+    """An installed reference program: where it is, whether it answers, its version.
+
+    Parameters
+    ----------
+    program : str
+        The executable's name on ``PATH`` (``"Singular"``, ``"M2"``).
+    version_pattern : str
+        A regular expression whose first group is the version in the output of
+        ``program --version`` (standard output and error together).
+    display : str
+        The system's name in messages.
+    install : str
+        How to install it, for the error raised by :meth:`require`.
+
+    Examples
+    --------
+    >>> p = ExternalProgram("no-such-program-xyz", r"(\\d+)", "Nothing", "no way")
+    >>> p.available()
+    False
+    >>> p.require()
+    Traceback (most recent call last):
+    ...
+    trigfactor.errors.BackendUnavailableError: Nothing is not installed (no working 'no-such-program-xyz' on PATH); no way
+    """
+
+    def __init__(self, program, version_pattern, display, install):
+        self.program = program
+        self.display = display
+        self.install = install
+        self._pattern = re.compile(version_pattern)
+
+    def path(self):
+        """The executable's path, or None."""
+        return shutil.which(self.program)
+
+    @functools.lru_cache(maxsize=None)  # noqa: B019 - a handful of long-lived instances
+    def _probe(self, path):
+        try:
+            out = subprocess.run([path, "--version"], capture_output=True, text=True,
+                                 timeout=60, stdin=subprocess.DEVNULL)
+        except (OSError, subprocess.SubprocessError):
+            return None
+        m = self._pattern.search(out.stdout + out.stderr)
+        return m.group(1) if m else None
+
+    def available(self):
+        """Whether the program is on ``PATH`` and reports a version."""
+        path = self.path()
+        return bool(path) and self._probe(path) is not None
+
+    def require(self):
+        """The executable's path; raise BackendUnavailableError when it is missing or mute."""
+        path = self.path()
+        if not path or self._probe(path) is None:
+            raise BackendUnavailableError(
+                f"{self.display} is not installed (no working '{self.program}' on PATH); "
+                f"{self.install}")
+        return path
+
+    def version(self):
+        """The version string (raises BackendUnavailableError when missing)."""
+        return self._probe(self.require())
 
 
 def _polys(polys, variables):

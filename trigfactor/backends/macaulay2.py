@@ -24,16 +24,11 @@ Examples
 [['x'], ['y', 'x - 1']]
 """
 
-import functools
-import re
-import shutil
-import subprocess
 from fractions import Fraction
 
-from trigfactor.backends import (DEFAULT_TIMEOUT, BackendError, BackendUnavailableError,
-                                 TimedResult, _check_factorization, _order_blocks, _polys,
-                                 _read_records, _run_program, check_variables, format_poly,
-                                 parse_poly)
+from trigfactor.backends import (DEFAULT_TIMEOUT, BackendError, ExternalProgram, TimedResult,
+                                 _check_factorization, _order_blocks, _polys, _read_records,
+                                 _run_program, check_variables, format_poly, parse_poly)
 from trigfactor.errors import IdealError, TrigParseError
 
 __all__ = [
@@ -50,26 +45,13 @@ __all__ = [
 ]
 
 PROGRAM = "M2"
+_PROGRAM = ExternalProgram(PROGRAM, r"^\s*(\d[\w.]*)", "Macaulay2",
+                           "on Debian: apt-get install -y macaulay2")
 FLAGS = ("--script", "/dev/stdin")
 
 #: Order names accepted (Singular's, and trigfactor's aliases) and Macaulay2's name for each.
 ORDERS = {"dp": "GRevLex", "Dp": "GLex", "lp": "Lex",
           "grevlex": "GRevLex", "deglex": "GLex", "lex": "Lex"}
-
-
-def _executable():
-    return shutil.which(PROGRAM)
-
-
-@functools.lru_cache(maxsize=None)
-def _probe(path):
-    try:
-        out = subprocess.run([path, "--version"], capture_output=True, text=True, timeout=60,
-                             stdin=subprocess.DEVNULL)
-    except (OSError, subprocess.SubprocessError):
-        return None
-    m = re.match(r"\s*(\d[\w.]*)", out.stdout)
-    return m.group(1) if out.returncode == 0 and m else None
 
 
 def available():
@@ -84,17 +66,7 @@ def available():
     >>> available() in (True, False)
     True
     """
-    path = _executable()
-    return bool(path) and _probe(path) is not None
-
-
-def _require():
-    path = _executable()
-    if not path or _probe(path) is None:
-        raise BackendUnavailableError(
-            f"Macaulay2 is not installed (no working '{PROGRAM}' on PATH); on Debian: "
-            f"apt-get install -y macaulay2")
-    return path
+    return _PROGRAM.available()
 
 
 def version():
@@ -115,7 +87,7 @@ def version():
     >>> version().count(".") >= 1
     True
     """
-    return _probe(_require())
+    return _PROGRAM.version()
 
 
 def run(script, timeout=DEFAULT_TIMEOUT):
@@ -149,7 +121,7 @@ def run(script, timeout=DEFAULT_TIMEOUT):
     >>> run('R = QQ[x, y]; print toString((x + y)^2)')
     'x^2+2*x*y+y^2\\n'
     """
-    path = _require()
+    path = _PROGRAM.require()
     code, out, err = _run_program([path, *FLAGS], script + "\n", timeout, "Macaulay2")
     if code != 0:
         lines = [ln for ln in err.splitlines() if "error" in ln] or err.strip().splitlines()

@@ -33,16 +33,12 @@ Examples
 [['x'], ['y', 'x - 1']]
 """
 
-import functools
 import re
-import shutil
-import subprocess
 from fractions import Fraction
 
-from trigfactor.backends import (DEFAULT_TIMEOUT, BackendError, BackendUnavailableError,
-                                 TimedResult, _check_factorization, _order_blocks, _polys,
-                                 _read_records, _run_program, check_variables, format_poly,
-                                 parse_poly)
+from trigfactor.backends import (DEFAULT_TIMEOUT, BackendError, ExternalProgram, TimedResult,
+                                 _check_factorization, _order_blocks, _polys, _read_records,
+                                 _run_program, check_variables, format_poly, parse_poly)
 from trigfactor.errors import IdealError, TrigParseError
 
 __all__ = [
@@ -60,6 +56,8 @@ __all__ = [
 ]
 
 PROGRAM = "Singular"
+_PROGRAM = ExternalProgram(PROGRAM, r"version (\d[\w.]*)", "Singular",
+                           "on Debian: apt-get install -y singular")
 FLAGS = ("-q", "--no-warn", "--no-rc")
 
 #: Global orders accepted in an order spec, Singular's names first; the aliases are
@@ -74,21 +72,6 @@ _GB_ALGORITHMS = ("std", "slimgb", "groebner")
 
 # --------------------------------------------------------------------------- running
 
-def _executable():
-    return shutil.which(PROGRAM)
-
-
-@functools.lru_cache(maxsize=None)
-def _probe(path):
-    try:
-        out = subprocess.run([path, "--version"], capture_output=True, text=True,
-                             timeout=30, stdin=subprocess.DEVNULL)
-    except (OSError, subprocess.SubprocessError):
-        return None
-    m = re.search(r"version (\d[\w.]*)", out.stdout + out.stderr)
-    return m.group(1) if m else None
-
-
 def available():
     """Whether a working ``Singular`` program is on ``PATH``.
 
@@ -101,8 +84,7 @@ def available():
     >>> available() in (True, False)
     True
     """
-    path = _executable()
-    return bool(path) and _probe(path) is not None
+    return _PROGRAM.available()
 
 
 def version():
@@ -124,17 +106,7 @@ def version():
     >>> version().count(".") >= 1
     True
     """
-    path = _require()
-    return _probe(path)
-
-
-def _require():
-    path = _executable()
-    if not path or _probe(path) is None:
-        raise BackendUnavailableError(
-            f"{PROGRAM} is not installed (no working '{PROGRAM}' on PATH); on Debian: "
-            f"apt-get install -y singular")
-    return path
+    return _PROGRAM.version()
 
 
 _ERROR_LINE = re.compile(r"^\s*\?", re.M)
@@ -172,7 +144,7 @@ def run(script, timeout=DEFAULT_TIMEOUT):
     >>> run('ring r = 0, (x, y), dp; short = 0; print(string((x + y)^2));')
     'x^2+2*x*y+y^2\\n'
     """
-    path = _require()
+    path = _PROGRAM.require()
     code, out, err = _run_program([path, *FLAGS], script + "\nquit;\n", timeout, PROGRAM)
     errors = [line.strip() for line in out.splitlines() if _ERROR_LINE.match(line)]
     if errors or code != 0 or err.strip():
