@@ -2,12 +2,15 @@
 
 Issue 5's target: the whole analysis faster than Singular's decomposition alone.
 Both sides are timed in one run: ours in this process (CPU time, median), Singular by
-its own clock around ``minAssGTZ`` (start-up excluded).
+its own clock around ``minAssGTZ`` (start-up excluded).  Below the table, the median
+wall-clock seconds of each step of our analysis (``Report.timings`` of the timed runs):
+decomposition, real points, characteristics, transitions.
 
 Usage: ``python benchmarks/analysis.py [--repeat 3] [--timeout 600]``.
 """
 
 import argparse
+import statistics
 import sys
 from pathlib import Path
 
@@ -17,11 +20,22 @@ from benchmarks._peers import Case, peer, print_table, run_cases  # noqa: E402
 from benchmarks.decompose import _peer_input, eq1  # noqa: E402
 
 
-def whole_analysis(params):
+def whole_analysis(params, steps=None):
+    """The analysis of the 8-link at ``params``; its step timings are appended to ``steps``."""
     from mechanisms.analysis import analyze
     from mechanisms.registry import get_linkage
     system = get_linkage("eight-link").build(**params)
-    return analyze(system)
+    report = analyze(system)
+    if steps is not None:
+        steps.append(report.timings)
+    return report
+
+
+def format_steps(label, runs):
+    """``label: decomposition 2.01 s, real points 0.25 s, ...`` (medians over ``runs``)."""
+    keys = [k for k in runs[0] if k != "total"] + ["total"]
+    parts = [f"{k} {statistics.median(r.get(k, 0.0) for r in runs):.2f} s" for k in keys]
+    return f"{label}: " + ", ".join(parts)
 
 
 def main(argv=None):
@@ -29,15 +43,20 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--timeout", type=float, default=600.0, help="seconds for the Singular run")
     args = ap.parse_args(argv)
-    cases = []
+    cases, steps = [], {}
     for a1, a2, L1 in [(45, 75, 25), (40, 70, 20)]:
         ctx, polys, circles = eq1(a1, a2, L1)
         text, names = _peer_input(ctx, polys, circles)
-        cases.append(Case(f"8-link analysis a1={a1} a2={a2} L1={L1}",
-                          ours=lambda p={"a1": a1, "a2": a2, "L1": L1}: whole_analysis(p),
-                          peers={"Sing minAssGTZ(Eq. 1)": peer("singular", "minimal_primes", text, names,
-                                                               "GTZ", timeout=args.timeout)}))
+        label = f"8-link analysis a1={a1} a2={a2} L1={L1}"
+        runs = steps[label] = []
+        cases.append(Case(label,
+                          ours=lambda p={"a1": a1, "a2": a2, "L1": L1}, r=runs: whole_analysis(p, r),
+                          peers={"Sing minAssGTZ(Eq. 1)": peer("singular", "minimal_primes", text,
+                                                               names, "GTZ", timeout=args.timeout)}))
     print_table(run_cases(cases, repeat=args.repeat, peer_repeat=1))
+    print("\nsteps of our analysis (median wall-clock seconds of the timed runs):")
+    for label, runs in steps.items():
+        print(format_steps(label, runs[1:] or runs))      # runs[0] is the warm-up
 
 
 if __name__ == "__main__":

@@ -7,6 +7,13 @@ the search alone); the peers (Singular ``minAssGTZ`` and ``minAssChar``, Macaula
 ``minimalPrimes``) by their own CPU clocks around the computation, each under a
 timeout (see :mod:`benchmarks._peers`).  Ratios above 1 mean the peer was slower.
 
+Each problem is timed along two paths: the engine call
+(:func:`trigfactor.decompose.minimal_primes` on flint polynomials, strategy
+``"auto"``) and the public API (``R.ideal(...).minimal_primes()``, which builds the
+ideal from trig polynomials and takes the ``"factor"`` strategy for the principal J
+and ``"blocks"`` for Eq. (1)).  For Eq. (1) the direct ``"halftangent"`` strategy
+(what ``"auto"`` did before ``"blocks"``) is timed too.
+
 Run ``python benchmarks/decompose.py [--repeat N] [--timeout S] [--quick]``.
 Machines are noisy: compare the ratios of one run, never absolute times across runs.
 """
@@ -20,9 +27,28 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))   # run from a c
 import flint  # noqa: E402
 
 from benchmarks._peers import Case, peer, print_table, run_cases  # noqa: E402
+from trigfactor import TrigRing  # noqa: E402
 from trigfactor.decompose import minimal_primes  # noqa: E402
 
-__all__ = ["appendix_b", "eq1", "cases", "main"]
+__all__ = ["appendix_b", "eq1", "appendix_b_trig", "eq1_trig", "cases", "main"]
+
+G_TRIG = ("72900*cos(phi_a)**4 - 5940*cos(phi_a)**3*cos(psi_a) - 215280*cos(phi_a)**2*cos(psi_a)**2"
+          " - 5940*cos(phi_a)*cos(psi_a)**3 + 72900*cos(psi_a)**4 + 63661*cos(phi_a)**2"
+          " + 12122*cos(phi_a)*cos(psi_a) + 63661*cos(psi_a)**2 - 57600")
+
+
+def appendix_b_trig():
+    """``(ring, [g])`` of J for the public API (generators ``ca, sa, cb, sb``)."""
+    R = TrigRing(["phi_a", "psi_a"], cs_names={"phi_a": ("ca", "sa"), "psi_a": ("cb", "sb")})
+    return R, [G_TRIG]
+
+
+def eq1_trig(a1, a2, L1):
+    """``(ring, equations)`` of Eq. (1) for the public API, as in the paper."""
+    R = TrigRing(["phi_a", "phi_b", "psi_a", "psi_b"], ["L"])
+    eqs = [f"{a}*cos({x} + {y}) + L*(cos({x}) + cos({y})) + (L**2 - {L1 ** 2})/(2*{a}) + {a}"
+           for a in (a1, a2) for x, y in [("phi_a", "phi_b"), ("psi_a", "psi_b")]]
+    return R, eqs
 
 
 def appendix_b():
@@ -54,10 +80,10 @@ def _peer_input(ctx, polys, circles):
 def cases(timeout=120.0, quick=False):
     """The benchmark cases (see the module docstring)."""
     out = []
-    problems = [("Appendix B J (4 vars)", appendix_b(), 10),
-                ("Eq. (1) a=45,75 L1=25 (9 vars)", eq1(45, 75, 25), 3),
-                ("Eq. (1) a=40,70 L1=20 (9 vars)", eq1(40, 70, 20), 3)]
-    for label, (ctx, polys, circles), inner in problems:
+    problems = [("Appendix B J (4 vars)", appendix_b(), appendix_b_trig(), 10),
+                ("Eq. (1) a=45,75 L1=25 (9 vars)", eq1(45, 75, 25), eq1_trig(45, 75, 25), 3),
+                ("Eq. (1) a=40,70 L1=20 (9 vars)", eq1(40, 70, 20), eq1_trig(40, 70, 20), 3)]
+    for label, (ctx, polys, circles), (ring, trig), inner in problems:
         text, names = _peer_input(ctx, polys, circles)
         peers = {"Sing GTZ": peer("singular", "minimal_primes", text, names, "GTZ",
                                   inner=inner, timeout=timeout)}
@@ -66,11 +92,20 @@ def cases(timeout=120.0, quick=False):
                                       inner=1, timeout=timeout)
             peers["M2"] = peer("macaulay2", "minimal_primes", text, names, inner=1,
                                timeout=timeout)
-        out.append(Case(label + ", verified",
+        out.append(Case(label + ", engine, verified",
                         ours=lambda p=polys, c=circles: minimal_primes(p, c), peers=peers))
-        out.append(Case(label + ", search only",
+        out.append(Case(label + ", engine, search only",
                         ours=lambda p=polys, c=circles: minimal_primes(p, c, verify=False),
                         peers={"Sing GTZ": peers["Sing GTZ"]}))
+        # a new ideal every run: a TrigIdeal caches its Groebner bases
+        out.append(Case(label + ", public API R.ideal(...).minimal_primes()",
+                        ours=lambda R=ring, t=trig: R.ideal(t).minimal_primes(),
+                        peers={"Sing GTZ": peers["Sing GTZ"]}))
+        if len(circles) > 2:
+            out.append(Case(label + ", engine, halftangent (before blocks)",
+                            ours=lambda p=polys, c=circles: minimal_primes(
+                                p, c, strategy="halftangent"),
+                            peers={"Sing GTZ": peers["Sing GTZ"]}))
     return out
 
 
@@ -90,6 +125,13 @@ def main(argv=None):
         print(f"{label}: strategy {dec.strategy}, {len(dec)} components, dims "
               f"{dec.dimensions()}, search {dec.stats['search_seconds'] * 1e3:.1f} ms, "
               f"verify {dec.stats['verify_seconds'] * 1e3:.1f} ms")
+        if dec.strategy == "blocks":
+            print(f"  blocks: {dec.stats['block_seconds'] * 1e3:.1f} ms, sums "
+                  f"{dec.stats['sum_seconds'] * 1e3:.1f} ms ({dec.stats['sums']} decomposed, "
+                  f"{dec.stats['sums_skipped']} skipped, {dec.stats['fiber_splits']} fiber splits)")
+    for label, (R, trig) in [("J public", appendix_b_trig()), ("Eq1 public", eq1_trig(45, 75, 25))]:
+        primes = R.ideal(trig).minimal_primes()
+        print(f"{label}: strategy {primes.strategy}, {len(primes)} components")
 
 
 if __name__ == "__main__":

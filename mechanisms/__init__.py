@@ -9,6 +9,11 @@ linkages         one module per built-in linkage (``eight_link``)
 characteristics  parallelograms, anti-parallelograms, symmetries, inactive joints
 numerics         Jacobians, instantaneous DOF, residuals, curve tracing
 analysis         :func:`analyze` on top of :mod:`trigfactor` (imported lazily)
+report           the report: :class:`Mode`, :class:`Transition`, :class:`Section`, JSON, tables
+relations        linear angle relations; exact real solving in the angles they leave free
+sampling         real points of a component: rational slices, critical points, samples
+modes            per-mode data: characteristics, inactive joints, equations, ids and names
+transitions      transition configurations of pairs of modes
 plotting         the angle-plane figure, mechanism drawings, the animation
 cli              ``mechanisms list`` / ``mechanisms analyze NAME``
 

@@ -211,8 +211,10 @@ class LinkagePlugin:
     """Base class of linkage plug-ins.
 
     Subclasses set :attr:`name`, :attr:`description`, :attr:`parameters` (defaults as
-    exact numbers) and implement :meth:`build`.  They may override :meth:`name_mode` and
-    :meth:`characteristics`.
+    exact numbers) and implement :meth:`build`.  The analysis reads only the
+    :class:`MechanismSystem` that :meth:`build` returns: to name modes or add
+    characteristics, pass :meth:`name_mode` / :meth:`characteristics` (overridden) as its
+    ``mode_namer`` / ``characteristic_hook`` (nothing calls them by itself).
 
     Examples
     --------

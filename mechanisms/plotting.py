@@ -129,20 +129,17 @@ def _place_label(ax, text, x, y, placed, fontsize=8):
     w, h = 0.62 * fontsize * len(text) * scale, 1.3 * fontsize * scale
     px, py = ax.transData.transform((x, y))
     lo, hi = ax.transData.transform((-math.pi, -math.pi)), ax.transData.transform((math.pi, math.pi))
-    choice = None
+    options = []
     for dx, dy in ((7, 7), (-7, 7), (7, -9), (-7, -9), (7, 16), (-7, -18)):
         x0 = px + dx * scale - (w if dx < 0 else 0)
         y0 = py + dy * scale - (h if dy < 0 else 0)
         box = (x0, y0, x0 + w, y0 + h)
         inside = box[0] >= lo[0] - 4 and box[2] <= hi[0] + 4 and box[1] >= lo[1] - 4 and box[3] <= hi[1] + 4
-        clash = any(box[0] < b[2] and b[0] < box[2] and box[1] < b[3] and b[1] < box[3]
-                    for b in placed)
-        if inside and not clash:
-            choice = (dx, dy, box)
-            break
-    if choice is None:
-        choice = (7, 7, (px, py, px + w, py + h))
-    dx, dy, box = choice
+        clash = sum(max(0.0, min(box[2], b[2]) - max(box[0], b[0])) *
+                    max(0.0, min(box[3], b[3]) - max(box[1], b[1])) for b in placed)
+        options.append((not inside, clash, len(options), dx, dy, box))
+    # the first free spot inside the plot; else the inside spot with the least overlap
+    _, _, _, dx, dy, box = min(options)
     placed.append(box)
     ax.annotate(text, (x, y), xytext=(dx, dy), textcoords="offset points", fontsize=fontsize,
                 zorder=6, ha="right" if dx < 0 else "left", va="top" if dy < 0 else "bottom",
@@ -222,7 +219,7 @@ def plane_figure(report, path=None, curves=None, ax=None, marker=None):
     if fig is None:
         return marker_line
     ax.set_title(f"{report.mechanism}: motion modes and transitions on the "
-                 f"{system.plane[0]}-{system.plane[1]} plane", fontsize=10)
+                 f"{_greek(system.plane[0])}\u2013{_greek(system.plane[1])} plane", fontsize=10)
     fig.tight_layout()
     if path:
         fig.savefig(path, dpi=120)
@@ -235,32 +232,106 @@ def _greek(name):
         rf"$\{m.group(1)}$" if m else name)
 
 
-def _spread(spots, anchors, dmin, iterations=60):
-    """Push label positions apart (at least ``dmin``), keeping them near their anchors."""
-    spots = np.array(spots, float)
+def _pixels_per_unit(ax, extent):
+    """Screen pixels per data unit of an equal-aspect axes showing ``extent``."""
+    fig = ax.figure
+    box = ax.get_position(original=True)     # not the aspect-adjusted box of the current data
+    w = box.width * fig.get_figwidth() * fig.dpi
+    h = box.height * fig.get_figheight() * fig.dpi
+    (x0, x1), (y0, y1) = extent
+    return min(w / max(x1 - x0, 1e-12), h / max(y1 - y0, 1e-12))
+
+
+def _text_half_size(text, fontsize, dpi, ppu):
+    """Half width and half height (data units) of a label (math-text subscripts count less)."""
+    subs = "".join(re.findall(r"\$_\{(\w+)\}\$", text))
+    main = re.sub(r"\$_\{\w+\}\$", "", text)
+    px = fontsize * dpi / 72.0
+    return 0.31 * px * (len(main) + 0.7 * len(subs)) / ppu, 0.62 * px / ppu
+
+
+def _segment_samples(segments, step):
+    """Points every ``step`` along the segments (``[(p, q), ...]``), ends included."""
+    out = []
+    for p, q in segments:
+        n = max(1, int(np.ceil(np.hypot(*(q - p)) / max(step, 1e-12))))
+        out += [p + (q - p) * t for t in np.linspace(0, 1, n + 1)]
+    return np.array(out).reshape(-1, 2)
+
+
+def _place_boxes(anchors, half, centre, obstacles, radii, bounds=None, iterations=120):
+    """Centres of label boxes near their anchors, overlapping no other box or obstacle.
+
+    ``half`` holds each box's half width and height; ``obstacles`` are points (the joints,
+    samples along the links) with a clearance radius each.  Boxes start just outside their
+    joint, away from ``centre``, and are pushed apart along the axis of least overlap.
+    """
+    anchors = np.asarray(anchors, float).reshape(-1, 2)
+    half = np.asarray(half, float).reshape(-1, 2)
+    n = len(anchors)
+    dirs = anchors - centre
+    norms = np.hypot(dirs[:, 0], dirs[:, 1])
+    dirs = np.where(norms[:, None] > 1e-9, dirs / np.maximum(norms, 1e-9)[:, None], [0.0, 1.0])
+    r0 = radii[:n] if len(radii) >= n else np.zeros(n)
+    with np.errstate(divide="ignore"):
+        t = np.minimum((half[:, 0] + r0) / np.abs(dirs[:, 0]), (half[:, 1] + r0) / np.abs(dirs[:, 1]))
+    spots = anchors + dirs * t[:, None] * 1.05
+    margin = 0.15 * float(np.min(half[:, 1])) if n else 0.0
+    obstacles = np.asarray(obstacles, float).reshape(-1, 2)
+    radii = np.asarray(radii, float).reshape(-1)
+    idx = np.arange(n)
+    tie = np.where(idx[:, None] > idx[None, :], 1.0, -1.0)[:, :, None]   # coincident boxes split
+    own = np.where(dirs != 0, np.sign(dirs), 1.0)[:, None, :]
+    for _ in range(iterations):
+        push = np.zeros((n, 2))
+        for other, size, gain, fallback in ((spots, half, 0.5, tie), (obstacles, None, 0.6, own)):
+            if not len(other):
+                continue
+            d = spots[:, None, :] - other[None, :, :]
+            reach = half[:, None, :] + (size[None, :, :] + margin if size is not None
+                                        else radii[None, :, None])
+            over = reach - np.abs(d)
+            hit = np.all(over > 0, axis=2)
+            if size is not None:
+                hit[idx, idx] = False
+            if not hit.any():
+                continue
+            axis = np.argmin(over, axis=2)                     # push along the least overlap
+            sign = np.where(d != 0, np.sign(d), np.broadcast_to(fallback, d.shape))
+            for k in (0, 1):
+                sel = hit & (axis == k)
+                push[:, k] += gain * np.sum(np.where(sel, over[:, :, k] * sign[:, :, k], 0.0),
+                                            axis=1)
+        if not push.any():
+            break
+        spots += np.clip(push, -half, half)       # at most a box size per step
+        if bounds is not None:
+            (x0, x1), (y0, y1) = bounds
+            spots[:, 0] = np.clip(spots[:, 0], x0 + half[:, 0], np.maximum(x0 + half[:, 0],
+                                                                            x1 - half[:, 0]))
+            spots[:, 1] = np.clip(spots[:, 1], y0 + half[:, 1], np.maximum(y0 + half[:, 1],
+                                                                            y1 - half[:, 1]))
+    return spots
+
+
+def _spread_1d(xs, gap, iterations=200):
+    """Positions near ``xs`` (sorted order kept) at least ``gap`` apart."""
+    order = np.argsort(xs)
+    want = np.asarray(xs, float)[order]
+    out = want.copy()
     for _ in range(iterations):
         moved = False
-        for a in range(len(spots)):
-            for b in range(a + 1, len(spots)):
-                d = spots[b] - spots[a]
-                dist = np.hypot(*d)
-                if dist < dmin:
-                    d = d / dist if dist > 1e-9 else np.array([1.0, 0.0])
-                    push = 0.5 * (dmin - dist) * d
-                    spots[a] -= push
-                    spots[b] += push
-                    moved = True
-            # do not crowd the label's own joint or any other joint
-            for c in range(len(anchors)):
-                d = spots[a] - anchors[c]
-                dist = np.hypot(*d)
-                if dist < 0.6 * dmin:
-                    d = d / dist if dist > 1e-9 else np.array([0.0, 1.0])
-                    spots[a] += (0.6 * dmin - dist) * d
-                    moved = True
+        for k in range(1, len(out)):
+            short = gap - (out[k] - out[k - 1])
+            if short > 1e-12:
+                out[k - 1] -= short / 2
+                out[k] += short / 2
+                moved = True
         if not moved:
             break
-    return spots
+    res = np.empty_like(out)
+    res[order] = out
+    return res
 
 
 def _collinear(pos):
@@ -309,12 +380,22 @@ def _draw_layered(system, pos, ax, title, plain):
         else:
             groups.append([s[p], [p], max(ys)])
     top = max(layer.values())
-    for g in sorted(groups):
-        text = "=".join(n if plain else point_label(n) for n in g[1])
-        ax.annotate(text, (g[0], top + gap * 0.6), fontsize=7.5, rotation=90, ha="center",
-                    va="bottom")
-    ax.set_xlim(min(s.values()) - 0.08 * span, max(s.values()) + 0.08 * span)
-    ax.set_ylim(-top - 0.45 * span, top + 0.55 * span)
+    extent = ((min(s.values()) - 0.08 * span, max(s.values()) + 0.08 * span),
+              (-top - 0.45 * span, top + 0.55 * span))
+    groups = sorted(groups)
+    texts = ["=".join(n if plain else point_label(n) for n in g[1]) for g in groups]
+    # rotated labels: their height runs along the line; neighbours closer than that are
+    # moved apart and joined to their pin by a thin leader
+    _, hh = _text_half_size("A", 7.5, ax.figure.dpi, _pixels_per_unit(ax, extent))
+    xs = _spread_1d([g[0] for g in groups], 2.3 * hh) if groups else []
+    for g, text, x in zip(groups, texts, xs):
+        y = top + gap * 0.6
+        if abs(x - g[0]) > 0.2 * hh:
+            ax.plot([g[0], g[0], x], [top + gap * 0.15, top + gap * 0.35, y - gap * 0.05],
+                    color="0.55", lw=0.6, zorder=3)
+        ax.annotate(text, (x, y), fontsize=7.5, rotation=90, ha="center", va="bottom")
+    ax.set_xlim(*extent[0])
+    ax.set_ylim(*extent[1])
     ax.set_aspect("equal")
     ax.set_xticks([])
     ax.set_yticks([])
@@ -360,7 +441,19 @@ def draw_mechanism(system, coords, ax, title=None, labels=True, limits=None, pla
                     solid_capstyle="round", zorder=2)
         else:
             ax.add_patch(Polygon(xy, closed=True, fc=c, ec=c, alpha=0.45, lw=2, zorder=2))
-    drawn = []
+    drawn, segments = [], []
+    for name, pts in system.links:
+        xy = np.array([pos[p] for p in pts])
+        if len(pts) == 2:
+            segments.append((xy[0], xy[1]))
+            continue
+        d = xy - xy[0]
+        u = d[np.argmax(np.linalg.norm(d, axis=1))]
+        if np.max(np.abs(d[:, 0] * u[1] - d[:, 1] * u[0])) < 1e-9 * max(1.0, np.hypot(*u) ** 2):
+            order = np.argsort(d @ u)
+            segments.append((xy[order[0]], xy[order[-1]]))
+        else:
+            segments += [(xy[i], xy[(i + 1) % len(xy)]) for i in range(len(xy))]
     for p, xy in pos.items():
         if len(owners.get(p, ())) < 2 and p not in system.frame_points:
             continue
@@ -373,19 +466,8 @@ def draw_mechanism(system, coords, ax, title=None, labels=True, limits=None, pla
                 break
         else:
             drawn.append((xy, [p]))
-    if labels:
-        pts = np.array(list(pos.values()))
-        scale = max(1.0, float(np.max(np.ptp(pts, axis=0))))
-        anchors = np.array([xy for xy, _ in drawn])
-        dirs = anchors - centre
-        norms = np.hypot(dirs[:, 0], dirs[:, 1])
-        dirs = np.where(norms[:, None] > 1e-9, dirs / np.maximum(norms, 1e-9)[:, None], [0, 1])
-        spots = _spread(anchors + 0.06 * scale * dirs, anchors, 0.075 * scale)
-        for (xy, names), spot in zip(drawn, spots):
-            text = "=".join(n if plain else point_label(n) for n in names)
-            moved = np.hypot(*(spot - xy)) > 0.09 * scale
-            ax.annotate(text, xy, spot, fontsize=8, ha="center", va="center", zorder=6,
-                        arrowprops=dict(arrowstyle="-", lw=0.5, color="0.5") if moved else None)
+    if labels and drawn:
+        _label_joints(ax, drawn, segments, centre, pos, limits, plain)
     ax.set_aspect("equal")
     if limits is not None:
         ax.set_xlim(*limits[0])
@@ -394,6 +476,32 @@ def draw_mechanism(system, coords, ax, title=None, labels=True, limits=None, pla
     ax.set_yticks([])
     if title:
         ax.set_title(title, fontsize=9)
+
+
+def _label_joints(ax, drawn, segments, centre, pos, limits, plain, fontsize=8):
+    """Labels of the joints, each next to its joint, clear of the other labels, joints, links."""
+    pts = np.array(list(pos.values()))
+    if limits is None:
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        pad = 0.1 * max(1e-9, float(np.max(hi - lo)))
+        limits = ((lo[0] - pad, hi[0] + pad), (lo[1] - pad, hi[1] + pad))
+    ppu = _pixels_per_unit(ax, limits)
+    dpi = ax.figure.dpi
+    texts = ["=".join(n if plain else point_label(n) for n in names) for _, names in drawn]
+    half = [_text_half_size(t, fontsize, dpi, ppu) for t in texts]
+    anchors = np.array([xy for xy, _ in drawn])
+    joint_r = 4.5 / ppu * dpi / 72.0 * 1.2
+    line_pts = _segment_samples(segments, min(h for _, h in half))
+    obstacles = np.vstack([anchors, line_pts]) if len(line_pts) else anchors
+    radii = np.concatenate([np.full(len(anchors), joint_r),
+                            np.full(len(line_pts), 2.2 / ppu * dpi / 72.0)])
+    spots = _place_boxes(anchors, half, centre, obstacles, radii, bounds=limits)
+    for (xy, _), text, spot, (hw, hh) in zip(drawn, texts, spots, half):
+        far = np.hypot(*(spot - xy)) > 1.8 * (max(hw, hh) + joint_r)
+        ax.annotate(text, xy, spot, fontsize=fontsize, ha="center", va="center", zorder=6,
+                    bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.7),
+                    arrowprops=dict(arrowstyle="-", lw=0.5, color="0.5",
+                                    shrinkA=0, shrinkB=2) if far else None)
 
 
 def _limits(system, configs, pad=0.12):

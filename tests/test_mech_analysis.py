@@ -4,6 +4,7 @@ Every reported configuration is checked with the loop residuals and an SVD rank 
 here, and against the values derived by hand in ``mech_reference`` / the paper.
 """
 
+import functools
 import json
 import math
 import os
@@ -43,10 +44,17 @@ def _check_schema(doc, coordinates):
 BUDGET = float(os.environ.get("MECHANISMS_TEST_BUDGET", "25"))
 
 
+@functools.lru_cache(maxsize=None)
+def plugin_report():
+    """The 8-link plug-in's report at the default parameters, computed once per test run
+    (``test_mech_files`` compares the file version with it)."""
+    return analyze(EightLink().build(), timeout=BUDGET)
+
+
 @pytest.fixture(scope="module")
 def eight_link_report():
     try:
-        return analyze(EightLink().build(), timeout=BUDGET)
+        return plugin_report()
     except trigfactor.TimeoutExceeded:
         pytest.skip(f"the engine's decomposition of Eq. (1) takes more than {BUDGET:g} s "
                     "(set MECHANISMS_TEST_BUDGET to wait longer)")

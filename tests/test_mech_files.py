@@ -10,6 +10,7 @@ coordinates.
 import json
 import math
 import os
+import sys
 import textwrap
 
 import numpy as np
@@ -19,10 +20,10 @@ from mechanisms.analysis import analyze
 from mechanisms.cli import main
 from mechanisms.errors import LinkageError, ParameterError
 from mechanisms.files import load_linkage_file, loads
-from mechanisms.linkages.eight_link import EightLink
 from mechanisms.linkages.four_bar import FourBar
+from mechanisms.linkages.rr_parallelogram import RRParallelogram
 from mechanisms.numerics import max_residual
-from test_mech_analysis import _svd_dof
+from test_mech_analysis import _svd_dof, plugin_report
 
 trigfactor = pytest.importorskip("trigfactor")
 
@@ -121,7 +122,7 @@ def trigfactor_rational(p, q):
 def eight_link_reports():
     lf = load_linkage_file(os.path.join(EXAMPLES, "eight_link.toml"))
     try:
-        return (analyze(lf.build(), timeout=BUDGET), analyze(EightLink().build(), timeout=BUDGET))
+        return analyze(lf.build(), timeout=BUDGET), plugin_report()   # the plug-in's: shared
     except trigfactor.TimeoutExceeded:
         pytest.skip(f"the 8-link decomposition takes more than {BUDGET:g} s")
 
@@ -137,6 +138,44 @@ def test_eight_link_file_matches_plugin(eight_link_reports):
         assert max_residual(r.system, t.configuration) < 1e-8
         assert t.instantaneous_dof == _svd_dof(r.system, t.configuration)
         assert t.configuration["L"] in (pytest.approx(25), pytest.approx(100))
+
+
+def test_rr_parallelogram_file_matches_plugin():
+    lf = load_linkage_file(os.path.join(EXAMPLES, "rr_parallelogram.toml"))
+    r, p = analyze(lf.build()), analyze(RRParallelogram().build())
+    assert r.coordinates == ("theta_leg1", "theta_platform")
+    assert [m.dof for m in r.modes] == [m.dof for m in p.modes] == [1, 0, 0]
+    key = lambda m: (m.dof, tuple(sorted(set(m.characteristics["chains"].values()))),
+                     m.inactive_joints)
+    assert sorted(map(key, r.modes)) == sorted(map(key, p.modes))
+    assert not r.transitions and not p.transitions and len(r.no_transitions) == 3
+    # the structure modes are the same rigid configurations (platform turned by +-acos(7/25))
+    where = lambda rep, m: np.concatenate([v for _, v in sorted(rep.system.positions(m.sample)
+                                                                .items())])
+    mine = sorted(tuple(np.round(where(r, m), 9)) for m in r.modes if m.dof == 0)
+    theirs = sorted(tuple(np.round(where(p, m), 9)) for m in p.modes if m.dof == 0)
+    assert np.allclose(mine, theirs, atol=1e-9)
+    turns = sorted(m.sample["theta_platform"] for m in r.modes if m.dof == 0)
+    assert np.allclose(turns, [-math.acos(7 / 25), math.acos(7 / 25)], atol=1e-9)
+    for m in r.modes:
+        assert max_residual(r.system, m.sample) < 1e-9
+        assert _svd_dof(r.system, m.sample) == m.dof
+    # --set: a leg too long for the circumcircle leaves only the motion mode
+    assert [m.dof for m in analyze(lf.build(leg=6)).modes] == [1]
+
+
+#: Every file under examples/ and the test that analyses it.
+EXAMPLE_TESTS = {
+    "eight_link.toml": "test_eight_link_file_matches_plugin",
+    "four_bar.json": "test_four_bar_file_matches_plugin",
+    "four_bar.toml": "test_four_bar_file_matches_plugin",
+    "rr_parallelogram.toml": "test_rr_parallelogram_file_matches_plugin",
+}
+
+
+def test_every_example_file_is_analysed():
+    assert sorted(os.listdir(EXAMPLES)) == sorted(EXAMPLE_TESTS)
+    assert all(callable(globals()[t]) for t in EXAMPLE_TESTS.values())
 
 
 def test_cli_file_json(capsys):
@@ -206,6 +245,17 @@ def test_bad_files_name_file_entry_problem(tmp_path, capsys, what, edit, message
     lines = [ln for ln in err.strip().splitlines() if not ln.startswith("[")]
     assert out == "" and len(lines) == 1 and lines[0].startswith("mechanisms: error: ")
     assert "bad.toml" in lines[0]
+
+
+@pytest.mark.parametrize("what, edit, message", [c for c in BAD_CASES if c[0] != "invalid TOML"],
+                         ids=[c[0] for c in BAD_CASES if c[0] != "invalid TOML"])
+def test_bad_json_files_name_file_entry_problem(tmp_path, what, edit, message):
+    """The same problems written in JSON (same schema): the same entries and messages."""
+    toml = pytest.importorskip("tomllib" if sys.version_info >= (3, 11) else "tomli")
+    doc = toml.loads(edit(BASE))
+    path = _write(tmp_path, json.dumps(doc, indent=1), "bad.json")
+    with pytest.raises(LinkageError, match=message.replace("bad.toml", "bad.json")):
+        load_linkage_file(path)
 
 
 def test_bad_json_and_paths(tmp_path):

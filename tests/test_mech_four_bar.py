@@ -1,8 +1,8 @@
-"""The four-bar plug-in: modes of the special linkages, real circuits, Singular cross-checks.
+"""The four-bar plug-in: modes of the special linkages and real circuits.
 
-Mode counts and DOF are compared with Singular's ``minAssGTZ`` of the same equations (in
-the ``(c, s)`` form with the circle relations); every reported configuration is checked
-with the loop residuals and an SVD rank; the circuit counts with the Grashof theorem.
+Every reported configuration is checked with the loop residuals and an SVD rank; the
+circuit counts with the Grashof theorem.  Mode counts and DOF against Singular's
+``minAssGTZ`` of the same equations: ``test_mech_singular.py``.
 """
 
 import json
@@ -24,23 +24,6 @@ KITE_O = dict(ground=5, crank=5, coupler=2, rocker=2)
 KITE_C = dict(ground=5, crank=2, coupler=2, rocker=5)
 RHOMBUS = dict(ground=3, crank=3, coupler=3, rocker=3)
 GENERIC = dict(ground=5, crank=2, coupler=4, rocker="7/2")
-
-
-def singular_dims(system):
-    """Sorted dimensions of Singular's minimal primes of the system (None if unavailable)."""
-    from trigfactor.backends import singular
-    if not singular.available():
-        return None
-    R = trigfactor.TrigRing(list(system.angles), variables=list(system.variables))
-    names = list(R.generator_names)
-    polys = [R.parse(str(e)).to_cs_text() for e in system.equations]
-    polys += [f"{c}**2 + {s}**2 - 1" for c, s in R.cs_pairs]
-    primes = singular.minimal_primes(polys, names, method="GTZ", timeout=60)
-    return sorted(singular.dimension(p, names) for p in primes)
-
-
-def engine_dims(report):
-    return sorted([m.dof for m in report.modes] + [d["dof"] for d in report.discarded])
 
 
 @pytest.fixture(scope="module")
@@ -129,14 +112,6 @@ def test_circuits_follow_grashof(lengths, kind):
     assert len(circuits) == g["expected_circuits"]
     full = [c["crank"] == "full rotation" for c in circuits]
     assert all(full) == (kind in ("crank-rocker", "double-crank"))
-
-
-def test_modes_against_singular(reports):
-    for case, r in reports.items():
-        dims = singular_dims(r.system)
-        if dims is None:
-            pytest.skip("Singular is not installed")
-        assert engine_dims(r) == dims, case
 
 
 def test_bad_lengths():

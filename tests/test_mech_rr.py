@@ -1,4 +1,6 @@
-"""The n-RR planar parallelogram: motion mode, structure modes ([42]), Singular cross-checks.
+"""The n-RR planar parallelogram: motion mode and structure modes ([42]).
+
+(Components and DOF against Singular's ``minAssGTZ``: ``test_mech_singular.py``.)
 
 Expected from the geometry (module docstring of ``rr_parallelogram``): the translation
 mode always; with triangular (concyclic) platforms of circumradius ``r0`` two rigid
@@ -20,7 +22,6 @@ from mechanisms.linkages.rr_parallelogram import (RRParallelogram, circumradius,
                                                   structure_angle)
 from mechanisms.numerics import max_residual
 from test_mech_analysis import _svd_dof
-from test_mech_four_bar import engine_dims, singular_dims
 
 trigfactor = pytest.importorskip("trigfactor")
 
@@ -90,15 +91,6 @@ def test_more_legs_on_the_circle(n):
     r = run(n=n)
     assert [m.dof for m in r.modes] == [1, 0, 0]
     assert len(r.mode(1).characteristics["chains"]) == n * (n - 1) // 2
-
-
-@pytest.mark.parametrize("params", [{}, {"height": 0}, {"leg": 2}, {"n": 2}, {"n": 4}])
-def test_against_singular(params):
-    r = run(**params)
-    dims = singular_dims(r.system)
-    if dims is None:
-        pytest.skip("Singular is not installed")
-    assert engine_dims(r) == dims
 
 
 def test_two_legs_is_a_four_bar():

@@ -360,14 +360,35 @@ class TrigIdeal:
         return kept
 
     # -- decomposition ------------------------------------------------------------------
-    def minimal_primes(self, *, strategy="auto", timeout=None):
+    def minimal_primes(self, *, strategy="auto", timeout=None, progress=None):
         """The minimal primes over Q, verified (see :mod:`trigfactor.decompose`).
+
+        Parameters
+        ----------
+        strategy : {"auto", "factor", "blocks", "halftangent", "gtz"}
+            ``"auto"``: ``"factor"`` for a principal ideal whose factors are
+            full-angle, else ``"blocks"`` when the generators fall into groups
+            sharing no angle (only ordinary variables,
+            :mod:`trigfactor.decompose_blocks`), else ``"halftangent"``.
+        timeout : float, optional
+            Seconds; past them :class:`~trigfactor.errors.TimeoutExceeded` is raised.
+        progress : callable, optional
+            ``progress(message)`` after each step of the ``"blocks"`` strategy.
 
         Returns
         -------
         list of TrigIdeal
             Sorted by decreasing dimension, then by their bases; the list has
-            a ``strategy`` attribute naming the strategy that produced it.
+            a ``strategy`` attribute naming the strategy that produced it and a
+            ``stats`` dict (counters and timings of the run).
+
+        Examples
+        --------
+        >>> from trigfactor import TrigRing
+        >>> R = TrigRing(["x", "y"], ["L"])
+        >>> primes = R.ideal(["cos(x) - L", "cos(y) - L", "4*L**2 - 1"]).minimal_primes()
+        >>> primes.strategy, [P.dimension() for P in primes]
+        ('blocks', [0, 0, 0, 0])
         """
         from .decompose import minimal_primes
         if strategy in ("auto", "factor"):
@@ -378,8 +399,9 @@ class TrigIdeal:
                 raise IdealError("strategy 'factor' needs a principal ideal whose factors are "
                                  "full-angle trig polynomials", self)
         dec = minimal_primes(self.flint_generators(), self.circles(), strategy=strategy,
-                             deadline=_deadline(timeout))
-        return _ComponentList([self._component(c) for c in dec.components], dec.strategy)
+                             deadline=_deadline(timeout), progress=progress)
+        return _ComponentList([self._component(c) for c in dec.components], dec.strategy,
+                              dec.stats)
 
     def _principal_primes(self):
         """Minimal primes of ``<p> + circles`` read off the factorization of ``p``, or None.
@@ -431,7 +453,7 @@ class TrigIdeal:
         for comp in dec.components:
             q_basis, p_basis = _component_bases(comp)
             out.append((self._from_basis(q_basis), self._from_basis(p_basis, prime=True)))
-        return _ComponentList(out, dec.strategy)
+        return _ComponentList(out, dec.strategy, dec.stats)
 
     def is_prime(self):
         """True when the ideal is prime (its only minimal prime is itself)."""
@@ -472,11 +494,12 @@ class TrigIdeal:
 
 
 class _ComponentList(list):
-    """A list of components that also records which strategy produced it."""
+    """A list of components that also records which strategy produced it (and its stats)."""
 
-    def __init__(self, items, strategy):
+    def __init__(self, items, strategy, stats=None):
         super().__init__(items)
         self.strategy = strategy
+        self.stats = dict(stats or {})
 
 
 def _component_bases(comp):

@@ -1,0 +1,191 @@
+"""Data of one motion mode: characteristics, inactive joints, concise equations, id and name.
+
+For a component with an admissible real point (:mod:`mechanisms.sampling`): characteristics
+(:mod:`mechanisms.characteristics`) found at sample points and confirmed exactly with
+``contains`` on the component; inactive joints (relative angle stationary along the
+tangent space, a rational constant confirmed exactly); concise equations (``projection``
+onto the system's plane, else the linear angle relations and the trig generators they do
+not imply); the id and name from the system's ``mode_namer`` (never from a list position).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import sympy as sp
+
+from . import characteristics as ch
+from .base import numeric_function, numeric_jacobian
+from .numerics import tangent_space
+from .relations import relation_polys
+from .report import Mode
+from .sampling import more_samples
+
+__all__ = ["mode_data", "assign_ids"]
+
+
+def _to_ring(R, expr):
+    """An element of ``R`` from a sympy expression (parsed directly: no detour through text)."""
+    return R.parse(expr)
+
+
+def _strs(polys):
+    return tuple(str(p) for p in polys)
+
+
+def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng):
+    """The fields of a :class:`~mechanisms.report.Mode` (``id`` None unless the system names it).
+
+    ``relations`` are the component's linear angle relations
+    (:func:`~mechanisms.relations.linear_relations`), ``sol`` its admissible real point.
+    """
+    gens_sympy = [g.to_sympy() for g in gens]
+    gfun = numeric_function(gens_sympy, system.angles, system.variables)
+    gjac = numeric_jacobian(gens_sympy, system.angles, system.variables)
+    x0 = np.array([float(sol[n]) for n in system.coordinates])
+    pts = [x0] + more_samples(system, gfun, gjac, x0, dof, admissible, samples, rng)
+    tangents = [tangent_space(gjac, x, dim=dof) for x in pts]
+    chars = _intersect_chars([ch.configuration_characteristics(system, x) for x in pts])
+    chars = _confirm(system, R, P, chars)
+    inactive, inactive_exact = _inactive(system, R, P, pts, tangents)
+    chars["exact"].update({f"inactive {k}": v for k, v in inactive_exact.items()})
+    equations = _plane_equations(system, P, dof, relations) or _concise(R, gens, relations)
+    generators = _strs(gens)
+    info = {"dof": dof, "characteristics": chars, "inactive_joints": list(inactive),
+            "equations": list(equations)}
+    mid, name = system.mode_namer(info) if system.mode_namer else (None, None)
+    if name is None:
+        name = _generic_name(chars, inactive)
+    desc = ch.describe(system, chars)
+    if inactive:
+        desc += f"; inactive joints {', '.join(inactive)}"
+    sample = dict(zip(system.coordinates, (float(v) for v in x0)))
+    return dict(id=mid, name=name, dof=dof, equations=equations,
+                generators=generators, relations=tuple(r[0] for r in relations),
+                inactive_joints=tuple(inactive), characteristics=chars,
+                description=desc, sample=sample,
+                samples=tuple(dict(zip(system.coordinates, map(float, x))) for x in pts[1:]),
+                ideal=P)
+
+
+def _intersect_chars(list_of_chars):
+    first = list_of_chars[0]
+    chains = {}
+    for name in first["chains"]:
+        # "folded" is the common limit of parallelograms and anti-parallelograms: a sample
+        # where a chain happens to be folded does not contradict the others (the shape is
+        # then confirmed exactly on the component by _confirm)
+        seen = {c["chains"][name] for c in list_of_chars}
+        proper = seen - {"folded"}
+        chains[name] = (proper.pop() if len(proper) == 1 else "folded" if not proper
+                        else "general")
+    syms = {k: v for k, v in first["symmetries"].items()
+            if all(k in c["symmetries"] for c in list_of_chars)}
+    coinc = [p for p in first["coincident"] if all(p in c["coincident"] for c in list_of_chars)]
+    extra = {k: v for k, v in first.items() if k not in ("chains", "symmetries", "coincident")
+             and all(c.get(k) == v for c in list_of_chars)}
+    return {"chains": chains, "symmetries": syms, "coincident": coinc, **extra}
+
+
+def _confirm(system, R, P, chars):
+    """Keep the characteristics whose exact conditions lie in ``P``; record them."""
+    contains = lambda exprs: all(P.contains(_to_ring(R, e)) for e in exprs)
+    exact = {}
+    chains = {}
+    for name, shape in chars["chains"].items():
+        conds = ch.chain_conditions(system, tuple(name.split("-")), shape)
+        ok = bool(conds) and contains(conds)
+        chains[name] = shape if ok or not conds else "general"
+        exact[f"chain {name}"] = ok
+    syms = {}
+    for kind, perm in chars["symmetries"].items():
+        ok = contains(ch.symmetry_conditions(system, kind, perm))
+        exact[f"symmetry {kind}"] = ok
+        if ok:
+            syms[kind] = perm
+    coinc = []
+    for pair in chars["coincident"]:
+        ok = contains(ch.coincidence_conditions(system, pair))
+        exact[f"coincident {pair[0]}={pair[1]}"] = ok
+        if ok:
+            coinc.append(pair)
+    return {**chars, "chains": chains, "symmetries": syms, "coincident": coinc, "exact": exact}
+
+
+def _inactive(system, R, P, samples, tangents):
+    names = None
+    for x, T in zip(samples, tangents):
+        found = set(ch.inactive_joints(system, x, T))
+        names = found if names is None else names & found
+    names = names or set()
+    vals = system._joint_fn(samples[0])
+    exact = {}
+    for i, j in enumerate(system.joints):
+        if j.name not in names:
+            continue
+        c0, s0 = (Fraction(float(v)).limit_denominator(1000) for v in vals[2 * i:2 * i + 2])
+        if abs(float(c0) - vals[2 * i]) < 1e-9 and abs(float(s0) - vals[2 * i + 1]) < 1e-9:
+            exact[j.name] = (P.contains(_to_ring(R, j.cos - sp.Rational(c0.numerator, c0.denominator)))
+                             and P.contains(_to_ring(R, j.sin - sp.Rational(s0.numerator,
+                                                                             s0.denominator))))
+    return [j.name for j in system.joints if j.name in names], exact
+
+
+def _plane_equations(system, P, dof, relations):
+    """Generators of the projection onto the system's plane (its linear relations if enough)."""
+    if not system.plane or dof >= len(system.plane):
+        return ()
+    Pp = P.projection(list(system.plane))
+    mine = [(t, r) for t, r in relations if set(r[0]) <= set(system.plane)]
+    if mine:
+        polys = [q for _, r in mine for q in relation_polys(r)]
+        if Pp.ring.ideal(polys) == Pp:
+            return tuple(t for t, _ in mine)
+    proj = [p for p in Pp.trig_generators() if not p.is_zero]
+    if proj and not (len(proj) == 1 and proj[0].is_constant):
+        return _strs(proj)
+    return ()
+
+
+def _concise(R, gens, relations):
+    """Linear relations first, then only the generators they do not already imply."""
+    kept = [text for text, _ in relations]
+    polys = [R.parse(q) for _, r in relations for q in relation_polys(r)]
+    ideal = R.ideal(polys) if polys else None        # rebuilt only when a generator is kept
+    for g in gens:
+        if ideal is not None and ideal.contains(g):
+            continue
+        polys.append(g)
+        kept.append(str(g))
+        ideal = None if g is gens[-1] else R.ideal(polys)
+    return tuple(kept)
+
+
+def _generic_name(chars, inactive):
+    """A name from the characteristics when the system has no mode namer (or it abstains)."""
+    shapes = sorted(set(chars.get("chains", {}).values()) - {"general"})
+    parts = []
+    if len(shapes) == 1:
+        parts.append(shapes[0] if len(chars["chains"]) == 1 else f"all {shapes[0]}s")
+    parts += [f"{k} symmetric" for k in chars.get("symmetries", {})]
+    if chars.get("coincident"):
+        parts.append("coincident links")
+    if inactive:
+        parts.append("inactive " + ",".join(inactive))
+    return ", ".join(parts) or None
+
+
+def assign_ids(modes):
+    """:class:`~mechanisms.report.Mode` objects sorted by id; unnamed modes get the next free ids."""
+    used = {m["id"] for m in modes if m["id"] is not None}
+    taken, out = set(), []
+    nxt = max(used, default=0) + 1
+    for m in sorted(modes, key=lambda m: (m["id"] is None, m["id"] or 0, -m["dof"],
+                                          m["equations"])):
+        if m["id"] is None or m["id"] in taken:
+            m = {**m, "id": nxt, "name": m["name"] or f"mode {nxt}"}
+            nxt += 1
+        taken.add(m["id"])
+        out.append(Mode(**m))
+    return sorted(out, key=lambda m: m.id)

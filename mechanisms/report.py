@@ -1,0 +1,265 @@
+"""The analysis report: :class:`Mode`, :class:`Transition`, :class:`Section`, :class:`Report`.
+
+:meth:`Report.to_json` follows the schema of issue 5 (documented in ``docs/mechanisms.md``);
+:meth:`Report.text` prints Table 1 (modes) and Table 2 (transitions) and the sections a
+linkage contributes.
+"""
+
+from __future__ import annotations
+
+import json
+import textwrap
+from dataclasses import dataclass, field
+
+from .errors import AnalysisError
+
+__all__ = ["Mode", "Transition", "Section", "Report", "roman"]
+
+
+def roman(n):
+    """Roman numeral of a small positive integer.
+
+    Examples
+    --------
+    >>> [roman(k) for k in (1, 2, 3, 4, 9, 14)]
+    ['I', 'II', 'III', 'IV', 'IX', 'XIV']
+    """
+    out = ""
+    for value, sym in ((10, "X"), (9, "IX"), (5, "V"), (4, "IV"), (1, "I")):
+        while n >= value:
+            out += sym
+            n -= value
+    return out
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One motion mode of a linkage.
+
+    Attributes
+    ----------
+    id, name, dof
+    equations : tuple of str
+        Concise equations, each meaning ``= 0``: on the system's plane when the projection
+        is not zero (``phi_a + psi_a`` for the kite), else linear angle relations (mod 2 pi)
+        followed by the trig generators they do not imply.
+    generators : tuple of str
+        Trig generators of the whole component (exact, from ``trig_generators``).
+    relations : tuple of str
+        Linear angle relations ``a +- b - c`` (``c`` in {0, pi}) holding on the component.
+    inactive_joints : tuple of str
+    characteristics : dict
+        ``chains`` (name -> shape), ``symmetries`` (kinds), ``coincident`` (pairs),
+        ``exact`` (the characteristics confirmed on the component by ideal membership).
+    description : str
+    sample : dict
+        An admissible real configuration on the mode (from the engine).
+    samples : tuple of dict
+        Further sample configurations (numerical, on the component).
+    """
+
+    id: int
+    name: str
+    dof: int
+    equations: tuple
+    generators: tuple
+    inactive_joints: tuple
+    characteristics: dict
+    description: str
+    sample: dict
+    samples: tuple = ()
+    relations: tuple = ()
+    ideal: object = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Transition:
+    """A real configuration on two or more modes.
+
+    Attributes
+    ----------
+    label : str
+        ``T(2^4) I``: the ids of all modes through the point, then a roman numeral when
+        several points share these modes (ordered by coordinates mapped to [0, 2 pi)).
+    modes : tuple of int
+    configuration : dict
+        Certified values (``digits`` correct digits), angles in (-pi, pi].
+    instantaneous_dof : int
+        Kernel dimension of the constraint Jacobian (:func:`~mechanisms.numerics.instantaneous_dof`).
+    characteristics : dict
+        As :func:`~mechanisms.characteristics.configuration_characteristics`.
+    description : str
+    residual : float
+        Largest loop-equation residual at the configuration (a float check).
+    """
+
+    label: str
+    modes: tuple
+    configuration: dict
+    instantaneous_dof: int
+    characteristics: dict
+    description: str
+    residual: float
+
+
+@dataclass(frozen=True)
+class Section:
+    """An extra part of a report contributed by the system (``report_sections``).
+
+    Attributes
+    ----------
+    key : str
+        Its JSON key (must not be one of the standard keys).
+    title : str
+        Heading of its text block.
+    data : object
+        JSON-ready value.
+    text : str
+        Human-readable block.
+
+    Examples
+    --------
+    >>> Section("circuits", "Circuits", [], "none").key
+    'circuits'
+    """
+
+    key: str
+    title: str
+    data: object
+    text: str
+
+
+@dataclass(frozen=True)
+class Report:
+    """Result of :func:`~mechanisms.analysis.analyze`; :meth:`to_json` follows the schema of issue 5.
+
+    Attributes
+    ----------
+    mechanism, parameters, coordinates
+    modes : tuple of Mode
+        Sorted by id.
+    transitions : tuple of Transition
+        Two-mode transitions first, then by mode ids and numeral.
+    no_transitions : tuple of (int, int)
+        Pairs of modes sharing no admissible real point.
+    discarded : tuple of dict
+        Components without an admissible real point (``dof``, ``generators``, ``reason``).
+    positive_dimensional_intersections : tuple of ((int, int), int)
+        Pairs of modes meeting in a set of positive dimension (not solved for points).
+    timings : dict
+        Seconds per step.
+    strategy, components
+        How the loop equations were decomposed, and into how many minimal primes.
+    system : MechanismSystem
+    sections : tuple of Section
+        Extra parts contributed by the system (a JSON key and a text block each).
+    """
+
+    mechanism: str
+    parameters: dict
+    coordinates: tuple
+    modes: tuple
+    transitions: tuple
+    no_transitions: tuple
+    discarded: tuple = ()
+    positive_dimensional_intersections: tuple = ()
+    timings: dict = field(default_factory=dict)
+    system: object = field(default=None, compare=False, repr=False)
+    strategy: str = ""
+    components: int = 0
+    sections: tuple = ()
+
+    def section(self, key):
+        """The :class:`Section` with a given JSON key."""
+        for sec in self.sections:
+            if sec.key == key:
+                return sec
+        raise KeyError(key)
+
+    def mode(self, mode_id):
+        """The mode with a given id."""
+        for m in self.modes:
+            if m.id == mode_id:
+                return m
+        raise KeyError(mode_id)
+
+    def to_dict(self):
+        """JSON-ready dict (configuration values as floats, angles in (-pi, pi])."""
+        out = {
+            "mechanism": self.mechanism,
+            "parameters": {k: str(v) for k, v in self.parameters.items()},
+            "coordinates": list(self.coordinates),
+            "modes": [{
+                "id": m.id, "dof": m.dof, "name": m.name, "equations": list(m.equations),
+                "generators": list(m.generators), "relations": list(m.relations),
+                "inactive_joints": list(m.inactive_joints),
+                "characteristics": m.description,
+                "chains": dict(m.characteristics.get("chains", {})),
+                "symmetries": list(m.characteristics.get("symmetries", ())),
+                "coincident_points": [list(p) for p in m.characteristics.get("coincident", ())],
+                "exact_checks": dict(m.characteristics.get("exact", {})),
+                "sample_configuration": {k: float(v) for k, v in m.sample.items()},
+            } for m in self.modes],
+            "transitions": [{
+                "label": t.label, "modes": list(t.modes),
+                "configuration": {k: float(v) for k, v in t.configuration.items()},
+                "instantaneous_dof": t.instantaneous_dof, "characteristics": t.description,
+                "loop_residual": t.residual,
+            } for t in self.transitions],
+            "no_transitions": [list(p) for p in self.no_transitions],
+            "positive_dimensional_intersections": [
+                {"modes": list(m), "dimension": d} for m, d in self.positive_dimensional_intersections],
+            "discarded_components": [dict(d) for d in self.discarded],
+            "decomposition": {"strategy": self.strategy, "components": self.components},
+            "timings": {k: round(v, 3) for k, v in self.timings.items()},
+        }
+        for sec in self.sections:
+            if sec.key in out:
+                raise AnalysisError(f"report section key {sec.key!r} clashes with a standard key")
+            out[sec.key] = sec.data
+        return out
+
+    def to_json(self, indent=2):
+        """The report as one JSON document."""
+        return json.dumps(self.to_dict(), indent=indent)
+
+    def table1(self, width=150):
+        """Table 1: the motion modes, as text."""
+        rows = [(str(m.id), str(m.dof), m.name, "; ".join(f"{e} = 0" for e in m.equations),
+                 ", ".join(m.inactive_joints) or "none", m.description) for m in self.modes]
+        return _table(("Mode", "DOF", "Name", "Equations", "Inactive joints", "Characteristics"),
+                      rows, (4, 3, 20, 50, 9, 50), width)
+
+    def table2(self, width=150):
+        """Table 2: the transition configurations, as text."""
+        names = list(self.coordinates)
+        rows = [(t.label, ",".join(map(str, t.modes)),
+                 "  ".join(f"{n}={t.configuration[n]:.4f}" for n in names),
+                 str(t.instantaneous_dof), t.description) for t in self.transitions]
+        table = _table(("Transition", "Modes", "Configuration", "Inst. DOF", "Characteristics"),
+                       rows, (15, 7, 45, 5, 55), width)
+        if self.no_transitions:
+            pairs = ", ".join(f"{a} and {b}" for a, b in self.no_transitions)
+            table += f"\nNo transition configurations between modes {pairs}."
+        return table
+
+    def text(self):
+        """Human-readable report: header, Table 1, Table 2."""
+        params = ", ".join(f"{k} = {v}" for k, v in self.parameters.items())
+        head = f"{self.mechanism} ({params}); coordinates {', '.join(self.coordinates)}"
+        parts = [head, "Table 1. Motion modes", self.table1(),
+                 "Table 2. Transition configurations", self.table2()]
+        for sec in self.sections:
+            parts += [sec.title, sec.text]
+        return "\n\n".join(parts)
+
+
+def _table(headers, rows, widths, total):
+    widths = [max(w, len(h)) for w, h in zip(widths, headers)]
+    cells = [[textwrap.wrap(c, w) or [""] for c, w in zip(row, widths)] for row in rows]
+    line = lambda parts: " | ".join(p.ljust(w) for p, w in zip(parts, widths)).rstrip()
+    out = [line(headers), "-+-".join("-" * w for w in widths)]
+    for row in cells:
+        for k in range(max(len(c) for c in row)):
+            out.append(line([c[k] if k < len(c) else "" for c in row]))
+    return "\n".join(out)

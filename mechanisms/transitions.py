@@ -1,0 +1,104 @@
+"""Transition configurations: the real admissible points on two or more motion modes.
+
+For every pair of modes the sum ``P_i + P_j`` is formed; a zero-dimensional sum is solved
+by the engine's certified real solving, after the linear angle relations of both modes
+are substituted (:class:`~mechanisms.relations.Reduced`: the same points, in the angles
+that stay free; for the 8-link one or two angles instead of four).  Points found for
+several pairs are merged (a point on three modes is found in each of its three pairs);
+each gets the instantaneous DOF (kernel dimension of the constraint Jacobian) and a
+label ``T(2^4) I``, ``T(2^4) II``... (points of one set of modes ordered by their
+coordinates mapped to [0, 2 pi)).  Pairs meeting in a positive-dimensional set are
+listed, not solved; pairs with no common admissible real point are reported as such.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+
+from . import characteristics as ch
+from .numerics import instantaneous_dof, max_residual, wrap_angles
+from .relations import Reduced
+from .report import Transition, roman
+from .sampling import base_substitution
+
+__all__ = ["transitions", "order_key"]
+
+
+def transitions(system, R, modes, ineqs, digits, known=None):
+    """``(transitions, pairs without transition, positive-dimensional intersections)``.
+
+    Parameters
+    ----------
+    system : MechanismSystem
+    R : TrigRing
+        The ring of the modes' ideals.
+    modes : sequence of Mode
+    ineqs : sequence of TrigPoly
+        Inequalities ``q > 0`` of admissible configurations.
+    digits : int
+        Certified digits of the configurations.
+    known : dict, optional
+        ``{mode id: (trig generators, relation tuples)}`` already computed for the modes
+        (by default they are computed from the modes' ideals).
+    """
+    from .relations import linear_relations
+    known = dict(known or {})
+    for m in modes:
+        if m.id not in known:
+            gens = list(m.ideal.trig_generators())
+            known[m.id] = (gens, [r for _, r in linear_relations(R, m.ideal, system.angles)])
+    found = []                 # (vector, set of mode ids)
+    posdim = []
+    for a, b in itertools.combinations(modes, 2):
+        (ga, ra), (gb, rb) = known[a.id], known[b.id]
+        S = Reduced(R, list(ga) + list(gb), base_substitution(R, list(ra) + list(rb)))
+        d = S.dimension()
+        if d < 0:
+            continue
+        if d > 0:
+            posdim.append(((a.id, b.id), d))
+            continue
+        for sol in S.real_solutions(ineqs, digits=digits):
+            x = np.array([float(sol[n]) for n in system.coordinates])
+            for entry in found:
+                diff = wrap_angles(entry[0] - x, len(system.angles))
+                if np.max(np.abs(diff)) < 1e-7 * (1 + np.max(np.abs(x))):
+                    entry[1].update((a.id, b.id))
+                    break
+            else:
+                found.append((x, {a.id, b.id}))
+    groups = {}
+    for x, ids in found:
+        groups.setdefault(tuple(sorted(ids)), []).append(x)
+    out = []
+    for key in sorted(groups, key=lambda k: (len(k), k)):
+        pts = sorted(groups[key], key=lambda x: order_key(system, x))
+        for n, x in enumerate(pts, 1):
+            label = f"T({'^'.join(map(str, key))})" + (f" {roman(n)}" if len(pts) > 1 else "")
+            conf = dict(zip(system.coordinates, (float(v) for v in x)))
+            chars = ch.configuration_characteristics(system, x)
+            out.append(Transition(label=label, modes=key, configuration=conf,
+                                  instantaneous_dof=instantaneous_dof(system, x),
+                                  characteristics=chars, description=ch.describe(system, chars),
+                                  residual=max_residual(system, x)))
+    linked = {frozenset(p) for t in out for p in itertools.combinations(t.modes, 2)}
+    linked |= {frozenset(m) for m, _ in posdim}
+    none = [(a.id, b.id) for a, b in itertools.combinations(modes, 2)
+            if frozenset((a.id, b.id)) not in linked]
+    return out, none, posdim
+
+
+def order_key(system, x):
+    """Sort key of a configuration: angles mapped to [0, 2 pi) (to 6 decimals), then variables."""
+    na = len(system.angles)
+    key = []
+    for i, v in enumerate(x):
+        if i < na:
+            a = round(float(v) % (2 * math.pi), 6)
+            key.append(0.0 if a >= round(2 * math.pi, 6) else a)
+        else:
+            key.append(round(float(v), 6))
+    return tuple(key)

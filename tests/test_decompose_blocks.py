@@ -1,0 +1,209 @@
+"""Tests of the ``"blocks"`` strategy (:mod:`trigfactor.decompose_blocks`).
+
+Every result is compared with the direct strategy (``"halftangent"``) and, where Singular
+is installed, with its ``minAssGTZ`` (run through :mod:`trigfactor.backends.singular`):
+the components must match one to one as ideals, each containment checked both ways.
+"""
+
+import time
+
+import flint
+import pytest
+
+from trigfactor import TimeoutExceeded, TrigRing
+from trigfactor.backends import parse_poly, singular
+from trigfactor.decompose import minimal_primes
+from trigfactor.decompose_blocks import angle_blocks, blocks_minimal_primes, plan_blocks
+from trigfactor.decompose_ops import contains_all, gb, to_context, working_context
+
+needs_singular = pytest.mark.skipif(not singular.available(),
+                                    reason="Singular is not installed (apt-get install singular)")
+
+
+# --------------------------------------------------------------------------- helpers
+
+def eq1(a1, a2, L1):
+    """The paper's Eq. (1) as ``(ring, trig polys)``: two 4R chains sharing ``L``."""
+    R = TrigRing(["phi_a", "phi_b", "psi_a", "psi_b"], ["L"])
+    eqs = [R(f"{a}*cos({x} + {y}) + L*(cos({x}) + cos({y})) + (L**2 - {L1 ** 2})/(2*{a}) + {a}")
+           for a in (a1, a2) for x, y in [("phi_a", "phi_b"), ("psi_a", "psi_b")]]
+    return R, eqs
+
+
+def flint_input(R, polys):
+    I = R.ideal(polys)
+    return I.flint_generators(), I.circles(), R.ctx
+
+
+def text(p):
+    return str(p).replace("^", "**")
+
+
+def same(A, B, w):
+    """Ideal equality, both ways, of two lists of polynomials (any contexts with w's names)."""
+    A = gb([to_context(p, w) for p in A], w)
+    B = gb([to_context(p, w) for p in B], w)
+    return contains_all(A, B, w) and contains_all(B, A, w)
+
+
+def assert_match(ours, theirs, names):
+    """The two lists of primes are equal as sets of ideals (one-to-one)."""
+    w = working_context(names)
+    assert len(ours) == len(theirs)
+    left = list(range(len(theirs)))
+    for P in ours:
+        hits = [j for j in left if same(P, theirs[j], w)]
+        assert len(hits) == 1, f"no unique match for {P}"
+        left.remove(hits[0])
+
+
+def from_text(strings, names):
+    ctx = working_context(names)
+    out = []
+    for s in strings:
+        terms = parse_poly(s, list(names))
+        out.append(ctx.from_dict({e: flint.fmpq(c.numerator, c.denominator) for e, c in terms.items()}))
+    return out
+
+
+def compare_all(R, polys, with_singular=True):
+    """Blocks against direct and (optionally) Singular; returns the blocks result."""
+    gens, circles, ctx = flint_input(R, polys)
+    names = ctx.names()
+    blocks = minimal_primes(gens, circles, strategy="blocks")
+    assert blocks.strategy == "blocks" and blocks.verified
+    direct = minimal_primes(gens, circles, strategy="halftangent")
+    assert_match([c.prime for c in blocks], [c.prime for c in direct], names)
+    assert sorted(blocks.dimensions()) == sorted(direct.dimensions())
+    if with_singular and singular.available():
+        # Singular's own speed depends on the variable order: the ordinary variables
+        # first, then c before s (the order of benchmarks/decompose.py)
+        pairs = [n for cs in circles for n in cs]
+        order = [n for n in names if n not in pairs] + pairs
+        ref = singular.minimal_primes([text(p) for p in gens], order, "GTZ", timeout=120)
+        assert_match([c.prime for c in blocks], [from_text(P, names) for P in ref], names)
+    return blocks
+
+
+# --------------------------------------------------------------------------- planning
+
+def test_angle_blocks_groups_by_shared_angles():
+    assert angle_blocks([{"x", "y"}, {"z"}, {"y"}, set()]) == [[0, 2], [1], [3]]
+    assert angle_blocks([]) == []
+
+
+def test_plan_of_eq1_two_chains_sharing_L():
+    R, eqs = eq1(45, 75, 25)
+    I = R.ideal(eqs)
+    w = working_context(R.ctx.names())
+    gens = [to_context(p, w) for p in I.flint_generators()]
+    pairs = [(w.names().index(c), w.names().index(s)) for c, s in I.circles()]
+    plan = plan_blocks(w, pairs, gens)
+    assert len(plan.equations) == 4                  # the circles are left out
+    assert [b.equations for b in plan.blocks] == [(0, 2), (1, 3)]
+    assert [b.names for b in plan.blocks] == [
+        ("s_phi_a", "c_phi_a", "s_phi_b", "c_phi_b", "L"),
+        ("s_psi_a", "c_psi_a", "s_psi_b", "c_psi_b", "L")]
+    # one group of angles: the strategy does not apply
+    assert plan_blocks(w, pairs, gens[:1] + [to_context(R("cos(phi_a) - cos(psi_a)").poly, w)]) is None
+
+
+def test_auto_takes_blocks_and_one_block_is_direct():
+    R, eqs = eq1(45, 75, 25)
+    primes = R.ideal(eqs).minimal_primes()
+    assert primes.strategy == "blocks" and primes.stats["blocks"] == 2
+    assert primes.stats["same_blocks"] == 1          # the two chains are decomposed once
+    S = TrigRing(["x", "y"])
+    one = S.ideal(["cos(x) - cos(y)", "sin(x)*sin(y)"]).minimal_primes(strategy="blocks")
+    assert one.strategy == "halftangent"
+
+
+# --------------------------------------------------------------------------- against direct and Singular
+
+@pytest.mark.parametrize("a1, a2, L1", [(45, 75, 25), (40, 70, 20)])
+def test_eq1_blocks_equal_direct_and_singular(a1, a2, L1):
+    R, eqs = eq1(a1, a2, L1)
+    dec = compare_all(R, eqs)
+    assert sorted(dec.dimensions()) == [1, 1, 1, 1, 2, 2]
+
+
+def test_sums_in_disjoint_angles_are_not_prime():
+    """cos(2x) = 0 and cos(2y) = 0: each angle has two primes over Q (s = +-c, 2c**2 = 1),
+    and each of the four sums splits again (c_x = +-c_y), as x**2 - 2 and y**2 - 2 do."""
+    R = TrigRing(["x", "y"])
+    dec = compare_all(R, ["cos(2*x)", "cos(2*y)"])
+    assert dec.dimensions() == [0] * 8
+    assert dec.stats["sums"] == 4
+
+
+def test_shared_variable_fixed_by_an_equation_in_it_alone():
+    """``4 L**2 - 1`` joins both blocks; s_x = +-s_y splits every sum."""
+    R = TrigRing(["x", "y"], ["L"])
+    dec = compare_all(R, ["cos(x) - L", "cos(y) - L", "4*L**2 - 1"])
+    assert dec.dimensions() == [0, 0, 0, 0]
+
+
+def test_three_blocks_fiber_products_over_L():
+    R = TrigRing(["x", "y", "z"], ["L"])
+    dec = compare_all(R, ["cos(x) - L", "cos(y) - L", "cos(z) - L"])
+    assert dec.dimensions() == [1, 1, 1, 1]
+    assert dec.stats["blocks"] == 3 and dec.stats["same_blocks"] == 2
+
+
+def test_blocks_with_private_variables_and_a_free_angle():
+    """``M`` joins both blocks through ``M**2 - 2``; the angle ``u`` is in no generator.
+
+    One component of dimension 2 (``L`` and ``u``): over ``Q(L, M)`` the two square roots
+    ``sin x = sqrt(1 - 2 L**2)`` and ``cos y = sqrt(1 - L**2)`` generate a field.  The
+    free angle goes with the last block, and the chart certificates of the last sums
+    keep its verification fast (``certify_prime`` alone took 15 s here).
+    """
+    R = TrigRing(["x", "y", "u"], ["L", "M"])
+    t0 = time.monotonic()
+    dec = compare_all(R, ["cos(x) - L*M", "M**2 - 2", "sin(y) - L"])
+    assert dec.dimensions() == [2]
+    assert time.monotonic() - t0 < 10
+
+
+def test_unit_ideal_has_no_component():
+    R = TrigRing(["x", "y"], ["L"])
+    dec = minimal_primes(*flint_input(R, ["cos(x) - L", "cos(y) + L", "L**2 + 1", "L - 1"])[:2],
+                         strategy="blocks")
+    assert list(dec) == [] and dec.verified
+
+
+# --------------------------------------------------------------------------- fiber split
+
+
+def test_fiber_split_by_resultant_gives_the_same_primes():
+    """With no direct budget every fiber product is split by ``Res_L`` of the projections."""
+    R = TrigRing(["x", "y"], ["L"])
+    gens, circles, ctx = flint_input(R, ["cos(x) - L", "cos(y) - L**2 + 1"])
+    w = working_context(ctx.names())
+    G = [to_context(p, w) for p in gens]
+    pairs = [(w.names().index(c), w.names().index(s)) for c, s in circles]
+    stats = {}
+    found = blocks_minimal_primes(w, pairs, G, stats=stats, fiber_budget=0)
+    assert stats["fiber_splits"] == 1
+    direct = minimal_primes(gens, circles, strategy="halftangent")
+    assert_match([c["basis"] for c in found], [c.prime for c in direct], ctx.names())
+
+
+# --------------------------------------------------------------------------- timeouts
+
+
+def test_timeout_raises():
+    R, eqs = eq1(45, 75, 25)
+    with pytest.raises(TimeoutExceeded):
+        R.ideal(eqs).minimal_primes(strategy="blocks", timeout=0.05)
+    gens, circles, _ = flint_input(R, eqs)
+    with pytest.raises(TimeoutExceeded):
+        minimal_primes(gens, circles, strategy="blocks", deadline=time.monotonic() - 1)
+
+
+def test_progress_messages():
+    R, eqs = eq1(45, 75, 25)
+    said = []
+    R.ideal(eqs).minimal_primes(progress=said.append)
+    assert said == ["  equations [1, 3]: 3 components", "  equations [2, 4]: 3 components",
+                    "  combined with group 2: 6 components"]

@@ -1,0 +1,536 @@
+"""Minimal primes block by block: the ``"blocks"`` strategy of :func:`trigfactor.decompose.minimal_primes`.
+
+When the generators of a circle ideal fall into groups that share no angle -- only
+ordinary variables, like the two 4R chains of the paper's 8-link, which share the
+frame length ``L`` -- each group is decomposed alone, in the ring of its own angles
+and variables, and the results are combined.
+
+Algorithm
+---------
+1. **Blocks** (:func:`plan_blocks`): generators are grouped by shared angles
+   (:func:`angle_blocks`); a generator in the ordinary variables alone (``L - 25``)
+   joins every group.  Fewer than two groups: the strategy does not apply.
+2. **Each block in its own ring** ``Q[c, s of its angles, its variables]``, by the
+   default engine (half-tangent charts).  Blocks that are equal up to a renaming of
+   their angles (the two chains of a symmetric linkage) are decomposed once.  A prime
+   of a block stays prime in the whole ring: adding the other circles and variables
+   is a tensor product with a geometrically integral ring.
+3. **Sums.**  With ``I = I_1 + I_2`` and ``I_k`` in disjoint angles,
+   ``V(I) = U V(P + Q)`` over the minimal primes ``P`` of ``I_1`` and ``Q`` of ``I_2``,
+   so the minimal primes of ``I`` are the minimal ones among the minimal primes of the
+   sums ``P + Q``.  A sum is *not* prime in general, even in disjoint variables
+   (``x**2 - 2`` and ``y**2 - 2``), so every sum is decomposed again.  Blocks are
+   added one at a time.  Three cuts keep this cheap, each exact:
+
+   * Krull's bound of the ideal combined so far (``N - r`` for ``r`` generators in
+     ``N`` variables) is a lower bound on the dimension of its minimal primes, so sums
+     (and search branches) of smaller dimension are dropped;
+   * a sum that contains a component already found adds nothing (its points lie on
+     that component), and found components prune the search of the next sums;
+   * sums are taken in order of decreasing dimension, so large components come first.
+4. **Fiber products.**  A sum of two components that share exactly one variable
+   ``v`` is a fiber product over ``v``; when its direct decomposition takes more than
+   ``fiber_budget`` seconds it is split by the irreducible (trig) factors ``F`` of
+   ``Res_v(h_P, h_Q)``, where ``h_P`` and ``h_Q`` are elements of the projections of
+   ``P`` and ``Q`` onto one angle each and ``v``.  The resultant lies in ``P + Q``, so
+   every point of ``P + Q`` lies on some ``F = 0``: the minimal primes of ``P + Q``
+   are among those of the ``P + Q + F``.
+5. **Minimal set**: components containing another are dropped.
+
+The caller (:func:`trigfactor.decompose.minimal_primes`) verifies the final list with
+:func:`~trigfactor.decompose.verify_minimal_primes` like every other strategy.
+
+Examples
+--------
+>>> from trigfactor.decompose_ops import working_context
+>>> ctx = working_context(["c1", "s1", "c2", "s2", "L"])
+>>> c1, s1, c2, s2, L = ctx.gens()
+>>> gens = [c1 - L, c2 - L, 4*L**2 - 1, c1**2 + s1**2 - 1, c2**2 + s2**2 - 1]
+>>> plan = plan_blocks(ctx, [(0, 1), (2, 3)], gens)
+>>> [b.equations for b in plan.blocks], [b.names for b in plan.blocks]
+([(0, 2), (1, 2)], [('c1', 's1', 'L'), ('c2', 's2', 'L')])
+>>> found = blocks_minimal_primes(ctx, [(0, 1), (2, 3)], gens)
+>>> [c["dim"] for c in found]          # L = +-1/2, s1 = +-s2 with s2**2 = 3/4: 2 x 2
+[0, 0, 0, 0]
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from trigfactor.decompose_charts import charts
+from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of,
+                                      fresh_name, gb, is_unit, to_context, working_context)
+from trigfactor.decompose_split import SplitEngine
+from trigfactor.errors import TimeoutExceeded
+
+__all__ = ["FIBER_BUDGET", "Block", "BlockPlan", "angle_blocks", "plan_blocks",
+           "blocks_minimal_primes"]
+
+#: Seconds the direct decomposition of a fiber product ``P + Q`` (one shared variable)
+#: gets before it is split by a resultant (see the module docstring).
+FIBER_BUDGET = 15.0
+
+
+@dataclass(frozen=True)
+class Block:
+    """One group of generators sharing angles.
+
+    Attributes
+    ----------
+    equations : tuple of int
+        Positions (in :attr:`BlockPlan.equations`) of its generators, the generators in
+        the ordinary variables alone included.
+    angles : tuple of int
+        Positions of its angles in the circle list.
+    names : tuple of str
+        Generator names of its ring (its ``c``, ``s`` and the variables its generators
+        use; the last block also has the angles and variables no generator uses), in
+        the order of the working context.
+    """
+
+    equations: tuple
+    angles: tuple
+    names: tuple
+
+
+@dataclass(frozen=True)
+class BlockPlan:
+    """The split of a circle ideal into blocks (:func:`plan_blocks`).
+
+    Attributes
+    ----------
+    equations : tuple of fmpq_mpoly
+        The generators other than the circle relations, in input order.
+    blocks : tuple of Block
+        At least two.
+    free_angles : tuple of int
+        Angles that no generator uses (they are in the last block).
+    """
+
+    equations: tuple
+    blocks: tuple
+    free_angles: tuple = ()
+
+
+def angle_blocks(angle_sets):
+    """Group equations that share angles (ordinary variables may be shared between groups).
+
+    Parameters
+    ----------
+    angle_sets : sequence of sets
+        The angles (any hashable labels) occurring in each equation.
+
+    Returns
+    -------
+    list of list of int
+        Indices of the equations of each group, in order of first appearance; an
+        equation with no angle is a group of its own.
+
+    Examples
+    --------
+    >>> angle_blocks([{"x", "y"}, {"z"}, {"y"}, set()])
+    [[0, 2], [1], [3]]
+    """
+    parent = list(range(len(angle_sets)))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    owner = {}
+    for i, angles in enumerate(angle_sets):
+        for a in angles:
+            if a in owner:
+                parent[find(i)] = find(owner[a])
+            else:
+                owner[a] = i
+    groups = {}
+    for i in range(len(angle_sets)):
+        groups.setdefault(find(i), []).append(i)
+    return sorted(groups.values(), key=min)
+
+
+def plan_blocks(ctx, pairs, gens):
+    """The blocks of a circle ideal, or ``None`` when its generators form fewer than two.
+
+    Parameters
+    ----------
+    ctx : flint.fmpq_mpoly_ctx
+        The working context.
+    pairs : sequence of (int, int)
+        Generator indices ``(c_k, s_k)`` of the circles.
+    gens : sequence of fmpq_mpoly
+        Generators in ``ctx``; the circle relations among them are recognised and left
+        out (every block ring has its own).
+
+    Returns
+    -------
+    BlockPlan or None
+
+    Examples
+    --------
+    >>> from trigfactor.decompose_ops import working_context
+    >>> ctx = working_context(["c1", "s1", "c2", "s2"]); c1, s1, c2, s2 = ctx.gens()
+    >>> plan_blocks(ctx, [(0, 1), (2, 3)], [c1 - c2]) is None
+    True
+    >>> [b.names for b in plan_blocks(ctx, [(0, 1), (2, 3)], [c1, s2]).blocks]
+    [('c1', 's1'), ('c2', 's2')]
+    """
+    if len(pairs) < 2:
+        return None
+    g = ctx.gens()
+    circles = [g[c] ** 2 + g[s] ** 2 - 1 for c, s in pairs]
+    eqs = [p for p in gens if not p.is_zero() and not any(p == q for q in circles)]
+    sets = []
+    for p in eqs:
+        d = p.degrees()
+        sets.append({k for k, (c, s) in enumerate(pairs) if d[c] or d[s]})
+    shared = [i for i, s in enumerate(sets) if not s]
+    groups = [grp for grp in angle_blocks(sets) if sets[grp[0]]]
+    if len(groups) < 2:
+        return None
+    names = ctx.names()
+    angle_gens = {i for pair in pairs for i in pair}
+    blocks, seen, free = [], set(), set()
+    for n, grp in enumerate(groups):
+        members = tuple(sorted(set(grp) | set(shared)))
+        angles = set().union(*(sets[i] for i in grp))
+        used = {i for k in angles for i in pairs[k]}
+        for i in members:
+            used |= {j for j, e in enumerate(eqs[i].degrees()) if e and j not in angle_gens}
+        seen |= used
+        if n == len(groups) - 1:
+            # angles and variables that no generator uses go with the last block, so that
+            # the last sums are decomposed in the whole working ring
+            free = {k for k, pair in enumerate(pairs) if not set(pair) & seen}
+            angles |= free
+            used |= {i for k in free for i in pairs[k]}
+            used |= {j for j in range(len(names)) if j not in angle_gens and j not in seen}
+        blocks.append(Block(members, tuple(sorted(angles)),
+                            tuple(n for j, n in enumerate(names) if j in used)))
+    return BlockPlan(tuple(eqs), tuple(blocks), tuple(sorted(free)))
+
+
+def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=None,
+                          fiber_budget=FIBER_BUDGET, progress=None):
+    """Minimal primes of a circle ideal that splits into blocks (see the module docstring).
+
+    Parameters
+    ----------
+    ctx : flint.fmpq_mpoly_ctx
+        The working context (``degrevlex``).
+    pairs : sequence of (int, int)
+        Generator indices of the circles.
+    gens : sequence of fmpq_mpoly
+        Generators in ``ctx`` (circle relations may be among them).
+    deadline : float, optional
+        :func:`time.monotonic` deadline; past it :class:`TimeoutExceeded` is raised.
+    stats : dict, optional
+        Filled with counters and timings (``blocks``, ``same_blocks``, ``sums``,
+        ``sums_skipped``, ``fiber_splits``, ``block_seconds``, ``sum_seconds`` and the
+        search counters of the engine).
+    plan : BlockPlan, optional
+        From :func:`plan_blocks` (computed when not given).
+    fiber_budget : float
+        Seconds of direct decomposition a fiber product gets before the resultant split.
+    progress : callable, optional
+        ``progress(message)`` after each block and each combination step.
+
+    Returns
+    -------
+    list of dict
+        ``{"basis": reduced grevlex basis in ctx, "dim": int}``, the minimal primes
+        (unverified: the caller verifies).
+
+    Raises
+    ------
+    ValueError
+        The generators do not split into two blocks.
+    TimeoutExceeded
+        The deadline passed.
+    """
+    stats = {} if stats is None else stats
+    say = progress or (lambda msg: None)
+    plan = plan if plan is not None else plan_blocks(ctx, pairs, gens)
+    if plan is None:
+        raise ValueError("the generators do not split into two blocks of angles")
+    names = ctx.names()
+    for key in ("same_blocks", "sums", "sums_skipped", "fiber_splits"):
+        stats.setdefault(key, 0)
+    stats["blocks"] = len(plan.blocks)
+    t0 = time.perf_counter()
+    cache, parts = {}, []
+    for blk in plan.blocks:
+        comps = _block_primes(ctx, pairs, plan, blk, cache, deadline, stats)
+        parts.append(comps)
+        say(f"  equations {[i + 1 for i in blk.equations]}: {len(comps)} components")
+        if not comps:
+            stats["block_seconds"] = time.perf_counter() - t0
+            return []                      # a block is the unit ideal: so is the whole
+    stats["block_seconds"] = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    first = plan.blocks[0]
+    cur, cur_names, cur_eqs = parts[0], first.names, set(first.equations)
+    cur_angles = set(first.angles)
+    for k, (blk, comps) in enumerate(zip(plan.blocks[1:], parts[1:]), 2):
+        unames = tuple(n for n in names if n in cur_names or n in blk.names)
+        uctx = working_context(unames)
+        shared = [n for n in cur_names if n in blk.names]
+        cur_eqs |= set(blk.equations)
+        cur_angles |= set(blk.angles)
+        upairs = [(unames.index(names[pairs[a][0]]), unames.index(names[pairs[a][1]]))
+                  for a in sorted(cur_angles)]
+        # Krull: the minimal primes of the ideal combined so far have at least this dimension
+        e = max(uctx.nvars() - len(cur_eqs) - len(upairs), 0)
+        side = {"p": (cur_names, sorted(cur_angles - set(blk.angles))),
+                "q": (blk.names, list(blk.angles))}
+        cur = _combine(uctx, upairs, cur, comps, cur_names, blk.names, shared, e, side,
+                       pairs, names, deadline, stats, fiber_budget)
+        cur_names = unames
+        say(f"  combined with group {k}: {len(cur)} components")
+    stats["sum_seconds"] = time.perf_counter() - t1
+    return _to_full(ctx, cur, bool(plan.free_angles))
+
+
+# --------------------------------------------------------------------------- blocks
+
+
+def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats):
+    """Minimal primes of one block, as ``(basis in the block's context, dim)``.
+
+    The block is rewritten with its angles renamed by position (``_c0, _s0, ...``), so
+    that blocks equal up to renaming share one decomposition (``cache``).
+    """
+    from trigfactor.decompose import minimal_primes
+    names = ctx.names()
+    taken = set(names)
+    generic = list(blk.names)
+    gpairs = []
+    for j, k in enumerate(blk.angles):
+        c, s = (fresh_name(f"_{x}{j}", taken) for x in ("c", "s"))
+        generic[blk.names.index(names[pairs[k][0]])] = c
+        generic[blk.names.index(names[pairs[k][1]])] = s
+        gpairs.append((c, s))
+    sub, gctx = working_context(blk.names), working_context(generic)
+    # same positions in both contexts: the exponent vectors carry over unchanged
+    polys = [gctx.from_dict(to_context(plan.equations[i], sub).to_dict()) for i in blk.equations]
+    key = (tuple(generic), tuple(sorted(str(p) for p in polys)))
+    if key in cache:
+        stats["same_blocks"] += 1
+    else:
+        dec = minimal_primes(polys, gpairs, deadline=deadline, verify=False)
+        for name, value in dec.stats.items():
+            if isinstance(value, (int, float)) and not name.endswith("seconds"):
+                stats[name] = stats.get(name, 0) + value
+        cache[key] = [(c.prime, c.dimension) for c in dec.components]
+    return [([sub.from_dict(p.to_dict()) for p in P], d, None) for P, d in cache[key]]
+
+
+def _to_full(ctx, comps, certificates):
+    """``{"basis", "dim"}`` dicts, with the chart certificates of the last sums if asked.
+
+    The last block's ring holds the angles and variables no generator uses, so the
+    combined ring is the working ring itself.  The verification proves a prime either
+    by ``certify_prime`` or by its chart certificate: the first is much faster on the
+    paper's Eq. (1) (0.05 s against 1 s for the six components), the second when an
+    angle is free (no generator uses it: ``certify_prime`` then works over a field
+    extension of twice the degree per free circle, 15 s against 0.1 s in the tests).
+    """
+    out = []
+    for P, d, cert in comps:
+        if P and P[0].context() is not ctx:
+            P = [to_context(p, ctx) for p in P]
+        c = {"basis": P, "dim": d}
+        if certificates and cert is not None and cert["chart"].ctx is ctx:
+            c.update(cert)
+        out.append(c)
+    # intersecting the larger components last keeps the verification's intersections small
+    out.sort(key=lambda c: c["dim"])
+    return out
+
+
+# --------------------------------------------------------------------------- sums
+
+
+def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, names,
+             deadline, stats, fiber_budget):
+    """Minimal primes of ``I_cur + I_block`` from the components of both (in ``uctx``)."""
+    sums = []
+    short = lambda B, names: [to_context(p, uctx) for p in _short_generators(B, names)]
+    qshort = [short(Q, qnames) for Q, *_ in comps]
+    for P, *_ in cur:
+        Pu = short(P, pnames)
+        for (Q, *_), Qu in zip(comps, qshort):
+            G = gb(Pu + Qu, uctx, deadline=deadline)
+            if is_unit(G):
+                continue
+            d = dimension_of(G, uctx)
+            if d < e:
+                stats["sums_skipped"] += 1          # below Krull's bound: no minimal prime
+                continue
+            sums.append((d, G, P, Q))
+    sums.sort(key=lambda x: -x[0])
+    found = []
+    for d, G, P, Q in sums:
+        check_deadline(deadline)
+        if any(contains_all(G, K, uctx) for K, *_ in found):
+            stats["sums_skipped"] += 1              # V(P + Q) lies on a component found
+            continue
+        stats["sums"] += 1
+        # the search starts from the reduced basis of the sum: of the generator lists
+        # tried (both bases, short ones) the least sensitive to the variable order
+        found += _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
+                             pairs, names, deadline, stats, fiber_budget)
+    return _minimal(found, uctx)
+
+
+def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, pairs, names,
+                deadline, stats, fiber_budget):
+    """Minimal primes (of dimension >= e) of the sum with reduced basis ``G``."""
+    fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
+    if not fiber:
+        return _chart_primes(uctx, upairs, G, e, known, deadline, stats)
+    budget = time.monotonic() + fiber_budget
+    try:
+        return _chart_primes(uctx, upairs, G, e, known,
+                             budget if deadline is None else min(budget, deadline), stats)
+    except TimeoutExceeded:
+        if deadline is not None and time.monotonic() >= deadline:
+            raise
+    return _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
+                        pairs, names, deadline, stats)
+
+
+def _chart_primes(ctx, pairs, gens, e, known, deadline, stats):
+    """Minimal primes of dimension ``>= e`` of ``<gens>`` by half-tangent charts.
+
+    As the ``"halftangent"`` strategy, with the dimension bound ``e`` of the whole
+    problem (stronger than the sum's own Krull bound) and the components ``known``
+    from other sums as filters.
+    """
+    found = []
+    for chart in charts(ctx, pairs):
+        check_deadline(deadline)
+        if chart.tctx.nvars() < e:
+            continue
+        T = [q for q in (chart.forward(p) for p in gens) if not q.is_zero()]
+        if any(q.is_constant() for q in T):
+            continue
+        filters = []
+        for K in [K for K, *_ in known] + [K for K, *_ in found]:
+            img = [q for q in (chart.forward(p) for p in K) if not q.is_zero()]
+            if img and not any(q.is_constant() for q in img):
+                filters.append(img)
+        eng = SplitEngine(chart.tctx, chart.inequations(), filters, deadline, min_dim=e)
+        for Pt, d in eng.run(T) if T else [([], chart.tctx.nvars())]:
+            B, _ = chart.lift(Pt, d, deadline)
+            if not is_unit(B):
+                # the chart data let the verification prove B prime without certify_prime
+                found.append((B, d, {"chart": chart, "tbasis": Pt}))
+        for k, v in eng.stats.items():
+            stats[k] = stats.get(k, 0) + v
+    return _minimal(found, ctx)
+
+
+def _short_generators(basis, names):
+    """A few elements of the reduced grevlex ``basis`` (context of ``names``) generating it.
+
+    The search engine splits on factors of its generators, so a sum is searched from
+    short generator lists: the sparsest elements first, each kept only when the ones
+    kept before do not generate it, until they generate the whole basis.
+    """
+    ctx = working_context(names)
+    basis = [to_context(p, ctx) for p in basis]
+    kept, current = [], []
+    for p in sorted(basis, key=lambda p: (len(p), p.total_degree(), str(p))):
+        if current and contains_all(current, [p], ctx):
+            continue
+        kept.append(p)
+        current = gb(kept, ctx)
+        if len(current) == len(basis) and contains_all(current, basis, ctx):
+            break
+    return kept
+
+
+def _minimal(items, ctx):
+    """The minimal ones among ``(basis, dim, certificate)`` (duplicates dropped)."""
+    uniq = {}
+    for item in items:
+        uniq.setdefault(str(sorted(str(p) for p in item[0])), item)
+    keep = []
+    for item in sorted(uniq.values(), key=lambda it: -it[1]):
+        P, d = item[0], item[1]
+        if not any(dq >= d and contains_all(P, Q, ctx) for Q, dq, _ in keep):
+            keep.append(item)
+    return keep
+
+
+# --------------------------------------------------------------------------- fiber split
+
+
+def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs, names,
+                 deadline, stats):
+    """Minimal primes of the fiber product ``P + Q`` over ``v``, split by ``Res_v``."""
+    a, b = side["p"][1][0], side["q"][1][0]           # the first angle of each side
+    hp = _projection_element(P, pnames, [names[i] for i in pairs[a]] + [v], v, deadline)
+    hq = _projection_element(Q, qnames, [names[i] for i in pairs[b]] + [v], v, deadline)
+    if hp is None or hq is None:
+        return _chart_primes(uctx, upairs, G, e, known, deadline, stats)
+    r = to_context(hp, uctx).resultant(to_context(hq, uctx), v)
+    if r.is_zero():
+        return _chart_primes(uctx, upairs, G, e, known, deadline, stats)
+    if r.is_constant():
+        return []
+    stats["fiber_splits"] += 1
+    out = []
+    for extra in _trig_factor_ideals(r, uctx, [pairs[a], pairs[b]], names):
+        check_deadline(deadline)
+        H = gb(list(G) + extra, uctx, deadline=deadline)
+        if is_unit(H) or dimension_of(H, uctx) < e:
+            continue
+        if any(contains_all(H, K, uctx) for K, *_ in list(known) + out):
+            continue
+        out += _chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats)
+    return _minimal(out, uctx)
+
+
+def _projection_element(P, pnames, keep, v, deadline):
+    """The sparsest element of ``P ∩ Q[keep]`` of positive degree in ``v``, or ``None``."""
+    ctx = working_context(pnames)
+    others = [n for n in pnames if n not in keep]
+    order = block_order([others, [n for n in pnames if n in keep]]) if others else None
+    E = gb([to_context(p, ctx) for p in P], ctx, order, deadline=deadline)
+    idx = [pnames.index(n) for n in others]
+    vi = pnames.index(v)
+    cands = [p for p in E if all(p.degrees()[i] == 0 for i in idx) and p.degrees()[vi] > 0]
+    return min(cands, key=len) if cands else None
+
+
+def _trig_factor_ideals(r, ctx, two_pairs, names):
+    """Generator lists ``F`` (in ``ctx``) with ``V(r) = U V(F)`` on the circles, from the
+    trig factorization of ``r`` in the two angles of ``two_pairs``.
+
+    A full-angle factor ``f`` gives ``[f]``; a half-angle factor gives ``[f cos w, f sin w]``
+    (both full-angle, with the zeros of ``f``), ``w`` the half-angle that makes them so.
+    """
+    from trigfactor.factor import factor
+    from trigfactor.multiple_angle import coarsen
+    from trigfactor.ring import TrigRing
+    taken = set(names)
+    angles = [fresh_name(f"_u{j}", taken) for j in range(2)]
+    ring = TrigRing(angles, cs_names={a: (names[c], names[s]) for a, (c, s) in zip(angles, two_pairs)})
+    out = []
+    for f, _ in factor(ring.from_flint(to_context(r, ring.ctx))).factors:
+        if f.is_constant:
+            continue
+        if f.ring is ring:
+            polys = [f]
+        else:
+            (m, _), *_ = f.fourier()
+            w = " + ".join(f"{k % 2}*{x}/2" for k, x in zip(m, f.ring.angles))
+            polys = [coarsen(f * f.ring.parse(f"{fn}({w})"), ring) for fn in ("cos", "sin")]
+        out.append([to_context(p.poly, ctx) for p in polys])
+    return out
