@@ -51,11 +51,7 @@ from .sampling import SLICE_VALUES, admissible_fn, slice_points
 from .transitions import transitions as find_transitions
 
 __all__ = ["Mode", "Transition", "Section", "Report", "analyze", "decompose", "angle_blocks",
-           "SLICE_VALUES", "DIRECT_BUDGET", "roman"]
-
-#: Seconds a fiber-product sum of two blocks gets before it is split by a resultant
-#: (see :func:`decompose`).
-DIRECT_BUDGET = 15.0
+           "SLICE_VALUES", "roman"]
 
 
 # -- engine helpers -----------------------------------------------------------------------

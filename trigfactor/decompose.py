@@ -18,7 +18,15 @@ Strategies
     component are dropped.
 ``"gtz"``
     The same engine directly on the ``(c, s)`` ideal (no charts).
+``"blocks"``
+    For generators that fall into groups sharing no angle (only ordinary variables,
+    like the two chains of the paper's 8-link sharing ``L``):
+    :mod:`trigfactor.decompose_blocks` decomposes each group in the ring of its own
+    angles, then the sums of group components (decomposed again: over Q a sum of
+    primes need not be prime), splitting a hard fiber product over a shared
+    variable by the factors of a resultant.
 ``"auto"``
+    ``"blocks"`` when the generators form at least two such groups, else
     ``"halftangent"`` when circles are declared, otherwise ``"gtz"``.
 
 :func:`primary_decomposition` uses GTZ (:mod:`trigfactor.decompose_primary`).
