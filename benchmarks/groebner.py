@@ -2,7 +2,11 @@
 
 Usage::
 
-    python benchmarks/groebner.py [--repeat 3] [--timeout 60] [--quick]
+    python benchmarks/groebner.py [--repeat 3] [--timeout 60] [--quick] [--decompose]
+
+``--decompose`` adds the workload the decomposition engine puts on the Gröbner
+engine: ``minimal_primes`` of the paper's Eq. (1) (hundreds of small bases),
+with and without verification, ours only (CPU time, median).
 
 Each case is timed on our side in this process (median wall time of ``repeat``
 runs after a warm-up), on Singular's side by Singular's own ``rtimer`` around the
@@ -173,11 +177,58 @@ def _ratio(ours, other):
     return f"{other / ours:8.2f}x" if other is not None and ours else "        -"
 
 
+def time_decomposition(repeat):
+    """Median CPU seconds of ``minimal_primes`` on Eq. (1) (a=45, 75, L1=25), with
+    and without verification, and the number and CPU time of its Gröbner calls."""
+    import trigfactor.groebner as engine
+    from benchmarks.decompose import eq1
+    from trigfactor.decompose import minimal_primes
+
+    ctx, polys, circles = eq1(45, 75, 25)
+    out = {}
+    for verify in (True, False):
+        minimal_primes(polys, circles, verify=verify)
+        runs = []
+        for _ in range(repeat):
+            t = time.process_time()
+            minimal_primes(polys, circles, verify=verify)
+            runs.append(time.process_time() - t)
+        out[verify] = statistics.median(runs)
+    # Count the calls by wrapping the engine's entry point where callers look it up.
+    calls, spent, inner = [0], [0.0], [False]
+
+    def counted(*args, **kwargs):
+        if inner[0]:
+            return original(*args, **kwargs)
+        inner[0] = True
+        t = time.process_time()
+        try:
+            return original(*args, **kwargs)
+        finally:
+            spent[0] += time.process_time() - t
+            calls[0] += 1
+            inner[0] = False
+
+    original = engine.groebner
+    holders = [m for m in list(sys.modules.values())
+               if getattr(m, "groebner", None) is original and m.__name__.startswith("trigfactor")]
+    for m in holders:
+        m.groebner = counted
+    try:
+        minimal_primes(polys, circles)
+    finally:
+        for m in holders:
+            m.groebner = original
+    return out[True], out[False], calls[0], spent[0]
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--timeout", type=float, default=60.0)
     ap.add_argument("--quick", action="store_true", help="skip katsura7")
+    ap.add_argument("--decompose", action="store_true",
+                    help="also time the decomposition workload (Eq. (1), ours only)")
     args = ap.parse_args(argv)
     print(f"{'case':40} {'ours':>13} {'Singular':>13} {'sympy':>13} "
           f"{'Sing/ours':>9} {'sympy/ours':>10}  sizes")
@@ -189,6 +240,11 @@ def main(argv=None):
         print(f"{name:40} {_fmt(ours)} {_fmt(sing, n_sing)} {_fmt(symp, n_sym)} "
               f"{_ratio(ours, sing):>9} {_ratio(ours, symp):>10}  {sizes}", flush=True)
     print("ratios > 1: ours faster; Singular timed by its own rtimer, sympy in a child process")
+    if args.decompose:
+        verified, search, ncalls, spent = time_decomposition(args.repeat)
+        print(f"Eq. (1) minimal_primes: verified {verified * 1e3:.0f} ms, search only "
+              f"{search * 1e3:.0f} ms (CPU, median of {args.repeat}); one verified run made "
+              f"{ncalls} groebner() calls taking {spent * 1e3:.0f} ms")
 
 
 if __name__ == "__main__":

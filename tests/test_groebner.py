@@ -341,3 +341,218 @@ def test_property_generators_do_not_matter(polys, order, rnd):
     combo = shuffled + [shuffled[0] * (x - 2 * z) + shuffled[-1] * 3]
     assert groebner(combo, order) == G
     assert groebner(G, order) == G
+
+
+# ---------------------------------------------------------------------------
+# The packed pair bookkeeping (trigfactor.groebner_pairs) against the
+# tuple-based engine it replaced: same primitives, same pair selection, and
+# pair for pair the same computation.
+# ---------------------------------------------------------------------------
+
+import heapq  # noqa: E402
+import operator  # noqa: E402
+
+from trigfactor import groebner_pairs  # noqa: E402
+from trigfactor.groebner import _Realisation  # noqa: E402
+from trigfactor.groebner_pairs import _Packing, _select, buchberger  # noqa: E402
+
+
+def _t_divides(a, b):
+    return all(map(operator.le, a, b))
+
+
+def _t_lcm(a, b):
+    return tuple(map(max, a, b))
+
+
+def _t_disjoint(a, b):
+    return not any(map(min, a, b))
+
+
+def _t_reducers(basis, ctx):
+    return flint.fmpz_mpoly_vec(sorted(basis, key=len), ctx)
+
+
+def _reference_buchberger(real, work_polys, sugars):
+    """The tuple-based Buchberger that groebner_pairs.buchberger replaced,
+    verbatim but for the deadline (the reference for pair-for-pair equality)."""
+    ctx = real.ctx
+    key = real.work_key
+    polys, lms, sug = [], [], []
+    active = []
+    pairs = []
+    counter = 0
+    vec = None
+
+    def add(h, s):
+        nonlocal counter, vec
+        s = max(s, real.total_degree(h))
+        t = real.xpart(h.monomial(0))
+        idx = len(polys)
+        polys.append(h)
+        lms.append(t)
+        sug.append(s)
+        cand = [(g, _t_lcm(lms[g], t)) for g in active]
+        kept = []
+        for pos, (g1, l1) in enumerate(cand):
+            if _t_disjoint(lms[g1], t):
+                kept.append((g1, l1, True))
+                continue
+            if any(_t_divides(l2, l1) for _, l2 in cand[pos + 1:]):
+                continue
+            if any(_t_divides(l2, l1) for _, l2, _ in kept):
+                continue
+            kept.append((g1, l1, False))
+        new_pairs = []
+        for g1, l1, disjoint in kept:
+            if disjoint:
+                continue
+            s1 = max(sug[g1] + sum(l1) - sum(lms[g1]), s + sum(l1) - sum(t))
+            counter += 1
+            new_pairs.append((s1, key(real.embed(l1)), counter, g1, idx, l1))
+        survivors = []
+        for pr in pairs:
+            l12 = pr[5]
+            if (_t_divides(t, l12) and _t_lcm(lms[pr[3]], t) != l12
+                    and _t_lcm(lms[pr[4]], t) != l12):
+                continue
+            survivors.append(pr)
+        survivors.extend(new_pairs)
+        pairs[:] = survivors
+        heapq.heapify(pairs)
+        active[:] = [g for g in active if not _t_divides(t, lms[g])] + [idx]
+        vec = None
+        only_h = flint.fmpz_mpoly_vec([h], ctx)
+        for g in active[:-1]:
+            p = polys[g]
+            if p.reduction_primitive_part(only_h) != p:
+                rest = [polys[k] for k in active if k != g]
+                polys[g] = p.reduction_primitive_part(_t_reducers(rest, ctx))
+
+    for h, s in sorted(zip(work_polys, sugars), key=lambda hs: (hs[1], key(hs[0].monomial(0)))):
+        if vec is None:
+            vec = _t_reducers([polys[g] for g in active], ctx)
+        h = h.reduction_primitive_part(vec) if len(vec) else h
+        if h.is_zero():
+            continue
+        if h.is_constant():
+            return None
+        add(h, s)
+    while pairs:
+        s, _, _, i, j, l = heapq.heappop(pairs)
+        sp = polys[i].spoly(polys[j])
+        if not real.native:
+            big = _t_lcm(real.embed(lms[i]), real.embed(lms[j]))
+            corr = tuple(a - b for a, b in zip(real.embed(l), big))
+            if any(corr):
+                sp = sp * ctx.term(exp_vec=corr)
+        if sp.is_zero():
+            continue
+        if vec is None:
+            vec = _t_reducers([polys[g] for g in active], ctx)
+        h = sp.reduction_primitive_part(vec)
+        if h.is_zero():
+            continue
+        if h.is_constant():
+            return None
+        add(h, s)
+    return [polys[g] for g in active]
+
+
+_exponents = st.integers(1, 9).flatmap(
+    lambda n: st.lists(st.lists(st.integers(0, 40), min_size=n, max_size=n).map(tuple),
+                       min_size=2, max_size=12))
+
+
+@settings(max_examples=200, deadline=None)
+@given(_exponents, st.sampled_from([0, 50, 40000, 2**40]))
+def test_packed_monomials_match_tuples(monos, largest):
+    pk = _Packing(len(monos[0]), largest)
+    packed = [pk.pack(a) for a in monos]
+    for a, pa in zip(monos, packed):
+        for b, pb in zip(monos, packed):
+            assert (not (pb - pa) & pk.guard) == _t_divides(a, b)
+            assert pk.lcm(pa, pb) == pk.pack(_t_lcm(a, b))
+            assert (not pk.support(pa) & pk.support(pb)) == _t_disjoint(a, b)
+            # a proper divisor is a smaller int: ascending order sees divisors first
+            if _t_divides(a, b) and a != b:
+                assert pa < pb
+    # clamping a degree vector keeps "t divides it" for every t below the limit
+    cap = 7
+    clamped = _Packing(len(monos[0]), cap)
+    for d in monos:
+        dp = clamped.pack_clamped(d)
+        for t in monos:
+            t = tuple(min(x, clamped.limit - 1) for x in t)
+            assert (not (dp - clamped.pack(t)) & clamped.guard) == _t_divides(t, d)
+
+
+@settings(max_examples=300, deadline=None)
+@given(_exponents)
+def test_gebauer_moeller_selection_matches_sequential_rule(monos):
+    # the last monomial is the new leading monomial t, the others the basis
+    *lms, t = monos
+    pk = _Packing(len(t), 40)
+    cand = [(pos, _t_lcm(a, t)) for pos, a in enumerate(lms)]
+    kept = []
+    for pos, l1 in cand:
+        if _t_disjoint(lms[pos], t):
+            kept.append((pos, l1, True))
+        elif not (any(_t_divides(l2, l1) for _, l2 in cand[pos + 1:])
+                  or any(_t_divides(l2, l1) for _, l2, _ in kept)):
+            kept.append((pos, l1, False))
+    expected = [(pos, pk.pack(l1)) for pos, l1, disjoint in kept if not disjoint]
+    last, coprime = {}, set()
+    for pos, a in enumerate(lms):
+        u = pk.lcm(pk.pack(a), pk.pack(t))
+        last[u] = pos
+        if _t_disjoint(a, t):
+            coprime.add(u)
+    assert _select(last, coprime, pk.guard) == expected
+
+
+_HCTX = ("x", "y", "z", "w")
+_hterm = st.tuples(st.integers(0, 3), st.integers(0, 3), st.integers(0, 3))
+_REF_ORDERS = [
+    MonomialOrder.grevlex(_HCTX),
+    MonomialOrder.deglex(_HCTX[::-1]),
+    MonomialOrder.lex(_HCTX),
+    MonomialOrder.block([["x", "y"], ["z", "w"]]),
+    MonomialOrder.block([["z"], ["x", "y", "w"]], inner=["lex", "deglex"]),
+    MonomialOrder.block([["y", "w"], ["x"], ["z"]]),
+]
+
+
+@st.composite
+def _homogeneous_system(draw):
+    """Homogeneous integer polynomials in x, y, z, w (w fills the degree)."""
+    out = []
+    for _ in range(draw(st.integers(1, 4))):
+        d = draw(st.integers(1, 4))
+        exps = draw(st.lists(_hterm.filter(lambda e: sum(e) <= d), min_size=1, max_size=4,
+                             unique=True))
+        coeffs = draw(st.lists(st.integers(-5, 5).filter(bool), min_size=len(exps),
+                               max_size=len(exps)))
+        out.append({e + (d - sum(e),): c for e, c in zip(exps, coeffs)})
+    return out
+
+
+@pytest.mark.parametrize("min_bits", [16, 2])
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(_homogeneous_system(), st.sampled_from(_REF_ORDERS))
+def test_buchberger_is_pair_for_pair_the_tuple_engine(min_bits, system, order):
+    # With 2-bit fields the packing overflows and repacks along the way.
+    saved = groebner_pairs._MIN_BITS
+    groebner_pairs._MIN_BITS = min_bits
+    try:
+        ctx = flint.fmpq_mpoly_ctx.get(_HCTX, "lex")
+        real = _Realisation.get(order, _HCTX)
+        work = [real.to_work(ctx.from_dict(d)) for d in system]
+        work = [w for w in work if not w.is_zero()]
+        sugars = [real.total_degree(w) for w in work]
+        expected = _reference_buchberger(real, work, sugars)
+        got = buchberger(real, work, sugars, None, homogeneous=True)
+        assert (None if got is None else [str(g) for g in got]) == \
+            (None if expected is None else [str(g) for g in expected])
+    finally:
+        groebner_pairs._MIN_BITS = saved

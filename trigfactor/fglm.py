@@ -74,15 +74,29 @@ def _fglm(basis, source, target, ctx, deadline):
 
     columns = [[vector(m[:j] + (m[j] + 1,) + m[j + 1:]) for m in old] for j in range(n)]
 
+    # Exact multiplication matrices, and their nonzero entries (the matrices
+    # are often sparse) for the modular images.
+    qmats = [flint.fmpq_mat(dim, dim) for _ in range(n)]
+    sparse = []
+    for q, cols in zip(qmats, columns):
+        rs, ks, cs = [], [], []
+        for k, v in enumerate(cols):
+            for r, c in v.items():
+                q[r, k] = c
+                rs.append(r)
+                ks.append(k)
+                cs.append(c)
+        sparse.append((rs, ks, cs))
+    denominators = {c.q for _, _, cs in sparse for c in cs}
+
     for p in _FGLM_PRIMES:
-        if any(c.q % p == 0 for cols in columns for v in cols for c in v.values()):
+        if any(d % p == 0 for d in denominators):
             continue
+        inverse = {d: pow(int(d % p), -1, p) for d in denominators}
         mats = []
-        for cols in columns:
+        for rs, ks, cs in sparse:
             a = np.zeros((dim, dim), dtype=np.int64)
-            for k, v in enumerate(cols):
-                for r, c in v.items():
-                    a[r, k] = int(c.p % p) * pow(int(c.q % p), -1, p) % p
+            a[rs, ks] = [int(c.p % p) * inverse[c.q] % p for c in cs]
             mats.append(a)
         stair, new_lms, rows = _fglm_walk(mats, p, dim, col[(0,) * n], n, tkey, deadline)
         if len(stair) == dim:
@@ -91,26 +105,25 @@ def _fglm(basis, source, target, ctx, deadline):
         raise VerificationError("FGLM found no prime giving a staircase of the right size",
                                 basis)
 
-    # Exact normal forms along the same multiplication paths, in C (fmpq_mat).
-    qmats = [flint.fmpq_mat(dim, dim) for _ in range(n)]
-    for j, cols in enumerate(columns):
-        for k, v in enumerate(cols):
-            for r, c in v.items():
-                qmats[j][r, k] = c
+    # Exact normal forms along the same multiplication paths, in C (fmpq_mat);
+    # a standard monomial of the source is its own normal form.
     vecs = {}
-    one = flint.fmpq_mat(dim, 1)
-    one[col[(0,) * n], 0] = 1
+    units = {}
+
+    def unit(k):
+        if k not in units:
+            e = [0] * dim
+            e[k] = 1
+            units[k] = flint.fmpq_mat(dim, 1, e)
+        return units[k]
+
     for m, (j, pred) in list(stair.items()) + new_lms:
-        vecs[m] = one if pred is None else qmats[j] * vecs[pred]
+        vecs[m] = unit(col[m]) if m in col else qmats[j] * vecs[pred]
     sm = list(stair)
-    S = flint.fmpq_mat(dim, dim)
-    R = flint.fmpq_mat(dim, len(new_lms))
-    for k, m in enumerate(sm):
-        for r in range(dim):
-            S[r, k] = vecs[m][r, 0]
-    for k, (m, _) in enumerate(new_lms):
-        for r in range(dim):
-            R[r, k] = vecs[m][r, 0]
+    # (rows are the vectors; transposed, they are the columns)
+    S = flint.fmpq_mat([vecs[m].entries() for m in sm]).transpose()
+    R = (flint.fmpq_mat([vecs[m].entries() for m, _ in new_lms]).transpose() if new_lms
+         else flint.fmpq_mat(dim, 0))
     try:
         C = S.solve(R)
     except ZeroDivisionError:

@@ -1,9 +1,10 @@
 """Reduced Gröbner bases over Q of python-flint ``fmpq_mpoly`` polynomials.
 
 The engine is Buchberger's algorithm with the Gebauer–Möller criteria and the
-sugar selection strategy.  The pair bookkeeping is Python; every polynomial
-operation (S-polynomials, reductions, the final inter-reduction) is one call into
-FLINT, on integer polynomials (``fmpz_mpoly``) kept primitive, which controls
+sugar selection strategy (:mod:`trigfactor.groebner_pairs`).  The pair
+bookkeeping is Python, on packed monomials; every polynomial operation
+(S-polynomials, reductions, the final inter-reduction) is one call into FLINT,
+on integer polynomials (``fmpz_mpoly``) kept primitive, which controls
 coefficient growth far better than monic rational arithmetic.
 
 FLINT knows three monomial orders (lex, deglex, degrevlex) on its own variable
@@ -19,16 +20,19 @@ division stays inside the image; only S-polynomials need a monomial
 correction, since FLINT's lcm of two images is not the image of the lcm.
 
 Inputs are converted once into the working context and the result once back,
-made monic over Q, in the caller's context.
+made monic over Q, in the caller's context; changes of variables between
+contexts are FLINT compositions, not loops over terms.
 """
 
-import heapq
+import itertools
 import operator
 import time
 
 import flint
 
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
+from trigfactor.groebner_pairs import buchberger as _buchberger
+from trigfactor.groebner_pairs import interreduce as _interreduce
 
 __all__ = [
     "MonomialOrder",
@@ -253,15 +257,78 @@ class _Realisation:
             self.xpos = tuple(xpos)
             self.ctx = flint.fmpz_mpoly_ctx.get(tuple(work_names), "lex")
         self.work_key = self._make_work_key()
+        self._images()
 
     @classmethod
     def get(cls, order, names):
-        key = ("real", tuple(names))
+        names = tuple(names)
+        key = ("real", names)
         real = order._cache.get(key)
         if real is None:
-            real = cls(order, tuple(names))
+            # Callers build equal orders afresh on every call (the decomposition
+            # engine does hundreds), so share realisations across equal orders.
+            real = _REALISATIONS.get((order, names))
+            if real is None:
+                if len(_REALISATIONS) >= 1024:
+                    _REALISATIONS.clear()
+                real = _REALISATIONS[(order, names)] = cls(order, names)
             order._cache[key] = real
         return real
+
+    def _images(self):
+        # The embedding as a substitution: FLINT applies monomial substitutions
+        # in C, where a Python loop over the terms was a large share of small
+        # computations.  ``oimages[k]`` is the image of order coordinate k;
+        # ``uimages[i]`` that of user generator i (unlisted ones go to 1, after
+        # a check that they do not occur).
+        k = len(self.perm)
+        if self.native:
+            self.oimages = tuple(self.ctx.gens())
+        else:
+            self.oimages = tuple(self.ctx.term(exp_vec=self.embed([int(i == j) for j in range(k)]))
+                                 for i in range(k))
+        uimages = [self.ctx.constant(1)] * len(self.names)
+        for c, i in enumerate(self.perm):
+            uimages[i] = self.oimages[c]
+        self.uimages = tuple(uimages)
+        # Work and user coordinates coincide: terms go into the working
+        # context as they are.
+        self.identity = self.native and self.perm == tuple(range(len(self.names)))
+        self.octx = (self.ctx if self.native
+                     else flint.fmpz_mpoly_ctx.get(self.order.variables, "lex"))
+        self._user = {}
+
+    def user_images(self, user_ctx):
+        """``(zctx, images)``: the integer context with ``user_ctx``'s names and
+        ordering, and the images there of the working generators (weights go
+        to 1, variables to themselves, a generator past the user's, like a
+        homogenising one, to 1)."""
+        cached = self._user.get(user_ctx)
+        if cached is None:
+            zctx = flint.fmpz_mpoly_ctx.get(tuple(user_ctx.names()), user_ctx.ordering())
+            images = [zctx.constant(1)] * self.ctx.nvars()
+            gens = zctx.gens()
+            for c, i in enumerate(self.perm):
+                if i < len(gens):
+                    images[self.xpos[c]] = gens[i]
+            cached = self._user[user_ctx] = (zctx, images)
+        return cached
+
+    def to_user(self, w, user_ctx, images=None):
+        """The working ``fmpz_mpoly`` ``w`` as an ``fmpq_mpoly`` of ``user_ctx``.
+
+        FLINT composes integer polynomials at twice the speed of rational ones,
+        so the change of variables happens before the change of coefficients.
+        ``images`` overrides those of :meth:`user_images` (with its context).
+        """
+        zctx, default = self.user_images(user_ctx)
+        if w.context() is not zctx:
+            w = w.compose(*(images or default), ctx=zctx)
+        q = flint.fmpq_mpoly(w)
+        if q.context() is not user_ctx:
+            # (a context made outside the cache of ``get``: equal, not the same)
+            q = user_ctx.from_dict(q.to_dict())
+        return q
 
     # -- monomials ---------------------------------------------------------
     def _make_work_key(self):
@@ -272,7 +339,7 @@ class _Realisation:
             return tuple
         if kind == "deglex":
             return lambda e: (sum(e), tuple(e))
-        return lambda e: (sum(e), tuple(-x for x in reversed(e)))
+        return lambda e: (sum(e), tuple(map(operator.neg, reversed(e))))
 
     def embed(self, a):
         """Working exponents of the monomial with order-coordinates ``a``."""
@@ -280,8 +347,12 @@ class _Realisation:
             return tuple(a)
         out = []
         for lo, hi, cuts in self.plan:
-            out.extend(sum(a[lo:c]) for c in cuts)
-            out.extend(a[lo:hi])
+            block = a[lo:hi]
+            if cuts:
+                # weights are prefix sums of the block (cuts are absolute ends)
+                sums = list(itertools.accumulate(block))
+                out.extend([sums[c - lo - 1] for c in cuts])
+            out.extend(block)
         return tuple(out)
 
     def total_degree(self, w):
@@ -295,7 +366,7 @@ class _Realisation:
         """Order-coordinates of the working exponent tuple ``w``."""
         if self.native:
             return tuple(w)
-        return tuple(w[p] for p in self.xpos)
+        return tuple([w[p] for p in self.xpos])
 
     def user_key(self, e):
         for i in self.unlisted:
@@ -306,54 +377,73 @@ class _Realisation:
         return self.work_key(self.embed(tuple(e[i] for i in self.perm)))
 
     # -- polynomials -------------------------------------------------------
-    def to_work_scaled(self, p):
-        """``(w, s)``: the primitive working ``fmpz_mpoly`` ``w = s * p`` of the
-        user polynomial ``p`` (``fmpq_mpoly`` or ``fmpz_mpoly``), ``s`` rational."""
-        if not len(p):
-            return self.ctx.from_dict({}), flint.fmpq(1)
-        monoms, coeffs = p.monoms(), p.coeffs()
+    def _check_listed(self, p):
+        if self.unlisted:
+            degrees = p.degrees()
+            for i in self.unlisted:
+                if degrees[i]:
+                    raise IdealError(
+                        f"generator {self.names[i]!r} occurs in {p} but the order "
+                        f"{self.order!r} does not list it", p)
+
+    @staticmethod
+    def _integer_terms(p):
+        """``(monoms, coeffs, den)``: ``den * p`` has the integer ``coeffs``."""
+        coeffs = p.coeffs()
         den = flint.fmpz(1)
         if isinstance(p, flint.fmpq_mpoly):
             for c in coeffs:
                 if c.q != 1:
                     den = den * c.q // den.gcd(c.q)
             coeffs = [(c * den).p for c in coeffs]
-        for i in self.unlisted:
-            if any(e[i] for e in monoms):
-                raise IdealError(
-                    f"generator {self.names[i]!r} occurs in {p} but the order "
-                    f"{self.order!r} does not list it", p)
-        perm = self.perm
-        if perm != tuple(range(len(perm))) or len(perm) != len(self.names):
-            monoms = [tuple([e[i] for i in perm]) for e in monoms]
-        if not self.native:
-            monoms = [self.embed(e) for e in monoms]
-        content, w = self.ctx.from_dict(dict(zip(monoms, coeffs))).primitive()
+        return p.monoms(), coeffs, den
+
+    def user_terms(self, p):
+        """``(monoms, coeffs)`` of an integer multiple of the user polynomial
+        ``p``; only when :attr:`identity` (user coordinates are order coordinates)."""
+        monoms, coeffs, _ = self._integer_terms(p)
+        return monoms, coeffs
+
+    def to_work_scaled(self, p):
+        """``(w, s)``: the primitive working ``fmpz_mpoly`` ``w = s * p`` of the
+        user polynomial ``p`` (``fmpq_mpoly`` or ``fmpz_mpoly``), ``s`` rational."""
+        if not len(p):
+            return self.ctx.from_dict({}), flint.fmpq(1)
+        self._check_listed(p)
+        den = flint.fmpz(1)
+        if isinstance(p, flint.fmpq_mpoly):
+            monoms, coeffs, den = self._integer_terms(p)
+            if self.identity:
+                w = self.ctx.from_dict(dict(zip(monoms, coeffs)))
+            else:
+                zctx = flint.fmpz_mpoly_ctx.get(self.names, "lex")
+                w = zctx.from_dict(dict(zip(monoms, coeffs))).compose(*self.uimages, ctx=self.ctx)
+        elif p.context() is self.ctx:
+            w = p
+        else:
+            w = p.compose(*self.uimages, ctx=self.ctx)
+        content, w = w.primitive()
         return w, flint.fmpq(den) / flint.fmpq(content)
 
     def to_work(self, p):
         """The primitive working ``fmpz_mpoly`` of ``p`` (see :meth:`to_work_scaled`)."""
         return self.to_work_scaled(p)[0]
 
+    def from_order_terms(self, monoms, coeffs):
+        """The working ``fmpz_mpoly`` with the given terms, exponents in order
+        coordinates (not made primitive)."""
+        w = self.octx.from_dict(dict(zip(monoms, coeffs)))
+        return w if self.native else w.compose(*self.oimages, ctx=self.ctx)
+
     def from_work(self, w, user_ctx, monic=True):
         """Working ``fmpz_mpoly`` -> ``fmpq_mpoly`` of ``user_ctx`` (monic)."""
         if not len(w):
             return user_ctx.from_dict({})
-        lc = flint.fmpq(w.leading_coefficient()) if monic else flint.fmpq(1)
-        monoms = w.monoms()
-        if not self.native:
-            xpos = self.xpos
-            monoms = [tuple([e[i] for i in xpos]) for e in monoms]
-        n, perm = len(self.names), self.perm
-        if perm != tuple(range(n)):
-            placed = []
-            for x in monoms:
-                u = [0] * n
-                for i, v in zip(perm, x):
-                    u[i] = v
-                placed.append(tuple(u))
-            monoms = placed
-        return user_ctx.from_dict({e: flint.fmpq(c) / lc for e, c in zip(monoms, w.coeffs())})
+        q = self.to_user(w, user_ctx)
+        return q / flint.fmpq(w.leading_coefficient()) if monic else q
+
+
+_REALISATIONS = {}   # (order, names) -> _Realisation, shared by equal orders
 
 
 def _context_of(polys):
@@ -393,136 +483,6 @@ def _lcm(a, b):
 
 def _disjoint(a, b):
     return not any(map(min, a, b))
-
-
-def _reducers(basis, ctx):
-    """The basis as a FLINT vector, short polynomials first.
-
-    FLINT's division takes the first divisor whose leading monomial divides;
-    reducing by short polynomials first keeps coefficient growth down.
-    """
-    return flint.fmpz_mpoly_vec(sorted(basis, key=len), ctx)
-
-
-def _buchberger(real, work_polys, sugars, deadline):
-    """Gröbner basis (not reduced) of primitive working polynomials.
-
-    Returns a list of working polynomials, or ``None`` for the unit ideal.
-    """
-    ctx = real.ctx
-    key = real.work_key
-    polys, lms, sug = [], [], []      # every polynomial ever kept, by index
-    active = []                        # indices of the current basis G
-    pairs = []                         # heap of (sugar, lcm key, n, i, j, lcm)
-    counter = 0
-    vec = None
-
-    def add(h, s):
-        nonlocal counter, vec
-        # Reduction can raise the total degree under a non-graded order, and
-        # sugar must bound the degree from above.
-        s = max(s, real.total_degree(h))
-        t = real.xpart(h.monomial(0))
-        idx = len(polys)
-        polys.append(h)
-        lms.append(t)
-        sug.append(s)
-        # Gebauer–Möller update (Becker–Weispfenning, UPDATE).
-        cand = [(g, _lcm(lms[g], t)) for g in active]
-        kept = []
-        for pos, (g1, l1) in enumerate(cand):
-            if _disjoint(lms[g1], t):
-                kept.append((g1, l1, True))
-                continue
-            if any(_divides(l2, l1) for _, l2 in cand[pos + 1:]):
-                continue
-            if any(_divides(l2, l1) for _, l2, _ in kept):
-                continue
-            kept.append((g1, l1, False))
-        new_pairs = []
-        for g1, l1, disjoint in kept:
-            if disjoint:
-                continue
-            s1 = max(sug[g1] + sum(l1) - sum(lms[g1]), s + sum(l1) - sum(t))
-            counter += 1
-            new_pairs.append((s1, key(real.embed(l1)), counter, g1, idx, l1))
-        survivors = []
-        for pr in pairs:
-            l12 = pr[5]
-            if (_divides(t, l12) and _lcm(lms[pr[3]], t) != l12
-                    and _lcm(lms[pr[4]], t) != l12):
-                continue
-            survivors.append(pr)
-        survivors.extend(new_pairs)
-        # Min-heap on (sugar, -lcm key): smallest lcm first needs an ascending key.
-        pairs[:] = survivors
-        heapq.heapify(pairs)
-        active[:] = [g for g in active if not _divides(t, lms[g])] + [idx]
-        vec = None
-        # Tail-reduce the basis by h.  Reductions with stale tails breed huge
-        # coefficients (a 4-variable Rabinowitsch ideal went through 10**6-bit
-        # coefficients to a 4-bit answer).  A replaced g keeps its leading
-        # term and differs by multiples with smaller leading monomials, so
-        # the pairs and criteria already applied stay valid.
-        only_h = flint.fmpz_mpoly_vec([h], ctx)
-        for pos, g in enumerate(active[:-1]):
-            p = polys[g]
-            if p.reduction_primitive_part(only_h) != p:
-                rest = [polys[k] for k in active if k != g]
-                polys[g] = p.reduction_primitive_part(_reducers(rest, ctx))
-
-    for h, s in sorted(zip(work_polys, sugars), key=lambda hs: (hs[1], key(hs[0].monomial(0)))):
-        if vec is None:
-            vec = _reducers([polys[g] for g in active], ctx)
-        h = h.reduction_primitive_part(vec) if len(vec) else h
-        if h.is_zero():
-            continue
-        if h.is_constant():
-            return None
-        add(h, s)
-
-    while pairs:
-        if deadline is not None and time.monotonic() > deadline:
-            raise TimeoutExceeded("Gröbner basis computation ran past its deadline")
-        s, _, _, i, j, l = heapq.heappop(pairs)
-        f, g = polys[i], polys[j]
-        sp = f.spoly(g)
-        if not real.native:
-            big = _lcm(real.embed(lms[i]), real.embed(lms[j]))
-            corr = tuple(a - b for a, b in zip(real.embed(l), big))
-            if any(corr):
-                sp = sp * ctx.term(exp_vec=corr)
-        if sp.is_zero():
-            continue
-        if vec is None:
-            vec = _reducers([polys[g] for g in active], ctx)
-        h = sp.reduction_primitive_part(vec)
-        if h.is_zero():
-            continue
-        if h.is_constant():
-            return None
-        add(h, s)
-    return [polys[g] for g in active]
-
-
-def _interreduce(real, basis):
-    """The reduced basis (primitive, not monic) from a Gröbner basis."""
-    lms = [real.xpart(g.monomial(0)) for g in basis]
-    keep = []
-    for i, t in enumerate(lms):
-        # Drop g_i if another leading monomial divides its own (keep the
-        # first of equal ones).
-        if any(j != i and _divides(lms[j], t) and (lms[j] != t or j < i)
-               for j in range(len(lms))):
-            continue
-        keep.append(basis[i])
-    out = []
-    for i, g in enumerate(keep):
-        others = keep[:i] + keep[i + 1:]
-        if others:
-            g = g.reduction_primitive_part(flint.fmpz_mpoly_vec(others, real.ctx))
-        out.append(g)
-    return out
 
 
 def groebner(polys, order, *, deadline=None):
@@ -572,6 +532,22 @@ def groebner(polys, order, *, deadline=None):
     if isinstance(polys[0], flint.fmpz_mpoly):
         ctx = flint.fmpq_mpoly_ctx.get(ctx.names(), ctx.ordering())
     order = _as_order(order, ctx)
+    real, work = _groebner_work(polys, order, ctx, deadline)
+    if real is None:
+        return work        # FGLM's answer, already in ctx
+    if work is None:
+        return [ctx.constant(1)]
+    return [real.from_work(w, ctx) for w in work]
+
+
+def _groebner_work(polys, order, ctx, deadline):
+    """The reduced basis of nonzero ``polys`` (of ``ctx``'s generators) for ``order``.
+
+    Returns ``(real, work)``: the realisation and the reduced basis as primitive
+    working polynomials sorted by leading monomial, ``work`` being ``None`` for
+    the unit ideal; or ``(None, basis)`` with FGLM's answer in ``ctx``.
+    Conversions out of the working context happen once, in the caller.
+    """
     names = tuple(ctx.names())
     if order.kind in ("lex", "block") and len(order.variables) > 1:
         # (with one variable every order is the same and Buchberger runs as is)
@@ -582,31 +558,55 @@ def groebner(polys, order, *, deadline=None):
         # homogenised basis is completed, where every step keeps its degree.
         from trigfactor.fglm import _fglm, _is_zero_dimensional
         source = MonomialOrder.grevlex(order.variables)
-        polys = groebner(polys, source, deadline=deadline)
-        if len(polys) == 1 and polys[0].is_constant():
-            return polys
-        positions = [names.index(v) for v in order.variables]
-        lms = [max(g.monoms(), key=source.sort_key(names)) for g in polys]
-        if _is_zero_dimensional(lms, positions) and len(positions) == len(names):
-            return _fglm(polys, source, order, ctx, deadline)
-        real, work = _homogenised_basis(polys, order, ctx, deadline)
-    elif not all(_is_homogeneous(p) for p in polys):
-        # Homogeneous computations keep every reduction inside one degree; run
-        # directly, sugar or not, small random 4-variable ideals went through
-        # 10**5-bit coefficients (and past any deadline) to 100-bit answers.
-        real, work = _homogenised_basis(polys, order, ctx, deadline)
-        if any(w.is_constant() for w in work):
-            return [ctx.constant(1)]
+        sreal, swork = _groebner_work(polys, source, ctx, deadline)
+        if swork is None:
+            return sreal, None
+        # The signs of the monic basis; the source context is native, its
+        # coordinates those of the order.
+        swork = [w if w.leading_coefficient() > 0 else -w for w in swork]
+        lms = [w.monomial(0) for w in swork]
+        if (len(order.variables) == len(names)
+                and _is_zero_dimensional(lms, range(len(order.variables)))):
+            return None, _fglm([sreal.from_work(w, ctx) for w in swork], source, order, ctx,
+                               deadline)
+        # (the source context may carry a homogenising variable, unused, last)
+        k = len(order.variables)
+        terms = [(w.monoms(), w.coeffs()) for w in swork]
+        if sreal.ctx.nvars() > k:
+            terms = [([e[:k] for e in monoms], coeffs) for monoms, coeffs in terms]
+        real, work = _homogenised_basis(terms, order, names, deadline)
     else:
+        # Native to FLINT and graded (or univariate).
         real = _Realisation.get(order, names)
-        work = _buchberger(real, [real.to_work(p) for p in polys],
-                           [p.total_degree() for p in polys], deadline)
-        if work is None:
-            return [ctx.constant(1)]
+        if real.identity:
+            # Order coordinates are the user's: one pass over the terms serves
+            # the homogeneity test, the working polynomials or the homogenisation.
+            terms = [real.user_terms(p) for p in polys]
+            homogeneous = all(len(set(map(sum, monoms))) == 1 for monoms, _ in terms)
+            if homogeneous:
+                work = [real.ctx.from_dict(dict(zip(*t))).primitive()[1] for t in terms]
+        else:
+            work = [real.to_work(p) for p in polys]
+            # graded: the first term has the largest degree, the last the smallest
+            homogeneous = all(sum(w.monomial(0)) == sum(w.monomial(len(w) - 1)) for w in work)
+            if not homogeneous:
+                terms = [(w.monoms(), w.coeffs()) for w in work]
+        if not homogeneous:
+            # Homogeneous computations keep every reduction inside one degree;
+            # run directly, sugar or not, small random 4-variable ideals went
+            # through 10**5-bit coefficients (and past any deadline) to 100-bit
+            # answers.
+            real, work = _homogenised_basis(terms, order, names, deadline)
+            if any(w.is_constant() for w in work):
+                return real, None
+        else:
+            work = _buchberger(real, work, [w.total_degree() for w in work], deadline,
+                               homogeneous=True)
+            if work is None:
+                return real, None
     if deadline is not None and time.monotonic() > deadline:
         raise TimeoutExceeded("Gröbner basis computation ran past its deadline")
-    reduced = sorted(_interreduce(real, work), key=lambda w: real.work_key(w.monomial(0)))
-    return [real.from_work(w, ctx) for w in reduced]
+    return real, sorted(_interreduce(real, work), key=lambda w: real.work_key(w.monomial(0)))
 
 
 def _is_homogeneous(p):
@@ -614,21 +614,26 @@ def _is_homogeneous(p):
     return len(degrees) <= 1
 
 
-def _homogenised_basis(polys, order, ctx, deadline):
-    """A Gröbner basis (not reduced) of the ideal of ``polys`` for ``order``,
+def _homogenised_basis(terms, order, names, deadline):
+    """A Gröbner basis (not reduced) of the ideal of some polynomials for ``order``,
     from a basis of their homogenisations.
+
+    The polynomials are given by their terms ``(monoms, coeffs)``, exponents in
+    order coordinates and integer coefficients; ``names`` are the generators of
+    the caller's context.  Returns ``(hreal, basis)``: the realisation of the
+    homogenised order and the dehomogenised basis in its working context (h
+    set to 1, so unused: on polynomials free of h the homogenised order *is*
+    ``order``).
 
     The homogenising variable h comes last, after all of ``order``: the terms
     of a homogeneous polynomial differ in their x-part, so its leading term is
     ``LT(f|h=1) * h^k``; hence dehomogenising a basis of ``<f^h>`` gives a
     basis of ``<f>`` (if ``f`` is in the ideal, ``h^k f^h`` is in ``<f^h>``).
-    With ``polys`` a grevlex basis, ``<f^h>`` is the full homogenisation.
+    With the polynomials a grevlex basis, ``<f^h>`` is the full homogenisation.
     """
-    names = tuple(ctx.names())
     h = "_h"
     while h in names:
         h = "_" + h
-    hctx = flint.fmpq_mpoly_ctx.get(names + (h,), ctx.ordering())
     if order.kind == "grevlex":
         # the same order on homogeneous polynomials, and native to FLINT
         horder = MonomialOrder.grevlex(order.variables + (h,))
@@ -636,25 +641,18 @@ def _homogenised_basis(polys, order, ctx, deadline):
         horder = MonomialOrder(list(order.blocks) + [("lex", (h,))])
     hreal = _Realisation.get(horder, names + (h,))
     work, degrees = [], []
-    for p in polys:
-        d = p.total_degree()
-        hp = hctx.from_dict({e + (d - sum(e),): c for e, c in p.to_dict().items()})
-        work.append(hreal.to_work(hp))
+    for monoms, coeffs in terms:
+        d = max(map(sum, monoms))
+        hw = hreal.from_order_terms([e + (d - sum(e),) for e in monoms], coeffs)
+        work.append(hw.primitive()[1])
         degrees.append(d)
-    basis = _buchberger(hreal, work, degrees, deadline)
-    real = _Realisation.get(order, names)
+    basis = _buchberger(hreal, work, degrees, deadline, homogeneous=True)
     if basis is None:
-        return real, [real.ctx.constant(1)]
-    wnames = tuple(real.ctx.names())
-    if tuple(hreal.ctx.names()) == wnames + (hreal.ctx.names()[-1],):
-        # h is the last working variable and the rest match: set h = 1 in C.
-        down = list(real.ctx.gens()) + [real.ctx.constant(1)]
-        return real, [w.compose(*down, ctx=real.ctx).primitive()[1] for w in basis]
-    out = []
-    for w in basis:
-        hp = hreal.from_work(w, hctx, monic=False)
-        out.append(real.to_work(hp.compose(*ctx.gens(), ctx.constant(1), ctx=ctx)))
-    return real, out
+        return hreal, [hreal.ctx.constant(1)]
+    # Setting h = 1 in place is one cheap C call; moving to the context of
+    # ``order`` would be a composition per element.
+    hpos = hreal.xpos[len(order.variables)]
+    return hreal, [w.subs({hpos: 1}).primitive()[1] for w in basis]
 
 
 def reduce(p, basis, order):
@@ -696,7 +694,9 @@ def _reduce_many(ps, basis, order, ctx):
         u = "_" + u
     ectx = flint.fmpz_mpoly_ctx.get(tuple(wctx.names()) + (u,), wctx.ordering())
     up = [ectx.gen(i) for i in range(n)]
-    down = [wctx.gen(i) for i in range(n)] + [wctx.constant(0)]
+    # straight from the extended working context to the caller's (u is gone)
+    zctx, images = real.user_images(ctx)
+    down = list(images) + [zctx.constant(0)]
     vec = flint.fmpz_mpoly_vec([real.to_work(g).compose(*up, ctx=ectx) for g in basis], ectx)
     ugen = ectx.gen(n)
     uexp = (0,) * n + (1,)
@@ -707,9 +707,8 @@ def _reduce_many(ps, basis, order, ctx):
             continue
         w, lam = real.to_work_scaled(p)          # w = lam * p
         r = (w.compose(*up, ctx=ectx) - ugen).reduction_primitive_part(vec)
-        kappa = r.to_dict()[uexp]                # r = (lam*NF(p) - u) * (-kappa)
-        rest = (r - kappa * ugen).compose(*down, ctx=wctx)
-        nf = real.from_work(rest, ctx, monic=False)
+        kappa = r[uexp]                          # r = (lam*NF(p) - u) * (-kappa)
+        nf = real.to_user(r - kappa * ugen, ctx, down)
         out.append(nf / (-flint.fmpq(kappa) * lam))
     return out
 
