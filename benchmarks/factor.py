@@ -10,8 +10,18 @@ Part 1, the paper's Appendix B polynomial g (Eq. (8)):
   normalisation and the exact verification of the product;
 * the raw python-flint ``factor()`` of the same numerator (``fmpq_mpoly`` and
   ``fmpz_mpoly``): the floor any trig factorization through FLINT pays;
-* the sympy route: substitute ``c = (1 - t^2)/(1 + t^2)`` into ``g``, ``together``,
-  take the numerator, ``expand``, ``sympy.factor``;
+* the sympy route a sympy user would take from the same ``g``: substitute
+  ``c = (1 - t^2)/(1 + t^2)``, ``s = 2t/(1 + t^2)`` into its ``(c, s)`` form,
+  ``together``, take the numerator, make it a ``Poly`` in the ``t`` and
+  ``factor_list`` it.  ``Poly`` expands faster than ``expand`` (which the
+  first version of this benchmark used) and ``factor_list`` skips rebuilding
+  an expression, so this is the fastest of the plain routes tried
+  (``expand`` + ``factor_list``, ``factor_list(num, *t)``, ``sympy.factor`` of
+  the rational function).  It is timed two ways: with sympy's cache cleared
+  before every run, the cost of factoring ``g`` once -- the honest comparison,
+  since ``factor(g)`` keeps no results between calls either -- and repeated
+  on the same ``g`` with the cache warm, where sympy's cache hands back the
+  substitution, ``together`` and expansion of the previous run;
 * Singular's ``factorize`` of the numerator and ``minAssGTZ`` of
   ``J = <f, ca^2 + sa^2 - 1, cb^2 + sb^2 - 1>`` (the paper's Maple route), timed by
   Singular's own clock around the computation alone (``trigfactor.backends``).
@@ -20,7 +30,8 @@ Our side and the raw FLINT call are timed interleaved (one call of each per roun
 medians of per-thread CPU time), so machine load hits both alike; Singular's CPU
 clock is read inside Singular (repetitions inside one process for short runs).
 Targets (issue 3): factor(g) within 2x of raw FLINT, >= 50x faster than the sympy
-route, >= 100x faster than Singular's minAssGTZ(J).
+route, >= 100x faster than Singular's minAssGTZ(J); the sympy ratio is shown for
+both timings of the route.
 
 Part 2, a scaling table over the number of angles (2-5) and the trig degree
 (1-8): products of two random sparse trig polynomials (seeded) of total trig
@@ -93,11 +104,30 @@ def integer_numerator(N):
 
 
 def sympy_route(g_cs, names):
-    """Substitution c = (1 - t^2)/(1 + t^2), together, numerator, expand, sympy.factor."""
-    subs = {sympy.Symbol(c): (1 - sympy.Symbol(t) ** 2) / (1 + sympy.Symbol(t) ** 2) for c, t in names}
-    expr = sympy.together(g_cs.subs(subs))
-    num, _ = sympy.fraction(expr)
-    return sympy.factor_list(sympy.expand(num))
+    """c = (1 - t^2)/(1 + t^2), s = 2t/(1 + t^2), together, numerator, Poly, factor_list.
+
+    ``names`` lists ``(c, s, t)`` per angle.
+    """
+    subs, ts = {}, []
+    for c, s, t in names:
+        t = sympy.Symbol(t)
+        subs[sympy.Symbol(c)] = (1 - t ** 2) / (1 + t ** 2)
+        subs[sympy.Symbol(s)] = 2 * t / (1 + t ** 2)
+        ts.append(t)
+    num, _ = sympy.fraction(sympy.together(g_cs.subs(subs)))
+    return sympy.factor_list(sympy.Poly(num, *ts))
+
+
+def median_cold(f, repeat):
+    """Median CPU seconds of ``f`` with sympy's cache cleared before each run (not timed)."""
+    from sympy.core.cache import clear_cache
+    runs = []
+    for _ in range(repeat):
+        clear_cache()
+        t0 = CLOCK()
+        f()
+        runs.append(CLOCK() - t0)
+    return statistics.median(runs)
 
 
 def singular_times(numer_text, tnames, quick):
@@ -133,8 +163,14 @@ def appendix_b(quick):
                      "flint fmpz": lambda: Nz.factor(),
                      "factor(g, verify=False)": lambda: factor(g, verify=False)}, rounds)
     cs = g.to_cs()
-    names = [("c_phi_a", "t_phi_a"), ("c_psi_a", "t_psi_a")]
-    t["sympy route"] = median_of(lambda: sympy_route(cs, names), 3 if quick else 5)
+    names = [("c_phi_a", "s_phi_a", "t_phi_a"), ("c_psi_a", "s_psi_a", "t_psi_a")]
+    _, sfacs = sympy_route(cs, names)            # the same two factors as FLINT's
+    assert sorted(str(f.as_expr()) for f, _ in sfacs) == sorted(
+        str(sympy.Poly(sympy.sympify(str(F).replace("^", "**")), *[sympy.Symbol(x[2]) for x in names])
+            .as_expr()) for F, _ in N.factor()[1])
+    t["sympy route"] = median_cold(lambda: sympy_route(cs, names), 5 if quick else 9)
+    sympy_route(cs, names)
+    t["sympy route, warm"] = median_of(lambda: sympy_route(cs, names), 5 if quick else 9)
     from trigfactor.cs_form import flint_to_sympy
     numer_text = str(flint_to_sympy(N, ["ta", "tb"]))
     peers = singular_times(numer_text, ["ta", "tb"], quick)
@@ -147,7 +183,8 @@ def appendix_b(quick):
             ("factor(g, verify=False)", t["factor(g, verify=False)"], None),
             ("raw FLINT fmpq_mpoly.factor(N)", t["flint fmpq"], None),
             ("raw FLINT fmpz_mpoly.factor(N)", t["flint fmpz"], None),
-            ("sympy: subs, together, expand, factor", t["sympy route"], None)]
+            ("sympy route, sympy cache cleared", t["sympy route"], None),
+            ("sympy route, repeated (cache warm)", t["sympy route, warm"], None)]
     for name in ("factorize", "minAssGTZ"):
         label = {"factorize": "Singular factorize(N) (own clock)",
                  "minAssGTZ": "Singular minAssGTZ(J) (own clock)"}[name]
@@ -165,8 +202,9 @@ def appendix_b(quick):
     print(f"    factor(g) / raw FLINT          = {ours / t['flint fmpq']:.2f}x (fmpq), "
           f"{ours / t['flint fmpz']:.2f}x (fmpz)   target <= 2x   "
           f"{'ok' if ours <= 2 * raw else 'MISSED'}")
-    print(f"    sympy route / factor(g)        = {t['sympy route'] / ours:.0f}x   target >= 50x   "
-          f"{'ok' if t['sympy route'] >= 50 * ours else 'MISSED'}")
+    for key, label in (("sympy route", "cache cleared"), ("sympy route, warm", "cache warm")):
+        print(f"    sympy route / factor(g)        = {t[key] / ours:.0f}x ({label})   target >= 50x   "
+              f"{'ok' if t[key] >= 50 * ours else 'MISSED'}")
     if not isinstance(peers["minAssGTZ"], str):
         print(f"    Singular minAssGTZ / factor(g) = {peers['minAssGTZ'] / ours:.0f}x   target >= 100x   "
               f"{'ok' if peers['minAssGTZ'] >= 100 * ours else 'MISSED'}")

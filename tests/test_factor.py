@@ -657,6 +657,98 @@ def test_sqf_list_matches_factor(data):
     assert sorted({m for _, m in S.factors}) == sorted(by_mult)
 
 
+# ------------------------------------------------------------------------ fast paths agree with the general ones
+
+def _same_factorization(F, G):
+    """Equal constants, factors (in order, ring and multiple-angle terms included)."""
+    assert F.constant == G.constant
+    assert [(f.ring, f, m) for f, m in F.factors] == [(g.ring, g, m) for g, m in G.factors]
+    assert [f.fourier() for f, _ in F.factors] == [g.fourier() for g, _ in G.factors]
+
+
+def _general_paths(monkeypatch):
+    """Force the composing conversions: no memoised images, no factor maps."""
+    import trigfactor.half_tangent as ht
+    monkeypatch.setattr(ht, "_IMAGE_TERMS", 0)
+    monkeypatch.setattr(ht, "_factor_map", lambda ring, e: None)
+
+
+@pytest.fixture
+def maps_at_once(monkeypatch):
+    """Factor maps from the first factor on (normally built once degrees recur)."""
+    import trigfactor.half_tangent as ht
+    monkeypatch.setattr(ht, "_MAP_AFTER", 0)
+
+
+@settings(max_examples=40)
+@given(st.data())
+def test_fast_paths_agree_with_composing_ones(data):
+    """Memoised monomial images and factor maps (matrix products) give what the composes give."""
+    n = data.draw(st.integers(1, 3))
+    dens = tuple(data.draw(st.sampled_from((1, 1, 2))) for _ in range(n))
+    R = TrigRing(["phi", "psi", "theta"][:n], data.draw(st.sampled_from([(), ("L",), ("L", "a")])),
+                 denominators=dens)
+    p = R.one()
+    for _ in range(data.draw(st.integers(1, 3))):
+        p = p * data.draw(fourier_polys(R, max_terms=3, max_freq=2, nonzero=True))
+    import trigfactor.half_tangent as ht
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(ht, "_MAP_AFTER", 0)
+        fast = [factor(p), factor(p, half_angles=False), sqf_list(p)]
+    Nz_fast = numerator(p)
+    with pytest.MonkeyPatch.context() as mp:
+        _general_paths(mp)
+        slow = [factor(p), factor(p, half_angles=False), sqf_list(p)]
+        assert numerator(p) == Nz_fast
+    for F, G in zip(fast, slow):
+        assert F.check(p)
+        _same_factorization(F, G)
+    _check_normalised(fast[0])
+
+
+def test_fast_paths_examples(maps_at_once, monkeypatch):
+    R = TrigRing(["phi_a", "psi_a"])
+    g = R(APPENDIX_B_G)
+    F = factor(g)
+    S = TrigRing(["x", "y"], ["L"])
+    with_variables = S("(L**2 - 2)*(L*cos(x) + 3*sin(y) + L**2)*(cos(x - y) + L)**2*sin(x)")
+    # coefficients beyond int64 take the exact Python loop instead of numpy's int64 product
+    big = S("(cos(x) + 10**30*cos(y) - 3)*(10**25*L*sin(x) + cos(2*y) + L**3)")
+    fast = [factor(g), factor(with_variables), factor(big), factor(big, half_angles=False)]
+    _general_paths(monkeypatch)
+    for F, G in zip(fast, [factor(g), factor(with_variables), factor(big), factor(big, half_angles=False)]):
+        _same_factorization(F, G)
+    assert [str(f) for f, _ in fast[2].factors] == ["cos(x) + 1000000000000000000000000000000*cos(y) - 3",
+                                                     "L**3 + 10000000000000000000000000*L*sin(x) + cos(2*y)"]
+
+
+def test_factor_maps_are_checked_when_built(maps_at_once, monkeypatch):
+    """A map whose images disagree with the independent conversions is never used."""
+    import trigfactor.half_tangent as ht
+    real = ht.numerator_element_fourier
+
+    def wrong(ring, N, e):
+        element, terms = real(ring, N, e)
+        return element + ring.one(), terms          # an image off by a constant
+    monkeypatch.setattr(ht, "numerator_element_fourier", wrong)
+    R = TrigRing(["phi", "psi"], ["_check_map_test"])
+    with pytest.raises(VerificationError, match="factor map"):
+        factor(R("(cos(phi) + 2)*(cos(psi) - 3*cos(phi))"))
+    assert ("factor_map", (2, 0)) not in R._memo
+
+
+def test_factor_maps_are_built_once_degrees_recur():
+    """A single factorization converts by the composes; maps come once the degrees recur."""
+    import trigfactor.half_tangent as ht
+    R = TrigRing(["phi", "psi"], ["_recur_test"])
+    p = R("(cos(phi) + 2*cos(psi))*(cos(psi) - 3*cos(phi) + 1)")
+    F = factor(p)
+    assert ("factor_map", (2, 2)) not in R._memo
+    for _ in range(ht._MAP_AFTER):
+        assert factor(p) == F
+    assert R._memo[("factor_map", (2, 2))] is not None and factor(p) == F
+
+
 # ------------------------------------------------------------------------ verification
 
 def test_corrupted_factorizations_are_caught():
@@ -685,4 +777,14 @@ def test_corrupted_factorizations_are_caught():
     assert not dataclasses.replace(F, constant=-F.constant).check(p)
     assert not F.check(R("cos(phi_a) + cos(psi_a)"))
     assert not F.check(TrigRing(["phi_a", "psi_a"], ["L"])("cos(phi_a) - cos(psi_a)"))
+    # a large p beside its half-angle factors: checked by bringing their product down
+    big = p * R("(3*cos(2*phi_a) - 5*sin(psi_a) + cos(phi_a + 2*psi_a) + 7)**3")
+    assert len(big.poly.monoms()) > 32 * 2
+    F = factor(big)
+    assert F.check(big) and any(f.ring is R.half_angle_ring() for f, _ in F.factors)
+    half = [i for i, (f, _) in enumerate(F.factors) if f.ring is not R]
+    bad = list(F.factors)
+    bad[half[0]] = (bad[half[0]][0] * bad[half[0]][0].ring("cos(phi_a/2)"), bad[half[0]][1])
+    assert not dataclasses.replace(F, factors=tuple(bad)).check(big)
+    assert not dataclasses.replace(F, constant=3 * F.constant).check(big)
     assert issubclass(VerificationError, TrigFactorError)

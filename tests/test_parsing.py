@@ -132,10 +132,75 @@ def test_floats_accepted_on_request():
     assert R.parse("0.1", floats="exact") != R("1/10")
     assert R.parse(0.25, floats="decimal") == R("1/4")
     _refused("cos(phi)", "floats must be", floats="fast")
-    # a float inside an argument or an exponent is refused whatever ``floats`` says
-    for mode in ("error", "exact"):
-        _refused("cos(0.5*phi)", "0.5*phi", floats=mode)
+    # a float exponent is refused whatever ``floats`` says; a float multiple of an
+    # angle is read like any other float (below), refused by default
+    for mode in ("error", "exact", "decimal"):
         _refused("L**2.0", "exponent 2.0", floats=mode)
+        _refused("2**0.5", "exponent 0.5", floats=mode)
+    _refused("cos(0.5*phi)", "cos(0.5*phi)", "floating-point number 0.5", "floats='exact'")
+
+
+def test_float_literals_are_read_from_their_text():
+    """Each literal is converted before sympy does any arithmetic (sympy would add 0.1 + 0.2 in binary)."""
+    p = R.parse("0.1*cos(phi) + 0.2*cos(phi)", floats="decimal")
+    assert p == R("3*cos(phi)/10") and str(p) == "3*cos(phi)/10"
+    assert R.parse("0.1 + 0.2", floats="decimal") == R("3/10")
+    assert R.parse("0.1*L*0.2", floats="decimal") == R("L/50")
+    # "exact": the binary value of each literal, then exact sums (not the binary value of the float sum)
+    want = R(Fraction(0.1)) * R("cos(phi)") + R(Fraction(0.2)) * R("cos(phi)")
+    assert R.parse("0.1*cos(phi) + 0.2*cos(phi)", floats="exact") == want
+    assert want != R(Fraction(0.1 + 0.2)) * R("cos(phi)")
+    # the decimal as written, in every spelling Python accepts
+    for text, value in [("0.10000000000000001", Fraction("0.10000000000000001")), ("1e-3", Fraction(1, 1000)),
+                        ("2.", Fraction(2)), (".5", Fraction(1, 2)), ("1_000.5", Fraction(2001, 2)),
+                        ("2.5E+2", Fraction(250))]:
+        assert R.parse(f"{text}*L", floats="decimal") == R(value) * R("L"), text
+        assert R.parse(f"{text}*L", floats="exact") == R(Fraction(float(text))) * R("L"), text
+    assert R.parse("1/0.5", floats="decimal") == 2 and R.parse("0.5**2", floats="exact") == R("1/4")
+    _refused("1/0.0", "division by zero", floats="decimal")
+    _refused("cos(phi)/(0.5*L)", "division by the non-constant", floats="decimal")
+    # refused by default, naming the literal as written
+    _refused("0.1*cos(phi) + 0.2*cos(phi)", "floating-point number 0.1")
+    _refused("cos(phi) + 1e-3", "floating-point number 1e-3")
+    # sympy expressions carry sympy Floats: "decimal" takes the shortest decimal that prints them
+    phi = sympy.Symbol("phi")
+    assert R.parse(sympy.Float(0.1) * sympy.cos(phi), floats="decimal") == R("cos(phi)/10")
+
+
+def test_float_multiples_of_angles():
+    """cos(0.5*phi) is cos(phi/2) in the float modes: read where the ring has half angles, refused
+    with the message of cos(phi/2) elsewhere."""
+    H = TrigRing(["phi", "psi"], ["L"], denominators={"phi": 2})
+    for mode in ("exact", "decimal"):
+        assert H.parse("cos(0.5*phi)", floats=mode) == H("cos(phi/2)")
+        assert H.parse("sin(0.5*phi + 2*psi) - L", floats=mode) == H("sin(phi/2 + 2*psi) - L")
+        assert R.parse("cos(0.5*phi)**2", floats=mode) == R("cos(phi/2)**2") == R("(1 + cos(phi))/2")
+        assert R.parse("sin(1.0*phi)", floats=mode) == R("sin(phi)")
+        half = _refused("cos(0.5*phi)", "cos(0.5*phi)", "not a trigonometric polynomial in the angle units",
+                        "denominators={'phi': 2}", floats=mode)
+        text = _refused("cos(phi/2)", "cos(phi/2)", "not a trigonometric polynomial in the angle units",
+                        "denominators={'phi': 2}")
+        assert str(half).replace("0.5*phi", "phi/2") == str(text)
+        _refused("cos(0.5*L)", "variable 'L' inside cos/sin", floats=mode)
+        _refused("cos(phi + 1.5)", "no rational cosine", floats=mode)
+    # 0.1 is 1/10 as a decimal, and 3602879701896397/2**55 in binary: too fine a unit to expand
+    _refused("cos(0.1*phi)", "denominators={'phi': 10}", floats="decimal")
+    T = TrigRing(["phi"], denominators={"phi": 10})
+    assert T.parse("cos(0.1*phi)", floats="decimal") == T.cos("phi")
+    _refused("cos(0.1*phi)", "cos(0.1*phi)", "too large a multiple", "floats='decimal'", floats="exact")
+    # sympy Floats inside an argument are read the same way
+    phi = sympy.Symbol("phi")
+    assert H.parse(sympy.cos(sympy.Float(0.5) * phi), floats="exact") == H("cos(phi/2)")
+    _refused(sympy.cos(sympy.Float(0.5) * phi), "floating-point number", ring=H)
+
+
+def test_large_multiples_are_refused_not_crashed():
+    # expanding cos(m*phi) is a polynomial of degree m; beyond MAX_MULTIPLE it is refused
+    from trigfactor.parsing import MAX_MULTIPLE
+    _refused(f"cos({MAX_MULTIPLE + 1}*phi)", f"{MAX_MULTIPLE + 1} times the angle unit phi", "too large")
+    _refused("sin(phi/5000)", "denominators={'phi': 5000}", ring=TrigRing(["phi"]))    # a multiple of 1
+    p = R.parse("cos(120*phi)")
+    assert p.degree("phi") == 120 and p.fourier() == {((120, 0), "cos"): 1}
 
 
 # ------------------------------------------------------------------------ accepted input

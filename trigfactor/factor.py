@@ -9,11 +9,20 @@ half-angle trig polynomial ``F(tan(u/2)) * prod cos(u_k/2)^e_k``; when every
 A drop of ``deg_t N`` below ``2 d_k`` is the factor ``cos(u_k/2)`` (the point
 ``u_k = pi``, which the chart misses) to that power.
 
-Normalisation: every factor has, in multiple-angle form, rational... in fact
-integer coefficients with greatest common divisor 1, and its leading term
-(highest total frequency, then largest frequency vector, cosine before sine,
-then flint's leading monomial of the coefficient) positive; factors are sorted
-by total trig degree, then trig degrees, then variable degree, then text.
+Normalisation: every factor has, in multiple-angle form, integer
+coefficients with greatest common divisor 1, and its leading term (highest
+total frequency, then largest frequency vector, cosine before sine, then
+flint's leading monomial of the coefficient) positive; factors are sorted by
+total trig degree, then trig degrees, variable degree, number of terms,
+frequencies and text (:func:`_factor_key`).
+
+Cost: for Appendix B's ``g`` the FLINT factorization of the numerator is
+about two thirds of the time.  The rest is kept small by working over Z
+(:func:`~trigfactor.half_tangent.integer_numerator`), memoised per-ring
+conversion data (monomial images one way; the other way integer matrices of
+the linear back-conversion, built and checked once factors of the same
+degrees recur) and by printing a factor for the sort only when its other keys
+tie.  Nothing depending on the input is kept between calls.
 """
 
 from __future__ import annotations
@@ -27,7 +36,13 @@ import flint
 import sympy
 
 from .errors import TrigFactorError, VerificationError
-from .half_tangent import numerator, numerator_normal_factor, numerator_to_half_angles
+from .half_tangent import (
+    integer_numerator,
+    numerator,
+    numerator_normal_factors,
+    numerator_to_half_angles,
+    tangent_context,
+)
 from .multiple_angle import coarsen, refine
 
 __all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
@@ -68,10 +83,15 @@ class Factorization:
     def check(self, p):
         """True when the product equals ``p`` exactly.
 
-        The product is formed in :attr:`ring`: the half-angle factors, if any,
-        are multiplied in the half-angle ring and their product brought to
-        :attr:`ring` (it lies there exactly when the factorization is right),
-        so ``p`` itself is never refined.
+        The product is formed in :attr:`ring`.  Half-angle factors are
+        multiplied in the half-angle ring; then either their product is
+        brought to :attr:`ring` (:func:`~trigfactor.multiple_angle.coarsen`,
+        which fails unless it lies there) or ``p`` and the full-angle part are
+        brought to the half-angle ring (:func:`~trigfactor.multiple_angle.refine`,
+        an injective ring map, so equality there is equality in :attr:`ring`).
+        Coarsening goes through the multiple-angle form (tens of microseconds
+        per term of the product), refining is one ``compose`` whose cost grows
+        with ``p``: a ``p`` small beside the half-angle product is refined.
         """
         from .element import TrigPoly
         from .errors import TrigFactorError
@@ -94,11 +114,14 @@ class Factorization:
             except TrigFactorError:
                 return False
             half = half * (g if m == 1 else g ** m)
-        if half is not None:
-            try:
-                acc = acc * coarsen(half, ring)._poly
-            except TrigFactorError:
-                return False          # the half-angle factors do not multiply to a full-angle one
+        if half is None:
+            return ring._reduce(acc) == p._poly
+        if len(p._poly) <= 32 * len(half._poly):
+            return refine(ring._element(ring._reduce(acc)), H) * half == refine(p, H)
+        try:
+            acc = acc * coarsen(half, ring)._poly
+        except TrigFactorError:
+            return False          # the half-angle factors do not multiply to a full-angle one
         return ring._reduce(acc) == p._poly
 
     def to_sympy(self):
@@ -187,62 +210,79 @@ def normalize(p):
 
 
 def _factor_key(f):
-    # trig degrees from the multiple-angle terms (the definition of TrigPoly.degree),
-    # which a factor carries already; frequencies in units of half the ring's units
+    """Sort key of a factor: total trig degree, trig degrees, variable degree, terms, frequencies, text.
+
+    Degrees and frequencies are in units of half the ring's angle units, so
+    factors of a ring and of its half-angle ring compare.
+    """
+    return _key_prefix(f) + (str(f._poly),)
+
+
+def _key_prefix(f):
+    """:func:`_factor_key` without the text, which is only needed to break ties."""
     terms = f.fourier()
-    n = f.ring.nangles
-    dens = f.ring.denominators
-    tdeg = [0] * n
-    for m, _ in terms:
-        for k in range(n):
-            x = abs(m[k])
-            if x > tdeg[k]:
-                tdeg[k] = x
-    degs = tuple([x * 2 // d for x, d in zip(tdeg, dens)])
-    vdeg = sum(map(int, f._poly.degrees()[2 * n:]))
-    freqs = tuple(sorted((tuple([x * 2 // d for x, d in zip(m, dens)]), w == "cos") for m, w in terms))
-    return (sum(degs), degs, vdeg, len(terms), freqs, str(f._poly))
+    ring = f.ring
+    n = ring.nangles
+    dens = ring.denominators
+    ms = [m for m, _ in terms]
+    degs = tuple([max([abs(m[k]) for m in ms], default=0) * 2 // dens[k] for k in range(n)])
+    freqs = sorted([(tuple([x * 2 // d for x, d in zip(m, dens)]), w == "cos") for m, w in terms])
+    vdeg = sum(map(int, f._poly.degrees()[2 * n:])) if ring.variables else 0
+    return (sum(degs), degs, vdeg, len(terms), tuple(freqs))
+
+
+def _sort_factors(factors, prefixes):
+    """``factors`` (pairs ``(f, m)``) sorted by :func:`_factor_key`; ``prefixes`` are their :func:`_key_prefix`.
+
+    A factor is printed only when its prefix ties with another's.
+    """
+    if len(set(prefixes)) < len(prefixes):
+        prefixes = [k + (str(f._poly),) for k, (f, _) in zip(prefixes, factors)]
+    order = sorted(range(len(factors)), key=prefixes.__getitem__)
+    return [factors[i] for i in order]
 
 
 def _numerator_factors(p, squarefree=False):
     """``(content, [(F, mult, e)], pi_mult, d)`` of the half-tangent numerator of ``p``.
 
-    ``F`` are flint's factors of the numerator over Q (primitive, integer
-    coefficients), ``e`` their degrees in the ``t_k``; ``pi_mult[k]`` is the
-    drop of the numerator's ``t_k``-degree below ``2 d_k`` (the power of
-    ``cos(u_k/2)``).  The product is checked exactly here, in the chart (a few
-    microseconds), and again on the trig side by :func:`_assemble`.
+    The numerator is factored over Z (:func:`~trigfactor.half_tangent.integer_numerator`;
+    FLINT is a little faster there than over Q): ``content`` is an fmpq, ``F``
+    are flint's primitive integer factors (fmpz_mpoly), ``e`` their degrees in
+    the ``t_k``; ``pi_mult[k]`` is the drop of the numerator's ``t_k``-degree
+    below ``2 d_k`` (the power of ``cos(u_k/2)``).  The product is checked
+    exactly here, in the chart (a few microseconds), and again on the trig
+    side by :func:`_assemble`.
     """
-    N, d = numerator(p)
-    content, facs = N.factor_squarefree() if squarefree else N.factor()
-    content = Fraction(int(content.p), int(content.q))
+    Nz, den, d = integer_numerator(p)
+    cz, facs = Nz.factor_squarefree() if squarefree else Nz.factor()
     n = p.ring.nangles
     used = [0] * n
     out = []
+    prod = Nz.context().constant(cz)
     for F, m in facs:
         m = int(m)
-        e = tuple(int(x) for x in F.degrees()[:n])
+        e = tuple([int(x) for x in F.degrees()[:n]])
         for k in range(n):
             used[k] += m * e[k]
         out.append((F, m, e))
+        prod = prod * (F if m == 1 else F ** m)
     pi_mult = [2 * d[k] - used[k] for k in range(n)]
     # Exact check in the half-tangent chart: content * prod F^m == N.
-    prod = N.context().constant(flint.fmpq(content.numerator, content.denominator))
-    for F, m, _ in out:
-        prod = prod * (F if m == 1 else F ** m)
-    if any(x < 0 for x in pi_mult) or prod != N:
+    if any(x < 0 for x in pi_mult) or prod != Nz:
         raise VerificationError(f"half-tangent factorization of {p} failed its product check", p)
-    return content, out, pi_mult, d
+    return flint.fmpq(cz) / den, out, pi_mult, d
 
 
-def _normal_factor(ring, F, e):
-    """``(lam, q)``: the normalised factor ``q = lam * F(t) prod cos(u_k/2)^e_k`` (see :func:`normalize`).
+def _normal_factors(ring, Fs, e):
+    """``[(lam, q, key)]``: the normalised factors ``q = lam * F(t) prod cos(u_k/2)^e_k`` (see :func:`normalize`).
 
-    The element and its multiple-angle terms come from one rewriting of ``F``
-    (:func:`~trigfactor.half_tangent.numerator_normal_factor`), so normalising
-    needs no second conversion; ``q`` carries its terms.
+    Each element and its multiple-angle terms come from one rewriting of ``F``
+    (:func:`~trigfactor.half_tangent.numerator_normal_factors`: for small
+    degrees one matrix product for all ``Fs``), so normalising needs no second
+    conversion; ``q`` carries its terms, ``lam`` is an fmpq and ``key`` is
+    :func:`_key_prefix` of ``q`` or None.
     """
-    return numerator_normal_factor(ring, F, e)
+    return numerator_normal_factors(ring, Fs, e)
 
 
 def _cos_half(ring, k):
@@ -253,29 +293,37 @@ def _cos_half(ring, k):
 def _assemble(p, content, facs, pi_mult, half_angles, verify):
     ring = p.ring
     n = ring.nangles
-    constant = Fraction(content)
+    constant = content                 # an fmpq: cheaper than Fraction on this path
     factors = []
     items = []
+    by_degrees = {}
     for F, m, e in facs:
-        parity = tuple(x % 2 for x in e)
-        if half_angles or not any(parity):
-            lam, q = _normal_factor(ring, F, e)
-            constant /= lam ** m
-            factors.append((q, m))
+        if half_angles or not any(x % 2 for x in e):
+            by_degrees.setdefault(e, []).append((F, m))
         else:
+            parity = tuple(x % 2 for x in e)
+            F = flint.fmpq_mpoly(F, tangent_context(ring))
             items.append((numerator_to_half_angles(ring, F, e), m, parity))
+    prefixes = []
+    for e, group in by_degrees.items():
+        # factors of the same degrees share one conversion
+        for (_, m), (lam, q, key) in zip(group, _normal_factors(ring, [F for F, _ in group], e)):
+            constant = constant / (lam if m == 1 else lam ** m)
+            factors.append((q, m))
+            prefixes.append(key if key is not None else _key_prefix(q))
     for k, r in enumerate(pi_mult):
         if r:
             items.append((_cos_half(ring, k), r, tuple(int(j == k) for j in range(n))))
-    if not half_angles:
+    if items and not half_angles:
         items = _group_full_angle(ring, items)
     for elem, m, _ in items:
         lam, q = normalize(elem)
-        constant /= lam ** m
+        constant = constant / flint.fmpq(lam.numerator, lam.denominator) ** m
         factors.append((q, m))
+        prefixes.append(_key_prefix(q))
     if len(factors) > 1:
-        factors.sort(key=lambda fm: _factor_key(fm[0]))
-    result = Factorization(ring, sympy.Rational(constant.numerator, constant.denominator), tuple(factors))
+        factors = _sort_factors(factors, prefixes)
+    result = Factorization(ring, sympy.Rational(int(constant.p), int(constant.q)), tuple(factors))
     if verify and not result.check(p):
         raise VerificationError(f"factorization of {p} failed its product check: {result}", p)
     return result

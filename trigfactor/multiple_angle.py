@@ -94,18 +94,21 @@ def trig_degrees(ring, poly):
     return out
 
 
-def homogenised(ring, poly, d):
+def homogenised(ring, poly, d, coeffs=None):
     """``{(b_1, a_1, d_1-a_1-b_1, ..., variables): coefficient}`` of a canonical form (internal).
 
     Every term ``s^b c^a`` is homogenised to degree ``d_k`` in each angle with a
     third exponent; per-angle tables (memoised) are indexed by flint's
-    exponents directly.
+    exponents directly.  ``coeffs`` replaces ``poly.coeffs()`` (the integer
+    coefficients of a scaled copy, say), in the same order.
     """
     n = ring.nangles
     key = ("hom_tables", tuple(d))
     tables = ring.memo(key, lambda: [
         [[(b, a, dk - a - b) for a in range(dk + 1)] for b in (0, 1)] for dk in d])
-    monoms, coeffs = poly.monoms(), poly.coeffs()
+    monoms = poly.monoms()
+    if coeffs is None:
+        coeffs = poly.coeffs()
     n2 = 2 * n
     if ring.variables:
         rests = [tuple(map(int, e[n2:])) for e in monoms]
@@ -272,21 +275,29 @@ def _power_table(ring):
 
 
 def _cis(ring, k, n):
-    """``(cos(n*u_k), sin(n*u_k))`` as canonical flint polynomials, ``n >= 0``."""
+    """``(cos(n*u_k), sin(n*u_k))`` as canonical flint polynomials, ``n >= 0``.
+
+    Built up from the largest memoised multiple below ``n`` by the addition
+    theorem, in a loop (a recursion would stop at Python's recursion limit
+    near ``n = 1000``).
+    """
     table = _power_table(ring)
     key = (k, n)
     if key in table:
         return table[key]
     ctx = ring.ctx
-    if n == 0:
-        val = (ctx.constant(1), ctx.constant(0))
-    else:
-        gens = ctx.gens()
-        s, c = gens[2 * k], gens[2 * k + 1]
-        cp, sp = _cis(ring, k, n - 1)
-        val = (ring._reduce(cp * c - sp * s), ring._reduce(sp * c + cp * s))
-    table[key] = val
-    return val
+    if (k, 0) not in table:
+        table[(k, 0)] = (ctx.constant(1), ctx.constant(0))
+    j = n
+    while (k, j) not in table:
+        j -= 1
+    gens = ctx.gens()
+    s, c = gens[2 * k], gens[2 * k + 1]
+    cp, sp = table[(k, j)]
+    for i in range(j + 1, n + 1):
+        cp, sp = ring._reduce(cp * c - sp * s), ring._reduce(sp * c + cp * s)
+        table[(k, i)] = (cp, sp)
+    return table[key]
 
 
 def cis(ring, m):

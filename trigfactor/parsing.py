@@ -3,34 +3,84 @@
 Only :func:`parse` touches sympy expressions on the way in; it walks the
 expression tree once and builds the canonical form with flint arithmetic, so
 no sympy ``expand``/``simplify`` runs on the input.
+
+Float literals in text are read as :class:`FloatLiteral` symbols named by
+their text, before sympy evaluates anything: sympy would otherwise add
+``0.1 + 0.2`` in binary floating point before the ``floats`` mode could read
+either number.  The walker then takes each literal's exact binary value
+(``floats="exact"``) or the decimal it is written as (``floats="decimal"``),
+or refuses it (``floats="error"``).
 """
 
 from __future__ import annotations
 
+import tokenize
 from fractions import Fraction
 
 import flint
 import sympy
+from sympy.parsing.sympy_parser import auto_number, standard_transformations
 
 from .cs_form import parse_long_expr
 from .errors import IncompatibleRingError, TrigParseError
 
-__all__ = ["parse", "to_expr"]
+__all__ = ["FloatLiteral", "parse", "to_expr"]
 
 _TRIG = (sympy.cos, sympy.sin)
 
+# cos(m*u) is expanded by the addition theorem into a polynomial of degree m:
+# about 0.3 s at m = 1000, and quadratic beyond.  Larger multiples (such as the
+# 2**55 of the exact binary value of 0.1) are refused rather than attempted.
+MAX_MULTIPLE = 1000
+
+
+class FloatLiteral(sympy.Symbol):
+    """A float literal of parsed text, kept unevaluated; its name is the literal as written.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing
+    >>> R = TrigRing(["phi"])
+    >>> print(R.parse("0.1*cos(phi) + 0.2*cos(phi)", floats="decimal"))
+    3*cos(phi)/10
+    """
+
+    def value(self, floats):
+        """The exact rational the literal stands for in mode ``floats`` ("exact" or "decimal")."""
+        return Fraction(float(self.name)) if floats == "exact" else Fraction(self.name)
+
+
+def _float_literals(tokens, local_dict, global_dict):
+    """sympy parser transformation: float literals become :class:`FloatLiteral` symbols."""
+    out = []
+    for toknum, tokval in tokens:
+        if toknum == tokenize.NUMBER and not tokval.endswith(("j", "J")) \
+                and not tokval.startswith(("0x", "0X")) and ("." in tokval or "e" in tokval or "E" in tokval):
+            out += [(tokenize.NAME, "_FloatLiteral_"), (tokenize.OP, "("),
+                    (tokenize.STRING, repr(tokval)), (tokenize.OP, ")")]
+        else:
+            out.append((toknum, tokval))
+    return out
+
+
+_AT = standard_transformations.index(auto_number)
+_TRANSFORMATIONS = standard_transformations[:_AT] + (_float_literals,) + standard_transformations[_AT:]
+
 
 def to_expr(ring, x):
-    """sympy expression of a string (ring names become Symbols); other inputs pass through."""
+    """sympy expression of a string (ring names become Symbols); other inputs pass through.
+
+    Float literals become :class:`FloatLiteral` symbols (see the module docstring).
+    """
     if not isinstance(x, str):
         return x
     text = x.strip()
     if not text:
         raise TrigParseError("empty input: expected a trigonometric polynomial", x)
     names = {n: sympy.Symbol(n) for n in ring.angles + ring.variables}
-    names.update(cos=sympy.cos, sin=sympy.sin)
+    names.update(cos=sympy.cos, sin=sympy.sin, _FloatLiteral_=FloatLiteral)
     try:
-        return parse_long_expr(text, names)
+        return parse_long_expr(text, names, _TRANSFORMATIONS)
     except (SyntaxError, TypeError, ValueError, AttributeError, sympy.SympifyError) as exc:
         raise TrigParseError(f"cannot read {text!r}: {type(exc).__name__}: {exc}", x) from None
     except Exception as exc:  # tokenizer errors and the like
@@ -61,7 +111,7 @@ def parse(ring, x, *, floats="error"):
         raise TrigParseError(f"cannot read an object of type {type(expr).__name__} as a trig polynomial", x)
     if not isinstance(expr, sympy.Expr):
         raise TrigParseError(f"{expr} is not an expression (an equation or a boolean?)", expr)
-    extra = _extra_denominators(ring, expr)
+    extra = _extra_denominators(ring, expr, floats)
     if all(e == 1 for e in extra):
         return ring._element(_Walker(ring, floats).walk(expr))
     fine = ring.with_denominators(extra)
@@ -76,9 +126,43 @@ def parse(ring, x, *, floats="error"):
             f"{list(ring.variables)!r}, denominators={need!r})", expr) from None
 
 
-def _linear_form(ring, func):
-    """``({angle: Rational}, quarter_turns)`` of the argument of a cos/sin node."""
+def _float_value(e, floats):
+    """Exact value of a float (a :class:`FloatLiteral` or a sympy Float) in mode ``floats``, a Fraction."""
+    try:
+        if isinstance(e, FloatLiteral):
+            return e.value(floats)
+        return Fraction(float(e)) if floats == "exact" else Fraction(repr(float(e)))
+    except (OverflowError, ValueError):          # inf or nan as a double
+        raise TrigParseError(f"floating-point number {e} is not finite as a double", e) from None
+
+
+def _float_refused(e, where=""):
+    return TrigParseError(
+        f"{where}floating-point number {e} where an exact rational is needed "
+        "(write it as a fraction, or pass floats='exact' or floats='decimal')", e)
+
+
+def _rationalize(expr, floats):
+    """``expr`` with its floats replaced by their exact values, or the error naming the first one."""
+    found = expr.atoms(FloatLiteral, sympy.Float)
+    if not found:
+        return expr
+    if floats == "error":
+        raise _float_refused(min(found, key=str))
+    return expr.xreplace({f: sympy.Rational(_float_value(f, floats)) for f in found})
+
+
+def _linear_form(ring, func, floats="error"):
+    """``({angle: Rational}, quarter_turns)`` of the argument of a cos/sin node.
+
+    Floats in the argument are read as ``floats`` says, like anywhere else:
+    ``cos(0.5*phi)`` is ``cos(phi/2)`` with ``floats="exact"`` or ``"decimal"``.
+    """
     arg = func.args[0]
+    try:
+        arg = _rationalize(arg, floats)
+    except TrigParseError as exc:
+        raise _float_refused(exc.piece, f"{func}: ") from None
     coeffs = {}
     quarter = 0
     for term in sympy.Add.make_args(sympy.expand(arg)):
@@ -109,15 +193,32 @@ def _linear_form(ring, func):
     return coeffs, quarter % 4
 
 
-def _extra_denominators(ring, expr):
-    """Further division of each angle unit that the cos/sin arguments of ``expr`` need."""
+def _extra_denominators(ring, expr, floats="error"):
+    """Further division of each angle unit that the cos/sin arguments of ``expr`` need.
+
+    Refuses a multiple of the resulting unit above :data:`MAX_MULTIPLE`
+    before any ring with that unit is made.
+    """
     extra = {a: 1 for a in ring.angles}
+    forms = []
     for func in expr.atoms(*_TRIG):
-        coeffs, _ = _linear_form(ring, func)
+        coeffs, _ = _linear_form(ring, func, floats)
+        forms.append((func, coeffs))
         for name, r in coeffs.items():
             d = ring.denominators[ring.angle_index(name)]
             q = Fraction(int((r * d).p), int((r * d).q))
             extra[name] = extra[name] * q.denominator // _gcd(extra[name], q.denominator)
+    for func, coeffs in forms:
+        for name, r in coeffs.items():
+            unit = ring.denominators[ring.angle_index(name)] * extra[name]
+            m = abs(r * unit)
+            if m > MAX_MULTIPLE:
+                hint = ""
+                if floats == "exact" and func.has(FloatLiteral, sympy.Float):
+                    hint = "; floats='exact' takes a float's binary value, floats='decimal' its decimal"
+                raise TrigParseError(
+                    f"{func}: {m} times the angle unit {name if unit == 1 else f'{name}/{unit}'} is "
+                    f"too large a multiple to expand (at most {MAX_MULTIPLE}){hint}", func)
     return tuple(extra[a] for a in ring.angles)
 
 
@@ -139,7 +240,7 @@ class _Walker:
         ring, ctx = self.ring, self.ctx
         if e.is_Rational:
             return ctx.constant(flint.fmpq(int(e.p), int(e.q)))
-        if e.is_Float:
+        if e.is_Float or isinstance(e, FloatLiteral):
             return ctx.constant(self._float(e))
         if isinstance(e, sympy.Symbol):
             if e.name in ring.variables:
@@ -175,13 +276,8 @@ class _Walker:
 
     def _float(self, e):
         if self.floats == "error":
-            raise TrigParseError(
-                f"floating-point number {e} where an exact rational is needed "
-                "(write it as a fraction, or pass floats='exact' or floats='decimal')", e)
-        if self.floats == "exact":
-            f = Fraction(float(e))
-        else:
-            f = Fraction(repr(float(e)))
+            raise _float_refused(e)
+        f = _float_value(e, self.floats)
         return flint.fmpq(f.numerator, f.denominator)
 
     def _power(self, e):
@@ -195,6 +291,13 @@ class _Walker:
                 return self.ctx.constant(b ** n)
             if base == 0:
                 raise TrigParseError(f"{e}: division by zero", e)
+            if base.has(FloatLiteral):
+                # a float literal sympy could not evaluate, as in 1/0.5
+                b = self.walk(base)
+                if b.is_constant() and not b.is_zero():
+                    return self.ctx.constant(b.leading_coefficient() ** n)
+                if b.is_zero():
+                    raise TrigParseError(f"{e}: division by zero", e)
             raise TrigParseError(f"{e}: division by the non-constant {base} is not a trig polynomial", e)
         b = self.walk(base)
         result = self.ctx.constant(1)
@@ -210,7 +313,7 @@ class _Walker:
     def _trig(self, e):
         from .multiple_angle import cis
         ring = self.ring
-        coeffs, quarter = _linear_form(ring, e)
+        coeffs, quarter = _linear_form(ring, e, self.floats)
         m = []
         for a, d in zip(ring.angles, ring.denominators):
             r = coeffs.get(a, 0) * d

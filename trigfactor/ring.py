@@ -312,7 +312,9 @@ class TrigRing:
             powers and division by nonzero rationals.
         floats : {"error", "exact", "decimal"}
             What to do with floating-point numbers: raise (default), take their
-            exact binary value, or take the shortest decimal that prints them.
+            exact binary value, or take their decimal value (a literal in text as
+            written, ``0.1`` -> ``1/10``, read before any arithmetic; a Python or
+            sympy float as the shortest decimal that prints it).
 
         Raises
         ------
