@@ -14,7 +14,10 @@ ideal from trig polynomials and takes the ``"factor"`` strategy for the principa
 and ``"blocks"`` for Eq. (1)).  For Eq. (1) the direct ``"halftangent"`` strategy
 (what ``"auto"`` did before ``"blocks"``) is timed too.
 
-Run ``python benchmarks/decompose.py [--repeat N] [--timeout S] [--quick]``.
+The 8-link with triangular ternary links (``--triangular``; Singular's ``minAssChar``
+did not finish it in 5 minutes here) is timed through the public API, once.
+
+Run ``python benchmarks/decompose.py [--repeat N] [--timeout S] [--quick] [--triangular]``.
 Machines are noisy: compare the ratios of one run, never absolute times across runs.
 """
 
@@ -30,7 +33,7 @@ from benchmarks._peers import Case, peer, print_table, run_cases  # noqa: E402
 from trigfactor import TrigRing  # noqa: E402
 from trigfactor.decompose import minimal_primes  # noqa: E402
 
-__all__ = ["appendix_b", "eq1", "appendix_b_trig", "eq1_trig", "cases", "main"]
+__all__ = ["appendix_b", "eq1", "appendix_b_trig", "eq1_trig", "triangular_trig", "cases", "main"]
 
 G_TRIG = ("72900*cos(phi_a)**4 - 5940*cos(phi_a)**3*cos(psi_a) - 215280*cos(phi_a)**2*cos(psi_a)**2"
           " - 5940*cos(phi_a)*cos(psi_a)**3 + 72900*cos(psi_a)**4 + 63661*cos(phi_a)**2"
@@ -49,6 +52,16 @@ def eq1_trig(a1, a2, L1):
     eqs = [f"{a}*cos({x} + {y}) + L*(cos({x}) + cos({y})) + (L**2 - {L1 ** 2})/(2*{a}) + {a}"
            for a in (a1, a2) for x, y in [("phi_a", "phi_b"), ("psi_a", "psi_b")]]
     return R, eqs
+
+
+def triangular_trig():
+    """``(ring, equations, peer text, peer names)`` of the triangular 8-link (plug-in defaults)."""
+    from mechanisms.linkages.eight_link_triangular import EightLinkTriangular
+    system = EightLinkTriangular().build()
+    R = TrigRing(list(system.coordinates[:4]), ["L"])
+    eqs = [R.parse(str(e)) for e in system.equations]
+    text = [e.to_cs_text() for e in eqs] + [f"{c}**2 + {s}**2 - 1" for c, s in R.cs_pairs]
+    return R, eqs, text, list(R.generator_names)
 
 
 def appendix_b():
@@ -77,9 +90,19 @@ def _peer_input(ctx, polys, circles):
     return [str(p).replace("^", "**") for p in full], list(ctx.names())
 
 
-def cases(timeout=120.0, quick=False):
+def cases(timeout=120.0, quick=False, triangular=False):
     """The benchmark cases (see the module docstring)."""
     out = []
+    if triangular:
+        R, eqs, text, names = triangular_trig()
+        peers = {"Sing GTZ": peer("singular", "minimal_primes", text, names, "GTZ",
+                                  timeout=timeout),
+                 "Sing Char": peer("singular", "minimal_primes", text, names, "Char",
+                                   timeout=timeout)}
+        if not quick:
+            peers["M2"] = peer("macaulay2", "minimal_primes", text, names, timeout=timeout)
+        out.append(Case("triangular 8-link (9 vars), public API",
+                        ours=lambda: R.ideal(eqs).minimal_primes(), peers=peers))
     problems = [("Appendix B J (4 vars)", appendix_b(), appendix_b_trig(), 10),
                 ("Eq. (1) a=45,75 L1=25 (9 vars)", eq1(45, 75, 25), eq1_trig(45, 75, 25), 3),
                 ("Eq. (1) a=40,70 L1=20 (9 vars)", eq1(40, 70, 20), eq1_trig(40, 70, 20), 3)]
@@ -116,8 +139,10 @@ def main(argv=None):
     ap.add_argument("--peer-repeat", type=int, default=1, help="peer processes (median)")
     ap.add_argument("--timeout", type=float, default=120.0, help="seconds per peer process")
     ap.add_argument("--quick", action="store_true", help="Singular minAssGTZ only")
+    ap.add_argument("--triangular", action="store_true",
+                    help="also the triangular 8-link (peers run to their timeout)")
     args = ap.parse_args(argv)
-    rows = run_cases(cases(args.timeout, args.quick), repeat=args.repeat,
+    rows = run_cases(cases(args.timeout, args.quick, args.triangular), repeat=args.repeat,
                      peer_repeat=args.peer_repeat)
     print_table(rows)
     for label, (ctx, polys, circles) in [("J", appendix_b()), ("Eq1", eq1(45, 75, 25))]:

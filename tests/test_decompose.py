@@ -20,7 +20,7 @@ from trigfactor.decompose import (Decomposition, minimal_primes, primary_decompo
                                   verify_minimal_primes)
 from trigfactor.decompose_ops import (contains_all, gb, intersect, radical_contains,
                                       to_context, working_context)
-from trigfactor.decompose_split import certify_prime
+from trigfactor.decompose_certify import certify_prime
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
 
 needs_singular = pytest.mark.skipif(not singular.available(),

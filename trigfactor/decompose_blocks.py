@@ -59,7 +59,9 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
+from trigfactor.decompose_certify import certify_prime
 from trigfactor.decompose_charts import charts
+from trigfactor.decompose_curves import curve_from_fibers
 from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of,
                                       fresh_name, gb, is_unit, to_context, working_context)
 from trigfactor.decompose_split import SplitEngine
@@ -69,8 +71,11 @@ __all__ = ["FIBER_BUDGET", "Block", "BlockPlan", "angle_blocks", "plan_blocks",
            "blocks_minimal_primes"]
 
 #: Seconds the direct decomposition of a fiber product ``P + Q`` (one shared variable)
-#: gets before it is split by a resultant (see the module docstring).
-FIBER_BUDGET = 15.0
+#: gets before it is split by a resultant (see the module docstring).  The direct search
+#: wins on the paper's Eq. (1) (0.3-0.5 s against 1.1 s split; wall time, so it has a margin
+#: for loaded machines), the split everywhere it is
+#: slow: the triangular 8-link took 17.3 s with 15 s here, 3 s with 1 s.
+FIBER_BUDGET = 1.0
 
 
 @dataclass(frozen=True)
@@ -347,7 +352,7 @@ def _to_full(ctx, comps, certificates):
         if certificates and cert is not None and cert["chart"].ctx is ctx:
             c.update(cert)
         out.append(c)
-    # intersecting the larger components last keeps the verification's intersections small
+    # the verification intersects neighbours first: components of like dimension together
     out.sort(key=lambda c: c["dim"])
     return out
 
@@ -373,7 +378,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
                 continue
             sums.append((d, G, P, Q))
     sums.sort(key=lambda x: -x[0])
-    found = []
+    found, images = [], {}
     for d, G, P, Q in sums:
         check_deadline(deadline)
         if any(contains_all(G, K, uctx) for K, *_ in found):
@@ -383,33 +388,34 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # the search starts from the reduced basis of the sum: of the generator lists
         # tried (both bases, short ones) the least sensitive to the variable order
         found += _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
-                             pairs, names, deadline, stats, fiber_budget)
+                             pairs, names, deadline, stats, fiber_budget, images)
     return _minimal(found, uctx)
 
 
 def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, pairs, names,
-                deadline, stats, fiber_budget):
+                deadline, stats, fiber_budget, images=None):
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G``."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
     if not fiber:
-        return _chart_primes(uctx, upairs, G, e, known, deadline, stats)
+        return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
     budget = time.monotonic() + fiber_budget
     try:
         return _chart_primes(uctx, upairs, G, e, known,
-                             budget if deadline is None else min(budget, deadline), stats)
+                             budget if deadline is None else min(budget, deadline), stats, images)
     except TimeoutExceeded:
         if deadline is not None and time.monotonic() >= deadline:
             raise
     return _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
-                        pairs, names, deadline, stats)
+                        pairs, names, deadline, stats, images)
 
 
-def _chart_primes(ctx, pairs, gens, e, known, deadline, stats):
+def _chart_primes(ctx, pairs, gens, e, known, deadline, stats, images=None):
     """Minimal primes of dimension ``>= e`` of ``<gens>`` by half-tangent charts.
 
     As the ``"halftangent"`` strategy, with the dimension bound ``e`` of the whole
     problem (stronger than the sum's own Krull bound) and the components ``known``
-    from other sums as filters.
+    from other sums as filters.  ``images`` memoises the chart images of the filters
+    (:func:`_chart_image`) across the sums of one combination step.
     """
     found = []
     for chart in charts(ctx, pairs):
@@ -419,10 +425,17 @@ def _chart_primes(ctx, pairs, gens, e, known, deadline, stats):
         T = [q for q in (chart.forward(p) for p in gens) if not q.is_zero()]
         if any(q.is_constant() for q in T):
             continue
+        if chart.at_pi and T and e > 0 and dimension_of(gb(T, chart.tctx, deadline=deadline),
+                                                        chart.tctx) < e:
+            # V(T) holds the chart's points: no prime of dimension >= e here.  The search
+            # would find that out too, but only after splitting (on the paper's Eq. (1)
+            # the seven charts of the largest sum took 70 ms, their bases 10 ms)
+            stats["charts_skipped"] = stats.get("charts_skipped", 0) + 1
+            continue
         filters = []
         for K in [K for K, *_ in known] + [K for K, *_ in found]:
-            img = [q for q in (chart.forward(p) for p in K) if not q.is_zero()]
-            if img and not any(q.is_constant() for q in img):
+            img = _chart_image(chart, K, images)
+            if img is not None:
                 filters.append(img)
         eng = SplitEngine(chart.tctx, chart.inequations(), filters, deadline, min_dim=e)
         for Pt, d in eng.run(T) if T else [([], chart.tctx.nvars())]:
@@ -433,6 +446,25 @@ def _chart_primes(ctx, pairs, gens, e, known, deadline, stats):
         for k, v in eng.stats.items():
             stats[k] = stats.get(k, 0) + v
     return _minimal(found, ctx)
+
+
+def _chart_image(chart, K, images=None):
+    """The nonzero chart images of the basis ``K`` (a filter of the search), ``None`` when
+    one is a nonzero constant (``K`` does not meet the chart).
+
+    Every sum of a combination step filters by the components found so far, in each of
+    the same charts: ``images`` (a dict, keyed by chart and basis identity) memoises the
+    images; an entry keeps its basis alive, so the identity cannot be reused.
+    """
+    key = (chart.circles, chart.at_pi, id(K))
+    hit = images.get(key) if images is not None else None
+    if hit is not None and hit[0] is K and hit[1] is chart.ctx:
+        return hit[2]
+    img = [q for q in (chart.forward(p) for p in K) if not q.is_zero()]
+    img = img if img and not any(q.is_constant() for q in img) else None
+    if images is not None:
+        images[key] = (K, chart.ctx, img)
+    return img
 
 
 def _short_generators(basis, names):
@@ -472,16 +504,16 @@ def _minimal(items, ctx):
 
 
 def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs, names,
-                 deadline, stats):
+                 deadline, stats, images=None):
     """Minimal primes of the fiber product ``P + Q`` over ``v``, split by ``Res_v``."""
     a, b = side["p"][1][0], side["q"][1][0]           # the first angle of each side
     hp = _projection_element(P, pnames, [names[i] for i in pairs[a]] + [v], v, deadline)
     hq = _projection_element(Q, qnames, [names[i] for i in pairs[b]] + [v], v, deadline)
     if hp is None or hq is None:
-        return _chart_primes(uctx, upairs, G, e, known, deadline, stats)
+        return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
     r = to_context(hp, uctx).resultant(to_context(hq, uctx), v)
     if r.is_zero():
-        return _chart_primes(uctx, upairs, G, e, known, deadline, stats)
+        return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
     if r.is_constant():
         return []
     stats["fiber_splits"] += 1
@@ -493,7 +525,15 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
             continue
         if any(contains_all(H, K, uctx) for K, *_ in list(known) + out):
             continue
-        out += _chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats)
+        if e == 1:
+            # Only curves are wanted: if H has one, of multiplicity one, its fibres give it
+            # (decompose_curves; 0.3 s where the chart search took minutes to hours)
+            C = curve_from_fibers(H, uctx, deadline)
+            if C is not None and certify_prime(C, uctx, deadline):
+                stats["fiber_curves"] = stats.get("fiber_curves", 0) + 1
+                out.append((C, 1, None))
+                continue
+        out += _chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats, images)
     return _minimal(out, uctx)
 
 

@@ -27,7 +27,8 @@ import random
 from trigfactor.decompose_ops import (check_deadline, contains_all, gb, independent_set,
                                       intersect, is_unit, leading_exponents, quotient,
                                       radical_contains, same_ideal, saturate)
-from trigfactor.decompose_split import _minpoly, _z_factors, normalize, zero_dim_data
+from trigfactor.decompose_certify import (irreducible_z_factors, minimal_polynomial,
+                                          normalize, zero_dim_data)
 from trigfactor.errors import IdealError
 
 __all__ = ["gtz_primary", "is_primary_to", "contract"]
@@ -62,8 +63,8 @@ def _radical_over_k(polys, ctx, U, xs, deadline):
     G = gb(polys, ctx, deadline=deadline)
     extra = []
     for i in xs:
-        mu, zctx, zi = _minpoly(G, ctx, U, xs, i, deadline)
-        facs = _z_factors(mu, zi)
+        mu, zctx, zi = minimal_polynomial(G, ctx, U, xs, i, deadline)
+        facs = irreducible_z_factors(mu, zi)
         if any(e > 1 for _, e in facs):
             prod = facs[0][0]
             for f, _ in facs[1:]:
@@ -92,8 +93,8 @@ def _zero_dim_primary(G, ctx, U, deadline, rng):
         check_deadline(deadline)
         if form is None:
             form = {i: rng.randint(-9, 9) or 1 for i in xs}
-        mu, zctx, zi = _minpoly(B, ctx, U, xs, form, deadline)
-        facs = _z_factors(mu, zi)
+        mu, zctx, zi = minimal_polynomial(B, ctx, U, xs, form, deadline)
+        facs = irreducible_z_factors(mu, zi)
         lin = _form_poly(ctx, form)
         pieces, ok = [], True
         for f, e in facs:

@@ -31,39 +31,14 @@ of polynomial ideals* (1988); Becker, Weispfenning, *Gröbner Bases* ch. 8.
 
 import random
 
-import flint
-
-from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, gb, grevlex_of, is_unit,
-                                      independent_set, leading_exponents, radical_contains,
-                                      reduces_to_zero, saturate, to_context, working_context,
-                                      fresh_name)
+from trigfactor.decompose_ops import (check_deadline, contains_all, gb, is_unit, independent_set,
+                                      leading_exponents, radical_contains, reduces_to_zero, saturate,
+                                      to_context, working_context)  # noqa: F401 (doctests)
+from trigfactor.decompose_certify import (cheapest_zero_dim_data, field_by_fiber, irreducible_z_factors,
+                                          minimal_polynomial, normalize, poly_key)
 from trigfactor.errors import IdealError
-from trigfactor.groebner import MonomialOrder, leading_monomial
 
-__all__ = ["SplitEngine", "normalize", "poly_key", "variables_of", "zero_dim_data",
-           "certify_prime"]
-
-
-def poly_key(p):
-    """A hashable key of a polynomial (its text); equal polynomials, equal keys.
-
-    >>> ctx = working_context(["x"]); x, = ctx.gens()
-    >>> poly_key(2*x + 1) == poly_key(1 + x + x)
-    True
-    """
-    return str(p)
-
-
-def normalize(p):
-    """``p`` divided by its leading coefficient (context order), ``0`` stays ``0``.
-
-    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
-    >>> normalize(3*x - 6*y)
-    x - 2*y
-    """
-    if p.is_zero():
-        return p
-    return p / p.leading_coefficient()
+__all__ = ["SplitEngine", "variables_of"]
 
 
 def variables_of(p):
@@ -74,180 +49,6 @@ def variables_of(p):
     (0, 2)
     """
     return tuple(i for i, d in enumerate(p.degrees()) if d)
-
-
-def _lc_in(g, order, xs):
-    """Leading ``x'``-monomial exponents of ``g`` (block order, ``x'`` first) and its
-    coefficient, a polynomial in the remaining variables."""
-    lm = leading_monomial(g, order)
-    xpart = tuple(lm[i] for i in xs)
-    ctx = g.context()
-    terms = {}
-    for e, c in zip(g.monoms(), g.coeffs()):
-        if tuple(e[i] for i in xs) == xpart:
-            e2 = list(e)
-            for i in xs:
-                e2[i] = 0
-            terms[tuple(e2)] = c
-    return xpart, ctx.from_dict(terms)
-
-
-def _standard_count(leads, nx, limit=100000):
-    """Number of monomials in ``nx`` variables divisible by none of ``leads``."""
-    leads = [m for m in leads]
-    if any(all(v == 0 for v in m) for m in leads):
-        return 0
-    seen = {(0,) * nx}
-    frontier = [(0,) * nx]
-    while frontier:
-        nxt = []
-        for m in frontier:
-            for i in range(nx):
-                m2 = m[:i] + (m[i] + 1,) + m[i + 1:]
-                if m2 in seen:
-                    continue
-                if any(all(a <= b for a, b in zip(lm, m2)) for lm in leads):
-                    continue
-                seen.add(m2)
-                nxt.append(m2)
-        if len(seen) > limit:
-            raise IdealError("quotient is not zero-dimensional over K (too many standard monomials)")
-        frontier = nxt
-    return len(seen)
-
-
-def zero_dim_data(G, ctx, U, deadline=None):
-    """Block basis of ``I`` for ``x' > U``, ``dim_K K[x']/I^e`` and the leading coefficients.
-
-    Parameters
-    ----------
-    G : list of fmpq_mpoly
-        Generators (any basis) of ``I`` in ``ctx``.
-    U : tuple of int
-        A maximal independent set of variable indices.
-
-    Returns
-    -------
-    (list, MonomialOrder, int, list)
-        The reduced block basis, its order, the ``K``-dimension and the distinct
-        normalised irreducible factors of the leading coefficients (in ``Q[U]``).
-
-    Examples
-    --------
-    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
-    >>> B, order, D, h = zero_dim_data([x**2*y - 1], ctx, (1,))
-    >>> D, h
-    (2, [y])
-    """
-    names = ctx.names()
-    xs = tuple(i for i in range(ctx.nvars()) if i not in U)
-    if U:
-        order = block_order([[names[i] for i in xs], [names[i] for i in U]])
-    else:
-        order = grevlex_of(ctx)
-    B = gb(G, ctx, order, deadline=deadline)
-    leads, hfac = [], {}
-    for g in B:
-        xpart, lc = _lc_in(g, order, xs)
-        leads.append(xpart)
-        if not lc.is_constant():
-            for f, _ in lc.factor()[1]:
-                f = normalize(f)
-                hfac.setdefault(poly_key(f), f)
-    D = _standard_count(leads, len(xs))
-    return B, order, D, list(hfac.values())
-
-
-def _minpoly(B, ctx, U, xs, form, deadline=None):
-    """Minimal polynomial over ``Q(U)`` of ``form`` (a variable index or a dict of
-    coefficients ``{index: int}``) modulo the ideal of ``B``.
-
-    Returns ``(mu, zctx, zvar)``: ``mu`` in ``zctx`` (primitive over ``Q[U]``),
-    where the form is the generator ``zvar`` of ``zctx``.
-    """
-    names = ctx.names()
-    if isinstance(form, int):
-        rest = [names[i] for i in xs if i != form]
-        blocks = ([rest] if rest else []) + [[names[form]]] + ([[names[i] for i in U]] if U else [])
-        order = block_order(blocks)
-        G = gb(B, ctx, order, deadline=deadline)
-        zctx, zi = ctx, form
-        polys = G
-    else:
-        z = fresh_name("_z", names)
-        zctx = working_context(list(names) + [z])
-        zi = ctx.nvars()
-        zg = zctx.gens()
-        lin = zg[zi] - sum((c * zg[i] for i, c in form.items()), zctx.from_dict({}))
-        blocks = [[names[i] for i in xs], [z]] + ([[names[i] for i in U]] if U else [])
-        order = block_order(blocks)
-        polys = gb([to_context(g, zctx) for g in B] + [lin], zctx, order, deadline=deadline)
-    xother = [i for i in xs if i != zi]
-    best = None
-    for g in polys:
-        d = g.degrees()
-        if any(d[i] for i in xother):
-            continue
-        if d[zi] == 0:
-            raise IdealError("the ideal meets Q[U]: U is not independent", g)
-        if best is None or d[zi] < best.degrees()[zi]:
-            best = g
-    if best is None:
-        raise IdealError("no univariate element: the ideal is not zero-dimensional over K", B)
-    return best, zctx, zi
-
-
-def _z_factors(mu, zi):
-    """Distinct irreducible factors of ``mu`` of positive degree in generator ``zi``,
-    with multiplicities."""
-    out = []
-    for f, e in mu.factor()[1]:
-        if f.degrees()[zi] > 0:
-            out.append((normalize(f), int(e)))
-    return out
-
-
-def certify_prime(P, ctx, deadline=None, tries=6, rng=None):
-    """Prove that the ideal of the reduced grevlex basis ``P`` is prime; ``False`` if no proof found.
-
-    The proof: ``U`` a maximal independent set, ``K = Q(U)``; ``K[x']/P^e`` is a
-    field (dimension 1, or the minimal polynomial of a variable or linear form is
-    irreducible over ``K`` of degree ``dim_K``), and ``P = P : h^oo`` for the
-    leading coefficients ``h`` of the block basis, so ``P`` is the contraction of
-    a maximal ideal of ``K[x']``.
-
-    Examples
-    --------
-    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
-    >>> certify_prime(gb([x**2 - 2, y], ctx), ctx), certify_prime(gb([x**2 - 1], ctx), ctx)
-    (True, False)
-    """
-    rng = rng or random.Random(1)
-    if not P or is_unit(P):
-        return bool(not P)
-    n = ctx.nvars()
-    U = independent_set(leading_exponents(P, ctx), n)
-    xs = tuple(i for i in range(n) if i not in U)
-    B, order, D, hs = zero_dim_data(P, ctx, U, deadline)
-    field = D == 1
-    if not field:
-        forms = list(xs) + [None] * tries
-        for form in forms:
-            if form is None:
-                form = {i: rng.randint(-7, 7) or 1 for i in xs}
-            mu, zctx, zi = _minpoly(B, ctx, U, xs, form, deadline)
-            facs = _z_factors(mu, zi)
-            if len(facs) != 1 or facs[0][1] != 1:
-                return False
-            if facs[0][0].degrees()[zi] == D:
-                field = True
-                break
-    if not field:
-        return False
-    for h in hs:
-        if not contains_all(P, saturate(P, h, ctx, deadline), ctx):
-            return False
-    return True
 
 
 class SplitEngine:
@@ -279,6 +80,9 @@ class SplitEngine:
     ['[x + y, y^2 + 1]', '[y + 1, x + 1]', '[y - 1, x - 1]']
     """
 
+    #: Entries of the polynomial memos (objects they keep alive) before they are reset.
+    _MEMO_SIZE = 200000
+
     def __init__(self, ctx, inequations=(), filters=(), deadline=None, resultants=True,
                  seed=1, min_dim=0):
         self.ctx = ctx
@@ -292,31 +96,63 @@ class SplitEngine:
         self.deadline = deadline
         self.use_resultants = resultants
         self.rng = random.Random(seed)
-        self._fcache = {}
+        # Memo tables.  fmpq_mpoly is unhashable and its text (poly_key) costs microseconds,
+        # while the search meets the same polynomial objects over and over (every node
+        # re-cleans its generators), so keys and factorizations are also memoised by
+        # object identity; the entry holds the object itself, which keeps it alive, so its
+        # id is not reused while the engine lives.
+        self._ids = {}                  # id(p) -> (p, key, factors or None)
+        self._fcache = {}               # key -> normalised irreducible factors
+        self._composed = {}             # (key(g), i, key(h)) -> h with x_i eliminated by g
+        self._resultants = {}           # (key(a), key(b), i) -> Res_{x_i}(a, b)
         self.primes = []
         self._leaf_filters = []
         self.stats = {"nodes": 0, "gb": 0, "factor_splits": 0, "resultant_splits": 0,
                       "gtz_leaves": 0, "pruned": 0}
 
     # -- helpers ---------------------------------------------------------------------
-    def _factors(self, p):
+    def _key(self, p):
+        """``poly_key(p)``, memoised by identity."""
+        hit = self._ids.get(id(p))
+        if hit is not None and hit[0] is p:
+            return hit[1]
         k = poly_key(p)
+        self._remember(p, k, None)
+        return k
+
+    def _remember(self, p, k, factors):
+        if len(self._ids) + len(self._composed) + len(self._resultants) >= self._MEMO_SIZE:
+            # only memos: resetting them bounds the memory of a long search
+            self._ids.clear()
+            self._composed.clear()
+            self._resultants.clear()
+        self._ids[id(p)] = (p, k, factors)
+
+    def _factors(self, p):
+        """Normalised irreducible factors of ``p`` with their keys, memoised."""
+        hit = self._ids.get(id(p))
+        if hit is not None and hit[0] is p and hit[2] is not None:
+            return hit[2]
+        k = hit[1] if hit is not None and hit[0] is p else poly_key(p)
         got = self._fcache.get(k)
         if got is None:
-            got = [normalize(f) for f, _ in p.factor()[1]]
+            got = [(f, self._key(f)) for f in (normalize(f) for f, _ in p.factor()[1])
+                   if not f.is_constant()]
             self._fcache[k] = got
+        self._remember(p, k, got)
         return got
 
     def _clean(self, p, local):
         """Distinct non-inequation irreducible factors of ``p`` (``[]``: p is a unit here)."""
-        out = []
-        for f in self._factors(p):
-            if f.is_constant():
-                continue
-            k = poly_key(f)
-            if k in self.ineqs or k in local:
-                continue
-            out.append(f)
+        return [f for f, k in self._factors(p) if k not in self.ineqs and k not in local]
+
+    def _dedupe(self, polys):
+        seen, out = set(), []
+        for p in polys:
+            k = self._key(p)
+            if k not in seen:
+                seen.add(k)
+                out.append(p)
         return out
 
     def _pruned(self, G, local):
@@ -356,7 +192,7 @@ class SplitEngine:
         for i, f in enumerate(factors):
             loc = dict(local)
             for g in factors[:i]:
-                loc[poly_key(g)] = g
+                loc[self._key(g)] = g
             self._node(base + [f], loc, tried, raw)
 
     def _node(self, gens, local, tried, raw=True):
@@ -383,7 +219,7 @@ class SplitEngine:
                     for j, fs in enumerate(cleaned) if j != best]
             self._split(rest, cleaned[best], local, tried)
             return
-        gens = _dedupe([fs[0] for fs in cleaned])
+        gens = self._dedupe([fs[0] for fs in cleaned])
         if self.ctx.nvars() - 1 < self.min_dim:
             self.stats["pruned"] += 1
             return
@@ -447,37 +283,42 @@ class SplitEngine:
         """Eliminate variables that occur linearly with a constant coefficient."""
         ctx = self.ctx
         n = ctx.nvars()
+        # degree vectors once per call: the loops below ask for them O(len(gens)**2) times
+        degs = [g.degrees() for g in gens]
         for k, g in enumerate(gens):
-            degs = g.degrees()
-            present = [i for i in range(n) if degs[i]]
             # only the most significant variable of g: no substitution can undo another
-            for i in present[:1]:
-                if degs[i] != 1:
+            i = next((i for i in range(n) if degs[k][i]), None)
+            if i is None or degs[k][i] != 1:
+                continue
+            if not any(degs[j][i] for j in range(len(gens)) if j != k):
+                continue
+            coeff = g.derivative(i)
+            if not coeff.is_constant():
+                continue
+            # x_i = -(g - a x_i)/a
+            subs = None
+            gkey = self._key(g)
+            out = []
+            for j, h in enumerate(gens):
+                if j == k or degs[j][i] == 0:
+                    out.append(h)
                     continue
-                coeff = g.derivative(i)
-                if not coeff.is_constant():
+                # sibling branches substitute the same g into the same h: memoised, which
+                # also hands the same object (known key and factors) to the next node
+                ck = (gkey, i, self._key(h))
+                h2 = self._composed.get(ck)
+                if h2 is None:
+                    if subs is None:
+                        gi = ctx.gens()
+                        subs = list(gi)
+                        subs[i] = gi[i] - g / coeff.leading_coefficient()
+                    h2 = self._composed[ck] = h.compose(*subs)
+                if h2.is_zero():
                     continue
-                others = [h for j, h in enumerate(gens) if j != k and h.degrees()[i] > 0]
-                if not others:
-                    continue
-                # x_i = -(g - a x_i)/a
-                a = coeff.leading_coefficient()
-                gi = ctx.gens()
-                value = gi[i] - g / a
-                subs = list(gi)
-                subs[i] = value
-                out = []
-                for j, h in enumerate(gens):
-                    if j == k or h.degrees()[i] == 0:
-                        out.append(h)
-                        continue
-                    h2 = h.compose(*subs)
-                    if h2.is_zero():
-                        continue
-                    if h2.is_constant():
-                        return None, None
-                    out.append(h2)
-                return out, True
+                if h2.is_constant():
+                    return None, None
+                out.append(h2)
+            return out, True
         return gens, False
 
     def _resultant_step(self, gens, local, tried, max_terms=400, max_deg=36, per_node=6,
@@ -493,35 +334,46 @@ class SplitEngine:
         names = self.ctx.names()
         cands = []
         vs = [set(variables_of(g)) for g in gens]
+        keys = [self._key(g) for g in gens]
+        degs = [g.degrees() for g in gens]
+        lens = [len(g) for g in gens]
         for a in range(len(gens)):
             for b in range(a + 1, len(gens)):
-                for v in vs[a] & vs[b]:
-                    key = (poly_key(gens[a]), poly_key(gens[b]), v)
+                common = vs[a] & vs[b]
+                # eliminating v gains a variable only if one support contains the other
+                # (|A u B| - 1 < max(|A|, |B|))
+                if not common or lens[a] * lens[b] > max_terms * 20 \
+                        or not (vs[a] <= vs[b] or vs[b] <= vs[a]):
+                    continue
+                rest = len(vs[a] | vs[b]) - 1
+                for v in common:
+                    key = (keys[a], keys[b], v)
                     if key in tried:
                         continue
-                    da, db = gens[a].degrees()[v], gens[b].degrees()[v]
-                    if da * db > max_deg or len(gens[a]) * len(gens[b]) > max_terms * 20:
+                    dd = degs[a][v] * degs[b][v]
+                    if dd > max_deg:
                         continue
-                    rest = len(vs[a] | vs[b]) - 1
-                    if rest >= max(len(vs[a]), len(vs[b])):
-                        continue            # no variable gained
-                    cands.append((rest, da * db, len(gens[a]) + len(gens[b]), a, b, v, key))
+                    cands.append((rest, dd, lens[a] + lens[b], a, b, v, key))
         if not cands:
             return None
         cands.sort(key=lambda c: c[:3])
         tried = set(tried)
-        known = {poly_key(g) for g in gens}
+        known = set(keys)
         splits, adds = [], []
-        for *_, a, b, v, key in cands[:min(per_node, per_path - len(tried) + len(tried & set()))]:
+        for *_, a, b, v, key in cands[:min(per_node, per_path - len(tried))]:
             check_deadline(self.deadline)
             tried.add(key)
-            r = gens[a].resultant(gens[b], names[v])
+            # sibling branches share most generators, hence most resultants: memoised, so
+            # that the same object (known key and factors) comes back
+            r = self._resultants.get(key)
+            if r is None:
+                r = self._resultants[key] = gens[a].resultant(gens[b], names[v])
             if r.is_zero():
                 continue
             fs = self._clean(r, local)
             if not fs:
                 return ("split", [], frozenset(tried))      # unit: the branch is empty
-            if not [f for f in fs if poly_key(f) not in known]:
+            if not [f for f in fs if self._key(f) not in known]:
                 continue
             if len(fs) > 1:
                 splits.append(fs)
@@ -551,11 +403,12 @@ class SplitEngine:
         if len(G) == 1:
             self._record(G, n - 1, local)
             return
-        U = independent_set(leading_exponents(G, ctx), n)
+        U, B, D, hs = cheapest_zero_dim_data(G, ctx, self.deadline, max_sets=1)
         xs = tuple(i for i in range(n) if i not in U)
-        B, order, D, hs = zero_dim_data(G, ctx, U, self.deadline)
         hs = [h for h in hs if poly_key(h) not in self.ineqs]
-        pieces, prime_ext = None, D == 1
+        pieces = None
+        # one fibre that is a field proves I^e maximal (decompose_certify)
+        prime_ext = bool(field_by_fiber(B, ctx, U, D, hs, self.rng, tries=4, deadline=self.deadline))
         if not prime_ext:
             forms = sorted(xs, key=lambda i: -i)
             forms += [{i: 1, j: c} for c in (1, -1, 2) for i in xs for j in xs if i < j]
@@ -564,8 +417,8 @@ class SplitEngine:
                 check_deadline(self.deadline)
                 if form is None:
                     form = {i: self.rng.randint(-9, 9) or 1 for i in xs}
-                mu, zctx, zi = _minpoly(B, ctx, U, xs, form, self.deadline)
-                facs = _z_factors(mu, zi)
+                mu, zctx, zi = minimal_polynomial(B, ctx, U, xs, form, self.deadline)
+                facs = irreducible_z_factors(mu, zi)
                 if len(facs) > 1:
                     pieces = [self._back(f, zctx, form) for f, _ in facs]
                     break
@@ -594,7 +447,11 @@ class SplitEngine:
                 for q in pieces[:i]:
                     loc[poly_key(q)] = q
                 self._node(list(G) + [p], loc, tried, False)
-        # the part where a leading coefficient vanishes, pruned by what was just found
+        # the part where a leading coefficient vanishes, pruned by what was just found.
+        # If G was prime already, every h is a nonzerodivisor and the minimal primes of
+        # G + <h> have smaller dimension than G: not wanted when below min_dim.
+        if hs and prime_ext and len(U) <= self.min_dim and contains_all(G, P, ctx):
+            hs = []
         if hs:
             found = [P for P, _ in self.primes[start:]]
             self._leaf_filters.extend(found)
@@ -640,14 +497,4 @@ def _prod(fs):
     out = fs[0]
     for f in fs[1:]:
         out = out * f
-    return out
-
-
-def _dedupe(polys):
-    seen, out = set(), []
-    for p in polys:
-        k = poly_key(p)
-        if k not in seen:
-            seen.add(k)
-            out.append(p)
     return out

@@ -37,12 +37,14 @@ these do not exist.  The 8-link's modes are therefore
 
 Engine status
 -------------
-This is the hardest case for the engine.  With :func:`~mechanisms.analysis.decompose`
-(blocks decomposed in their own rings, fiber products split by a resultant) the two
-chains take under a second each and the double-parallelogram, structure, coincident and
-half-turn modes a few seconds; the certification of the skew component (the engine's
-``certify_prime``) is what does not finish in reasonable time -- see the test module
-``tests/test_mech_triangular.py`` for the measured numbers and the skip reason.
+The hardest case for the engine (Singular: ``minAssGTZ`` 4.5 s, ``minAssChar`` no answer
+in 300 s; the engine's decomposition 2.6 s).  :func:`~mechanisms.analysis.decompose` decomposes
+the two chains in their own rings (under a second each), the sums of their components, and
+splits the fiber product of the two general branches over ``L`` by the factors of a
+resultant; the curve over each factor comes from its fibres
+(:mod:`trigfactor.decompose_curves`) and is proved prime with one fibre that is a field
+(:mod:`trigfactor.decompose_certify`).  The whole analysis takes about 5 s; see
+``tests/test_mech_triangular.py`` for the checks.
 
 Examples
 --------

@@ -1,0 +1,371 @@
+"""Prime certificates (GTZ's criterion) with a specialisation test for the field step.
+
+:func:`certify_prime` proves that a reduced grevlex basis ``P`` generates a prime ideal.
+``U`` is a maximal independent set, ``K = Q(U)``, ``x'`` the other variables, ``B`` the
+reduced basis of ``P`` for a block order ``x' > U`` and ``H`` the product of the leading
+coefficients (in ``Q[U]``) of its elements.  ``P`` is prime when
+
+1. ``K[x']/P^e`` is a field, and
+2. ``P = P : H^oo`` (then ``P`` is the contraction of the maximal ideal ``P^e``).
+
+Step 1 is proved by **one fibre** (:func:`field_by_fiber`): over ``R = Q[U][1/H]`` the
+basis ``B`` has unit leading coefficients, so ``M = R[x']/P`` is a free ``R``-module on the
+``D`` standard monomials; at a rational point ``u0`` with ``H(u0) != 0`` the fibre
+``M/m M = Q[x']/B(u0)`` has dimension ``D``, and if it is a field then ``M_m`` is a finite
+free algebra over the regular local ring ``R_m`` whose closed fibre is a field: a regular
+local ring, hence a domain, and ``K[x']/P^e``, a localisation of it of finite dimension
+over ``K``, is a field.  The fibre is a field when the characteristic polynomial of a
+linear form on it is irreducible of degree ``D`` (FLINT, univariate over Q).  By Hilbert's
+irreducibility theorem a field ``K[x']/P^e`` has such fibres at most rational points, so a
+few tries suffice; only when they all fail does the certificate fall back to a minimal
+polynomial over ``K`` (:func:`minimal_polynomial`, a block basis with one more variable),
+which can also *disprove* primality.
+
+Measured on the "skew" component of the triangular 8-link (5 variables, ``D = 8``, no
+variable primitive over ``K = Q(L)``): the minimal-polynomial route did not finish in
+40 minutes, the fibre test takes milliseconds.
+
+References: Gianni, Trager, Zacharias (1988); Kalkbrener, *On the stability of Gröbner
+bases under specializations* (1997); Matsumura, *Commutative Ring Theory*, Thm. 14.3.
+"""
+
+import random
+import time
+
+import flint
+
+from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, fresh_name, gb,
+                                      grevlex_of, independent_set, is_unit, leading_exponents,
+                                      saturate, to_context, working_context)
+from trigfactor.errors import IdealError, TimeoutExceeded
+from trigfactor.groebner import _reduce_many, leading_monomial
+
+__all__ = ["certify_prime", "zero_dim_data", "cheapest_zero_dim_data", "field_by_fiber",
+           "minimal_polynomial", "irreducible_z_factors", "independent_sets", "normalize",
+           "poly_key"]
+
+
+def poly_key(p):
+    """A hashable key of a polynomial (its text); equal polynomials, equal keys.
+
+    >>> ctx = working_context(["x"]); x, = ctx.gens()
+    >>> poly_key(2*x + 1) == poly_key(1 + x + x)
+    True
+    """
+    return str(p)
+
+
+def normalize(p):
+    """``p`` divided by its leading coefficient (context order), ``0`` stays ``0``.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> normalize(3*x - 6*y)
+    x - 2*y
+    """
+    if p.is_zero():
+        return p
+    return p / p.leading_coefficient()
+
+
+def _lc_in(g, order, xs):
+    """Leading ``x'``-monomial exponents of ``g`` (block order, ``x'`` first) and its
+    coefficient, a polynomial in the remaining variables."""
+    lm = leading_monomial(g, order)
+    xpart = tuple(lm[i] for i in xs)
+    ctx = g.context()
+    terms = {}
+    for e, c in zip(g.monoms(), g.coeffs()):
+        if tuple(e[i] for i in xs) == xpart:
+            e2 = list(e)
+            for i in xs:
+                e2[i] = 0
+            terms[tuple(e2)] = c
+    return xpart, ctx.from_dict(terms)
+
+
+def _standard_monomials(leads, nx, limit=100000):
+    """The monomials in ``nx`` variables divisible by none of ``leads`` (a list)."""
+    if any(all(v == 0 for v in m) for m in leads):
+        return []
+    seen = {(0,) * nx}
+    frontier = [(0,) * nx]
+    while frontier:
+        nxt = []
+        for m in frontier:
+            for i in range(nx):
+                m2 = m[:i] + (m[i] + 1,) + m[i + 1:]
+                if m2 in seen:
+                    continue
+                if any(all(a <= b for a, b in zip(lm, m2)) for lm in leads):
+                    continue
+                seen.add(m2)
+                nxt.append(m2)
+        if len(seen) > limit:
+            raise IdealError("quotient is not zero-dimensional over K (too many standard monomials)")
+        frontier = nxt
+    return sorted(seen)
+
+
+def zero_dim_data(G, ctx, U, deadline=None):
+    """Block basis of ``I`` for ``x' > U``, ``dim_K K[x']/I^e`` and the leading coefficients.
+
+    Parameters
+    ----------
+    G : list of fmpq_mpoly
+        Generators (any basis) of ``I`` in ``ctx``.
+    U : tuple of int
+        A maximal independent set of variable indices.
+
+    Returns
+    -------
+    (list, MonomialOrder, int, list)
+        The reduced block basis, its order, the ``K``-dimension and the distinct
+        normalised irreducible factors of the leading coefficients (in ``Q[U]``).
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> B, order, D, h = zero_dim_data([x**2*y - 1], ctx, (1,))
+    >>> D, h
+    (2, [y])
+    """
+    names = ctx.names()
+    xs = tuple(i for i in range(ctx.nvars()) if i not in U)
+    if U:
+        order = block_order([[names[i] for i in xs], [names[i] for i in U]])
+    else:
+        order = grevlex_of(ctx)
+    B = gb(G, ctx, order, deadline=deadline)
+    leads, hfac = [], {}
+    for g in B:
+        xpart, lc = _lc_in(g, order, xs)
+        leads.append(xpart)
+        if not lc.is_constant():
+            for f, _ in lc.factor()[1]:
+                f = normalize(f)
+                hfac.setdefault(poly_key(f), f)
+    D = len(_standard_monomials(leads, len(xs)))
+    return B, order, D, list(hfac.values())
+
+
+def field_by_fiber(B, ctx, U, D, hs, rng=None, tries=12, deadline=None):
+    """``True`` if a fibre proves ``K[x']/I^e`` a field (module docstring); else ``None``.
+
+    ``B``, ``D`` and ``hs`` are what :func:`zero_dim_data` returned for ``U``.  ``None``
+    is no disproof: no fibre tried was a field.
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y", "u"]); x, y, u = ctx.gens()
+    >>> B, _, D, hs = zero_dim_data([x**2 - u, y**2 - 2], ctx, (2,))
+    >>> field_by_fiber(B, ctx, (2,), D, hs)           # y - x is primitive, degree 4
+    True
+    >>> B, _, D, hs = zero_dim_data([x**2 - u, y**2 - 4*u], ctx, (2,))
+    >>> field_by_fiber(B, ctx, (2,), D, hs) is None   # (y - 2x)(y + 2x): never a field
+    True
+    """
+    if D == 1:
+        return True
+    rng = rng or random.Random(1)
+    names = ctx.names()
+    xs = [i for i in range(ctx.nvars()) if i not in U]
+    fctx = working_context([names[i] for i in xs])
+    H = ctx.constant(1)
+    for h in hs:
+        H = H * h
+    for attempt in range(tries):
+        check_deadline(deadline, "prime certificate")
+        spread = 3 + 4 * attempt
+        u0 = {names[i]: flint.fmpq(rng.randint(-spread, spread)) for i in U}
+        if U and H.subs(u0).is_zero():
+            continue
+        fiber = [g.subs(u0).project_to_context(fctx) if U else to_context(g, fctx) for g in B]
+        F = gb(fiber, fctx, deadline=deadline)
+        if is_unit(F):
+            continue
+        std = _standard_monomials([p.monoms()[0] for p in F], len(xs))
+        if len(std) != D:
+            continue                       # cannot happen when H(u0) != 0; be safe
+        form = fctx.from_dict({tuple(int(j == k) for j in range(len(xs))): rng.randint(1, 9)
+                               for k in range(len(xs))})
+        index = {m: k for k, m in enumerate(std)}
+        images = _reduce_many([form * fctx.from_dict({m: 1}) for m in std], F,
+                              grevlex_of(fctx), fctx)
+        M = flint.fmpq_mat(D, D)
+        for col, img in enumerate(images):
+            for e, c in zip(img.monoms(), img.coeffs()):
+                M[index[tuple(e)], col] = c
+        chi = M.charpoly()
+        _, facs = chi.factor()
+        if len(facs) == 1 and facs[0][1] == 1:
+            return True
+    return None
+
+
+def minimal_polynomial(B, ctx, U, xs, form, deadline=None):
+    """Minimal polynomial over ``Q(U)`` of ``form`` (a variable index or a dict of
+    coefficients ``{index: int}``) modulo the ideal of ``B``.
+
+    Returns ``(mu, zctx, zvar)``: ``mu`` in ``zctx`` (primitive over ``Q[U]``),
+    where the form is the generator ``zvar`` of ``zctx``.
+    """
+    names = ctx.names()
+    if isinstance(form, int):
+        rest = [names[i] for i in xs if i != form]
+        blocks = ([rest] if rest else []) + [[names[form]]] + ([[names[i] for i in U]] if U else [])
+        order = block_order(blocks)
+        polys = gb(B, ctx, order, deadline=deadline)
+        zctx, zi = ctx, form
+    else:
+        z = fresh_name("_z", names)
+        zctx = working_context(list(names) + [z])
+        zi = ctx.nvars()
+        zg = zctx.gens()
+        lin = zg[zi] - sum((c * zg[i] for i, c in form.items()), zctx.from_dict({}))
+        blocks = [[names[i] for i in xs], [z]] + ([[names[i] for i in U]] if U else [])
+        order = block_order(blocks)
+        polys = gb([to_context(g, zctx) for g in B] + [lin], zctx, order, deadline=deadline)
+    xother = [i for i in xs if i != zi]
+    best = None
+    for g in polys:
+        d = g.degrees()
+        if any(d[i] for i in xother):
+            continue
+        if d[zi] == 0:
+            raise IdealError("the ideal meets Q[U]: U is not independent", g)
+        if best is None or d[zi] < best.degrees()[zi]:
+            best = g
+    if best is None:
+        raise IdealError("no univariate element: the ideal is not zero-dimensional over K", B)
+    return best, zctx, zi
+
+
+def irreducible_z_factors(mu, zi):
+    """Distinct irreducible factors of ``mu`` of positive degree in generator ``zi``,
+    with multiplicities."""
+    out = []
+    for f, e in mu.factor()[1]:
+        if f.degrees()[zi] > 0:
+            out.append((normalize(f), int(e)))
+    return out
+
+
+def independent_sets(lead_exps, nvars):
+    """All independent sets of the largest size (their size is the dimension).
+
+    >>> independent_sets([(1, 1, 0), (0, 0, 2)], 3)
+    [(0,), (1,)]
+    """
+    from itertools import combinations
+    supports = [frozenset(i for i, e in enumerate(m) if e) for m in lead_exps]
+    if any(not s for s in supports):
+        return []
+    for size in range(nvars, -1, -1):
+        found = [U for U in combinations(range(nvars), size)
+                 if not any(s <= set(U) for s in supports)]
+        if found:
+            return found
+    return [()]
+
+
+def _field_by_minimal_polynomials(B, ctx, U, D, rng, tries, deadline):
+    """``True`` (field), ``False`` (a minimal polynomial factors: no field) or ``None``."""
+    xs = tuple(i for i in range(ctx.nvars()) if i not in U)
+    forms = list(xs) + [None] * tries
+    for form in forms:
+        if form is None:
+            form = {i: rng.randint(-7, 7) or 1 for i in xs}
+        mu, _, zi = minimal_polynomial(B, ctx, U, xs, form, deadline)
+        facs = irreducible_z_factors(mu, zi)
+        if len(facs) != 1 or facs[0][1] != 1:
+            return False
+        if facs[0][0].degrees()[zi] == D:
+            return True
+    return None
+
+
+def _zero_dim_candidates(G, ctx, max_sets, deadline):
+    """:func:`zero_dim_data` for up to ``max_sets`` maximal independent sets, cheapest first.
+
+    The cost is that of the saturations a certificate needs: the number and total degree
+    of the leading coefficients.  Block bases are cheap next to saturations (on a fibre
+    product of two triangular 4R chains: 0.01-0.03 s each, against one leading coefficient
+    for ``U = {L}`` and four of degrees 2 to 8 for ``U`` an angle).
+    """
+    n = ctx.nvars()
+    lead = leading_exponents(G, ctx)
+    first = independent_set(lead, n)
+    sets = [first] + [U for U in reversed(independent_sets(lead, n)) if U != first]
+    candidates, budget = [], None
+    for U in sets[:max_sets]:
+        start = time.monotonic()
+        if budget is None:
+            B, _, D, hs = zero_dim_data(G, ctx, U, deadline)
+            # the other sets may cost orders of magnitude more (a 53-element basis: 0.1 s
+            # for U = {L}, no answer in 270 s for an angle): they get a budget
+            budget = max(0.2, 3 * (time.monotonic() - start))
+        else:
+            stop = start + budget if deadline is None else min(start + budget, deadline)
+            try:
+                B, _, D, hs = zero_dim_data(G, ctx, U, stop)
+            except TimeoutExceeded:
+                check_deadline(deadline)
+                continue
+        cost = (len(hs), sum(h.total_degree() for h in hs))
+        candidates.append((cost, len(candidates), U, B, D, hs))
+        if not hs:
+            break
+    candidates.sort(key=lambda c: c[:2])
+    return candidates
+
+
+def cheapest_zero_dim_data(G, ctx, deadline=None, max_sets=4):
+    """``(U, B, D, hs)``: :func:`zero_dim_data` for the independent set with the cheapest
+    leading coefficients among up to ``max_sets`` of them.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> U, B, D, hs = cheapest_zero_dim_data(gb([x**2*y - y - 1], ctx), ctx)
+    >>> U, D, hs                       # over Q(x) two saturations (x - 1, x + 1), over Q(y) one
+    ((1,), 2, [y])
+    """
+    _, _, U, B, D, hs = _zero_dim_candidates(G, ctx, max_sets, deadline)[0]
+    return U, B, D, hs
+
+
+def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4):
+    """Prove that the ideal of the reduced grevlex basis ``P`` is prime; ``False`` if no proof found.
+
+    The proof (module docstring): for a maximal independent set ``U``, ``K[x']/P^e`` is a
+    field (one fibre, or a minimal polynomial over ``K``) and ``P = P : h^oo`` for the
+    leading coefficients ``h`` of the block basis.  Up to ``max_sets`` independent sets
+    are looked at (their block bases are cheap) and the one with the fewest, lowest
+    degree leading coefficients is used: those are the saturations to pay for.
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> certify_prime(gb([x**2 - 2, y], ctx), ctx), certify_prime(gb([x**2 - 1], ctx), ctx)
+    (True, False)
+    >>> certify_prime(gb([x**2 - 2, y**2 - 2], ctx), ctx)     # (x - y)(x + y) is in it
+    False
+    >>> certify_prime(gb([x*y, x**2], ctx), ctx)               # embedded point at the origin
+    False
+    """
+    rng = rng or random.Random(1)
+    if not P or is_unit(P):
+        return bool(not P)
+    candidates = _zero_dim_candidates(P, ctx, max_sets, deadline)
+    for _, _, U, B, D, hs in candidates:
+        field = field_by_fiber(B, ctx, U, D, hs, rng, deadline=deadline)
+        if field:
+            break
+    else:
+        # no fibre was a field: the minimal polynomials decide (and may disprove)
+        _, _, U, B, D, hs = candidates[0]
+        field = _field_by_minimal_polynomials(B, ctx, U, D, rng, tries, deadline)
+    if not field:
+        return False
+    for h in hs:
+        if not contains_all(P, saturate(P, h, ctx, deadline), ctx):
+            return False
+    return True

@@ -1,0 +1,381 @@
+"""Curves from their fibres, and degrees from Hilbert series (for the fibre-product split).
+
+:func:`curve_from_fibers` finds the prime of a one-dimensional ideal ``G`` whose only
+one-dimensional component it is, without any elimination basis of ``G``: the fibres
+``G + <u - u0>`` over a few dozen rational values of an independent variable ``u`` are
+zero-dimensional and cheap; Buchberger-Moeller on their union (modulo primes, with
+rational reconstruction) gives the low-degree part of the ideal of the curve (Bezout: a
+polynomial of degree ``k`` that vanishes at more than ``k e`` points of an irreducible
+curve of degree ``e`` vanishes on it).  Nothing of this is trusted.  The candidate ``C``
+is returned only when ``G ⊆ C``, ``dim C = dim G = 1`` and ``degree(C) = degree(G)``
+(:func:`degree`: the leading coefficient of the Hilbert polynomial, which for ``G``
+counts every top-dimensional component with its multiplicity); once the caller has
+proved ``C`` prime, ``C`` is the only one-dimensional minimal prime of ``G`` (a prime
+between ``G`` and ``C`` is top-dimensional, and the degrees leave room for no other
+top-dimensional component, nor for a multiplicity above one).
+
+Measured on the fibre products of the triangular 8-link's two chains (9 variables,
+bases of 33-41 elements): 0.3-0.4 s per component, where the chart search took 71 s
+(half-turn image) and did not finish in 40 minutes (the "skew" component).
+
+References: Marinari, Moeller, Mora, *Gröbner bases of ideals defined by functionals*
+(1993); Bayer, Stillman, *Computation of Hilbert functions* (1992); Becker, Weispfenning,
+*Gröbner Bases*, 9.3.
+"""
+
+import heapq
+import math
+import time
+
+import flint
+import numpy as np
+
+from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of, gb, grevlex_of,
+                                      is_unit, leading_exponents, working_context)
+from trigfactor.decompose_certify import certify_prime, independent_sets  # noqa: F401 (doctests)
+from trigfactor.errors import IdealError
+from trigfactor.groebner import reduce as gb_reduce
+
+__all__ = ["curve_from_fibers", "degree", "hilbert_numerator"]
+
+
+def _minimal_monomials(ms):
+    out = []
+    for m in sorted(set(ms), key=sum):
+        if not any(all(a <= b for a, b in zip(o, m)) for o in out):
+            out.append(m)
+    return frozenset(out)
+
+
+def hilbert_numerator(lead_exps, nvars):
+    """``K(t)`` with Hilbert series ``K(t) / (1 - t)**nvars`` of ``Q[x]/M``, ``M`` the
+    monomial ideal of the exponent tuples ``lead_exps``.
+
+    Pivots on a variable ``x``: ``K(M) = K(M + <x>) + t K(M : x)`` (the exact sequence
+    of multiplication by ``x``).
+
+    Examples
+    --------
+    >>> print(hilbert_numerator([(2, 0), (1, 1)], 2))     # Q[x, y]/(x^2, x y): 1 + 2t + t^2 + ...
+    x^3 + (-2)*x^2 + 1
+    """
+    t, one = flint.fmpz_poly([0, 1]), flint.fmpz_poly([1])
+    memo = {}
+
+    def K(M):
+        got = memo.get(M)
+        if got is not None:
+            return got
+        if not M:
+            out = one
+        elif any(sum(m) == 0 for m in M):
+            out = flint.fmpz_poly([])
+        elif all(sum(m) == 1 for m in M):
+            out = (one - t) ** len(M)
+        else:
+            # the variable in the most nonlinear generators: both branches shrink fastest
+            counts = [sum(1 for m in M if m[i] and sum(m) > 1) for i in range(nvars)]
+            i = max(range(nvars), key=lambda j: counts[j])
+            xi = tuple(int(j == i) for j in range(nvars))
+            quot = _minimal_monomials(m[:i] + (max(m[i] - 1, 0),) + m[i + 1:] for m in M)
+            out = K(_minimal_monomials(list(M) + [xi])) + t * K(quot)
+        memo[M] = out
+        return out
+
+    return K(_minimal_monomials(tuple(int(v) for v in m) for m in lead_exps))
+
+
+def degree(basis, ctx):
+    """``(e, d)``: dimension ``d`` and degree ``e`` of the ideal of a reduced grevlex basis.
+
+    ``e`` is the leading coefficient (times ``d!``) of the affine Hilbert polynomial, read
+    off the leading monomials: the sum, over the ``d``-dimensional primary components,
+    of their multiplicity times the degree of their closure.  ``(0, -1)`` for the unit
+    ideal.
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> degree(gb([y**2 - x**3], ctx), ctx), degree(gb([x**2], ctx), ctx)   # a double line: 2
+    ((3, 1), (2, 1))
+    """
+    if is_unit(basis):
+        return 0, -1
+    n = ctx.nvars()
+    d = dimension_of(basis, ctx)
+    if not basis:
+        return 1, n
+    num = hilbert_numerator(leading_exponents(basis, ctx), n)
+    q, r = divmod(num, flint.fmpz_poly([1, -1]) ** (n - d))
+    if not r.is_zero():
+        raise IdealError("Hilbert numerator not divisible by (1 - t)^codim", basis)
+    return int(q(1)), d
+
+
+# --------------------------------------------------------------------------- curves from fibres
+
+# Primes below 2**20: a product of two residues fits 40 bits, a D-term dot product int64.
+_BM_PRIMES = (1048573, 1048571, 1048559, 1048549, 1048517, 1048507, 1048447, 1048433,
+              1048423, 1048391, 1048387, 1048367)
+
+
+def _fiber(G, ctx, ui, u0):
+    """``(basis, fctx)`` of ``G + <x_ui - u0>`` in the other variables, or ``None`` when it
+    is empty or not zero-dimensional."""
+    names = ctx.names()
+    fctx = working_context([nm for i, nm in enumerate(names) if i != ui])
+    F = [g.subs({names[ui]: flint.fmpq(u0)}) for g in G]
+    F = [p.project_to_context(fctx) for p in F if not p.is_zero()]
+    B = gb(F, fctx)
+    if not B or is_unit(B):
+        return None
+    lms = [g.monoms()[0] for g in B]
+    if not all(any(m[i] and sum(m) == m[i] for m in lms) for i in range(fctx.nvars())):
+        return None
+    return B, fctx
+
+
+def _fiber_algebra(B, fctx):
+    """Standard monomials and exact multiplication maps of ``Q[x]/<B>`` (zero-dimensional):
+    ``(std, maps, one)`` with ``maps[j][k]`` the normal form of ``x_j * std[k]`` as a dict
+    ``{row: fmpq}``."""
+    n = fctx.nvars()
+    lms = [g.monoms()[0] for g in B]
+    start = (0,) * n
+    std, seen, queue = [start], {start}, [start]
+    while queue:
+        m = queue.pop()
+        for j in range(n):
+            c = m[:j] + (m[j] + 1,) + m[j + 1:]
+            if c not in seen and not any(all(a <= b for a, b in zip(l, c)) for l in lms):
+                seen.add(c)
+                std.append(c)
+                queue.append(c)
+    col = {m: k for k, m in enumerate(std)}
+    order = grevlex_of(fctx)
+    maps = []
+    for j in range(n):
+        cols = []
+        for m in std:
+            c = m[:j] + (m[j] + 1,) + m[j + 1:]
+            if c in col:
+                cols.append({col[c]: flint.fmpq(1)})
+            else:
+                nf = gb_reduce(fctx.from_dict({c: 1}), B, order)
+                cols.append({col[e]: flint.fmpq(v) for e, v in zip(nf.monoms(), nf.coeffs())})
+        maps.append(cols)
+    return std, maps, col[start]
+
+
+def _mod(c, p):
+    q = int(c.q) % p
+    if not q:
+        raise ZeroDivisionError
+    return int(c.p) % p * pow(q, -1, p) % p
+
+
+def _bm_walk(fibers, ui, n, p, kmax, deadline):
+    """Buchberger-Moeller modulo ``p`` on the union of the fibres, grevlex on all ``n``
+    variables (``x_ui`` acts on the fibre over ``u0`` as ``u0``), up to degree ``kmax``.
+
+    Returns ``(stair, relations)``: the standard monomials in walk order, and for each
+    new leading monomial ``m`` the residues ``{b: c}`` with ``m = sum c b`` on the fibres.
+    """
+    blocks = []
+    for u0, (std, maps, one) in fibers:
+        D = len(std)
+        mats = []
+        for cols in maps:
+            a = np.zeros((D, D), dtype=np.int64)
+            for k, v in enumerate(cols):
+                for r, c in v.items():
+                    a[r, k] = _mod(c, p)
+            mats.append(a)
+        blocks.append((D, mats, _mod(flint.fmpq(u0), p), one))
+    offs = [0]
+    for b in blocks:
+        offs.append(offs[-1] + b[0])
+    xpos = {j: k for k, j in enumerate(j for j in range(n) if j != ui)}
+
+    def times(v, j):
+        out = np.empty_like(v)
+        for (D, mats, u0p, _), o in zip(blocks, offs):
+            seg = v[o:o + D]
+            out[o:o + D] = seg * u0p % p if j == ui else mats[xpos[j]] @ seg % p
+        return out
+
+    key = lambda m: (sum(m), tuple(-x for x in reversed(m)))      # grevlex
+    v0 = np.zeros(offs[-1], dtype=np.int64)
+    for (_, _, _, one), o in zip(blocks, offs):
+        v0[o + one] = 1
+    start = (0,) * n
+    heap = [(key(start), start, None, None)]
+    seen, stair, vecs, rows, lms, rels = set(), [], {}, [], [], {}
+    while heap:
+        _, m, j, pred = heapq.heappop(heap)
+        if m in seen or any(all(a <= b for a, b in zip(l, m)) for l in lms):
+            continue
+        if sum(m) > kmax:
+            break
+        check_deadline(deadline)
+        seen.add(m)
+        v = v0.copy() if pred is None else times(vecs[pred], j)
+        # rows hold (pivot, reduced vector, its combination of stair vectors)
+        w, comb = v.copy(), np.zeros(len(stair) + 1, dtype=np.int64)
+        for piv, row, c in rows:
+            f = w[piv]
+            if f:
+                w = (w - f * row) % p
+                comb[:len(c)] = (comb[:len(c)] - f * c) % p
+        nz = np.flatnonzero(w)
+        if not len(nz):
+            rels[m] = {stair[b]: int(-comb[b] % p) for b in range(len(stair)) if comb[b]}
+            lms.append(m)
+            continue
+        comb[len(stair)] = 1
+        inv = pow(int(w[nz[0]]), -1, p)
+        rows.append((int(nz[0]), w * inv % p, comb * inv % p))
+        stair.append(m)
+        vecs[m] = v
+        for i in range(n):
+            c = m[:i] + (m[i] + 1,) + m[i + 1:]
+            if c not in seen:
+                heapq.heappush(heap, (key(c), c, i, m))
+    return stair, rels
+
+
+def _rational(a, M):
+    """The fraction ``r/s`` with ``r = a s mod M`` and ``|r|, |s| <= sqrt(M/2)``, or ``None``."""
+    bound = math.isqrt(M // 2)
+    r0, r1, s0, s1 = M, a % M, 0, 1
+    while r1 > bound:
+        q = r0 // r1
+        r0, r1, s0, s1 = r1, r0 - q * r1, s1, s0 - q * s1
+    if s1 == 0 or abs(s1) > bound or math.gcd(r1, abs(s1)) != 1:
+        return None
+    return flint.fmpq(r1, s1) if s1 > 0 else flint.fmpq(-r1, -s1)
+
+
+def _bm_candidates(fibers, ui, ctx, kmax, deadline):
+    """Polynomials of degree ``<= kmax`` vanishing on the fibres: the walk modulo several
+    primes, combined by CRT (primes whose staircase differs from the majority's are
+    unlucky and dropped) and lifted by rational reconstruction; ``None`` when the lift
+    does not settle within the primes available."""
+    n = ctx.nvars()
+    groups, last = {}, {}
+    for p in _BM_PRIMES:
+        try:
+            stair, rels = _bm_walk(fibers, ui, n, p, kmax, deadline)
+        except ZeroDivisionError:
+            continue                                # p divides a denominator
+        sig = (tuple(stair), tuple(sorted((m, tuple(sorted(r))) for m, r in rels.items())))
+        acc = groups.get(sig)
+        if acc is None:
+            groups[sig] = [p, {m: dict(r) for m, r in rels.items()}]
+        else:
+            M, vals = acc
+            inv = pow(M, -1, p)
+            for m, r in rels.items():
+                for b, c in r.items():
+                    a = vals[m][b]
+                    vals[m][b] = a + M * ((c - a) * inv % p)
+            acc[0] = M * p
+        M, vals = groups[sig]
+        polys = []
+        for m, r in vals.items():
+            d = {m: flint.fmpq(1)}
+            for b, c in r.items():
+                q = _rational(c, M)
+                if q is None:
+                    break
+                d[b] = -q
+            else:
+                polys.append(ctx.from_dict(d))
+                continue
+            polys = None
+            break
+        if polys is not None:
+            text = sorted(str(q) for q in polys)
+            if last.get(sig) == text:
+                return polys                        # two primes agree: settled
+            last[sig] = text
+    return None
+
+
+def curve_from_fibers(G, ctx, deadline=None, max_fibers=150):
+    """The prime of the one-dimensional part of ``G``, when that part is one prime of
+    multiplicity one; ``None`` otherwise (or when the fibres do not show it).
+
+    Parameters
+    ----------
+    G : list of fmpq_mpoly
+        A reduced grevlex basis of a one-dimensional ideal in ``ctx``.
+    max_fibers : int
+        Most fibres computed.
+
+    Returns
+    -------
+    list of fmpq_mpoly or None
+        A reduced grevlex basis ``C`` with ``G ⊆ C``, ``dim C = 1`` and
+        ``degree(C) = degree(G)``.  The caller still has to prove ``C`` prime (then
+        ``C`` is the only one-dimensional minimal prime of ``G``, see the module
+        docstring); with several one-dimensional components ``C`` (if found) is
+        their intersection, which is not prime.
+
+    Examples
+    --------
+    >>> from trigfactor.decompose_ops import intersect
+    >>> ctx = working_context(["x", "y", "z"]); x, y, z = ctx.gens()
+    >>> P = gb([y**2 - x**3, z - x*y], ctx)
+    >>> G = intersect(P, [x - 2, y - 5, z - 7], ctx)     # the curve and a point off it
+    >>> C = curve_from_fibers(G, ctx)
+    >>> C == P, certify_prime(C, ctx)
+    (True, True)
+    >>> C2 = curve_from_fibers(intersect(P, [x - 2*y, z], ctx), ctx)   # and a line
+    >>> C2 is None or not certify_prime(C2, ctx)
+    True
+    """
+    e, d = degree(G, ctx)
+    if d != 1:
+        return None
+    n = ctx.nvars()
+    lead = leading_exponents(G, ctx)
+    sets = [U[0] for U in independent_sets(lead, n)]
+    # the variable whose fibres are cheapest (a fibre costs from ms to 0.3 s here)
+    best = None
+    for ui in sets:
+        check_deadline(deadline)
+        t0 = time.perf_counter()
+        F = _fiber(G, ctx, ui, 7)
+        if F is not None and (best is None or time.perf_counter() - t0 < best[0]):
+            best = (time.perf_counter() - t0, ui)
+    if best is None:
+        return None
+    ui = best[1]
+    fibers, sizes, u0s = [], {}, (k // 2 * (1 if k % 2 else -1) for k in range(2, 4 * max_fibers))
+    kcap = max(g.total_degree() for g in G) + 2
+    for k in range(2, kcap + 1):
+        while True:
+            if sizes:
+                D = max(sizes, key=sizes.get)       # the generic fibre: the most common size
+                have = [f for f in fibers if len(f[1][0]) == D]
+                if len(fibers) >= 5 and D * len(have) > k * e + D:
+                    break
+            if len(fibers) >= max_fibers:
+                return None
+            check_deadline(deadline)
+            u0 = next(u0s)
+            F = _fiber(G, ctx, ui, u0)
+            if F is None:
+                continue
+            alg = _fiber_algebra(*F)
+            sizes[len(alg[0])] = sizes.get(len(alg[0]), 0) + 1
+            fibers.append((u0, alg))
+        polys = _bm_candidates(have, ui, ctx, k, deadline)
+        if not polys:
+            continue
+        C = gb(polys, ctx, deadline=deadline)
+        if is_unit(C) or dimension_of(C, ctx) != 1 or not contains_all(C, G, ctx):
+            continue
+        return C if degree(C, ctx)[0] == e else None
+    return None
