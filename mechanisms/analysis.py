@@ -44,7 +44,7 @@ from dataclasses import replace
 import numpy as np
 
 from .errors import AnalysisError
-from .modes import assign_ids, mode_data
+from .modes import assign_ids, joint_functions, mode_data
 from .relations import linear_relations
 from .report import Mode, Report, Section, Transition, roman
 from .sampling import SLICE_VALUES, admissible_fn, slice_points
@@ -183,7 +183,8 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     timings["real points"] = time.perf_counter() - t1
     say(f"{len(raw)} motion modes; computing characteristics")
     t2 = time.perf_counter()
-    modes = [mode_data(system, R, P, dof, gens, rels, sol, admissible, samples, rng)
+    joints = joint_functions(system, R)       # compiled once for every mode
+    modes = [mode_data(system, R, P, dof, gens, rels, sol, admissible, samples, rng, joints)
              for P, dof, gens, rels, sol in raw]
     modes = assign_ids(modes)
     timings["characteristics"] = time.perf_counter() - t2
@@ -191,7 +192,8 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     t3 = time.perf_counter()
     by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _ in raw}
     transitions, none, posdim = find_transitions(system, R, modes, ineqs, digits,
-                                                 {m.id: by_ideal[id(m.ideal)] for m in modes})
+                                                 {m.id: by_ideal[id(m.ideal)] for m in modes},
+                                                 equations=eqs)
     timings["transitions"] = time.perf_counter() - t3
     report = Report(mechanism=system.name, parameters=dict(system.parameters),
                     coordinates=system.coordinates, modes=tuple(modes),

@@ -59,7 +59,10 @@ def numeric_function(exprs, angles, variables):
     [2.0]
     """
     symbols = [sp.Symbol(n) for n in list(angles) + list(variables)]
-    fn = sp.lambdify(symbols, list(exprs), modules="numpy")
+    # the numpy module itself, not the name "numpy": the same printer and the same code,
+    # without lambdify's ``from numpy import *`` (which loads numpy's lazy submodules,
+    # about 0.2 s on the first call in a process)
+    fn = sp.lambdify(symbols, list(exprs), modules=[np])
 
     def call(values):
         return np.array(fn(*[float(v) for v in values]), dtype=float)

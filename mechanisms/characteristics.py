@@ -265,7 +265,7 @@ def joint_angles(system, coords):
     return vals
 
 
-def inactive_joints(system, coords, tangents, rtol=1e-7):
+def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None):
     """Joints whose relative angle is stationary along every tangent direction.
 
     Parameters
@@ -278,6 +278,10 @@ def inactive_joints(system, coords, tangents, rtol=1e-7):
     rtol : float
         A joint is inactive when the derivative of its relative angle along every unit
         tangent is below ``rtol`` (radians per unit step).
+    joints : TrigFunctions, optional
+        The joints' ``(cos, sin)`` compiled from the engine's ring
+        (:class:`~mechanisms.numerics.TrigFunctions`, values and Jacobian), as the analysis
+        builds them once; default: the system's own (sympy-compiled) functions.
 
     Returns
     -------
@@ -285,8 +289,11 @@ def inactive_joints(system, coords, tangents, rtol=1e-7):
         Joint names (for joints of more than two links: ``"P:link"``).
     """
     x = system.vector(coords) if isinstance(coords, dict) else np.asarray(coords, float)
-    grads = system._joint_grad_fn(x)          # (2 * njoints, ncoords)
-    vals = system._joint_fn(x)
+    if joints is None:
+        grads = system._joint_grad_fn(x)      # (2 * njoints, ncoords)
+        vals = system._joint_fn(x)
+    else:
+        grads, vals = joints.jacobian(x), joints(x)
     t = np.asarray(tangents, float).reshape(len(x), -1)
     if t.size == 0:
         return [j.name for j in system.joints]

@@ -16,13 +16,12 @@ import numpy as np
 import sympy as sp
 
 from . import characteristics as ch
-from .base import numeric_function, numeric_jacobian
-from .numerics import tangent_space
+from .numerics import TrigFunctions, tangent_space
 from .relations import relation_polys
 from .report import Mode
 from .sampling import more_samples
 
-__all__ = ["mode_data", "assign_ids"]
+__all__ = ["mode_data", "assign_ids", "joint_functions"]
 
 
 def _to_ring(R, expr):
@@ -34,21 +33,24 @@ def _strs(polys):
     return tuple(str(p) for p in polys)
 
 
-def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng):
+def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng, joints=None):
     """The fields of a :class:`~mechanisms.report.Mode` (``id`` None unless the system names it).
 
     ``relations`` are the component's linear angle relations
-    (:func:`~mechanisms.relations.linear_relations`), ``sol`` its admissible real point.
+    (:func:`~mechanisms.relations.linear_relations`), ``sol`` its admissible real point;
+    ``joints`` the joints' ``(cos, sin)`` as :class:`~mechanisms.numerics.TrigFunctions` of
+    ``R`` (:func:`joint_functions`, built once per analysis; default: built here).
     """
-    gens_sympy = [g.to_sympy() for g in gens]
-    gfun = numeric_function(gens_sympy, system.angles, system.variables)
-    gjac = numeric_jacobian(gens_sympy, system.angles, system.variables)
+    if joints is None:
+        joints = joint_functions(system, R)
+    gfun = TrigFunctions(R, gens)        # compiled from the ring: no sympy round trip
+    gjac = gfun.jacobian
     x0 = np.array([float(sol[n]) for n in system.coordinates])
     pts = [x0] + more_samples(system, gfun, gjac, x0, dof, admissible, samples, rng)
     tangents = [tangent_space(gjac, x, dim=dof) for x in pts]
     chars = _intersect_chars([ch.configuration_characteristics(system, x) for x in pts])
     chars = _confirm(system, R, P, chars)
-    inactive, inactive_exact = _inactive(system, R, P, pts, tangents)
+    inactive, inactive_exact = _inactive(system, R, P, pts, tangents, joints)
     chars["exact"].update({f"inactive {k}": v for k, v in inactive_exact.items()})
     equations = _plane_equations(system, P, dof, relations) or _concise(R, gens, relations)
     generators = _strs(gens)
@@ -67,6 +69,11 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng)
                 description=desc, sample=sample,
                 samples=tuple(dict(zip(system.coordinates, map(float, x))) for x in pts[1:]),
                 ideal=P)
+
+
+def joint_functions(system, R):
+    """The joints' ``(cos, sin)`` (in joint order) as :class:`TrigFunctions` of ``R``."""
+    return TrigFunctions(R, [_to_ring(R, e) for j in system.joints for e in (j.cos, j.sin)])
 
 
 def _intersect_chars(list_of_chars):
@@ -113,13 +120,13 @@ def _confirm(system, R, P, chars):
     return {**chars, "chains": chains, "symmetries": syms, "coincident": coinc, "exact": exact}
 
 
-def _inactive(system, R, P, samples, tangents):
+def _inactive(system, R, P, samples, tangents, joints):
     names = None
     for x, T in zip(samples, tangents):
-        found = set(ch.inactive_joints(system, x, T))
+        found = set(ch.inactive_joints(system, x, T, joints=joints))
         names = found if names is None else names & found
     names = names or set()
-    vals = system._joint_fn(samples[0])
+    vals = joints(samples[0])
     exact = {}
     for i, j in enumerate(system.joints):
         if j.name not in names:

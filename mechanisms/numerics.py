@@ -1,7 +1,8 @@
 """Numerics on linkage configurations: Jacobians, instantaneous DOF, residuals, curves.
 
 Numbers here are floats (numpy); exact results come from :mod:`trigfactor`.  The Jacobian
-is exact (``sympy.diff`` of the trig polynomials, compiled with ``lambdify``).
+is exact (``sympy.diff`` of the trig polynomials, compiled with ``lambdify``; for elements
+of the engine's ring, :class:`TrigFunctions` differentiates the flint polynomials instead).
 
 Rank tolerance
 --------------
@@ -43,6 +44,7 @@ __all__ = [
     "newton_project",
     "CurveTracer",
     "trace_curve",
+    "TrigFunctions",
 ]
 
 DEFAULT_RTOL = 1e-6
@@ -74,7 +76,7 @@ def _rank(sv, rtol):
     return int(np.sum(sv > rtol * max(1.0, float(sv[0]))))
 
 
-def instantaneous_dof(system, coords, rtol=DEFAULT_RTOL):
+def instantaneous_dof(system, coords, rtol=DEFAULT_RTOL, jacobian=None):
     """Kernel dimension of the constraint Jacobian (the instantaneous DOF).
 
     Parameters
@@ -83,13 +85,18 @@ def instantaneous_dof(system, coords, rtol=DEFAULT_RTOL):
     coords : dict or array
     rtol : float
         See the module docstring.
+    jacobian : callable, optional
+        The constraint Jacobian ``J(x)`` (the analysis passes the loop equations compiled
+        from the engine's ring, :class:`TrigFunctions`); default :meth:`MechanismSystem.jacobian`.
 
     Returns
     -------
     int
     """
     x = _vec(system, coords)
-    return len(x) - _rank(singular_values(system, x), rtol)
+    if jacobian is None:
+        return len(x) - _rank(singular_values(system, x), rtol)
+    return len(x) - _rank(np.linalg.svd(jacobian(x), compute_uv=False), rtol)
 
 
 def tangent_space(jac, x, dim=None, rtol=DEFAULT_RTOL):
@@ -128,6 +135,101 @@ def wrap_angles(x, n_angles):
     a = np.where(np.isclose(a, -math.pi, rtol=0, atol=1e-12), math.pi, a)
     y[..., :n_angles] = a
     return y
+
+
+class TrigFunctions:
+    """Trig polynomials of a ``TrigRing`` compiled for floats, with their exact Jacobian.
+
+    The counterpart of :func:`~mechanisms.base.numeric_function` and
+    :func:`~mechanisms.base.numeric_jacobian` for elements of the engine's ring: the
+    polynomials in ``sin``/``cos`` of the angle units and the variables are evaluated as a
+    matrix of rational coefficients times a vector of monomials, and the Jacobian comes
+    from exact derivatives of the flint polynomials (``d/da`` of ``p(s, c)`` is
+    ``(c dp/ds - s dp/dc) / d`` for the unit ``a / d``).  No sympy expression is built,
+    differentiated or printed: the analysis compiles the generators of every mode.
+
+    Parameters
+    ----------
+    R : TrigRing
+    polys : sequence of TrigPoly
+        Elements of ``R``.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing
+    >>> R = TrigRing(["t"], ["L"])
+    >>> f = TrigFunctions(R, [R("L*cos(t)"), R("sin(2*t)")])
+    >>> f([0.0, 2.0]).tolist(), f.jacobian([0.0, 2.0]).tolist()
+    ([2.0, 0.0], [[0.0, 1.0], [2.0, 0.0]])
+    """
+
+    def __init__(self, R, polys):
+        names = list(R.generator_names)
+        self._units = []                   # (denominator, index of s, index of c)
+        for a, d, (c, s) in zip(R.angles, R.denominators, R.cs_pairs):
+            self._units.append((d, names.index(s), names.index(c)))
+        self._vars = [names.index(v) for v in R.variables]
+        flint_polys = [p.poly for p in polys]
+        self._values = _MonomialTable(flint_polys, len(names))
+        # stacked derivatives: for each angle d/ds then d/dc, then each variable
+        blocks = []
+        for _, i_s, i_c in self._units:
+            blocks += [[q.derivative(i_s) for q in flint_polys],
+                       [q.derivative(i_c) for q in flint_polys]]
+        blocks += [[q.derivative(i) for q in flint_polys] for i in self._vars]
+        self._derivs = _MonomialTable([q for b in blocks for q in b], len(names))
+        self._shape = (len(flint_polys), len(R.angles) + len(R.variables))
+
+    def _bases(self, x):
+        x = np.asarray(x, float)
+        n = len(self._units)
+        bases = np.empty(self._values.nvars)
+        for (d, i_s, i_c), a in zip(self._units, x[:n]):
+            bases[i_s], bases[i_c] = math.sin(a / d), math.cos(a / d)
+        for i, v in zip(self._vars, x[n:]):
+            bases[i] = v
+        return bases
+
+    def __call__(self, x):
+        """Values at ``x`` (angles then variables, in the ring's order)."""
+        return self._values(self._bases(x))
+
+    def jacobian(self, x):
+        """Jacobian at ``x``: shape ``(len(polys), len(angles) + len(variables))``."""
+        bases = self._bases(x)
+        m, n = self._shape
+        flat = self._derivs(bases)
+        J = np.empty((m, n))
+        for k, (d, i_s, i_c) in enumerate(self._units):
+            ds, dc = flat[2 * k * m:(2 * k + 1) * m], flat[(2 * k + 1) * m:(2 * k + 2) * m]
+            J[:, k] = (ds * bases[i_c] - dc * bases[i_s]) / d
+        base = 2 * len(self._units) * m
+        for k in range(len(self._vars)):
+            J[:, len(self._units) + k] = flat[base + k * m:base + (k + 1) * m]
+        return J
+
+
+class _MonomialTable:
+    """Polynomials as a coefficient matrix (floats) times the monomials they use."""
+
+    def __init__(self, polys, nvars):
+        self.nvars = nvars
+        index, rows = {}, []
+        for q in polys:
+            row = {}
+            for e, c in q.to_dict().items():
+                key = tuple(int(k) for k in e)
+                row[index.setdefault(key, len(index))] = int(c.p) / int(c.q)
+            rows.append(row)
+        self.exponents = np.array(list(index), dtype=np.int64).reshape(len(index), nvars)
+        self.coefficients = np.zeros((len(rows), len(index)))
+        for r, row in enumerate(rows):
+            for j, c in row.items():
+                self.coefficients[r, j] = c
+
+    def __call__(self, bases):
+        monomials = np.prod(np.power(bases, self.exponents), axis=1)
+        return self.coefficients @ monomials
 
 
 def _row_scales(jac, x):

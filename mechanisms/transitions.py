@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from . import characteristics as ch
-from .numerics import instantaneous_dof, max_residual, wrap_angles
+from .numerics import TrigFunctions, instantaneous_dof, max_residual, wrap_angles
 from .relations import Reduced
 from .report import Transition, roman
 from .sampling import base_substitution
@@ -27,7 +27,7 @@ from .sampling import base_substitution
 __all__ = ["transitions", "order_key"]
 
 
-def transitions(system, R, modes, ineqs, digits, known=None):
+def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     """``(transitions, pairs without transition, positive-dimensional intersections)``.
 
     Parameters
@@ -43,6 +43,9 @@ def transitions(system, R, modes, ineqs, digits, known=None):
     known : dict, optional
         ``{mode id: (trig generators, relation tuples)}`` already computed for the modes
         (by default they are computed from the modes' ideals).
+    equations : sequence of TrigPoly, optional
+        The loop equations as elements of ``R`` (parsed from the system by default), for
+        the Jacobian of the instantaneous DOF.
     """
     from .relations import linear_relations
     known = dict(known or {})
@@ -50,6 +53,10 @@ def transitions(system, R, modes, ineqs, digits, known=None):
         if m.id not in known:
             gens = list(m.ideal.trig_generators())
             known[m.id] = (gens, [r for _, r in linear_relations(R, m.ideal, system.angles)])
+    if equations is None:
+        equations = [R.parse(e) for e in system.equations]
+    # compiled from the ring: no sympy differentiation and printing of the equations
+    jacobian = TrigFunctions(R, equations).jacobian
     found = []                 # (vector, set of mode ids)
     posdim = []
     for a, b in itertools.combinations(modes, 2):
@@ -80,8 +87,9 @@ def transitions(system, R, modes, ineqs, digits, known=None):
             label = f"T({'^'.join(map(str, key))})" + (f" {roman(n)}" if len(pts) > 1 else "")
             conf = dict(zip(system.coordinates, (float(v) for v in x)))
             chars = ch.configuration_characteristics(system, x)
+            dof = instantaneous_dof(system, x, jacobian=jacobian)
             out.append(Transition(label=label, modes=key, configuration=conf,
-                                  instantaneous_dof=instantaneous_dof(system, x),
+                                  instantaneous_dof=dof,
                                   characteristics=chars, description=ch.describe(system, chars),
                                   residual=max_residual(system, x)))
     linked = {frozenset(p) for t in out for p in itertools.combinations(t.modes, 2)}
