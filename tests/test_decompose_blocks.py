@@ -5,6 +5,7 @@ is installed, with its ``minAssGTZ`` (run through :mod:`trigfactor.backends.sing
 the components must match one to one as ideals, each containment checked both ways.
 """
 
+import re
 import time
 
 import flint
@@ -205,5 +206,9 @@ def test_progress_messages():
     R, eqs = eq1(45, 75, 25)
     said = []
     R.ideal(eqs).minimal_primes(progress=said.append)
-    assert said == ["  equations [1, 3]: 3 components", "  equations [2, 4]: 3 components",
-                    "  combined with group 2: 6 components"]
+    assert said[:2] == ["  equations [1, 3]: 3 components", "  equations [2, 4]: 3 components"]
+    assert said[-1] == "  combined with group 2: 6 components"
+    sums = said[2:-1]
+    assert sums and all(re.fullmatch(r"    sum \d+/\d+ \(dimension [12]\): \d+ components? in "
+                                     r"\d+\.\d s(, fiber product split by a resultant)?", m)
+                        for m in sums), sums

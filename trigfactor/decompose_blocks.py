@@ -293,7 +293,7 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
         side = {"p": (cur_names, sorted(cur_angles - set(blk.angles))),
                 "q": (blk.names, list(blk.angles))}
         cur = _combine(uctx, upairs, cur, comps, cur_names, blk.names, shared, e, side,
-                       pairs, names, deadline, stats, fiber_budget)
+                       pairs, names, deadline, stats, fiber_budget, say)
         cur_names = unames
         say(f"  combined with group {k}: {len(cur)} components")
     stats["sum_seconds"] = time.perf_counter() - t1
@@ -361,8 +361,10 @@ def _to_full(ctx, comps, certificates):
 
 
 def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, names,
-             deadline, stats, fiber_budget):
-    """Minimal primes of ``I_cur + I_block`` from the components of both (in ``uctx``)."""
+             deadline, stats, fiber_budget, say=None):
+    """Minimal primes of ``I_cur + I_block`` from the components of both (in ``uctx``);
+    ``say(message)`` after each sum decomposed."""
+    say = say or (lambda msg: None)
     sums = []
     short = lambda B, names: [to_context(p, uctx) for p in _short_generators(B, names)]
     qshort = [short(Q, qnames) for Q, *_ in comps]
@@ -379,16 +381,21 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
             sums.append((d, G, P, Q))
     sums.sort(key=lambda x: -x[0])
     found, images = [], {}
-    for d, G, P, Q in sums:
+    for k, (d, G, P, Q) in enumerate(sums, 1):
         check_deadline(deadline)
         if any(contains_all(G, K, uctx) for K, *_ in found):
             stats["sums_skipped"] += 1              # V(P + Q) lies on a component found
             continue
         stats["sums"] += 1
+        start, splits = time.perf_counter(), stats["fiber_splits"]
         # the search starts from the reduced basis of the sum: of the generator lists
         # tried (both bases, short ones) the least sensitive to the variable order
-        found += _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
-                             pairs, names, deadline, stats, fiber_budget, images)
+        new = _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
+                          pairs, names, deadline, stats, fiber_budget, images)
+        found += new
+        how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
+        say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
+            f"component{'' if len(new) == 1 else 's'} in {time.perf_counter() - start:.1f} s{how}")
     return _minimal(found, uctx)
 
 
