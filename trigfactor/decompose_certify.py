@@ -313,8 +313,8 @@ def _zero_dim_candidates(G, ctx, max_sets, deadline):
                 continue
         cost = (len(hs), sum(h.total_degree() for h in hs))
         candidates.append((cost, len(candidates), U, B, D, hs))
-        if not hs:
-            break
+        if cost <= (1, 2):
+            break                      # at most one cheap saturation: not worth a search
     candidates.sort(key=lambda c: c[:2])
     return candidates
 

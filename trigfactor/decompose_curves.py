@@ -34,7 +34,7 @@ from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of
                                       is_unit, leading_exponents, working_context)
 from trigfactor.decompose_certify import certify_prime, independent_sets  # noqa: F401 (doctests)
 from trigfactor.errors import IdealError
-from trigfactor.groebner import reduce as gb_reduce
+from trigfactor.groebner import _reduce_many
 
 __all__ = ["curve_from_fibers", "degree", "hilbert_numerator"]
 
@@ -152,7 +152,10 @@ def _fiber_algebra(B, fctx):
                 std.append(c)
                 queue.append(c)
     col = {m: k for k, m in enumerate(std)}
-    order = grevlex_of(fctx)
+    # the monomials on the border of the staircase, reduced in one batch
+    border = sorted({m[:j] + (m[j] + 1,) + m[j + 1:] for j in range(n) for m in std} - col.keys())
+    normal = dict(zip(border, _reduce_many([fctx.from_dict({c: 1}) for c in border], B,
+                                           grevlex_of(fctx), fctx)))
     maps = []
     for j in range(n):
         cols = []
@@ -161,7 +164,7 @@ def _fiber_algebra(B, fctx):
             if c in col:
                 cols.append({col[c]: flint.fmpq(1)})
             else:
-                nf = gb_reduce(fctx.from_dict({c: 1}), B, order)
+                nf = normal[c]
                 cols.append({col[e]: flint.fmpq(v) for e, v in zip(nf.monoms(), nf.coeffs())})
         maps.append(cols)
     return std, maps, col[start]
