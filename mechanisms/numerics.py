@@ -94,9 +94,8 @@ def instantaneous_dof(system, coords, rtol=DEFAULT_RTOL, jacobian=None):
     int
     """
     x = _vec(system, coords)
-    if jacobian is None:
-        return len(x) - _rank(singular_values(system, x), rtol)
-    return len(x) - _rank(np.linalg.svd(jacobian(x), compute_uv=False), rtol)
+    jac = system.jacobian if jacobian is None else jacobian
+    return len(x) - _rank(np.linalg.svd(jac(x), compute_uv=False), rtol)
 
 
 def tangent_space(jac, x, dim=None, rtol=DEFAULT_RTOL):

@@ -350,23 +350,10 @@ def test_property_generators_do_not_matter(polys, order, rnd):
 # ---------------------------------------------------------------------------
 
 import heapq  # noqa: E402
-import operator  # noqa: E402
 
 from trigfactor import groebner_pairs  # noqa: E402
-from trigfactor.groebner import _Realisation  # noqa: E402
+from trigfactor.groebner import _Realisation, _disjoint, _divides, _lcm  # noqa: E402
 from trigfactor.groebner_pairs import _Packing, _select, buchberger  # noqa: E402
-
-
-def _t_divides(a, b):
-    return all(map(operator.le, a, b))
-
-
-def _t_lcm(a, b):
-    return tuple(map(max, a, b))
-
-
-def _t_disjoint(a, b):
-    return not any(map(min, a, b))
 
 
 def _t_reducers(basis, ctx):
@@ -392,15 +379,15 @@ def _reference_buchberger(real, work_polys, sugars):
         polys.append(h)
         lms.append(t)
         sug.append(s)
-        cand = [(g, _t_lcm(lms[g], t)) for g in active]
+        cand = [(g, _lcm(lms[g], t)) for g in active]
         kept = []
         for pos, (g1, l1) in enumerate(cand):
-            if _t_disjoint(lms[g1], t):
+            if _disjoint(lms[g1], t):
                 kept.append((g1, l1, True))
                 continue
-            if any(_t_divides(l2, l1) for _, l2 in cand[pos + 1:]):
+            if any(_divides(l2, l1) for _, l2 in cand[pos + 1:]):
                 continue
-            if any(_t_divides(l2, l1) for _, l2, _ in kept):
+            if any(_divides(l2, l1) for _, l2, _ in kept):
                 continue
             kept.append((g1, l1, False))
         new_pairs = []
@@ -413,14 +400,14 @@ def _reference_buchberger(real, work_polys, sugars):
         survivors = []
         for pr in pairs:
             l12 = pr[5]
-            if (_t_divides(t, l12) and _t_lcm(lms[pr[3]], t) != l12
-                    and _t_lcm(lms[pr[4]], t) != l12):
+            if (_divides(t, l12) and _lcm(lms[pr[3]], t) != l12
+                    and _lcm(lms[pr[4]], t) != l12):
                 continue
             survivors.append(pr)
         survivors.extend(new_pairs)
         pairs[:] = survivors
         heapq.heapify(pairs)
-        active[:] = [g for g in active if not _t_divides(t, lms[g])] + [idx]
+        active[:] = [g for g in active if not _divides(t, lms[g])] + [idx]
         vec = None
         only_h = flint.fmpz_mpoly_vec([h], ctx)
         for g in active[:-1]:
@@ -442,7 +429,7 @@ def _reference_buchberger(real, work_polys, sugars):
         s, _, _, i, j, l = heapq.heappop(pairs)
         sp = polys[i].spoly(polys[j])
         if not real.native:
-            big = _t_lcm(real.embed(lms[i]), real.embed(lms[j]))
+            big = _lcm(real.embed(lms[i]), real.embed(lms[j]))
             corr = tuple(a - b for a, b in zip(real.embed(l), big))
             if any(corr):
                 sp = sp * ctx.term(exp_vec=corr)
@@ -471,11 +458,11 @@ def test_packed_monomials_match_tuples(monos, largest):
     packed = [pk.pack(a) for a in monos]
     for a, pa in zip(monos, packed):
         for b, pb in zip(monos, packed):
-            assert (not (pb - pa) & pk.guard) == _t_divides(a, b)
-            assert pk.lcm(pa, pb) == pk.pack(_t_lcm(a, b))
-            assert (not pk.support(pa) & pk.support(pb)) == _t_disjoint(a, b)
+            assert (not (pb - pa) & pk.guard) == _divides(a, b)
+            assert pk.lcm(pa, pb) == pk.pack(_lcm(a, b))
+            assert (not pk.support(pa) & pk.support(pb)) == _disjoint(a, b)
             # a proper divisor is a smaller int: ascending order sees divisors first
-            if _t_divides(a, b) and a != b:
+            if _divides(a, b) and a != b:
                 assert pa < pb
     # clamping a degree vector keeps "t divides it" for every t below the limit
     cap = 7
@@ -484,7 +471,7 @@ def test_packed_monomials_match_tuples(monos, largest):
         dp = clamped.pack_clamped(d)
         for t in monos:
             t = tuple(min(x, clamped.limit - 1) for x in t)
-            assert (not (dp - clamped.pack(t)) & clamped.guard) == _t_divides(t, d)
+            assert (not (dp - clamped.pack(t)) & clamped.guard) == _divides(t, d)
 
 
 @settings(max_examples=300, deadline=None)
@@ -493,20 +480,20 @@ def test_gebauer_moeller_selection_matches_sequential_rule(monos):
     # the last monomial is the new leading monomial t, the others the basis
     *lms, t = monos
     pk = _Packing(len(t), 40)
-    cand = [(pos, _t_lcm(a, t)) for pos, a in enumerate(lms)]
+    cand = [(pos, _lcm(a, t)) for pos, a in enumerate(lms)]
     kept = []
     for pos, l1 in cand:
-        if _t_disjoint(lms[pos], t):
+        if _disjoint(lms[pos], t):
             kept.append((pos, l1, True))
-        elif not (any(_t_divides(l2, l1) for _, l2 in cand[pos + 1:])
-                  or any(_t_divides(l2, l1) for _, l2, _ in kept)):
+        elif not (any(_divides(l2, l1) for _, l2 in cand[pos + 1:])
+                  or any(_divides(l2, l1) for _, l2, _ in kept)):
             kept.append((pos, l1, False))
     expected = [(pos, pk.pack(l1)) for pos, l1, disjoint in kept if not disjoint]
     last, coprime = {}, set()
     for pos, a in enumerate(lms):
         u = pk.lcm(pk.pack(a), pk.pack(t))
         last[u] = pos
-        if _t_disjoint(a, t):
+        if _disjoint(a, t):
             coprime.add(u)
     assert _select(last, coprime, pk.guard) == expected
 

@@ -38,11 +38,11 @@ from trigfactor.decompose_ops import (block_order, check_deadline, contains_all,
                                       grevlex_of, independent_set, is_unit, leading_exponents,
                                       saturate, to_context, working_context)
 from trigfactor.errors import IdealError, TimeoutExceeded
+from trigfactor.fglm import _standard_monomials
 from trigfactor.groebner import _reduce_many, leading_monomial
 
-__all__ = ["certify_prime", "zero_dim_data", "cheapest_zero_dim_data", "field_by_fiber",
-           "minimal_polynomial", "irreducible_z_factors", "independent_sets", "normalize",
-           "poly_key"]
+__all__ = ["certify_prime", "zero_dim_data", "field_by_fiber", "minimal_polynomial",
+           "irreducible_z_factors", "independent_sets", "normalize", "poly_key"]
 
 
 def poly_key(p):
@@ -83,29 +83,6 @@ def _lc_in(g, order, xs):
     return xpart, ctx.from_dict(terms)
 
 
-def _standard_monomials(leads, nx, limit=100000):
-    """The monomials in ``nx`` variables divisible by none of ``leads`` (a list)."""
-    if any(all(v == 0 for v in m) for m in leads):
-        return []
-    seen = {(0,) * nx}
-    frontier = [(0,) * nx]
-    while frontier:
-        nxt = []
-        for m in frontier:
-            for i in range(nx):
-                m2 = m[:i] + (m[i] + 1,) + m[i + 1:]
-                if m2 in seen:
-                    continue
-                if any(all(a <= b for a, b in zip(lm, m2)) for lm in leads):
-                    continue
-                seen.add(m2)
-                nxt.append(m2)
-        if len(seen) > limit:
-            raise IdealError("quotient is not zero-dimensional over K (too many standard monomials)")
-        frontier = nxt
-    return sorted(seen)
-
-
 def zero_dim_data(G, ctx, U, deadline=None):
     """Block basis of ``I`` for ``x' > U``, ``dim_K K[x']/I^e`` and the leading coefficients.
 
@@ -144,7 +121,7 @@ def zero_dim_data(G, ctx, U, deadline=None):
             for f, _ in lc.factor()[1]:
                 f = normalize(f)
                 hfac.setdefault(poly_key(f), f)
-    D = len(_standard_monomials(leads, len(xs)))
+    D = len(_standard_monomials(leads, len(xs), limit=100000))
     return B, order, D, list(hfac.values())
 
 
@@ -257,15 +234,12 @@ def independent_sets(lead_exps, nvars):
     [(0,), (1,)]
     """
     from itertools import combinations
+    first = independent_set(lead_exps, nvars)
+    if first is None:
+        return []                                   # the unit ideal
     supports = [frozenset(i for i, e in enumerate(m) if e) for m in lead_exps]
-    if any(not s for s in supports):
-        return []
-    for size in range(nvars, -1, -1):
-        found = [U for U in combinations(range(nvars), size)
-                 if not any(s <= set(U) for s in supports)]
-        if found:
-            return found
-    return [()]
+    return [U for U in combinations(range(nvars), len(first))
+            if not any(s <= set(U) for s in supports)]
 
 
 def _field_by_minimal_polynomials(B, ctx, U, D, rng, tries, deadline):
@@ -317,19 +291,6 @@ def _zero_dim_candidates(G, ctx, max_sets, deadline):
             break                      # at most one cheap saturation: not worth a search
     candidates.sort(key=lambda c: c[:2])
     return candidates
-
-
-def cheapest_zero_dim_data(G, ctx, deadline=None, max_sets=4):
-    """``(U, B, D, hs)``: :func:`zero_dim_data` for the independent set with the cheapest
-    leading coefficients among up to ``max_sets`` of them.
-
-    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
-    >>> U, B, D, hs = cheapest_zero_dim_data(gb([x**2*y - y - 1], ctx), ctx)
-    >>> U, D, hs                       # over Q(x) two saturations (x - 1, x + 1), over Q(y) one
-    ((1,), 2, [y])
-    """
-    _, _, U, B, D, hs = _zero_dim_candidates(G, ctx, max_sets, deadline)[0]
-    return U, B, D, hs
 
 
 def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4):

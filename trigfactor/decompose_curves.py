@@ -34,7 +34,7 @@ from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of
                                       is_unit, leading_exponents, working_context)
 from trigfactor.decompose_certify import certify_prime, independent_sets  # noqa: F401 (doctests)
 from trigfactor.errors import IdealError
-from trigfactor.groebner import _reduce_many
+from trigfactor.fglm import _is_zero_dimensional, _multiplication_maps, _standard_monomials
 
 __all__ = ["curve_from_fibers", "degree", "hilbert_numerator"]
 
@@ -129,8 +129,7 @@ def _fiber(G, ctx, ui, u0):
     B = gb(F, fctx)
     if not B or is_unit(B):
         return None
-    lms = [g.monoms()[0] for g in B]
-    if not all(any(m[i] and sum(m) == m[i] for m in lms) for i in range(fctx.nvars())):
+    if not _is_zero_dimensional([g.monoms()[0] for g in B], range(fctx.nvars())):
         return None
     return B, fctx
 
@@ -138,36 +137,9 @@ def _fiber(G, ctx, ui, u0):
 def _fiber_algebra(B, fctx):
     """Standard monomials and exact multiplication maps of ``Q[x]/<B>`` (zero-dimensional):
     ``(std, maps, one)`` with ``maps[j][k]`` the normal form of ``x_j * std[k]`` as a dict
-    ``{row: fmpq}``."""
-    n = fctx.nvars()
-    lms = [g.monoms()[0] for g in B]
-    start = (0,) * n
-    std, seen, queue = [start], {start}, [start]
-    while queue:
-        m = queue.pop()
-        for j in range(n):
-            c = m[:j] + (m[j] + 1,) + m[j + 1:]
-            if c not in seen and not any(all(a <= b for a, b in zip(l, c)) for l in lms):
-                seen.add(c)
-                std.append(c)
-                queue.append(c)
-    col = {m: k for k, m in enumerate(std)}
-    # the monomials on the border of the staircase, reduced in one batch
-    border = sorted({m[:j] + (m[j] + 1,) + m[j + 1:] for j in range(n) for m in std} - col.keys())
-    normal = dict(zip(border, _reduce_many([fctx.from_dict({c: 1}) for c in border], B,
-                                           grevlex_of(fctx), fctx)))
-    maps = []
-    for j in range(n):
-        cols = []
-        for m in std:
-            c = m[:j] + (m[j] + 1,) + m[j + 1:]
-            if c in col:
-                cols.append({col[c]: flint.fmpq(1)})
-            else:
-                nf = normal[c]
-                cols.append({col[e]: flint.fmpq(v) for e, v in zip(nf.monoms(), nf.coeffs())})
-        maps.append(cols)
-    return std, maps, col[start]
+    ``{row: fmpq}`` and ``std[one] = 1``."""
+    std = _standard_monomials([g.monoms()[0] for g in B], fctx.nvars())
+    return std, _multiplication_maps(B, grevlex_of(fctx), fctx, std), 0
 
 
 def _mod(c, p):
@@ -345,17 +317,21 @@ def curve_from_fibers(G, ctx, deadline=None, max_fibers=150):
     lead = leading_exponents(G, ctx)
     sets = [U[0] for U in independent_sets(lead, n)]
     # the variable whose fibres are cheapest (a fibre costs from ms to 0.3 s here)
-    best = None
+    probe, best = 7, None
     for ui in sets:
         check_deadline(deadline)
         t0 = time.perf_counter()
-        F = _fiber(G, ctx, ui, 7)
+        F = _fiber(G, ctx, ui, probe)
         if F is not None and (best is None or time.perf_counter() - t0 < best[0]):
-            best = (time.perf_counter() - t0, ui)
+            best = (time.perf_counter() - t0, ui, F)
     if best is None:
         return None
-    ui = best[1]
-    fibers, sizes, u0s = [], {}, (k // 2 * (1 if k % 2 else -1) for k in range(2, 4 * max_fibers))
+    _, ui, F = best
+    # the probe fibre of the chosen variable is the first fibre
+    alg = _fiber_algebra(*F)
+    fibers, sizes = [(probe, alg)], {len(alg[0]): 1}
+    u0s = (u0 for u0 in (k // 2 * (1 if k % 2 else -1) for k in range(2, 4 * max_fibers))
+           if u0 != probe)
     kcap = max(g.total_degree() for g in G) + 2
     for k in range(2, kcap + 1):
         while True:

@@ -340,20 +340,13 @@ def _saturate_linear(basis, h, ctx, deadline=None):
     w = fresh_name("_w", names)
     hnames = [n for k, n in enumerate(names) if k != i] + [w, names[i]]
     hctx = working_context(hnames)
-    pos = {n: k for k, n in enumerate(hnames)}
+    wi, vi = len(hnames) - 2, len(hnames) - 1
     homog = []
-    for g in moved:
+    for g in (to_context(g, hctx) for g in moved):
         d = g.total_degree()
-        terms = {}
-        for e, c in zip(g.monoms(), g.coeffs()):
-            he = [0] * len(hnames)
-            for k, n in enumerate(names):
-                he[pos[n]] = e[k]
-            he[pos[w]] = d - sum(e)
-            terms[tuple(he)] = c
-        homog.append(hctx.from_dict(terms))
+        homog.append(hctx.from_dict({e[:wi] + (d - sum(e),) + e[wi + 1:]: c
+                                     for e, c in zip(g.monoms(), g.coeffs())}))
     H = gb(homog, hctx, deadline=deadline)        # hctx is grevlex with v last
-    vi = pos[names[i]]
     if not any(p.degrees()[vi] and all(e[vi] for e in p.monoms()) for p in H):
         return G                                   # J : v^oo = J, so I : h^oo = I
     # divide out v, dehomogenise and undo the change of coordinates

@@ -34,8 +34,8 @@ import random
 from trigfactor.decompose_ops import (check_deadline, contains_all, gb, is_unit, independent_set,
                                       leading_exponents, radical_contains, reduces_to_zero, saturate,
                                       to_context, working_context)  # noqa: F401 (doctests)
-from trigfactor.decompose_certify import (cheapest_zero_dim_data, field_by_fiber, irreducible_z_factors,
-                                          minimal_polynomial, normalize, poly_key)
+from trigfactor.decompose_certify import (field_by_fiber, irreducible_z_factors, minimal_polynomial,
+                                          normalize, poly_key, zero_dim_data)
 from trigfactor.errors import IdealError
 
 __all__ = ["SplitEngine", "variables_of"]
@@ -403,12 +403,15 @@ class SplitEngine:
         if len(G) == 1:
             self._record(G, n - 1, local)
             return
-        U, B, D, hs = cheapest_zero_dim_data(G, ctx, self.deadline, max_sets=1)
+        U = independent_set(leading_exponents(G, ctx), n)
+        B, _, D, all_hs = zero_dim_data(G, ctx, U, self.deadline)
         xs = tuple(i for i in range(n) if i not in U)
-        hs = [h for h in hs if poly_key(h) not in self.ineqs]
+        hs = [h for h in all_hs if poly_key(h) not in self.ineqs]
         pieces = None
-        # one fibre that is a field proves I^e maximal (decompose_certify)
-        prime_ext = bool(field_by_fiber(B, ctx, U, D, hs, self.rng, tries=4, deadline=self.deadline))
+        # one fibre that is a field proves I^e maximal (decompose_certify); the fibre must
+        # avoid the zeros of every leading coefficient, inequations included
+        prime_ext = bool(field_by_fiber(B, ctx, U, D, all_hs, self.rng, tries=4,
+                                        deadline=self.deadline))
         if not prime_ext:
             forms = sorted(xs, key=lambda i: -i)
             forms += [{i: 1, j: c} for c in (1, -1, 2) for i in xs for j in xs if i < j]

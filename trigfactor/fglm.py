@@ -10,16 +10,19 @@ import time
 
 import flint
 
-from trigfactor.errors import TimeoutExceeded, VerificationError
+from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
 from trigfactor.groebner import _divides, _reduce_many
 
 __all__ = []
 
 
-def _standard_monomials(lms, n):
+def _standard_monomials(lms, n, limit=None):
     """The monomials outside the monomial ideal of ``lms`` (a finite order ideal),
-    breadth first from 1."""
+    breadth first from 1; ``[]`` for the unit ideal.  Past ``limit`` monomials the
+    quotient is taken for infinite (:class:`~trigfactor.errors.IdealError`)."""
     start = (0,) * n
+    if any(not any(t) for t in lms):
+        return []
     seen, out, queue = {start}, [], [start]
     for m in queue:
         out.append(m)
@@ -28,7 +31,27 @@ def _standard_monomials(lms, n):
             if c not in seen and not any(_divides(t, c) for t in lms):
                 seen.add(c)
                 queue.append(c)
+        if limit is not None and len(seen) > limit:
+            raise IdealError("the quotient is not zero-dimensional (too many standard monomials)")
     return out
+
+
+def _multiplication_maps(basis, order, ctx, std):
+    """Exact multiplication maps of ``Q[x]/<basis>`` (zero-dimensional) on the standard
+    monomials ``std``: ``columns[j][k]`` is the normal form of ``x_j * std[k]`` as
+    ``{row: fmpq}``, the border monomials reduced in one batch."""
+    n = ctx.nvars()
+    col = {m: k for k, m in enumerate(std)}
+    border = sorted({m[:j] + (m[j] + 1,) + m[j + 1:] for m in std for j in range(n)} - set(col))
+    nf = dict(zip(border, _reduce_many([ctx.from_dict({e: 1}) for e in border], basis, order,
+                                       ctx)))
+
+    def vector(e):
+        if e in col:
+            return {col[e]: flint.fmpq(1)}
+        return {col[t]: flint.fmpq(c) for t, c in zip(nf[e].monoms(), nf[e].coeffs())}
+
+    return [[vector(m[:j] + (m[j] + 1,) + m[j + 1:]) for m in std] for j in range(n)]
 
 
 def _is_zero_dimensional(lms, positions):
@@ -59,20 +82,8 @@ def _fglm(basis, source, target, ctx, deadline):
     old = _standard_monomials([max(g.monoms(), key=skey) for g in basis], n)
     dim = len(old)
     col = {m: k for k, m in enumerate(old)}
-
-    def monomial(e):
-        return ctx.from_dict({e: 1})
-
     # Multiplication matrices of Q[x]/I on the source standard basis.
-    border = sorted({m[:j] + (m[j] + 1,) + m[j + 1:] for m in old for j in range(n)} - set(col))
-    nf = dict(zip(border, _reduce_many([monomial(e) for e in border], basis, source, ctx)))
-
-    def vector(e):
-        if e in col:
-            return {col[e]: flint.fmpq(1)}
-        return {col[t]: flint.fmpq(c) for t, c in zip(nf[e].monoms(), nf[e].coeffs())}
-
-    columns = [[vector(m[:j] + (m[j] + 1,) + m[j + 1:]) for m in old] for j in range(n)]
+    columns = _multiplication_maps(basis, source, ctx, old)
 
     # Exact multiplication matrices, and their nonzero entries (the matrices
     # are often sparse) for the modular images.
