@@ -177,9 +177,12 @@ def test_unit_ideal_has_no_component():
 
 
 def test_fiber_split_by_resultant_gives_the_same_primes():
-    """With no direct budget every fiber product is split by ``Res_L`` of the projections."""
+    """With no direct budget every fiber product is split by ``Res_L`` of the projections.
+
+    ``cos y = cos 2x``: two components, ``y = ±2x``, neither prime sum nor graph of an
+    isometry (the paths tried before the split)."""
     R = TrigRing(["x", "y"], ["L"])
-    gens, circles, ctx = flint_input(R, ["cos(x) - L", "cos(y) - L**2 + 1"])
+    gens, circles, ctx = flint_input(R, ["cos(x) - L", "cos(y) - 2*L**2 + 1"])
     w = working_context(ctx.names())
     G = [to_context(p, w) for p in gens]
     pairs = [(w.names().index(c), w.names().index(s)) for c, s in circles]
@@ -187,6 +190,7 @@ def test_fiber_split_by_resultant_gives_the_same_primes():
     found = blocks_minimal_primes(w, pairs, G, stats=stats, fiber_budget=0)
     assert stats["fiber_splits"] == 1
     direct = minimal_primes(gens, circles, strategy="halftangent")
+    assert len(direct) == 2
     assert_match([c["basis"] for c in found], [c.prime for c in direct], ctx.names())
 
 

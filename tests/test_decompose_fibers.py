@@ -174,8 +174,8 @@ def test_curve_from_fibers_only_with_one_curve():
 @needs_singular
 @pytest.mark.parametrize("params", [(45, 75, 25), (40, 70, 20)])
 def test_eq1_with_every_fiber_product_split_matches_singular(params):
-    """No direct budget: the fibre products are split by the resultant and their curves
-    come from fibres; the primes are Singular's."""
+    """No graphs and no direct budget: the fibre products are split by the resultant and
+    their curves come from fibres; the primes are Singular's."""
     a1, a2, L1 = params
     R = TrigRing(["phi_a", "phi_b", "psi_a", "psi_b"], ["L"])
     eqs = [R(f"{a}*cos({x} + {y}) + L*(cos({x}) + cos({y})) + (L**2 - {L1 ** 2})/(2*{a}) + {a}")
@@ -186,7 +186,7 @@ def test_eq1_with_every_fiber_product_split_matches_singular(params):
     pairs = [(w.names().index(c), w.names().index(s)) for c, s in circles]
     stats = {}
     found = blocks_minimal_primes(w, pairs, [to_context(p, w) for p in gens], stats=stats,
-                                  fiber_budget=0)
+                                  fiber_budget=0, graphs=False)
     assert stats["fiber_splits"] >= 1 and stats.get("fiber_curves", 0) >= 1
     names = list(ctx.names())
     pair_names = [n for cs in circles for n in cs]

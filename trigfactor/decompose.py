@@ -57,6 +57,7 @@ from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of
                                       is_unit, radical_contains, reduces_to_zero, to_context,
                                       working_context)
 from trigfactor.decompose_certify import certify_prime
+from trigfactor.decompose_graphs import check_graph
 from trigfactor.decompose_split import SplitEngine
 from trigfactor.errors import IdealError, VerificationError
 
@@ -360,8 +361,9 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None):
     primes : list of list of fmpq_mpoly
         Reduced grevlex bases in ``ctx``.
     certificates : list of dict, optional
-        Chart certificates (:func:`check_lift_certificate`), one per prime or
-        ``None``; a prime whose certificate fails is checked by
+        One per prime or ``None``: chart certificates (:func:`check_lift_certificate`)
+        or graph certificates (key ``"graph"``: :func:`~trigfactor.decompose_graphs.check_graph`);
+        a prime whose certificate fails is checked by
         :func:`~trigfactor.decompose_certify.certify_prime`.
 
     Raises
@@ -386,12 +388,17 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None):
     if not primes:
         raise VerificationError("a proper ideal has at least one minimal prime", gens)
     certificates = certificates or [None] * len(primes)
+    proved = {}                                  # graph bases proved prime, by identity
     for P, cert in zip(primes, certificates):
         check_deadline(deadline, "verification")
         if not contains_all(P, gens, ctx):
             raise VerificationError(f"component {P} does not contain the input", P)
         if cert is not None and cert.get("chart") is not None and cert["basis"] is P \
                 and check_lift_certificate(cert, ctx, deadline):
+            continue
+        graph = cert.get("graph") if cert is not None else None
+        if graph is not None and check_graph(P, graph["base"], graph["names"], graph["maps"],
+                                             ctx, deadline, proved):
             continue
         if not certify_prime(P, ctx, deadline):
             raise VerificationError(f"component {P} could not be proved prime", P)

@@ -25,12 +25,20 @@ Algorithm
    * Krull's bound of the ideal combined so far (``N - r`` for ``r`` generators in
      ``N`` variables) is a lower bound on the dimension of its minimal primes, so sums
      (and search branches) of smaller dimension are dropped;
-   * a sum that contains a component already found adds nothing (its points lie on
-     that component), and found components prune the search of the next sums;
+   * a sum whose variety lies on a component already found adds nothing: it contains
+     the component's ideal, or (not radical) the component's generators are in its
+     radical; found components prune the search of the next sums;
    * sums are taken in order of decreasing dimension, so large components come first.
+
+   A sum that one fibre proves prime (:mod:`trigfactor.decompose_certify`, no
+   saturation needed) is its own minimal prime, without a search.
 4. **Fiber products.**  A sum of two components that share exactly one variable
-   ``v`` is a fiber product over ``v``; when its direct decomposition takes more than
-   ``fiber_budget`` seconds it is split by the irreducible (trig) factors ``F`` of
+   ``v`` is a fiber product over ``v``.  When both are curves over ``v``, its
+   components that are graphs of circle isometries (``psi_a = -phi_a``, ...) come
+   first (:mod:`trigfactor.decompose_graphs`); when they account for the whole degree
+   over ``Q(v)`` they are all its minimal primes, otherwise the rest is split as below.
+   Other fiber products get a direct decomposition; when it takes more than
+   ``fiber_budget`` seconds the sum is split by the irreducible (trig) factors ``F`` of
    ``Res_v(h_P, h_Q)``, where ``h_P`` and ``h_Q`` are elements of the projections of
    ``P`` and ``Q`` onto one angle each and ``v``.  The resultant lies in ``P + Q``, so
    every point of ``P + Q`` lies on some ``F = 0``: the minimal primes of ``P + Q``
@@ -59,11 +67,13 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from trigfactor.decompose_certify import certify_prime
+from trigfactor.decompose_certify import certify_prime, field_by_fiber, zero_dim_data
 from trigfactor.decompose_charts import charts
 from trigfactor.decompose_curves import curve_from_fibers
+from trigfactor.decompose_graphs import graph_components
 from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of,
-                                      fresh_name, gb, is_unit, to_context, working_context)
+                                      fresh_name, gb, independent_set, is_unit, leading_exponents,
+                                      radical_contains, saturate, to_context, working_context)
 from trigfactor.decompose_split import SplitEngine
 from trigfactor.errors import TimeoutExceeded
 
@@ -220,7 +230,7 @@ def plan_blocks(ctx, pairs, gens):
 
 
 def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=None,
-                          fiber_budget=FIBER_BUDGET, progress=None):
+                          fiber_budget=FIBER_BUDGET, graphs=True, progress=None):
     """Minimal primes of a circle ideal that splits into blocks (see the module docstring).
 
     Parameters
@@ -241,6 +251,10 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
         From :func:`plan_blocks` (computed when not given).
     fiber_budget : float
         Seconds of direct decomposition a fiber product gets before the resultant split.
+    graphs : bool
+        Look for the components of a fiber product of two curves that are graphs of
+        circle isometries first (:mod:`trigfactor.decompose_graphs`; default).  The
+        tests turn it off to exercise the other paths on the same inputs.
     progress : callable, optional
         ``progress(message)`` after each block and each combination step.
 
@@ -293,7 +307,7 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
         side = {"p": (cur_names, sorted(cur_angles - set(blk.angles))),
                 "q": (blk.names, list(blk.angles))}
         cur = _combine(uctx, upairs, cur, comps, cur_names, blk.names, shared, e, side,
-                       pairs, names, deadline, stats, fiber_budget, say)
+                       pairs, names, deadline, stats, fiber_budget, say, graphs)
         cur_names = unames
         say(f"  combined with group {k}: {len(cur)} components")
     stats["sum_seconds"] = time.perf_counter() - t1
@@ -349,7 +363,10 @@ def _to_full(ctx, comps, certificates):
         if P and P[0].context() is not ctx:
             P = [to_context(p, ctx) for p in P]
         c = {"basis": P, "dim": d}
-        if certificates and cert is not None and cert["chart"].ctx is ctx:
+        if cert is not None and "graph" in cert:
+            g = cert["graph"]
+            c["graph"] = dict(g, maps=[to_context(q, ctx) for q in g["maps"]])
+        elif certificates and cert is not None and cert["chart"].ctx is ctx:
             c.update(cert)
         out.append(c)
     # the verification intersects neighbours first: components of like dimension together
@@ -361,7 +378,7 @@ def _to_full(ctx, comps, certificates):
 
 
 def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, names,
-             deadline, stats, fiber_budget, say=None):
+             deadline, stats, fiber_budget, say=None, graphs=True):
     """Minimal primes of ``I_cur + I_block`` from the components of both (in ``uctx``);
     ``say(message)`` after each sum decomposed."""
     say = say or (lambda msg: None)
@@ -383,7 +400,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     found, images = [], {}
     for k, (d, G, P, Q) in enumerate(sums, 1):
         check_deadline(deadline)
-        if any(contains_all(G, K, uctx) for K, *_ in found):
+        if any(contains_all(G, K, uctx) or _on_variety(G, K, uctx, deadline) for K, *_ in found):
             stats["sums_skipped"] += 1              # V(P + Q) lies on a component found
             continue
         stats["sums"] += 1
@@ -391,7 +408,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # the search starts from the reduced basis of the sum: of the generator lists
         # tried (both bases, short ones) the least sensitive to the variable order
         new = _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
-                          pairs, names, deadline, stats, fiber_budget, images)
+                          pairs, names, deadline, stats, fiber_budget, images, graphs)
         found += new
         how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
@@ -400,20 +417,75 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
 
 
 def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, pairs, names,
-                deadline, stats, fiber_budget, images=None):
+                deadline, stats, fiber_budget, images=None, use_graphs=True):
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G``."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
+    graphs = []
+    if fiber and e <= 1 and use_graphs:
+        uix = {n: i for i, n in enumerate(uctx.names())}
+        xp, yp = ([(uix[names[pairs[a][0]]], uix[names[pairs[a][1]]]) for a in side[k][1]]
+                  for k in ("p", "q"))
+        graphs, complete = graph_components(uctx, P, Q, pnames, qnames, xp, yp, shared[0],
+                                            deadline)
+        stats["graph_components"] = stats.get("graph_components", 0) + len(graphs)
+        # the verification proves a graph prime through its base (decompose_graphs)
+        graphs = [(Gr, 1, {"graph": {"base": P, "names": tuple(pnames), "maps": maps}})
+                  for Gr, maps in graphs]
+        if complete:
+            return graphs
+        known = list(known) + graphs
+    if not graphs and _prime_by_fiber(G, uctx, deadline):
+        # one fibre that is a field and no saturation to pay: the sum is prime (the two
+        # L = 25 components of Eq. (1): 30-50 ms each by the chart search, ~5 ms so)
+        stats["prime_sums"] = stats.get("prime_sums", 0) + 1
+        return [(G, dimension_of(G, uctx), None)]
     if not fiber:
         return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
+    if graphs:
+        # two curves over v (the graph test checked it) whose fiber product is not all
+        # graphs: the rest is what the split by a resultant and the curves from fibres
+        # are for (on the triangular 8-link the chart search used up its budget, 1 s)
+        rest = _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
+                            pairs, names, deadline, stats, images)
+        return _minimal(graphs + rest, uctx)
     budget = time.monotonic() + fiber_budget
     try:
-        return _chart_primes(uctx, upairs, G, e, known,
+        rest = _chart_primes(uctx, upairs, G, e, known,
                              budget if deadline is None else min(budget, deadline), stats, images)
     except TimeoutExceeded:
         if deadline is not None and time.monotonic() >= deadline:
             raise
-    return _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
-                        pairs, names, deadline, stats, images)
+        rest = _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
+                            pairs, names, deadline, stats, images)
+    return _minimal(graphs + rest, uctx)
+
+
+def _on_variety(G, K, ctx, deadline):
+    """Whether ``V(G)`` lies in ``V(K)``: every element of ``K`` in the radical of ``G``.
+
+    On the paper's Eq. (1) the sums of a chain's curve with the other chain's ``L = 25``
+    component lie on the component ``L = 25`` of both chains, but are not radical: the
+    ideal containment that comes first does not see it (7 ms here, 15 ms of search).
+    """
+    return all(radical_contains(G, k, ctx, deadline) for k in K)
+
+
+def _prime_by_fiber(G, ctx, deadline):
+    """Whether one fibre proves the ideal of the reduced basis ``G`` prime, with no
+    saturation needed (:mod:`trigfactor.decompose_certify`); ``False`` is no disproof.
+
+    Only the cheap half of :func:`certify_prime`: the block basis of one independent set
+    and a few fibres, never a minimal polynomial over ``Q(U)`` (on a non-prime fiber
+    product of Eq. (1) that took 450 s).
+    """
+    if not G or is_unit(G):
+        return False
+    lead = leading_exponents(G, ctx)
+    U = independent_set(lead, ctx.nvars())
+    B, _, D, hs = zero_dim_data(G, ctx, U, deadline)
+    if not field_by_fiber(B, ctx, U, D, hs, tries=3, deadline=deadline):
+        return False
+    return all(contains_all(G, saturate(G, h, ctx, deadline), ctx) for h in hs)
 
 
 def _chart_primes(ctx, pairs, gens, e, known, deadline, stats, images=None):

@@ -1,0 +1,179 @@
+"""Graph components of fiber products of curves (:mod:`trigfactor.decompose_graphs`).
+
+References: Singular's ``minAssGTZ`` of the sum ``P + Q`` (ideal equality both ways);
+graphs built by hand from the isometry that made ``Q`` out of ``P`` (Hypothesis); a cubic
+cover whose fiber product is two graphs and one more component (hand-derived: the only
+isometries fixing ``c^3 - L c - 1`` are ``s -> ±s``).
+"""
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from ideal_helpers import assert_match, needs_singular, same, singular_primes
+
+from trigfactor import TrigRing, VerificationError
+from trigfactor.decompose import minimal_primes, verify_minimal_primes
+from trigfactor.decompose_certify import certify_prime
+from trigfactor.decompose_graphs import (CIRCLE_ISOMETRIES, check_graph, degree_over,
+                                         graph_components)
+from trigfactor.decompose_ops import contains_all, gb, to_context, working_context
+
+NAMES = ("c1", "s1", "c2", "s2", "d1", "t1", "d2", "t2", "L")
+PN, QN = ("c1", "s1", "c2", "s2", "L"), ("d1", "t1", "d2", "t2", "L")
+XP, YP = [(0, 1), (2, 3)], [(4, 5), (6, 7)]
+ORDER = ("L",) + NAMES[:-1]            # Singular's ring order: L first (its speed depends on it)
+
+
+def chain_curves(polys_of):
+    """The one-dimensional primes over ``L`` of a block, in the context of ``PN``."""
+    pctx = working_context(PN)
+    c1, s1, c2, s2, L = pctx.gens()
+    dec = minimal_primes(polys_of(c1, s1, c2, s2, L), [("c1", "s1"), ("c2", "s2")])
+    out = []
+    for comp in dec:
+        P = [to_context(p, pctx) for p in comp.prime]
+        if degree_over(gb(P, pctx), pctx, "L") is not None:
+            out.append(gb(P, pctx))
+    return out
+
+
+def image(P, choice, swap):
+    """``Q(y) = P(sigma(y))``: each angle of ``P`` replaced by an isometry of an angle of ``y``."""
+    qctx = working_context(QN)
+    d1, t1, d2, t2, L = qctx.gens()
+    ys = [(d1, t1), (d2, t2)]
+    if swap:
+        ys.reverse()
+    subs = []
+    for (cy, sy), k in zip(ys, choice):
+        (a, i), (b, j) = CIRCLE_ISOMETRIES[k]
+        subs += [a * (cy, sy)[i], b * (cy, sy)[j]]
+    return gb([p.compose(*subs, L, ctx=qctx) for p in P], qctx)
+
+
+def eq1_chain(a1, a2, L1):
+    def polys(c1, s1, c2, s2, L):
+        cos12 = c1 * c2 - s1 * s2
+        return [a * cos12 + L * (c1 + c2) + (L**2 - L1**2) / (2 * a) + a for a in (a1, a2)]
+    return polys
+
+
+@needs_singular
+@pytest.mark.parametrize("params", [(45, 75, 25), (40, 70, 20)])
+def test_eq1_chain_curves_give_four_graphs_equal_to_singular(params):
+    """The paper's fiber product of the two chains' curves: four graphs, all of it."""
+    (P,) = chain_curves(eq1_chain(*params))
+    Q = image(P, (0, 0), False)                     # the other chain: same equations
+    w = working_context(NAMES)
+    found, complete = graph_components(w, P, Q, PN, QN, XP, YP, "L")
+    assert complete and len(found) == 4
+    ref = singular_primes([to_context(p, w) for p in P + Q], NAMES, ORDER)
+    assert_match([G for G, _ in found], ref, NAMES)
+    for G, maps in found:
+        assert check_graph(G, P, PN, maps, w)
+
+
+@needs_singular
+def test_cubic_cover_two_graphs_and_one_more_component():
+    """``c^3 - L c - 1 = 0`` on both sides: only ``s -> ±s`` are isometries of the curve,
+    so two graphs (degree 6 each, of 36) and one component of degree 24 that the fiber
+    split finds; the whole decomposition equals Singular's (``minAssChar``: its
+    ``minAssGTZ`` did not finish in 30 s, ours takes 0.5 s)."""
+    ctx = working_context(("c1", "s1", "c2", "s2", "L"))
+    c1, s1, c2, s2, L = ctx.gens()
+    pn, qn = ("c1", "s1", "L"), ("c2", "s2", "L")
+    P = gb([to_context(p, working_context(pn)) for p in [c1**3 - L*c1 - 1, c1**2 + s1**2 - 1]],
+           working_context(pn))
+    Q = gb([to_context(p, working_context(qn)) for p in [c2**3 - L*c2 - 1, c2**2 + s2**2 - 1]],
+           working_context(qn))
+    assert degree_over(P, working_context(pn), "L") == 6
+    found, complete = graph_components(ctx, P, Q, pn, qn, [(0, 1)], [(2, 3)], "L")
+    assert not complete and len(found) == 2
+    dec = minimal_primes([c1**3 - L*c1 - 1, c2**3 - L*c2 - 1], [("c1", "s1"), ("c2", "s2")])
+    assert dec.strategy == "blocks" and dec.stats["graph_components"] == 2
+    names = ctx.names()
+    ref = singular_primes([c1**3 - L*c1 - 1, c2**3 - L*c2 - 1, c1**2 + s1**2 - 1,
+                           c2**2 + s2**2 - 1], names, ("L",) + names[:4], method="Char")
+    assert_match([c.prime for c in dec], ref, names)
+    for G, _ in found:
+        assert any(same(G, R, ctx) for R in ref)
+
+
+@needs_singular
+@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(f=st.tuples(*[st.integers(-4, 4)] * 4),
+       choice=st.tuples(st.integers(0, 7), st.integers(0, 7)), swap=st.booleans())
+def test_graph_of_the_isometry_is_found(f, choice, swap):
+    """``Q = P o sigma``: the graph of ``sigma`` is among the components found, every one
+    contains ``P + Q`` and is certified; a complete answer is Singular's."""
+    a, b, c, d = f
+
+    def polys(c1, s1, c2, s2, L):
+        # cos x1 + cos x2 and cos(x1 + x2) linear in L, as in a 4R chain
+        return [c1 + c2 - (a * L + b) / 5, c1 * c2 - s1 * s2 - (c * L + d) / 7]
+    w = working_context(NAMES)
+    for P in chain_curves(polys):
+        Q = image(P, choice, swap)
+        found, complete = graph_components(w, P, Q, PN, QN, XP, YP, "L")
+        PQ = [to_context(p, w) for p in P + Q]
+        for G, maps in found:
+            assert contains_all(G, PQ, w) and check_graph(G, P, PN, maps, w)
+        # the graph of sigma: x = sigma(y), written y = sigma^-1(x), is one of them
+        assert found, "the graph of the isometry itself was not found"
+        if complete:
+            assert_match([G for G, _ in found], singular_primes(PQ, NAMES, ORDER), NAMES)
+
+
+def test_check_graph_rejects_malformed_certificates():
+    ctx = working_context(("c", "s", "y", "z", "v"))
+    c, s, y, z, v = ctx.gens()
+    bn = ("c", "s", "v")
+    bctx = working_context(bn)
+    base = gb([to_context(p, bctx) for p in [c - v, c**2 + s**2 - 1]], bctx)
+    G = gb([c - v, c**2 + s**2 - 1, y - s, z - c], ctx)
+    assert check_graph(G, base, bn, [y - s, z - c], ctx)
+    assert not check_graph(G, base, bn, [y - s, z - c - y + s], ctx)   # y in z's map
+    assert not check_graph(G, base, bn, [y - s, y - s], ctx)           # y twice
+    assert not check_graph(G, base, bn, [2 * y - 2 * s + y**2 - s**2, z - c], ctx)
+    assert not check_graph(G, base, bn, [y + s, z - c], ctx)           # another ideal
+    two = gb([to_context(p, bctx) for p in [c**2 - v**2, c**2 + s**2 - 1]], bctx)
+    assert not certify_prime(two, bctx)
+    G2 = gb([c**2 - v**2, c**2 + s**2 - 1, y - s, z - c], ctx)
+    assert not check_graph(G2, two, bn, [y - s, z - c], ctx)          # base not prime
+
+
+def test_verification_falls_back_and_still_raises():
+    """A graph certificate that does not check is ignored: the prime is certified the
+    usual way, and a non-prime still fails."""
+    ctx = working_context(("x", "y", "v"))
+    x, y, v = ctx.gens()
+    bn = ("x", "v")
+    base = gb([to_context(x, working_context(bn))], working_context(bn))
+    bogus = {"graph": {"base": base, "names": bn, "maps": [y - x]}}
+    good = [gb([x], ctx), gb([y], ctx)]
+    verify_minimal_primes([x * y], good, ctx, certificates=[bogus, None])
+    with pytest.raises(VerificationError):
+        verify_minimal_primes([x * y], [gb([x * y], ctx)], ctx, certificates=[bogus])
+
+
+def test_public_api_eq1_components_and_graph_count():
+    R = TrigRing(["phi_a", "phi_b", "psi_a", "psi_b"], ["L"])
+    eqs = [R(f"{a}*cos({x} + {y}) + L*(cos({x}) + cos({y})) + (L**2 - 625)/(2*{a}) + {a}")
+           for a in (45, 75) for x, y in [("phi_a", "phi_b"), ("psi_a", "psi_b")]]
+    dec = R.ideal(eqs).minimal_primes()
+    assert sorted(c.dimension() for c in dec) == [1, 1, 1, 1, 2, 2]
+    assert dec.stats["graph_components"] == 4
+
+
+def test_graphs_found_with_the_shared_variable_first_in_the_order():
+    """``L`` the most significant variable (grevlex): ``L**2`` leads some basis elements,
+    which must not be read as ``L`` being dependent on the curve."""
+    import flint
+    ctx = flint.fmpq_mpoly_ctx.get(("L", "c1", "s1", "c2", "s2", "d1", "t1", "d2", "t2"),
+                                   "degrevlex")
+    L, c1, s1, c2, s2, d1, t1, d2, t2 = ctx.gens()
+    polys = [a * (x1 * x2 - y1 * y2) + L * (x1 + x2) + (L**2 - 625) / (2 * a) + a
+             for a in (45, 75) for x1, y1, x2, y2 in [(c1, s1, c2, s2), (d1, t1, d2, t2)]]
+    dec = minimal_primes(polys, [("c1", "s1"), ("c2", "s2"), ("d1", "t1"), ("d2", "t2")])
+    assert sorted(dec.dimensions()) == [1, 1, 1, 1, 2, 2]
+    assert dec.stats["graph_components"] == 4

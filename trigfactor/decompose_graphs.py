@@ -1,0 +1,196 @@
+"""Components of a fiber product of two curves that are graphs of circle isometries.
+
+The two 4R chains of a symmetric linkage give block primes ``P`` (angles ``x``) and ``Q``
+(angles ``y``) that are curves over the one variable ``v`` they share (the frame length
+``L``).  Their sum ``P + Q`` is the fiber product over the ``v``-line; its components are
+often *graphs*: ``y = rho(x)`` for a map ``rho`` that sends each angle of ``Q`` to an angle
+of ``P`` by an isometry of the circle with rational matrix (``theta -> ±theta + k pi/2``:
+the eight signed permutations of ``(c, s)``).  The kite and parallelogram modes of the
+paper's 8-link are such graphs (``psi_a = -phi_a``, ...).
+
+For such a map, ``Gamma = P + <y - rho(x)>`` has ``Q[x, y, v]/Gamma ≅ Q[x, v]/P``, a
+domain: ``Gamma`` is prime of dimension 1, and it contains ``P + Q`` as soon as every
+generator of ``Q`` composed with ``rho`` lies in ``P``.  Every component of ``P + Q`` has
+dimension at least ``1 + 1 - 1`` (a hyperplane section of ``V(P) x V(Q)``), and no more
+(the fibres of a curve over a line are finite), so such a ``Gamma`` is a minimal prime.
+
+Completeness is counted over ``K = Q(v)``: ``K[x]/P^e`` and ``K[y]/Q^e`` are fields of
+degrees ``D_P`` and ``D_Q``, their tensor product is reduced of degree ``D_P D_Q``, and its
+primes are the (dominant, hence all) minimal primes of ``P + Q``.  A graph's field is
+``K_P``, of degree ``D_P``; so ``D_Q`` distinct graphs are all the minimal primes.  With
+fewer, the graphs found are still minimal primes and the caller searches for the rest.
+
+Measured on the paper's Eq. (1) (the sum of the two chains' curve components, four
+graphs): 0.33 s by the half-tangent chart search, a few milliseconds here.
+
+Examples
+--------
+>>> from trigfactor.decompose_ops import working_context, gb
+>>> ctx = working_context(("c1", "s1", "c2", "s2", "v"))
+>>> def curve(names):                                  # cos = v on a circle
+...     k = working_context(names); c, s, v = k.gens()
+...     return gb([c - v, c**2 + s**2 - 1], k)
+>>> P, Q = curve(("c1", "s1", "v")), curve(("c2", "s2", "v"))
+>>> found, complete = graph_components(ctx, P, Q, ("c1", "s1", "v"), ("c2", "s2", "v"),
+...                                    [(0, 1)], [(2, 3)], "v")
+>>> complete, [str(G[:2]) for G, _ in found]       # s2 = s1 and s2 = -s1 (and c2 = c1)
+(True, ['[c2 - v, s1 - s2]', '[c2 - v, s1 + s2]'])
+"""
+
+from itertools import product
+
+from trigfactor.decompose_ops import (block_order, check_deadline, dimension_of, gb, is_unit,
+                                      reduces_to_zero, same_ideal, to_context, working_context)
+from trigfactor.fglm import _is_zero_dimensional, _standard_monomials
+from trigfactor.groebner import leading_monomial
+
+__all__ = ["graph_components", "check_graph", "degree_over", "CIRCLE_ISOMETRIES", "MAX_MAPS"]
+
+#: ``(c', s')`` as ``((sign, 0 or 1), (sign, 0 or 1))``: ``c' = sign * (c, s)[index]``; the
+#: eight isometries of the circle with rational matrices (rotations by multiples of pi/2
+#: and the reflections through the axes and diagonals).
+CIRCLE_ISOMETRIES = tuple(((a, i), (b, 1 - i)) for i in (0, 1) for a in (1, -1) for b in (1, -1))
+
+#: Candidate maps tried at most (``(8 |angles of P|) ** |angles of Q|``): 256 for two
+#: angles on each side; larger blocks are left to the search.
+MAX_MAPS = 4096
+
+
+def degree_over(P, ctx, v):
+    """``dim_K K[x]/P^e`` over ``K = Q(v)`` for a curve ``P`` (reduced grevlex basis in
+    ``ctx``, ``v`` the name of one generator); ``None`` unless ``{v}`` is a maximal
+    independent set (``P`` one-dimensional and meeting ``Q[v]`` in zero).
+
+    >>> from trigfactor.decompose_ops import working_context, gb
+    >>> ctx = working_context(("c", "s", "v")); c, s, v = ctx.gens()
+    >>> degree_over(gb([c - v, c**2 + s**2 - 1], ctx), ctx, "v")
+    2
+    >>> degree_over(gb([v - 1, c**2 + s**2 - 1], ctx), ctx, "v") is None
+    True
+
+    With ``v`` first in grevlex a leading monomial may be a power of ``v`` alone
+    (``v**2 - c`` here): independence is read off the block basis instead.
+
+    >>> ctx = working_context(("v", "c", "s")); v, c, s = ctx.gens()
+    >>> degree_over(gb([v**2 - c, c**2 + s**2 - 1], ctx), ctx, "v")
+    2
+    """
+    names = ctx.names()
+    vi = names.index(v)
+    if dimension_of(P, ctx) != 1:
+        return None
+    xs = [i for i in range(ctx.nvars()) if i != vi]
+    order = block_order([[names[i] for i in xs], [v]])
+    B = gb(P, ctx, order)
+    if any(all(g.degrees()[i] == 0 for i in xs) for g in B):
+        return None                    # P meets Q[v]: v is not independent
+    # dimension one and v independent: K[x]/P^e is finite, of the staircase's size
+    leads = [tuple(leading_monomial(g, order)[i] for i in xs) for g in B]
+    if not _is_zero_dimensional(leads, range(len(xs))):
+        return None
+    return len(_standard_monomials(leads, len(xs)))
+
+
+def _images(x_pairs, ctx):
+    """For every angle ``(c, s)`` of ``x_pairs`` (indices in ``ctx``), its eight images
+    ``(c', s')`` under :data:`CIRCLE_ISOMETRIES`."""
+    g = ctx.gens()
+    out = []
+    for c, s in x_pairs:
+        cs = (g[c], g[s])
+        for (a, i), (b, j) in CIRCLE_ISOMETRIES:
+            out.append((a * cs[i], b * cs[j]))
+    return out
+
+
+def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=None):
+    """Minimal primes of ``P + Q`` that are graphs ``y = rho(x)`` (module docstring).
+
+    Parameters
+    ----------
+    ctx : flint.fmpq_mpoly_ctx
+        The working context of the sum (all names of ``pnames`` and ``qnames``).
+    P, Q : list of fmpq_mpoly
+        Reduced grevlex bases of two primes in the contexts of ``pnames`` and ``qnames``.
+    x_pairs, y_pairs : list of (int, int)
+        Indices in ``ctx`` of ``(c, s)`` of the angles of ``P`` and of ``Q``.
+    v : str
+        The one generator both share.
+
+    Returns
+    -------
+    (list, bool)
+        ``(basis, maps)`` for the distinct graphs found: the reduced grevlex basis (in
+        ``ctx``) and the polynomials ``y_i - rho_i(x)`` (see :func:`check_graph`), and
+        whether they are all the minimal primes of ``P + Q``.  ``([], False)`` when the
+        method does not apply (not two curves over ``v``, too many candidate maps).
+    """
+    pctx, qctx = working_context(pnames), working_context(qnames)
+    if len(x_pairs) == 0 or len(y_pairs) == 0 or (8 * len(x_pairs)) ** len(y_pairs) > MAX_MAPS:
+        return [], False
+    DP, DQ = degree_over(P, pctx, v), degree_over(Q, qctx, v)
+    if DP is None or DQ is None or DQ > DP:
+        # a graph's field is K_P and contains K_Q: DQ divides DP
+        return [], False
+    Pu = [to_context(p, ctx) for p in P]
+    Qu = sorted((to_context(q, ctx) for q in Q), key=len)     # cheapest test first
+    images = _images(x_pairs, ctx)
+    ycoords = [i for pair in y_pairs for i in pair]
+    found = []
+    for choice in product(range(len(images)), repeat=len(y_pairs)):
+        check_deadline(deadline)
+        subs = list(ctx.gens())
+        for (c, s), k in zip(y_pairs, choice):
+            subs[c], subs[s] = images[k]
+        if not all(reduces_to_zero(q.compose(*subs), Pu, ctx) for q in Qu):
+            continue
+        maps = [ctx.gens()[i] - subs[i] for i in ycoords]
+        G = gb(Pu + maps, ctx, deadline=deadline)
+        if is_unit(G) or any(same_ideal(G, H) for H, _ in found):
+            continue                   # two maps that agree on V(P)
+        found.append((G, maps))
+        if len(found) == DQ:
+            return found, True
+    return found, False
+
+
+def check_graph(basis, base, base_names, maps, ctx, deadline=None, proved=None):
+    """Whether ``basis`` (reduced grevlex, ``ctx``) is proved prime as a graph over ``base``.
+
+    ``base`` is a reduced grevlex basis in the context of ``base_names`` (names of
+    ``ctx``) and ``maps`` are polynomials ``y_i - r_i`` with distinct generators ``y_i``
+    outside ``base_names`` and ``r_i`` in ``Q[base_names]``.  If ``base`` is prime
+    (:func:`~trigfactor.decompose_certify.certify_prime`, memoised in the dict ``proved``
+    by identity) and ``basis`` generates ``<base> + <maps>``, then ``ctx``'s ring modulo
+    it is ``Q[base_names]/<base>`` with free variables adjoined: a domain.
+
+    >>> ctx = working_context(("c", "s", "y", "v")); c, s, y, v = ctx.gens()
+    >>> bctx = working_context(("c", "s", "v"))
+    >>> base = gb([bctx.gens()[0] - bctx.gens()[2], bctx.gens()[0]**2 + bctx.gens()[1]**2 - 1], bctx)
+    >>> G = gb([c - v, c**2 + s**2 - 1, y + s], ctx)
+    >>> check_graph(G, base, ("c", "s", "v"), [y + s], ctx)
+    True
+    >>> check_graph(G, base, ("c", "s", "v"), [y + s*c], ctx)   # not the ideal of G
+    False
+    """
+    from trigfactor.decompose_certify import certify_prime
+    names = ctx.names()
+    inside = {names.index(n) for n in base_names}
+    ys = set()
+    for q in maps:
+        d = q.degrees()
+        y = [i for i, e in enumerate(d) if e and i not in inside]
+        if len(y) != 1 or d[y[0]] != 1 or y[0] in ys:
+            return False
+        ys.add(y[0])
+        if (q - ctx.gens()[y[0]]).degrees()[y[0]] != 0:
+            return False                   # y_i - r_i with r_i free of y_i (and of the others)
+    proved = {} if proved is None else proved
+    hit = proved.get(id(base))
+    if hit is None or hit[0] is not base:
+        hit = proved[id(base)] = (base, certify_prime(base, working_context(base_names),
+                                                      deadline))
+    if not hit[1]:
+        return False
+    return same_ideal(gb([to_context(p, ctx) for p in base] + list(maps), ctx, deadline=deadline),
+                      basis)
