@@ -43,6 +43,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from .conditions import Membership, RingConditions
 from .errors import AnalysisError
 from .modes import assign_ids, joint_functions, mode_data
 from .relations import linear_relations
@@ -170,8 +171,9 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
         gens = P.trig_generators()
         if dof < 0:
             continue
+        member = Membership(P)      # P's basis converted once for all its membership tests
         # linear angle relations: exact data of the mode, and fewer angles to solve in
-        rels = linear_relations(R, P, system.angles)
+        rels = linear_relations(R, P, system.angles, contains=member)
         pts = slice_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
                            relations=[r for _, r in rels])
         if not pts:
@@ -179,18 +181,20 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
                               "reason": "no real point satisfying the inequalities on "
                                         f"{slice_budget} rational slices"})
             continue
-        raw.append((P, dof, gens, rels, pts[0]))
+        raw.append((P, dof, gens, rels, pts[0], member))
     timings["real points"] = time.perf_counter() - t1
     say(f"{len(raw)} motion modes; computing characteristics")
     t2 = time.perf_counter()
     joints = joint_functions(system, R)       # compiled once for every mode
-    modes = [mode_data(system, R, P, dof, gens, rels, sol, admissible, samples, rng, joints)
-             for P, dof, gens, rels, sol in raw]
+    conditions = RingConditions(system, R)    # points parsed once for every mode
+    modes = [mode_data(system, R, P, dof, gens, rels, sol, admissible, samples, rng, joints,
+                       contains=member, conditions=conditions)
+             for P, dof, gens, rels, sol, member in raw]
     modes = assign_ids(modes)
     timings["characteristics"] = time.perf_counter() - t2
     say("intersecting pairs of modes for transition configurations")
     t3 = time.perf_counter()
-    by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _ in raw}
+    by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _, _ in raw}
     transitions, none, posdim = find_transitions(system, R, modes, ineqs, digits,
                                                  {m.id: by_ideal[id(m.ideal)] for m in modes},
                                                  equations=eqs)

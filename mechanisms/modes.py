@@ -13,11 +13,11 @@ from __future__ import annotations
 from fractions import Fraction
 
 import numpy as np
-import sympy as sp
 
 from . import characteristics as ch
+from .conditions import Membership, RingConditions
 from .numerics import TrigFunctions, tangent_space
-from .relations import relation_polys
+from .relations import relation_elements, relation_polys
 from .report import Mode
 from .sampling import more_samples
 
@@ -33,27 +33,35 @@ def _strs(polys):
     return tuple(str(p) for p in polys)
 
 
-def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng, joints=None):
+def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng, joints=None,
+              *, contains=None, conditions=None):
     """The fields of a :class:`~mechanisms.report.Mode` (``id`` None unless the system names it).
 
     ``relations`` are the component's linear angle relations
     (:func:`~mechanisms.relations.linear_relations`), ``sol`` its admissible real point;
     ``joints`` the joints' ``(cos, sin)`` as :class:`~mechanisms.numerics.TrigFunctions` of
     ``R`` (:func:`joint_functions`, built once per analysis; default: built here).
+    ``contains`` is ``P``'s membership test (default a
+    :class:`~mechanisms.conditions.Membership` of ``P``) and ``conditions`` the exact
+    conditions of characteristics in ``R`` (a :class:`~mechanisms.conditions.RingConditions`,
+    shared by the modes of one analysis; default: built here).
     """
     if joints is None:
         joints = joint_functions(system, R)
+    contains = contains or Membership(P)
+    conditions = conditions or RingConditions(system, R)
     gfun = TrigFunctions(R, gens)        # compiled from the ring: no sympy round trip
     gjac = gfun.jacobian
     x0 = np.array([float(sol[n]) for n in system.coordinates])
     pts = [x0] + more_samples(system, gfun, gjac, x0, dof, admissible, samples, rng)
     tangents = [tangent_space(gjac, x, dim=dof) for x in pts]
     chars = _intersect_chars([ch.configuration_characteristics(system, x) for x in pts])
-    chars = _confirm(system, R, P, chars)
-    inactive, inactive_exact = _inactive(system, R, P, pts, tangents, joints)
+    chars = _confirm(chars, contains, conditions)
+    inactive, inactive_exact = _inactive(system, pts, tangents, joints, contains, conditions)
     chars["exact"].update({f"inactive {k}": v for k, v in inactive_exact.items()})
-    equations = _plane_equations(system, P, dof, relations) or _concise(R, gens, relations)
-    generators = _strs(gens)
+    generators = _strs(gens)        # printed once: the concise equations reuse the texts
+    equations = (_plane_equations(system, P, dof, relations)
+                 or _concise(R, gens, relations, generators))
     info = {"dof": dof, "characteristics": chars, "inactive_joints": list(inactive),
             "equations": list(equations)}
     mid, name = system.mode_namer(info) if system.mode_namer else (None, None)
@@ -95,32 +103,36 @@ def _intersect_chars(list_of_chars):
     return {"chains": chains, "symmetries": syms, "coincident": coinc, **extra}
 
 
-def _confirm(system, R, P, chars):
-    """Keep the characteristics whose exact conditions lie in ``P``; record them."""
-    contains = lambda exprs: all(P.contains(_to_ring(R, e)) for e in exprs)
+def _confirm(chars, contains, conditions):
+    """Keep the characteristics whose exact conditions lie in the component; record them.
+
+    ``contains`` is the component's membership test, ``conditions`` a
+    :class:`~mechanisms.conditions.RingConditions` (the conditions as ring elements).
+    """
+    holds = lambda polys: all(contains(p) for p in polys)
     exact = {}
     chains = {}
     for name, shape in chars["chains"].items():
-        conds = ch.chain_conditions(system, tuple(name.split("-")), shape)
-        ok = bool(conds) and contains(conds)
+        conds = conditions.chain(tuple(name.split("-")), shape)
+        ok = bool(conds) and holds(conds)
         chains[name] = shape if ok or not conds else "general"
         exact[f"chain {name}"] = ok
     syms = {}
     for kind, perm in chars["symmetries"].items():
-        ok = contains(ch.symmetry_conditions(system, kind, perm))
+        ok = holds(conditions.symmetry(kind, perm))
         exact[f"symmetry {kind}"] = ok
         if ok:
             syms[kind] = perm
     coinc = []
     for pair in chars["coincident"]:
-        ok = contains(ch.coincidence_conditions(system, pair))
+        ok = holds(conditions.coincidence(pair))
         exact[f"coincident {pair[0]}={pair[1]}"] = ok
         if ok:
             coinc.append(pair)
     return {**chars, "chains": chains, "symmetries": syms, "coincident": coinc, "exact": exact}
 
 
-def _inactive(system, R, P, samples, tangents, joints):
+def _inactive(system, samples, tangents, joints, contains, conditions):
     names = None
     for x, T in zip(samples, tangents):
         found = set(ch.inactive_joints(system, x, T, joints=joints))
@@ -133,9 +145,8 @@ def _inactive(system, R, P, samples, tangents, joints):
             continue
         c0, s0 = (Fraction(float(v)).limit_denominator(1000) for v in vals[2 * i:2 * i + 2])
         if abs(float(c0) - vals[2 * i]) < 1e-9 and abs(float(s0) - vals[2 * i + 1]) < 1e-9:
-            exact[j.name] = (P.contains(_to_ring(R, j.cos - sp.Rational(c0.numerator, c0.denominator)))
-                             and P.contains(_to_ring(R, j.sin - sp.Rational(s0.numerator,
-                                                                             s0.denominator))))
+            cos_j, sin_j = conditions.joint(i)
+            exact[j.name] = contains(cos_j - c0) and contains(sin_j - s0)
     return [j.name for j in system.joints if j.name in names], exact
 
 
@@ -155,16 +166,20 @@ def _plane_equations(system, P, dof, relations):
     return ()
 
 
-def _concise(R, gens, relations):
-    """Linear relations first, then only the generators they do not already imply."""
+def _concise(R, gens, relations, texts=None):
+    """Linear relations first, then only the generators they do not already imply.
+
+    ``texts`` are the generators printed (``str``), when the caller has them.
+    """
+    texts = texts if texts is not None else _strs(gens)
     kept = [text for text, _ in relations]
-    polys = [R.parse(q) for _, r in relations for q in relation_polys(r)]
+    polys = [q for _, r in relations for q in relation_elements(R, r)]
     ideal = R.ideal(polys) if polys else None        # rebuilt only when a generator is kept
-    for g in gens:
+    for g, text in zip(gens, texts):
         if ideal is not None and ideal.contains(g):
             continue
         polys.append(g)
-        kept.append(str(g))
+        kept.append(text)
         ideal = None if g is gens[-1] else R.ideal(polys)
     return tuple(kept)
 

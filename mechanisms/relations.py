@@ -36,7 +36,8 @@ import itertools
 import math
 from fractions import Fraction
 
-__all__ = ["linear_relations", "relation_polys", "Substitution", "Reduced", "CertifiedPoint"]
+__all__ = ["linear_relations", "relation_polys", "relation_elements", "Substitution", "Reduced",
+           "CertifiedPoint"]
 
 
 class CertifiedPoint(dict):
@@ -60,6 +61,25 @@ def relation_polys(rel):
     return [f"sin({u})", f"cos({u}) - ({1 if c == 0 else -1})"]
 
 
+def relation_elements(R, rel):
+    """The two polynomials of :func:`relation_polys` as elements of ``R``.
+
+    Taken from the candidates :func:`linear_relations` parsed for ``R`` (cached on the
+    ring), so a relation it found is not parsed again.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing
+    >>> [str(p) for p in relation_elements(TrigRing(["a", "b"]), (("a", "b"), "+", 1))]
+    ['sin(a + b)', 'cos(a + b) + 1']
+    """
+    names, op, c = rel
+    for cand_names, cand_op, _, sin_u, coss in _candidates(R, tuple(R.angles)):
+        if cand_names == tuple(names) and (cand_op == op or len(names) == 1):
+            return [sin_u] + [poly for cc, _, poly in coss if cc == c]
+    return [R.parse(q) for q in relation_polys(rel)]
+
+
 def _candidates(R, angles):
     """Parsed candidate relations, cached on the ring (the same for every component)."""
     def build():
@@ -76,18 +96,21 @@ def _candidates(R, angles):
     return R.memo(("mechanisms.relations", tuple(angles)), build)
 
 
-def linear_relations(R, P, angles):
+def linear_relations(R, P, angles, contains=None):
     """Relations ``a = c``, ``a + b = c``, ``a - b = c`` (mod 2 pi, ``c`` in {0, pi}) on ``P``.
 
     Returns ``[(text, (angles, op, c)), ...]`` with ``text`` the expression that vanishes
-    (``"phi_a + psi_a"``, ``"phi_a + phi_b - pi"``, ``"theta"``).
+    (``"phi_a + psi_a"``, ``"phi_a + phi_b - pi"``, ``"theta"``).  ``contains`` is the
+    membership test of ``P`` to use (default ``P.contains``; the analysis passes a
+    :class:`~mechanisms.conditions.Membership`, which converts ``P``'s basis once).
     """
+    contains = contains or P.contains
     out = []
     for names, op, u, sin_u, coss in _candidates(R, tuple(angles)):
-        if not P.contains(sin_u):
+        if not contains(sin_u):
             continue
         for c, tail, poly in coss:
-            if P.contains(poly):
+            if contains(poly):
                 out.append((u + tail, (names, op, c)))
     return out
 
@@ -205,8 +228,7 @@ class Reduced:
             if a not in sub.forms:
                 continue
             f, (zc, zs) = sub.forms[a]
-            u = " + ".join(f"({v})*{b}" for b, v in f.items())
-            C, S = (R2.parse(f"cos({u})"), R2.parse(f"sin({u})")) if u else (R2.one(), R2.zero())
+            C, S = _unit_power(R2, f)
             images[c] = (C * zc - S * zs).poly
             images[s] = (S * zc + C * zs).poly
         self._args = [images[n] if n in images else gens2[n] for n in R.generator_names]
@@ -282,6 +304,21 @@ class Reduced:
                 out.append(CertifiedPoint(values, enclosures))
         out.sort(key=lambda p: tuple(p[n] for n in list(R.angles) + list(R.variables)))
         return out
+
+
+def _unit_power(R2, form):
+    """``(cos u, sin u)`` of ``u = sum form[b] b`` as elements of ``R2`` (angle units 1).
+
+    ``cos u + i sin u`` is the product of the ``(cos b + i sin b)**e_b``, multiplied out
+    in the ring (canonical after every product), so no expression text is built and
+    parsed: a substitution is made for every slice and pair of modes.
+    """
+    z = (R2.one(), R2.zero())
+    for b, e in form.items():
+        w = (R2.cos(b), R2.sin(b) if e > 0 else -R2.sin(b))
+        for _ in range(abs(e)):
+            z = (z[0] * w[0] - z[1] * w[1], z[0] * w[1] + z[1] * w[0])
+    return z
 
 
 def _wrap(v):

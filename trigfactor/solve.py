@@ -1,8 +1,12 @@
 """Certified real solving of zero-dimensional trig ideals.
 
-Method: split the ideal into its minimal primes; put each prime in shape
-position with a linear form ``z = sum lam_i x_i`` (lex basis
-``{x_i - g_i(z), q(z)}``, ``q`` irreducible); isolate the real roots of ``q``
+Method: put the ideal in shape position with a linear form ``z = sum lam_i x_i``
+(lex basis ``{x_i - g_i(z), q(z)}``); its minimal primes are then
+``{x_i - g_i(z) mod q_j, q_j(z)}`` for the irreducible factors ``q_j`` of ``q``
+(an exact factorization over Q stands in for a decomposition).  An ideal that has
+no shape position (a non-curvilinear multiple point, or an unlucky form) is split
+into its minimal primes first, and each prime put in shape position.  Then
+isolate the real roots of each ``q_j``
 with FLINT's certified complex root finder (real roots come with an exactly
 zero imaginary part); evaluate the ``g_i`` in ball arithmetic (``arb``) until
 every coordinate is known to the requested number of digits.  A sign that
@@ -18,7 +22,6 @@ import random
 
 import flint
 
-from .cs_form import coefficient_of
 from .errors import IdealError, VerificationError
 
 __all__ = ["real_solutions", "RealPoint"]
@@ -32,50 +35,54 @@ class RealPoint(dict):
         self.balls = balls
 
 
-def _shape_position(ring, basis, rng):
-    """``(q, [g_i])`` with ``x_i = g_i(z)`` on ``V(prime)`` and ``q`` the minimal polynomial of ``z``."""
-    from .groebner import MonomialOrder, groebner
-    names = list(ring.generator_names)
-    zname = "_z_shape"
-    ectx = flint.fmpq_mpoly_ctx.get(tuple(names) + (zname,), "lex")
-    embed = [ectx.gens()[i] for i in range(len(names))]
-    z = ectx.gens()[-1]
-    polys = [p.compose(*embed, ctx=ectx) for p in basis]
-    order = MonomialOrder.lex(names + [zname])
-    for attempt in range(12):
-        lam = [rng.randint(-9, 9) or 1 for _ in names] if attempt else [1 + i for i in range(len(names))]
-        form = sum((l * g for l, g in zip(lam, embed)), ectx.constant(0))
-        gb = groebner(polys + [z - form], order)
-        zi = len(names)
-        univariate = [g for g in gb if all(int(e) == 0 for e in g.degrees()[:zi])]
-        if len(univariate) != 1 or len(gb) != len(names) + 1:
-            continue
-        q = univariate[0]
-        sols = []
-        ok = True
-        for i in range(len(names)):
-            lin = [g for g in gb if int(g.degrees()[i]) == 1 and all(
-                int(g.degrees()[j]) == 0 for j in range(len(names)) if j != i)]
-            if len(lin) != 1:
-                ok = False
-                break
-            g = lin[0]
-            coeff_x = coefficient_of(g, i, 1)
-            if not coeff_x.is_constant():
-                ok = False
-                break
-            sols.append(-coefficient_of(g, i, 0) / coeff_x.leading_coefficient())
-        if ok:
-            return _univariate(q, zi), [_univariate(s, zi) for s in sols]
+def _shape_position(ring, basis, rng, attempts=12):
+    """``(q, [g_i])``: ``x_i = g_i(z)`` on ``V(ideal)``, ``q`` the minimal polynomial of ``z``.
+
+    ``basis`` is the reduced grevlex basis of a zero-dimensional ideal ``I``.  The
+    form ``z`` puts ``I`` in shape position exactly when ``1, z, ..., z**(D-1)`` span
+    ``Q[x]/I`` (``D`` its dimension): then ``q`` is the monic relation of degree ``D``
+    between the powers of ``z`` and ``g_i`` the coordinates of ``x_i`` in that basis,
+    the lex basis ``{x_i - g_i(z), q(z)}`` of ``I + <z - form>`` read off by linear
+    algebra on the multiplication maps (exact, over Q), without a lex Gröbner basis.
+    For a prime ``q`` is irreducible.  ``attempts`` linear forms are tried (the first
+    fixed, the others drawn from ``rng``).
+    """
+    from .fglm import _multiplication_maps, _standard_monomials
+    from .groebner import MonomialOrder
+    names = tuple(ring.generator_names)
+    n = len(names)
+    order = MonomialOrder.grevlex(list(names))
+    key = order.sort_key(names)
+    std = _standard_monomials([max(g.monoms(), key=key) for g in basis], n)
+    dim = len(std)
+    one = std.index((0,) * n)
+    columns = _multiplication_maps(basis, order, ring.ctx, std)
+    mats = []
+    for cols in columns:
+        m = flint.fmpq_mat(dim, dim)
+        for k, v in enumerate(cols):
+            for r, c in v.items():
+                m[r, k] = c
+        mats.append(m)
+    # x_i in the standard basis: the normal form of x_i * 1
+    coords = [[columns[i][one].get(r, 0) for r in range(dim)] for i in range(n)]
+    for attempt in range(attempts):
+        lam = [rng.randint(-9, 9) or 1 for _ in names] if attempt else [1 + i for i in range(n)]
+        mz = flint.fmpq_mat(dim, dim)
+        for l, m in zip(lam, mats):
+            mz += l * m
+        powers = [flint.fmpq_mat(dim, 1, [int(r == one) for r in range(dim)])]
+        for _ in range(dim):
+            powers.append(mz * powers[-1])
+        krylov = flint.fmpq_mat([p.entries() for p in powers[:dim]]).transpose()
+        if krylov.rank() < dim:
+            continue                  # z takes one value at two points: another form
+        rhs = flint.fmpq_mat([powers[dim].entries()] + coords).transpose()
+        sol = krylov.solve(rhs)
+        q = flint.fmpq_poly([-sol[k, 0] for k in range(dim)] + [1])
+        sols = [flint.fmpq_poly([sol[k, i + 1] for k in range(dim)]) for i in range(n)]
+        return q, sols
     raise VerificationError("could not put a zero-dimensional prime in shape position", basis)
-
-
-def _univariate(p, zi):
-    coeffs = {}
-    for e, c in p.to_dict().items():
-        coeffs[int(e[zi])] = c
-    n = max(coeffs) if coeffs else 0
-    return flint.fmpq_poly([coeffs.get(k, 0) for k in range(n + 1)])
 
 
 def _horner(poly, x):
@@ -114,8 +121,7 @@ def real_solutions(ideal, inequalities=(), *, digits=10, strict=True):
     rng = random.Random(20230415)
     names = list(ring.generator_names)
     out = []
-    for prime in ideal.minimal_primes():
-        q, sols = _shape_position(ring, prime._basis(), rng)
+    for q, sols in _prime_shapes(ideal, rng):
         ineq_polys = [_compose_univariate(h._poly, sols, q) for h in inequalities]
         for k, root0 in enumerate(_real_roots(q)):
             point = _refine_point(q, k, sols, ineq_polys, digits, strict, names, ring.nangles)
@@ -123,6 +129,30 @@ def real_solutions(ideal, inequalities=(), *, digits=10, strict=True):
                 continue
             out.append(_to_point(ring, point))
     out.sort(key=lambda p: tuple(p[n] for n in ring.angles + ring.variables))
+    return out
+
+
+def _prime_shapes(ideal, rng):
+    """``[(q_j, [g_i mod q_j]), ...]``: the shape position of each minimal prime of ``ideal``.
+
+    One shape position of the whole ideal usually gives them all: with ``I + <z - form>``
+    equal to ``<x_i - g_i(z), q(z)>``, the minimal primes are ``<x_i - g_i(z), q_j(z)>``
+    for the distinct irreducible factors ``q_j`` of ``q`` (exact, so no decomposition
+    and no verification of one is needed; a multiple factor is a multiple point).  Only
+    when no shape position turns up in a few forms (a multiple point that is not
+    curvilinear, or forms that do not separate the points) is the ideal decomposed and
+    each prime put in shape position.
+    """
+    ring = ideal.ring
+    try:
+        q, sols = _shape_position(ring, ideal._basis(), rng, attempts=3)
+    except VerificationError:
+        return [_shape_position(ring, prime._basis(), rng) for prime in ideal.minimal_primes()]
+    out = []
+    # factors in flint's order; the points are sorted at the end anyway
+    for f, _ in q.factor()[1]:
+        f = f / f.coeffs()[-1]              # monic, as a reduced lex basis gives it
+        out.append((f, [g % f for g in sols]))
     return out
 
 

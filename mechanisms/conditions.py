@@ -1,0 +1,175 @@
+"""Exact tests on a component: membership with one basis conversion, conditions in the ring.
+
+The analysis asks each component ``P`` a few dozen membership questions (its linear angle
+relations, the exact conditions of its characteristics, its inactive joints).
+``TrigIdeal.contains`` converts ``P``'s Gröbner basis to FLINT's working form on every
+call; :class:`Membership` converts it once and reduces each candidate with FLINT's
+``reduction_primitive_part`` (zero exactly when the candidate lies in ``P``: the basis is a
+Gröbner basis for the order of the working context).
+
+:class:`RingConditions` builds the exact conditions of :mod:`mechanisms.characteristics`
+directly as elements of the engine's ring, from the point coordinates parsed once per
+analysis: no sympy ``expand``/``together`` and no parse per condition.  The elements are
+those of the sympy conditions up to nonzero rational factors (the same membership answers);
+where that cannot be guaranteed (a symmetry relative to frame points whose difference is
+not a rational vector or an axis-parallel one) the sympy conditions are parsed as before.
+
+Examples
+--------
+>>> from trigfactor import TrigRing
+>>> R = TrigRing(["x", "y"])
+>>> P = R.ideal(["cos(x) - cos(y)", "sin(x) + sin(y)"])
+>>> member = Membership(P)
+>>> member(R("sin(x + y)")), member(R("sin(x - y)")), member(R("0"))
+(True, False, True)
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import sympy as sp
+
+from . import characteristics as ch
+
+__all__ = ["Membership", "RingConditions"]
+
+
+class Membership:
+    """``p in P`` for elements ``p`` of ``P``'s ring, ``P``'s basis converted to FLINT once.
+
+    Parameters
+    ----------
+    ideal : TrigIdeal
+        Its reduced grevlex basis (``ideal.groebner()``, circle relations included) is used.
+    """
+
+    def __init__(self, ideal):
+        import flint  # the engine's back end, imported when the analysis runs
+
+        ring = ideal.ring
+        # grevlex in the ring's generator order: the order of ideal.groebner()
+        self._ctx = flint.fmpz_mpoly_ctx.get(tuple(ring.generator_names), "degrevlex")
+        basis = [self._integral(g.poly) for g in ideal.groebner()]
+        basis = [g for g in basis if not g.is_zero()]
+        self._unit = any(g.is_constant() for g in basis)
+        self._basis = flint.fmpz_mpoly_vec(basis, self._ctx) if basis else None
+
+    def _integral(self, p):
+        """An integer multiple of the fmpq_mpoly ``p`` in the working context."""
+        terms = p.to_dict()
+        den = math.lcm(*(int(c.q) for c in terms.values())) if terms else 1
+        return self._ctx.from_dict({e: int(c.p) * (den // int(c.q)) for e, c in terms.items()})
+
+    def __call__(self, p):
+        """True when the element ``p`` lies in the ideal."""
+        if p.is_zero or self._unit:
+            return True
+        if self._basis is None:
+            return False
+        return self._integral(p.poly).reduction_primitive_part(self._basis).is_zero()
+
+
+class RingConditions:
+    """The exact conditions of characteristics, as elements of ``R`` (see the module doc).
+
+    Parameters
+    ----------
+    system : MechanismSystem
+    R : TrigRing
+        The ring of the analysis (the system's angles and variables).
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing
+    >>> from mechanisms.linkages.four_bar import FourBar
+    >>> s = FourBar().build()
+    >>> conds = RingConditions(s, TrigRing(s.angles, s.variables))
+    >>> [str(e) for e in conds.coincidence(("O", "P"))]
+    ['-2*cos(theta_crank)', '-2*sin(theta_crank)']
+    """
+
+    def __init__(self, system, R):
+        self.system, self.R = system, R
+        self._exprs = system.point_expressions()
+        self._points = {}
+        self._joints = {}
+
+    def _point(self, name):
+        if name not in self._points:
+            self._points[name] = tuple(self.R.parse(c) for c in self._exprs[name])
+        return self._points[name]
+
+    def joint(self, index):
+        """``(cos, sin)`` of the relative angle of joint ``index`` of the system."""
+        if index not in self._joints:
+            j = self.system.joints[index]
+            self._joints[index] = (self.R.parse(j.cos), self.R.parse(j.sin))
+        return self._joints[index]
+
+    def chain(self, chain, shape):
+        """:func:`~mechanisms.characteristics.chain_conditions` (``[]`` for other shapes)."""
+        p1, p2, p3, p4 = (self._point(n) for n in chain)
+        cross = lambda u, v: u[0] * v[1] - u[1] * v[0]
+        sub = lambda u, v: (u[0] - v[0], u[1] - v[1])
+        if shape == "parallelogram":
+            return [p1[i] - p2[i] + p3[i] - p4[i] for i in (0, 1)]
+        if shape == "anti-parallelogram":
+            return [cross(sub(p3, p1), sub(p4, p2))]
+        if shape == "folded":
+            s1 = sub(p2, p1)
+            return [cross(s1, sub(p3, p2)), cross(s1, sub(p4, p3))]
+        return []
+
+    def coincidence(self, pair):
+        """:func:`~mechanisms.characteristics.coincidence_conditions`, zeros dropped."""
+        a, b = (self._point(n) for n in pair)
+        return [e for e in (a[0] - b[0], a[1] - b[1]) if not e.is_zero]
+
+    def symmetry(self, kind, perm):
+        """:func:`~mechanisms.characteristics.symmetry_conditions`, zeros dropped."""
+        m = self._matrix(kind)
+        if m is None:      # the sympy numerators may carry a factor of |OX|^2: parse them
+            return [self.R.parse(e) for e in ch.symmetry_conditions(self.system, kind, perm)]
+        o, x = (self._point(n) for n in self.system.frame_points[:2])
+        half = Fraction(1, 2)
+        anchor = o if kind == "line" else ((o[0] + x[0]) * half, (o[1] + x[1]) * half)
+        v = (anchor[0] - anchor[0] * m[0][0] - anchor[1] * m[0][1],
+             anchor[1] - anchor[0] * m[1][0] - anchor[1] * m[1][1])
+        out = []
+        for p, q in perm.items():
+            (px, py), (qx, qy) = self._point(p), self._point(q)
+            for e in (px * m[0][0] + py * m[0][1] + v[0] - qx,
+                      px * m[1][0] + py * m[1][1] + v[1] - qy):
+                if not e.is_zero:
+                    out.append(e)
+        return out
+
+    def _matrix(self, kind):
+        """The isometry's rational matrix when sympy's is the same constant matrix, else None.
+
+        :func:`~mechanisms.characteristics._isometry` divides by ``|X - O|^2``; sympy
+        cancels it (leaving polynomial conditions) exactly when ``X - O`` is a rational
+        vector or has a literal zero component (the floating frame's ``(L, 0)``).
+        """
+        pts = self._exprs
+        o, x = (pts[n] for n in self.system.frame_points[:2])
+        d = (sp.sympify(x[0] - o[0]), sp.sympify(x[1] - o[1]))
+        if all(c.is_Rational for c in d) and any(c != 0 for c in d):
+            d0, d1 = (Fraction(int(sp.numer(c)), int(sp.denom(c))) for c in d)
+            n2 = d0 * d0 + d1 * d1
+            refl = ((d0 * d0 - d1 * d1) / n2, 2 * d0 * d1 / n2)
+        elif d[1] == 0 and d[0] != 0:
+            refl = (Fraction(1), Fraction(0))
+        elif d[0] == 0 and d[1] != 0:
+            refl = (Fraction(-1), Fraction(0))
+        else:
+            return None
+        if kind == "line":
+            return ((refl[0], refl[1]), (refl[1], -refl[0]))
+        if kind == "bisector":
+            return ((-refl[0], -refl[1]), (-refl[1], refl[0]))
+        if kind == "half-turn":
+            return ((Fraction(-1), Fraction(0)), (Fraction(0), Fraction(-1)))
+        raise ValueError(f"symmetry kind must be one of {ch.SYMMETRY_KINDS}, not {kind!r}")
