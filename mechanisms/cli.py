@@ -7,7 +7,8 @@
     mechanisms analyze --file examples/four_bar.toml [--set b=3 ...] [--json] [--out DIR]
 
 ``--file`` reads a linkage description (``.toml`` or ``.json``, see
-:mod:`mechanisms.files`) instead of a registered plug-in.
+:mod:`mechanisms.files`) instead of a registered plug-in; a NAME ending in ``.toml`` or
+``.json`` is taken for such a file (``mechanisms analyze examples/four_bar.toml``).
 
 ``--json`` prints exactly one JSON document on stdout; progress goes to stderr; errors are
 one line on stderr with exit status 1 (2 for usage errors), never a traceback (set
@@ -66,7 +67,8 @@ def _parser():
     sub = p.add_subparsers(dest="command", required=True)
     sub.add_parser("list", help="list the available linkages")
     a = sub.add_parser("analyze", help="motion modes and transitions of a linkage")
-    a.add_argument("name", nargs="?", help="linkage name (see 'mechanisms list')")
+    a.add_argument("name", nargs="?", help="linkage name (see 'mechanisms list'), or a "
+                   ".toml/.json description file")
     a.add_argument("--file", metavar="PATH",
                    help="analyse a linkage description file (.toml or .json) instead")
     a.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -100,9 +102,14 @@ def _analyze(args, registry):
     if (args.name is None) == (args.file is None):
         raise ParameterError("analyze needs a linkage NAME or --file PATH (one of them, not "
                              "both)", piece=(args.name, args.file))
-    if args.file is not None:
+    path = args.file
+    if path is None and args.name.lower().endswith((".toml", ".json")):
+        # a description file given where a name goes: what a new user types first
+        path, args.name = args.name, None
+    if path is not None:
         from .files import load_linkage_file
-        plugin = load_linkage_file(args.file)
+        plugin = load_linkage_file(path)
+        args.file = path
     else:
         plugin = registry.get(args.name)
     settings = parse_settings(args.set)

@@ -186,6 +186,15 @@ def test_cli_file_json(capsys):
     assert len(doc["transitions"]) == 2 and "building" in err
 
 
+def test_cli_file_given_as_the_name(capsys):
+    """``mechanisms analyze examples/four_bar.toml``: a description file where a name goes."""
+    assert main(["analyze", os.path.join(EXAMPLES, "four_bar.toml"), "--json"]) == 0
+    doc = json.loads(capsys.readouterr()[0])
+    assert doc["mechanism"] == "four-bar" and [m["dof"] for m in doc["modes"]] == [1, 1]
+    assert main(["analyze", "no-such-file.toml"]) == 1
+    assert "no-such-file.toml: cannot read the file" in capsys.readouterr()[1]
+
+
 def _write(tmp_path, text, name="bad.toml"):
     path = tmp_path / name
     path.write_text(text)
