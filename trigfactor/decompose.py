@@ -54,8 +54,8 @@ import flint
 
 from trigfactor.decompose_charts import charts
 from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of, gb, intersect,
-                                      is_unit, radical_contains, reduces_to_zero, to_context,
-                                      working_context)
+                                      is_unit, radical_contains, reduces_to_zero, small_power_in,
+                                      to_context, working_context)
 from trigfactor.decompose_certify import certify_prime
 from trigfactor.decompose_graphs import check_graph
 from trigfactor.decompose_split import SplitEngine
@@ -258,7 +258,7 @@ def check_lift_certificate(cert, ctx, deadline=None):
     ...                         "tbasis": Pt}, ctx)
     False
     """
-    from trigfactor.decompose_ops import dimension_of, reduces_to_zero, saturate
+    from trigfactor.decompose_ops import saturate
     from trigfactor.decompose_certify import normalize
     chart, P, Pt, dim = cert["chart"], cert["basis"], cert["tbasis"], cert["dim"]
     tctx = chart.tctx
@@ -412,16 +412,6 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None):
             f"the intersection of the components is not in the radical of the input ({q})", q)
 
 
-def _small_power_in(q, G, ctx, powers=3):
-    """Whether ``q**k`` reduces to zero modulo the basis ``G`` for some ``k <= powers``."""
-    power = q
-    for _ in range(powers):
-        if reduces_to_zero(power, G, ctx):
-            return True
-        power = power * q
-    return False
-
-
 def _outside_radical(primes, G, ctx, deadline=None, max_products=1000):
     """An element of the intersection of ``primes`` outside the radical of ``<G>``, or ``None``.
 
@@ -449,13 +439,13 @@ def _outside_radical(primes, G, ctx, deadline=None, max_products=1000):
         B = _intersection(primes[m:], ctx, deadline)
         if len(A) * len(B) <= max_products:
             check_deadline(deadline, "verification")
-            if all(_small_power_in(a * b, G, ctx) for a in A for b in B):
+            if all(small_power_in(a * b, G, ctx) for a in A for b in B):
                 return None
         inter = intersect(A, B, ctx, deadline)
     else:
         inter = list(primes[0])
     for q in inter:
-        if not _small_power_in(q, G, ctx) and not radical_contains(G, q, ctx, deadline):
+        if not small_power_in(q, G, ctx) and not radical_contains(G, q, ctx, deadline):
             return q
     return None
 

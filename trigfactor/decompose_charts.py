@@ -25,8 +25,8 @@ Maps
 
 import flint
 
-from trigfactor.decompose_ops import (dimension_of, fresh_name, gb, is_unit, saturate, to_context,
-                                      working_context, check_deadline)
+from trigfactor.decompose_ops import (check_deadline, dimension_of, fresh_name, gb, is_unit,
+                                      saturate, working_context)
 
 __all__ = ["Chart", "charts"]
 
@@ -68,7 +68,7 @@ class Chart:
         self.others = tuple(i for i in range(len(names)) if i not in used)
         # t_k takes the place of the more significant of (c_k, s_k)
         first = {min(pair): k for k, pair in enumerate(self.circles)}
-        tnames, self.tindex, order = [], {}, []
+        self.tindex, order = {}, []
         taken = list(names)
         for i in range(len(names)):
             if i in first and first[i] in self.free:

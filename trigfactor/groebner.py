@@ -30,7 +30,7 @@ import time
 
 import flint
 
-from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
+from trigfactor.errors import IdealError, TimeoutExceeded
 from trigfactor.groebner_pairs import buchberger as _buchberger
 from trigfactor.groebner_pairs import interreduce as _interreduce
 

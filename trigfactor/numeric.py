@@ -23,7 +23,6 @@ def evaluate(p, values):
     missing = [n for n in p.free_names() if n not in values]
     if missing:
         raise TrigParseError(f"no value given for {missing}", missing)
-    n = ring.nangles
     bases = []
     for a, d in zip(ring.angles, ring.denominators):
         if a in values:
