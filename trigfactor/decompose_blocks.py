@@ -82,10 +82,11 @@ __all__ = ["FIBER_BUDGET", "Block", "BlockPlan", "angle_blocks", "plan_blocks",
            "blocks_minimal_primes"]
 
 #: Seconds the direct decomposition of a fiber product ``P + Q`` (one shared variable)
-#: gets before it is split by a resultant (see the module docstring).  The direct search
-#: wins on the paper's Eq. (1) (0.3-0.5 s against 1.1 s split; wall time, so it has a margin
-#: for loaded machines), the split everywhere it is
-#: slow: the triangular 8-link took 17.3 s with 15 s here, 3 s with 1 s.
+#: gets before it is split by a resultant (see the module docstring), unless graphs were
+#: found (then the rest is split at once).  Measured before the graphs: the direct search
+#: won on the paper's Eq. (1) (0.3-0.5 s against 1.1 s split; wall time, so it has a margin
+#: for loaded machines), the split everywhere it is slow: the triangular 8-link took 17.3 s
+#: with 15 s here, 3 s with 1 s.
 FIBER_BUDGET = 1.0
 
 
