@@ -177,3 +177,40 @@ def test_graphs_found_with_the_shared_variable_first_in_the_order():
     dec = minimal_primes(polys, [("c1", "s1"), ("c2", "s2"), ("d1", "t1"), ("d2", "t2")])
     assert sorted(dec.dimensions()) == [1, 1, 1, 1, 2, 2]
     assert dec.stats["graph_components"] == 4
+
+
+def test_family_certificate_counts_distinct_members():
+    """The fiber product's radical is the members' intersection only with all of them."""
+    from trigfactor.decompose_graphs import check_family
+    (P,) = chain_curves(eq1_chain(45, 75, 25))
+    Q = image(P, (0, 0), False)
+    w = working_context(NAMES)
+    found, complete = graph_components(w, P, Q, PN, QN, XP, YP, "L")
+    members = [G for G, _ in found]
+    family = {"P": P, "pnames": PN, "Q": Q, "qnames": QN, "v": "L"}
+    S = check_family(members, family, w)
+    assert S is not None and all(contains_all(M, S, w) for M in members)
+    assert check_family(members[:3], family, w) is None
+    assert check_family(members[:3] + members[:1], family, w) is None     # one twice
+    c1, s1, c2, s2, d1, t1, d2, t2, L = w.gens()
+    # the graph of a map that is no isometry between the curves: it does not contain Q
+    other = gb([to_context(p, w) for p in P] + [d1 - c1, t1 + s1, d2 - c2, t2 - s2], w)
+    assert not any(same(other, M, w) for M in members)
+    assert check_family(members[:3] + [other], family, w) is None
+
+
+def test_verification_with_a_family_still_catches_a_missing_member():
+    """The input is the fiber product itself: its four graphs verify through the family
+    certificate; three of them, with the same certificates, must fail."""
+    (P,) = chain_curves(eq1_chain(40, 70, 20))
+    Q = image(P, (0, 0), False)
+    w = working_context(NAMES)
+    found, complete = graph_components(w, P, Q, PN, QN, XP, YP, "L")
+    assert complete
+    family = {"P": P, "pnames": PN, "Q": Q, "qnames": QN, "v": "L"}
+    certs = [{"graph": {"base": P, "names": PN, "maps": maps, "family": family}}
+             for _, maps in found]
+    gens = [to_context(p, w) for p in P + Q]
+    verify_minimal_primes(gens, [G for G, _ in found], w, certificates=certs)
+    with pytest.raises(VerificationError):
+        verify_minimal_primes(gens, [G for G, _ in found[:3]], w, certificates=certs[:3])

@@ -57,7 +57,7 @@ from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of
                                       is_unit, radical_contains, reduces_to_zero, small_power_in,
                                       to_context, working_context)
 from trigfactor.decompose_certify import certify_prime
-from trigfactor.decompose_graphs import check_graph
+from trigfactor.decompose_graphs import check_family, check_graph
 from trigfactor.decompose_split import SplitEngine
 from trigfactor.errors import IdealError, VerificationError
 
@@ -389,7 +389,8 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None):
         raise VerificationError("a proper ideal has at least one minimal prime", gens)
     certificates = certificates or [None] * len(primes)
     proved = {}                                  # graph bases proved prime, by identity
-    for P, cert in zip(primes, certificates):
+    families = {}                                # id -> (family, indices of proved graphs)
+    for index, (P, cert) in enumerate(zip(primes, certificates)):
         check_deadline(deadline, "verification")
         if not contains_all(P, gens, ctx):
             raise VerificationError(f"component {P} does not contain the input", P)
@@ -399,6 +400,9 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None):
         graph = cert.get("graph") if cert is not None else None
         if graph is not None and check_graph(P, graph["base"], graph["names"], graph["maps"],
                                              ctx, deadline, proved):
+            fam = graph.get("family")
+            if fam is not None and fam["P"] is graph["base"]:
+                families.setdefault(id(fam), (fam, []))[1].append(index)
             continue
         if not certify_prime(P, ctx, deadline):
             raise VerificationError(f"component {P} could not be proved prime", P)
@@ -406,18 +410,31 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None):
         for j, Q in enumerate(primes):
             if i != j and contains_all(P, Q, ctx):
                 raise VerificationError(f"component {P} is redundant: it contains {Q}", P)
-    q = _outside_radical(primes, G, ctx, deadline)
+    # a complete family of graphs has the radical of its fiber product S: S stands for
+    # the intersection of its members (no elimination; decompose_graphs.check_family)
+    sums, covered = [], set()
+    for fam, members in families.values():
+        S = check_family([primes[i] for i in members], fam, ctx, deadline, proved)
+        if S is not None:
+            sums.append(S)
+            covered.update(members)
+    if sums:
+        rest = [P for i, P in enumerate(primes) if i not in covered]
+        q = _outside_radical(primes, G, ctx, deadline, split=(sums, rest))
+    else:
+        q = _outside_radical(primes, G, ctx, deadline)
     if q is not None:
         raise VerificationError(
             f"the intersection of the components is not in the radical of the input ({q})", q)
 
 
-def _outside_radical(primes, G, ctx, deadline=None, max_products=1000):
+def _outside_radical(primes, G, ctx, deadline=None, max_products=1000, split=None):
     """An element of the intersection of ``primes`` outside the radical of ``<G>``, or ``None``.
 
     With ``A`` and ``B`` the intersections of the first ``m`` primes and of the others
     (``m`` the largest power of two below their number, the last step of
-    :func:`_intersection`), ``(A ∩ B)**2 ⊆ A B ⊆ A ∩ B``: the intersection lies in the
+    :func:`_intersection`; or of the two lists of ideals ``split``, whose radicals
+    intersect to that of ``primes``), ``(A ∩ B)**2 ⊆ A B ⊆ A ∩ B``: the intersection lies in the
     radical iff every product ``a*b`` of generators does.  When a small power of each
     product reduces to zero modulo ``G`` (no Gröbner basis), the last and largest
     intersection is never computed (on the paper's Eq. (1): 0.01 s for 119 products,
@@ -433,10 +450,14 @@ def _outside_radical(primes, G, ctx, deadline=None, max_products=1000):
     >>> _outside_radical([gb([x], ctx), gb([y - 1], ctx)], G, ctx)
     x*y - x
     """
-    if len(primes) > 1:
-        m = 1 << ((len(primes) - 1).bit_length() - 1)
-        A = _intersection(primes[:m], ctx, deadline)
-        B = _intersection(primes[m:], ctx, deadline)
+    if split is not None and not split[1]:
+        primes, split = [_intersection(split[0], ctx, deadline)], None
+    if split is not None or len(primes) > 1:
+        if split is None:
+            m = 1 << ((len(primes) - 1).bit_length() - 1)
+            split = (primes[:m], primes[m:])
+        A = _intersection(split[0], ctx, deadline)
+        B = _intersection(split[1], ctx, deadline)
         if len(A) * len(B) <= max_products:
             check_deadline(deadline, "verification")
             if all(small_power_in(a * b, G, ctx) for a in A for b in B):

@@ -430,8 +430,12 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         graphs, complete = graph_components(uctx, P, Q, pnames, qnames, xp, yp, shared[0],
                                             deadline)
         stats["graph_components"] = stats.get("graph_components", 0) + len(graphs)
-        # the verification proves a graph prime through its base (decompose_graphs)
-        graphs = [(Gr, 1, {"graph": {"base": P, "names": tuple(pnames), "maps": maps}})
+        # the verification proves a graph prime through its base, and a complete family's
+        # intersection by its count (decompose_graphs)
+        family = {"P": P, "pnames": tuple(pnames), "Q": Q, "qnames": tuple(qnames),
+                  "v": shared[0]} if complete else None
+        graphs = [(Gr, 1, {"graph": {"base": P, "names": tuple(pnames), "maps": maps,
+                                     "family": family}})
                   for Gr, maps in graphs]
         if complete:
             return graphs

@@ -39,12 +39,13 @@ Examples
 
 from itertools import product
 
-from trigfactor.decompose_ops import (block_order, check_deadline, dimension_of, gb, is_unit,
-                                      reduces_to_zero, same_ideal, to_context, working_context)
+from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of, gb,
+                                      is_unit, reduces_to_zero, same_ideal, to_context,
+                                      working_context)
 from trigfactor.fglm import _is_zero_dimensional, _standard_monomials
 from trigfactor.groebner import leading_monomial
 
-__all__ = ["graph_components", "check_graph", "degree_over", "CIRCLE_ISOMETRIES", "MAX_MAPS"]
+__all__ = ["graph_components", "check_graph", "check_family", "degree_over", "CIRCLE_ISOMETRIES", "MAX_MAPS"]
 
 #: ``(c', s')`` as ``((sign, 0 or 1), (sign, 0 or 1))``: ``c' = sign * (c, s)[index]``; the
 #: eight isometries of the circle with rational matrices (rotations by multiples of pi/2
@@ -173,7 +174,6 @@ def check_graph(basis, base, base_names, maps, ctx, deadline=None, proved=None):
     >>> check_graph(G, base, ("c", "s", "v"), [y + s*c], ctx)   # not the ideal of G
     False
     """
-    from trigfactor.decompose_certify import certify_prime
     names = ctx.names()
     inside = {names.index(n) for n in base_names}
     ys = set()
@@ -185,12 +185,56 @@ def check_graph(basis, base, base_names, maps, ctx, deadline=None, proved=None):
         ys.add(y[0])
         if (q - ctx.gens()[y[0]]).degrees()[y[0]] != 0:
             return False                   # y_i - r_i with r_i free of y_i (and of the others)
-    proved = {} if proved is None else proved
-    hit = proved.get(id(base))
-    if hit is None or hit[0] is not base:
-        hit = proved[id(base)] = (base, certify_prime(base, working_context(base_names),
-                                                      deadline))
-    if not hit[1]:
+    if not _proved_prime(base, base_names, deadline, {} if proved is None else proved):
         return False
     return same_ideal(gb([to_context(p, ctx) for p in base] + list(maps), ctx, deadline=deadline),
                       basis)
+
+
+def _proved_prime(base, names, deadline, proved):
+    """``certify_prime`` of a reduced basis in the context of ``names``, memoised by identity."""
+    from trigfactor.decompose_certify import certify_prime
+    hit = proved.get(id(base))
+    if hit is None or hit[0] is not base:
+        hit = proved[id(base)] = (base, certify_prime(base, working_context(names), deadline))
+    return hit[1]
+
+
+def check_family(members, family, ctx, deadline=None, proved=None):
+    """The generators (in ``ctx``) of ``S = P + Q`` if ``sqrt(S)`` is proved to be the
+    intersection of ``members``, else ``None``.
+
+    ``family`` holds ``P``, ``Q`` (reduced bases in the contexts of ``pnames``,
+    ``qnames``) and the shared generator ``v``; ``members`` are reduced bases in ``ctx``,
+    each already proved a graph over ``P`` (:func:`check_graph`).  The proof is the
+    count of the module docstring: ``P`` and ``Q`` prime curves over ``v``, as many
+    distinct members as the degree of ``Q`` over ``Q(v)``, each containing ``S``.  The
+    verification then needs no intersection of the members: ``S`` stands for it.
+
+    >>> ctx = working_context(("c1", "s1", "c2", "s2", "v"))
+    >>> def curve(names):
+    ...     k = working_context(names); c, s, v = k.gens()
+    ...     return gb([c - v, c**2 + s**2 - 1], k)
+    >>> P, Q = curve(("c1", "s1", "v")), curve(("c2", "s2", "v"))
+    >>> family = {"P": P, "pnames": ("c1", "s1", "v"), "Q": Q, "qnames": ("c2", "s2", "v"),
+    ...           "v": "v"}
+    >>> found, _ = graph_components(ctx, P, Q, family["pnames"], family["qnames"],
+    ...                             [(0, 1)], [(2, 3)], "v")
+    >>> S = check_family([G for G, _ in found], family, ctx)
+    >>> len(S), check_family([found[0][0]], family, ctx)       # one graph is not all of it
+    (4, None)
+    """
+    proved = {} if proved is None else proved
+    P, pn, Q, qn, v = (family[k] for k in ("P", "pnames", "Q", "qnames", "v"))
+    DP, DQ = degree_over(P, working_context(pn), v), degree_over(Q, working_context(qn), v)
+    if DP is None or DQ is None or len(members) != DQ:
+        return None
+    if not (_proved_prime(P, pn, deadline, proved) and _proved_prime(Q, qn, deadline, proved)):
+        return None
+    S = [to_context(p, ctx) for p in P] + [to_context(q, ctx) for q in Q]
+    if not all(contains_all(M, S, ctx) for M in members):
+        return None
+    if any(same_ideal(members[i], members[j])
+           for i in range(len(members)) for j in range(i + 1, len(members))):
+        return None
+    return S
