@@ -78,8 +78,9 @@ def degree_over(P, ctx, v):
     """
     names = ctx.names()
     vi = names.index(v)
-    if dimension_of(P, ctx) != 1:
-        return None
+    if any(all(d == 0 for j, d in enumerate(p.degrees()) if j != vi) for p in P) \
+            or dimension_of(P, ctx) != 1:
+        return None                    # an element in v alone (L - 25), or not a curve
     xs = [i for i in range(ctx.nvars()) if i != vi]
     order = block_order([[names[i] for i in xs], [v]])
     B = gb(P, ctx, order)
@@ -134,7 +135,10 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
         # a graph's field is K_P and contains K_Q: DQ divides DP
         return [], False
     Pu = [to_context(p, ctx) for p in P]
-    Qu = sorted((to_context(q, ctx) for q in Q), key=len)     # cheapest test first
+    g = ctx.gens()
+    circles = {str(g[c] ** 2 + g[s] ** 2 - 1) for c, s in y_pairs}
+    # cheapest test first; the circles of y map to circles of x (in P): no test
+    Qu = sorted((q for q in (to_context(q, ctx) for q in Q) if str(q) not in circles), key=len)
     images = _images(x_pairs, ctx)
     ycoords = [i for pair in y_pairs for i in pair]
     found = []
