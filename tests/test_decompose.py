@@ -193,6 +193,16 @@ PRIMARY = [
     (("c", "s", "x"), ["s**2*x", "x**2"], [("c", "s")]),
     (("c", "s", "x"), ["(c - 1)**2*x", "s*x"], [("c", "s")]),
     (("c1", "s1", "c2", "s2"), ["(c1 - c2)**2"], [("c1", "s1"), ("c2", "s2")]),
+    # twelve points with coordinates in {-1, 0, 1} in one branch: every form with small
+    # coefficients tried took one value at two of them (it raised "no separating linear
+    # form" before the pieces such a form gives were decomposed again); 14 components
+    (("s_x", "c_x", "s_y", "c_y"), ["c_x**2*(2*c_y**2 - 1 - c_x)", "c_x*s_y*c_y"],
+     [("c_x", "s_x"), ("c_y", "s_y")]),
+    # the angle y occurs in no generator: decomposed without its circle, which is put back
+    # (with it the GTZ search ran past 150 s; Singular 0.03 s)
+    (("s_x", "c_x", "s_y", "c_y", "s_z", "c_z"),
+     ["(s_z - s_x)*(-2*c_z + s_z - 2)*(s_z + c_z + 1)"],
+     [("c_x", "s_x"), ("c_y", "s_y"), ("c_z", "s_z")]),
 ]
 
 

@@ -665,6 +665,9 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
     _deadline_ok(deadline)
     from trigfactor.decompose_primary import gtz_primary
     ctx, wctx, pairs, gens = _prepare(polys, circles)
+    reduced = _without_free_circles(wctx, pairs, gens)
+    if reduced is not None:
+        return _primary_with_free_circles(ctx, wctx, reduced, deadline, verify)
     stats = {}
     t0 = time.perf_counter()
     found = gtz_primary(gens, wctx, deadline, stats)
@@ -675,3 +678,44 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
         stats["verify_seconds"] = time.perf_counter() - t1
     comps = [Component(_to_input(P, ctx), d, _to_input(Q, ctx)) for Q, P, d in found]
     return Decomposition(_sorted_components(comps), "gtz", bool(verify), "primary", stats)
+
+
+def _without_free_circles(wctx, pairs, gens):
+    """``(sub_gens, sub_circles, circle_polys)`` without the circles whose generators occur
+    in no other generator, or ``None`` when there are none (or nothing else)."""
+    g = wctx.gens()
+    circle = {str(g[c] ** 2 + g[s] ** 2 - 1): (c, s) for c, s in pairs}
+    others = [p for p in gens if str(p) not in circle]
+    used = {i for p in others for i, d in enumerate(p.degrees()) if d}
+    free = [(c, s) for c, s in pairs if c not in used and s not in used]
+    if not free or not others:
+        return None
+    names = wctx.names()
+    gone = {i for pair in free for i in pair}
+    sub = working_context([n for i, n in enumerate(names) if i not in gone])
+    sub_gens = [to_context(p, sub) for p in others]
+    sub_circles = [(names[c], names[s]) for c, s in pairs if (c, s) not in free]
+    return sub_gens, sub_circles, [g[c] ** 2 + g[s] ** 2 - 1 for c, s in free]
+
+
+def _primary_with_free_circles(ctx, wctx, reduced, deadline, verify):
+    """The primary decomposition with the free circles left out, then put back.
+
+    ``A = Q[c, s]/<c^2 + s^2 - 1>`` is flat over Q with geometrically integral fibres,
+    so for ``Q'`` primary to ``P'`` in the other generators ``Q' ⊗ A`` is primary to the
+    prime ``P' ⊗ A`` (Matsumura, Thm. 23.2: the associated primes of ``M ⊗ A`` lie over
+    those of ``M``, one per fibre, a domain), and intersections and irredundancy carry
+    over: the decomposition of the smaller ideal (verified there) with the circles added
+    is that of the whole.  Without this, one unused angle took the decomposition of a
+    two-angle ideal from 2 s to beyond 150 s.
+    """
+    sub_gens, sub_circles, circle_polys = reduced
+    dec = primary_decomposition(sub_gens, sub_circles, deadline=deadline, verify=verify)
+    comps = []
+    for c in dec.components:
+        Q = gb([to_context(p, wctx) for p in c.primary] + circle_polys, wctx, deadline=deadline)
+        P = gb([to_context(p, wctx) for p in c.prime] + circle_polys, wctx, deadline=deadline)
+        comps.append(Component(_to_input(P, ctx), c.dimension + len(circle_polys),
+                               _to_input(Q, ctx)))
+    stats = dict(dec.stats, free_circles=len(circle_polys))
+    return Decomposition(_sorted_components(comps), "gtz", dec.verified, "primary", stats)

@@ -80,36 +80,51 @@ def _form_poly(ctx, form):
     return sum((c * g[i] for i, c in form.items()), ctx.from_dict({}))
 
 
-def _zero_dim_primary(G, ctx, U, deadline, rng):
+def _zero_dim_primary(G, ctx, U, deadline, rng, depth=0, max_forms=40):
     """Pairs ``(Q', R)`` (generator lists in ``Q[x]``) whose extensions are the primary
-    components of ``I^e`` and their primes."""
+    components of ``I^e`` and their primes.
+
+    A form whose minimal polynomial ``mu = prod f_j**e_j`` has several factors splits
+    ``I^e = ∩ (I^e + <f_j(l)**e_j>)`` (Chinese remainder theorem) whether or not it
+    separates the points: a piece it does not separate (its radical over ``K`` larger
+    than ``deg f_j``) is decomposed again with other forms.  Random forms get wider
+    coefficients at every try: points with coordinates in ``{-1, 0, 1}`` (twelve of
+    them on one ideal of a circle system) made every form with coefficients up to 9
+    that was tried take one value at two of them.
+    """
     n = ctx.nvars()
     xs = tuple(i for i in range(n) if i not in U)
     B, _, D, _ = zero_dim_data(G, ctx, U, deadline)
     forms = sorted(xs, key=lambda i: -i)
     forms += [{i: 1, j: c} for c in (1, -1, 2) for i in xs for j in xs if i < j]
-    forms = forms[:3 * len(xs) + 3] + [None] * 6
-    for form in forms:
+    forms = forms[:3 * len(xs) + 3]
+    forms += [None] * max(max_forms - len(forms), 6)
+    for attempt, form in enumerate(forms):
         check_deadline(deadline)
         if form is None:
-            form = {i: rng.randint(-9, 9) or 1 for i in xs}
+            spread = 9 + 10 * attempt
+            form = {i: rng.randint(-spread, spread) or 1 for i in xs}
         mu, zctx, zi = minimal_polynomial(B, ctx, U, xs, form, deadline)
         facs = irreducible_z_factors(mu, zi)
         lin = _form_poly(ctx, form)
-        pieces, ok = [], True
+        pieces, unseparated = [], []
         for f, e in facs:
             fl = f if zctx is ctx else f.compose(*(list(ctx.gens()) + [lin]), ctx=ctx)
             fl = normalize(fl)
             R = _radical_over_k(list(G) + [fl], ctx, U, xs, deadline)
             if is_unit(R):
-                ok = False
-                break
+                continue                   # cannot happen for a factor of mu; be safe
             _, _, DR, _ = zero_dim_data(R, ctx, U, deadline)
-            if DR != f.degrees()[zi]:
-                ok = False
-                break
-            pieces.append((list(G) + [_power(fl, e)], R))
-        if ok and pieces:
+            if DR == f.degrees()[zi]:
+                pieces.append((list(G) + [_power(fl, e)], R))
+            else:
+                unseparated.append(list(G) + [_power(fl, e)])
+        if not unseparated and pieces:
+            return pieces
+        if len(facs) > 1:
+            for piece in unseparated:
+                pieces += _zero_dim_primary(gb(piece, ctx, deadline=deadline), ctx, U, deadline,
+                                            rng, depth + 1, max_forms)
             return pieces
     raise IdealError("GTZ primary decomposition: no separating linear form found", G)
 
