@@ -523,19 +523,18 @@ def verify_primary(gens, pairs, ctx, deadline=None):
         if k in keys:
             raise VerificationError(f"two components have the radical {P}", P)
         keys.add(k)
-    full = list(pairs[0][0])
-    for Q, _ in pairs[1:]:
-        full = intersect(full, Q, ctx, deadline)
+    full = _intersection([Q for Q, _ in pairs], ctx, deadline)
     if not (contains_all(G, full, ctx) and contains_all(full, G, ctx)):
         raise VerificationError("the intersection of the primary components is not the input", full)
-    if len(pairs) > 1:
-        for i, (Q, _) in enumerate(pairs):
-            rest = None
-            for j, (Q2, _) in enumerate(pairs):
-                if j != i:
-                    rest = list(Q2) if rest is None else intersect(rest, Q2, ctx, deadline)
-            if contains_all(Q, rest, ctx):
-                raise VerificationError(f"component {Q} is redundant", Q)
+    # Only an embedded component can be redundant: if Q_i contained the intersection of
+    # the others, its prime would contain one of theirs (prime avoidance).  The others
+    # are not checked (24 isolated points of a circle ideal: 552 intersections before).
+    for i, (Q, P) in enumerate(pairs):
+        if not any(j != i and contains_all(P, P2, ctx) for j, (_, P2) in enumerate(pairs)):
+            continue
+        rest = _intersection([Q2 for j, (Q2, _) in enumerate(pairs) if j != i], ctx, deadline)
+        if contains_all(Q, rest, ctx):
+            raise VerificationError(f"component {Q} is redundant", Q)
 
 
 # --------------------------------------------------------------------------- public API

@@ -38,7 +38,7 @@ from trigfactor.decompose_ops import (block_order, check_deadline, contains_all,
                                       grevlex_of, independent_set, is_unit, leading_exponents,
                                       saturate, to_context, working_context)
 from trigfactor.errors import IdealError, TimeoutExceeded
-from trigfactor.fglm import _standard_monomials
+from trigfactor.fglm import _multiplication_maps, _standard_monomials
 from trigfactor.groebner import _reduce_many, leading_monomial
 
 __all__ = ["certify_prime", "zero_dim_data", "field_by_fiber", "minimal_polynomial",
@@ -187,6 +187,10 @@ def minimal_polynomial(B, ctx, U, xs, form, deadline=None):
     where the form is the generator ``zvar`` of ``zctx``.
     """
     names = ctx.names()
+    if not U:
+        fast = _minimal_polynomial_by_matrix(B, ctx, form, deadline)
+        if fast is not None:
+            return fast
     if isinstance(form, int):
         rest = [names[i] for i in xs if i != form]
         blocks = ([rest] if rest else []) + [[names[form]]] + ([[names[i] for i in U]] if U else [])
@@ -215,6 +219,49 @@ def minimal_polynomial(B, ctx, U, xs, form, deadline=None):
     if best is None:
         raise IdealError("no univariate element: the ideal is not zero-dimensional over K", B)
     return best, zctx, zi
+
+
+#: Largest quotient dimension for which a minimal polynomial over Q comes from the matrix
+#: of the form (exact linear algebra) rather than from an elimination basis.
+MATRIX_MINPOLY_LIMIT = 400
+
+
+def _minimal_polynomial_by_matrix(B, ctx, form, deadline=None):
+    """:func:`minimal_polynomial` for a zero-dimensional ideal over Q: the minimal
+    polynomial of the multiplication matrix of the form on the standard monomials
+    (FLINT, exact); ``None`` past :data:`MATRIX_MINPOLY_LIMIT` monomials.
+
+    The elimination basis with one more variable that it replaces took seconds on
+    zero-dimensional circle ideals that Singular decomposes in 0.2 s.
+    """
+    G = gb(B, ctx, deadline=deadline)
+    if is_unit(G):
+        raise IdealError("the ideal meets Q[U]: U is not independent", G)
+    order = grevlex_of(ctx)
+    try:
+        std = _standard_monomials(leading_exponents(G, ctx), ctx.nvars(),
+                                  limit=MATRIX_MINPOLY_LIMIT)
+    except IdealError:
+        return None
+    check_deadline(deadline, "minimal polynomial")
+    cols = _multiplication_maps(G, order, ctx, std)
+    coeffs = {form: 1} if isinstance(form, int) else form
+    D = len(std)
+    M = flint.fmpq_mat(D, D)
+    for j, c in coeffs.items():
+        for k, vec in enumerate(cols[j]):
+            for r, v in vec.items():
+                M[r, k] += c * v
+    mp = M.minpoly()
+    if isinstance(form, int):
+        zctx, zi = ctx, form
+    else:
+        zctx = working_context(list(ctx.names()) + [fresh_name("_z", ctx.names())])
+        zi = ctx.nvars()
+    n = zctx.nvars()
+    mu = zctx.from_dict({tuple(k if j == zi else 0 for j in range(n)): c
+                         for k, c in enumerate(mp.coeffs()) if c != 0})
+    return mu, zctx, zi
 
 
 def irreducible_z_factors(mu, zi):
