@@ -186,6 +186,26 @@ def test_minimal_primes_match_singular(names, polys, circles, strategy):
     assert match_components([c.prime for c in dec], ref, ctx)
 
 
+@needs_singular
+def test_verification_with_large_products_matches_singular_char():
+    """Found by differential fuzzing (three angles and L, 23 primes): the radical test's
+    cubes of products reached 72,000 terms (19 s); with large powers left to the
+    intersection it takes seconds.  Singular's minAssGTZ does not finish in 30 s, its
+    minAssChar is the reference."""
+    names = ("s_x", "c_x", "s_y", "c_y", "s_z", "c_z", "L")
+    ctx = flint.fmpq_mpoly_ctx.get(names, "degrevlex")
+    polys = ["(-2*c_y - 2*s_y + 2*L - 1)**2*(c_z - c_x)",
+             "(-c_x - s_x - c_y - s_y)*(2*c_x**2 - 1 - c_z)",
+             "(-s_y - c_z + s_z - 2)*L"]
+    circles = [("c_x", "s_x"), ("c_y", "s_y"), ("c_z", "s_z")]
+    P = [from_text(p, ctx) for p in polys]
+    dec = minimal_primes(P, circles)
+    assert dec.verified and len(dec) == 23
+    ref = singular.minimal_primes([text(p) for p in with_circles(P, circles, ctx)],
+                                  ["L"] + list(names[:-1]), "Char", timeout=120)
+    assert match_components([c.prime for c in dec], ref, ctx)
+
+
 PRIMARY = [
     (("x", "y"), ["x**2", "x*y"], []),
     (("x", "y", "z"), ["x*y*z", "x**2*(y - 1)"], []),

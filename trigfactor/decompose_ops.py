@@ -396,16 +396,22 @@ def quotient(basis, h, ctx, deadline=None):
     return gb(out, ctx, deadline=deadline)
 
 
-def small_power_in(q, G, ctx, powers=3):
+def small_power_in(q, G, ctx, powers=3, max_terms=2000):
     """Whether ``q**k`` reduces to zero modulo the Gröbner basis ``G`` for some ``k <= powers``
     (a cheap sufficient test for ``q`` in the radical: no Gröbner basis).
+
+    A power of more than ``max_terms`` terms is not tried (``False``): cubes of products of
+    intersection generators reached 72,000 terms and 13 s of reductions where the
+    elimination they were to spare takes 0.3 s.
 
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
     >>> small_power_in(x, gb([x**2, y], ctx), ctx), small_power_in(x, gb([x**4], ctx), ctx)
     (True, False)
     """
     power = q
-    for _ in range(powers):
+    for k in range(powers):
+        if k and len(power) > max_terms:
+            return False
         if reduces_to_zero(power, G, ctx):
             return True
         power = power * q
