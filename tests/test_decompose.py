@@ -325,6 +325,11 @@ def test_unit_ideal_has_no_component():
     c, s = ctx.gens()
     assert len(minimal_primes([c - 2, s], [("c", "s")])) == 0
     assert len(primary_decomposition([c - 2, s], [("c", "s")])) == 0
+    # a constant generator beside a circle no generator uses (found by fuzzing: the free
+    # circle was split off, leaving a ring with no variables)
+    ctx2 = flint.fmpq_mpoly_ctx.get(("c", "s", "d", "t"), "degrevlex")
+    one = ctx2.from_dict({(0, 0, 0, 0): 3})
+    assert len(primary_decomposition([one], [("c", "s"), ("d", "t")])) == 0
 
 
 def test_circle_only_is_prime():

@@ -687,8 +687,8 @@ def _without_free_circles(wctx, pairs, gens):
     others = [p for p in gens if str(p) not in circle]
     used = {i for p in others for i, d in enumerate(p.degrees()) if d}
     free = [(c, s) for c, s in pairs if c not in used and s not in used]
-    if not free or not others:
-        return None
+    if not free or not used:
+        return None                    # nothing free, or only constants (the unit ideal)
     names = wctx.names()
     gone = {i for pair in free for i in pair}
     sub = working_context([n for i, n in enumerate(names) if i not in gone])
