@@ -57,7 +57,7 @@ CIRCLE_ISOMETRIES = tuple(((a, i), (b, 1 - i)) for i in (0, 1) for a in (1, -1) 
 MAX_MAPS = 4096
 
 
-def degree_over(P, ctx, v):
+def degree_over(P, ctx, v, deadline=None):
     """``dim_K K[x]/P^e`` over ``K = Q(v)`` for a curve ``P`` (reduced grevlex basis in
     ``ctx``, ``v`` the name of one generator); ``None`` unless ``{v}`` is a maximal
     independent set (``P`` one-dimensional and meeting ``Q[v]`` in zero).
@@ -83,7 +83,7 @@ def degree_over(P, ctx, v):
         return None                    # an element in v alone (L - 25), or not a curve
     xs = [i for i in range(ctx.nvars()) if i != vi]
     order = block_order([[names[i] for i in xs], [v]])
-    B = gb(P, ctx, order)
+    B = gb(P, ctx, order, deadline=deadline)
     if any(all(g.degrees()[i] == 0 for i in xs) for g in B):
         return None                    # P meets Q[v]: v is not independent
     # dimension one and v independent: K[x]/P^e is finite, of the staircase's size
@@ -130,7 +130,7 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
     pctx, qctx = working_context(pnames), working_context(qnames)
     if len(x_pairs) == 0 or len(y_pairs) == 0 or (8 * len(x_pairs)) ** len(y_pairs) > MAX_MAPS:
         return [], False
-    DP, DQ = degree_over(P, pctx, v), degree_over(Q, qctx, v)
+    DP, DQ = degree_over(P, pctx, v, deadline), degree_over(Q, qctx, v, deadline)
     if DP is None or DQ is None or DQ > DP:
         # a graph's field is K_P and contains K_Q: DQ divides DP
         return [], False
@@ -230,7 +230,8 @@ def check_family(members, family, ctx, deadline=None, proved=None):
     """
     proved = {} if proved is None else proved
     P, pn, Q, qn, v = (family[k] for k in ("P", "pnames", "Q", "qnames", "v"))
-    DP, DQ = degree_over(P, working_context(pn), v), degree_over(Q, working_context(qn), v)
+    DP = degree_over(P, working_context(pn), v, deadline)
+    DQ = degree_over(Q, working_context(qn), v, deadline)
     if DP is None or DQ is None or len(members) != DQ:
         return None
     if not (_proved_prime(P, pn, deadline, proved) and _proved_prime(Q, qn, deadline, proved)):
