@@ -21,7 +21,8 @@ primes are the (dominant, hence all) minimal primes of ``P + Q``.  A graph's fie
 fewer, the graphs found are still minimal primes and the caller searches for the rest.
 
 Measured on the paper's Eq. (1) (the sum of the two chains' curve components, four
-graphs): 0.33 s by the half-tangent chart search, a few milliseconds here.
+graphs): 0.33 s by the half-tangent chart search, about 20 ms here (two block bases for
+the degrees, 256 candidate maps, four bases of graphs).
 
 Examples
 --------
@@ -45,7 +46,8 @@ from trigfactor.decompose_ops import (block_order, check_deadline, contains_all,
 from trigfactor.fglm import _is_zero_dimensional, _standard_monomials
 from trigfactor.groebner import leading_monomial
 
-__all__ = ["graph_components", "check_graph", "check_family", "degree_over", "CIRCLE_ISOMETRIES", "MAX_MAPS"]
+__all__ = ["graph_components", "check_graph", "check_family", "degree_over",
+           "CIRCLE_ISOMETRIES", "MAX_MAPS"]
 
 #: ``(c', s')`` as ``((sign, 0 or 1), (sign, 0 or 1))``: ``c' = sign * (c, s)[index]``; the
 #: eight isometries of the circle with rational matrices (rotations by multiples of pi/2
