@@ -402,8 +402,10 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     found, images = [], {}
     for k, (d, G, P, Q) in enumerate(sums, 1):
         check_deadline(deadline)
-        if any(contains_all(G, K, uctx) or _on_variety(G, K, uctx, deadline) for K, *_ in found):
-            stats["sums_skipped"] += 1              # V(P + Q) lies on a component found
+        # V(P + Q) lies on a component found (only one of at least its dimension can hold it)
+        if any(dK >= d and (contains_all(G, K, uctx) or _on_variety(G, K, uctx, deadline))
+               for K, dK, *_ in found):
+            stats["sums_skipped"] += 1
             continue
         stats["sums"] += 1
         start, splits = time.perf_counter(), stats["fiber_splits"]
