@@ -466,7 +466,7 @@ def _outside_radical(primes, G, ctx, deadline=None, max_products=1000, split=Non
     else:
         inter = list(primes[0])
     for q in inter:
-        if not small_power_in(q, G, ctx) and not radical_contains(G, q, ctx, deadline):
+        if not radical_contains(G, q, ctx, deadline):
             return q
     return None
 

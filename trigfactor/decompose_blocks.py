@@ -73,8 +73,7 @@ from trigfactor.decompose_curves import curve_from_fibers
 from trigfactor.decompose_graphs import graph_components
 from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of,
                                       fresh_name, gb, independent_set, is_unit, leading_exponents,
-                                      radical_contains, saturate, small_power_in, to_context,
-                                      working_context)
+                                      radical_contains, saturate, to_context, working_context)
 from trigfactor.decompose_split import SplitEngine
 from trigfactor.errors import TimeoutExceeded
 
@@ -476,7 +475,7 @@ def _on_variety(G, K, ctx, deadline):
     ideal containment that comes first does not see it.  A small power of each generator
     in the sum usually shows it (0.1 ms); Rabinowitsch's test decides otherwise (5 ms).
     """
-    return all(small_power_in(k, G, ctx) or radical_contains(G, k, ctx, deadline) for k in K)
+    return all(radical_contains(G, k, ctx, deadline) for k in K)
 
 
 def _prime_by_fiber(G, ctx, deadline):
