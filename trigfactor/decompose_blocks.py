@@ -67,13 +67,13 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from trigfactor.decompose_certify import certify_prime, field_by_fiber, zero_dim_data
+from trigfactor.decompose_certify import certify_prime
 from trigfactor.decompose_charts import charts
 from trigfactor.decompose_curves import curve_from_fibers
 from trigfactor.decompose_graphs import graph_components
 from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of,
-                                      fresh_name, gb, independent_set, is_unit, leading_exponents,
-                                      radical_contains, saturate, to_context, working_context)
+                                      fresh_name, gb, is_unit, radical_contains, to_context,
+                                      working_context)
 from trigfactor.decompose_split import SplitEngine
 from trigfactor.errors import TimeoutExceeded
 
@@ -441,9 +441,11 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         if complete:
             return graphs
         known = list(known) + graphs
-    if not graphs and _prime_by_fiber(G, uctx, deadline):
-        # one fibre that is a field and no saturation to pay: the sum is prime (the two
-        # L = 25 components of Eq. (1): 30-50 ms each by the chart search, ~5 ms so)
+    if not graphs and G and certify_prime(G, uctx, deadline, max_sets=1, fiber_tries=3,
+                                          minimal_polynomials=False):
+        # one fibre that is a field and the saturations: the sum is prime (the two L = 25
+        # components of Eq. (1): 30-50 ms each by the chart search, ~5 ms so); no minimal
+        # polynomials over Q(U), which may cost far more than the search
         stats["prime_sums"] = stats.get("prime_sums", 0) + 1
         return [(G, dimension_of(G, uctx), None)]
     if not fiber:
@@ -476,24 +478,6 @@ def _on_variety(G, K, ctx, deadline):
     in the sum usually shows it (0.1 ms); Rabinowitsch's test decides otherwise (5 ms).
     """
     return all(radical_contains(G, k, ctx, deadline) for k in K)
-
-
-def _prime_by_fiber(G, ctx, deadline):
-    """Whether one fibre proves the ideal of the reduced basis ``G`` prime, with no
-    saturation needed (:mod:`trigfactor.decompose_certify`); ``False`` is no disproof.
-
-    Only the cheap half of :func:`certify_prime`: the block basis of one independent set
-    and a few fibres, never a minimal polynomial over ``Q(U)`` (on a non-prime fiber
-    product of Eq. (1) that took 450 s).
-    """
-    if not G or is_unit(G):
-        return False
-    lead = leading_exponents(G, ctx)
-    U = independent_set(lead, ctx.nvars())
-    B, _, D, hs = zero_dim_data(G, ctx, U, deadline)
-    if not field_by_fiber(B, ctx, U, D, hs, tries=3, deadline=deadline):
-        return False
-    return all(contains_all(G, saturate(G, h, ctx, deadline), ctx) for h in hs)
 
 
 def _chart_primes(ctx, pairs, gens, e, known, deadline, stats, images=None):

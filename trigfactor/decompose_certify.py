@@ -340,7 +340,8 @@ def _zero_dim_candidates(G, ctx, max_sets, deadline):
     return candidates
 
 
-def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4):
+def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tries=12,
+                  minimal_polynomials=True):
     """Prove that the ideal of the reduced grevlex basis ``P`` is prime; ``False`` if no proof found.
 
     The proof (module docstring): for a maximal independent set ``U``, ``K[x']/P^e`` is a
@@ -348,6 +349,9 @@ def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4):
     leading coefficients ``h`` of the block basis.  Up to ``max_sets`` independent sets
     are looked at (their block bases are cheap) and the one with the fewest, lowest
     degree leading coefficients is used: those are the saturations to pay for.
+    ``fiber_tries`` fibres are tried per set; ``minimal_polynomials=False`` gives up
+    (``False``) when none is a field instead of computing minimal polynomials over ``K``,
+    which can cost far more than the rest (450 s on a non-prime fiber product of Eq. (1)).
 
     Examples
     --------
@@ -364,10 +368,12 @@ def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4):
         return bool(not P)
     candidates = _zero_dim_candidates(P, ctx, max_sets, deadline)
     for _, _, U, B, D, hs in candidates:
-        field = field_by_fiber(B, ctx, U, D, hs, rng, deadline=deadline)
+        field = field_by_fiber(B, ctx, U, D, hs, rng, tries=fiber_tries, deadline=deadline)
         if field:
             break
     else:
+        if not minimal_polynomials:
+            return False
         # no fibre was a field: the minimal polynomials decide (and may disprove)
         _, _, U, B, D, hs = candidates[0]
         field = _field_by_minimal_polynomials(B, ctx, U, D, rng, tries, deadline)
