@@ -38,7 +38,7 @@ from trigfactor.decompose_ops import (block_order, check_deadline, contains_all,
                                       grevlex_of, independent_set, is_unit, leading_exponents,
                                       saturate, to_context, working_context)
 from trigfactor.errors import IdealError, TimeoutExceeded
-from trigfactor.fglm import _multiplication_maps, _standard_monomials
+from trigfactor.fglm import _form_matrix, _multiplication_maps, _standard_monomials
 from trigfactor.groebner import _reduce_many, leading_monomial
 
 __all__ = ["certify_prime", "zero_dim_data", "field_by_fiber", "minimal_polynomial",
@@ -246,13 +246,7 @@ def _minimal_polynomial_by_matrix(B, ctx, form, deadline=None):
     check_deadline(deadline, "minimal polynomial")
     cols = _multiplication_maps(G, order, ctx, std)
     coeffs = {form: 1} if isinstance(form, int) else form
-    D = len(std)
-    M = flint.fmpq_mat(D, D)
-    for j, c in coeffs.items():
-        for k, vec in enumerate(cols[j]):
-            for r, v in vec.items():
-                M[r, k] += c * v
-    mp = M.minpoly()
+    mp = _form_matrix(cols, coeffs, len(std)).minpoly()
     if isinstance(form, int):
         zctx, zi = ctx, form
     else:

@@ -54,6 +54,18 @@ def _multiplication_maps(basis, order, ctx, std):
     return [[vector(m[:j] + (m[j] + 1,) + m[j + 1:]) for m in std] for j in range(n)]
 
 
+def _form_matrix(columns, coeffs, dim):
+    """The matrix (``fmpq_mat``, ``dim x dim``) of multiplication by ``sum c_j x_j`` on the
+    standard monomials, from the columns of :func:`_multiplication_maps`;
+    ``coeffs`` is ``{j: c_j}``."""
+    M = flint.fmpq_mat(dim, dim)
+    for j, c in coeffs.items():
+        for k, vec in enumerate(columns[j]):
+            for r, v in vec.items():
+                M[r, k] += c * v
+    return M
+
+
 def _is_zero_dimensional(lms, positions):
     return all(any(t[i] and sum(t) == t[i] for t in lms) for i in positions)
 

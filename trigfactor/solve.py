@@ -47,7 +47,7 @@ def _shape_position(ring, basis, rng, attempts=12):
     For a prime ``q`` is irreducible.  ``attempts`` linear forms are tried (the first
     fixed, the others drawn from ``rng``).
     """
-    from .fglm import _multiplication_maps, _standard_monomials
+    from .fglm import _form_matrix, _multiplication_maps, _standard_monomials
     from .groebner import MonomialOrder
     names = tuple(ring.generator_names)
     n = len(names)
@@ -57,20 +57,11 @@ def _shape_position(ring, basis, rng, attempts=12):
     dim = len(std)
     one = std.index((0,) * n)
     columns = _multiplication_maps(basis, order, ring.ctx, std)
-    mats = []
-    for cols in columns:
-        m = flint.fmpq_mat(dim, dim)
-        for k, v in enumerate(cols):
-            for r, c in v.items():
-                m[r, k] = c
-        mats.append(m)
     # x_i in the standard basis: the normal form of x_i * 1
     coords = [[columns[i][one].get(r, 0) for r in range(dim)] for i in range(n)]
     for attempt in range(attempts):
         lam = [rng.randint(-9, 9) or 1 for _ in names] if attempt else [1 + i for i in range(n)]
-        mz = flint.fmpq_mat(dim, dim)
-        for l, m in zip(lam, mats):
-            mz += l * m
+        mz = _form_matrix(columns, dict(enumerate(lam)), dim)
         powers = [flint.fmpq_mat(dim, 1, [int(r == one) for r in range(dim)])]
         for _ in range(dim):
             powers.append(mz * powers[-1])
