@@ -46,6 +46,7 @@ __all__ = [
     "four_bar_loops",
     "chain_shape",
     "chain_conditions",
+    "chain_polynomials",
     "find_symmetries",
     "symmetry_conditions",
     "coincident_pairs",
@@ -143,11 +144,21 @@ def chain_conditions(system, chain, shape):
     sides with the first side.  Other shapes: ``[]``.
     """
     pts = system.point_expressions()
-    p1, p2, p3, p4 = (pts[n] for n in chain)
+    return [sp.expand(e) for e in chain_polynomials([pts[n] for n in chain], shape)]
+
+
+def chain_polynomials(points, shape):
+    """The conditions of :func:`chain_conditions` from the chain's four points ``(x, y)``,
+    in whatever arithmetic their coordinates have (sympy expressions, ring elements).
+
+    >>> chain_polynomials([(0, 0), (1, 0), (1, 1), (0, 1)], "parallelogram")
+    [0, -2]
+    """
+    p1, p2, p3, p4 = points
     sub = lambda u, v: (u[0] - v[0], u[1] - v[1])
-    cross = lambda u, v: sp.expand(u[0] * v[1] - u[1] * v[0])
+    cross = lambda u, v: u[0] * v[1] - u[1] * v[0]
     if shape == "parallelogram":
-        return [sp.expand(p1[i] - p2[i] + p3[i] - p4[i]) for i in (0, 1)]
+        return [p1[i] - p2[i] + p3[i] - p4[i] for i in (0, 1)]
     if shape == "anti-parallelogram":
         return [cross(sub(p3, p1), sub(p4, p2))]
     if shape == "folded":

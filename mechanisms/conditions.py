@@ -110,17 +110,7 @@ class RingConditions:
 
     def chain(self, chain, shape):
         """:func:`~mechanisms.characteristics.chain_conditions` (``[]`` for other shapes)."""
-        p1, p2, p3, p4 = (self._point(n) for n in chain)
-        cross = lambda u, v: u[0] * v[1] - u[1] * v[0]
-        sub = lambda u, v: (u[0] - v[0], u[1] - v[1])
-        if shape == "parallelogram":
-            return [p1[i] - p2[i] + p3[i] - p4[i] for i in (0, 1)]
-        if shape == "anti-parallelogram":
-            return [cross(sub(p3, p1), sub(p4, p2))]
-        if shape == "folded":
-            s1 = sub(p2, p1)
-            return [cross(s1, sub(p3, p2)), cross(s1, sub(p4, p3))]
-        return []
+        return ch.chain_polynomials([self._point(n) for n in chain], shape)
 
     def coincidence(self, pair):
         """:func:`~mechanisms.characteristics.coincidence_conditions`, zeros dropped."""
