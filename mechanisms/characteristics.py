@@ -151,8 +151,10 @@ def chain_polynomials(points, shape):
     """The conditions of :func:`chain_conditions` from the chain's four points ``(x, y)``,
     in whatever arithmetic their coordinates have (sympy expressions, ring elements).
 
-    >>> chain_polynomials([(0, 0), (1, 0), (1, 1), (0, 1)], "parallelogram")
-    [0, -2]
+    >>> chain_polynomials([(0, 0), (1, 0), (1, 1), (0, 1)], "parallelogram")   # a square
+    [0, 0]
+    >>> chain_polynomials([(0, 0), (1, 0), (2, 1), (0, 1)], "parallelogram")
+    [1, 0]
     """
     p1, p2, p3, p4 = points
     sub = lambda u, v: (u[0] - v[0], u[1] - v[1])
