@@ -7,7 +7,6 @@ reduces to zero modulo the other's Gröbner basis).
 """
 
 import time
-from fractions import Fraction
 
 import flint
 import pytest

@@ -8,17 +8,14 @@ the components must match one to one as ideals, each containment checked both wa
 import re
 import time
 
-import flint
 import pytest
 
+from ideal_helpers import assert_match, from_text, text
 from trigfactor import TimeoutExceeded, TrigRing
-from trigfactor.backends import parse_poly, singular
+from trigfactor.backends import singular
 from trigfactor.decompose import minimal_primes
 from trigfactor.decompose_blocks import angle_blocks, blocks_minimal_primes, plan_blocks
-from trigfactor.decompose_ops import contains_all, gb, to_context, working_context
-
-needs_singular = pytest.mark.skipif(not singular.available(),
-                                    reason="Singular is not installed (apt-get install singular)")
+from trigfactor.decompose_ops import to_context, working_context
 
 
 # --------------------------------------------------------------------------- helpers
@@ -34,37 +31,6 @@ def eq1(a1, a2, L1):
 def flint_input(R, polys):
     I = R.ideal(polys)
     return I.flint_generators(), I.circles(), R.ctx
-
-
-def text(p):
-    return str(p).replace("^", "**")
-
-
-def same(A, B, w):
-    """Ideal equality, both ways, of two lists of polynomials (any contexts with w's names)."""
-    A = gb([to_context(p, w) for p in A], w)
-    B = gb([to_context(p, w) for p in B], w)
-    return contains_all(A, B, w) and contains_all(B, A, w)
-
-
-def assert_match(ours, theirs, names):
-    """The two lists of primes are equal as sets of ideals (one-to-one)."""
-    w = working_context(names)
-    assert len(ours) == len(theirs)
-    left = list(range(len(theirs)))
-    for P in ours:
-        hits = [j for j in left if same(P, theirs[j], w)]
-        assert len(hits) == 1, f"no unique match for {P}"
-        left.remove(hits[0])
-
-
-def from_text(strings, names):
-    ctx = working_context(names)
-    out = []
-    for s in strings:
-        terms = parse_poly(s, list(names))
-        out.append(ctx.from_dict({e: flint.fmpq(c.numerator, c.denominator) for e, c in terms.items()}))
-    return out
 
 
 def compare_all(R, polys, with_singular=True):

@@ -16,8 +16,9 @@ import flint
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from ideal_helpers import from_text, needs_singular, same, text
 from trigfactor import TrigRing
-from trigfactor.backends import parse_poly, singular
+from trigfactor.backends import singular
 from trigfactor.decompose_blocks import blocks_minimal_primes
 from trigfactor.decompose_certify import certify_prime, field_by_fiber, zero_dim_data
 from trigfactor.decompose_curves import curve_from_fibers, degree
@@ -26,24 +27,6 @@ from trigfactor.decompose_ops import (_extended, _saturate_linear, block_order, 
 from trigfactor.groebner import groebner
 
 DATA = Path(__file__).parent / "data"
-needs_singular = pytest.mark.skipif(not singular.available(),
-                                    reason="Singular is not installed (apt-get install singular)")
-
-
-def same(A, B, w):
-    A = gb([to_context(p, w) for p in A], w)
-    B = gb([to_context(p, w) for p in B], w)
-    return contains_all(A, B, w) and contains_all(B, A, w)
-
-
-def from_text(strings, names):
-    ctx = working_context(names)
-    return [ctx.from_dict({e: flint.fmpq(c.numerator, c.denominator)
-                           for e, c in parse_poly(s, list(names)).items()}) for s in strings]
-
-
-def text(p):
-    return str(p).replace("^", "**")
 
 
 # --------------------------------------------------------------------------- certificates

@@ -34,7 +34,6 @@ import itertools
 import math
 import os
 
-import flint
 import numpy as np
 import pytest
 import sympy as sp
@@ -127,7 +126,8 @@ def test_one_chain_against_singular(system):
 def test_whole_decomposition_against_singular(system):
     """The engine's nine minimal primes (six modes, three without real admissible points)
     are Singular's ``minAssGTZ`` primes, ideal by ideal (membership both ways)."""
-    from trigfactor.backends import parse_poly, singular
+    from ideal_helpers import from_text
+    from trigfactor.backends import singular
     from trigfactor.decompose_ops import contains_all, gb, to_context, working_context
     R = trigfactor.TrigRing(list(system.coordinates[:4]), variables=["L"])
     eqs = [R.parse(str(e)) for e in system.equations]
@@ -141,8 +141,7 @@ def test_whole_decomposition_against_singular(system):
     w = working_context(names)
 
     def basis(strings):
-        return gb([w.from_dict({e: flint.fmpq(c.numerator, c.denominator)
-                                for e, c in parse_poly(t, names).items()}) for t in strings], w)
+        return gb(from_text(strings, names), w)
 
     theirs = [basis(P) for P in theirs]
     ours = [gb([to_context(g, w) for g in P.flint_generators()], w) for P in primes]
