@@ -157,12 +157,13 @@ _REFERENCE_CASES = [(name, i) for name in _SMALL for i in range(7)] + [
 
 
 @needs_singular
+@pytest.mark.parametrize("method", ["auto", "buchberger"])
 @pytest.mark.parametrize("name,which", _REFERENCE_CASES)
-def test_reduced_basis_matches_singular(name, which):
+def test_reduced_basis_matches_singular(name, which, method):
     ctx, polys = CASES[name]
     names = ctx.names()
     order = MonomialOrder.lex(names) if which == "lex" else _orders(names)[which]
-    basis = groebner(polys, order, deadline=time.monotonic() + 20)
+    basis = groebner(polys, order, deadline=time.monotonic() + 20, method=method)
     assert sorted(str(g) for g in basis) == singular_std(polys, ctx, order)
     # The documented shape: monic, ascending leading monomials, same context.
     key = order.sort_key(names)
@@ -269,6 +270,19 @@ def test_reduce_is_exact_normal_form():
     assert reduce(x, [], "lex") == x
 
 
+def test_method_choice_and_flint_limits():
+    """FLINT's naive Buchberger answers within its limits and gives way past them."""
+    ctx, polys = CASES["katsura5"]
+    order = MonomialOrder.grevlex(ctx.names())
+    real = _Realisation.get(order, ctx.names())
+    work = [real.to_work(p) for p in polys]
+    assert groebner_pairs.naive_reduced_basis(real, work, limits=(2, 2, 2)) is None
+    expected = groebner(polys, order, method="buchberger")
+    assert groebner(polys, order) == expected
+    with pytest.raises(IdealError, match="method"):
+        groebner(polys, order, method="f4")
+
+
 def test_deadline():
     ctx, polys = katsura(6)
     with pytest.raises(TimeoutExceeded):
@@ -329,6 +343,12 @@ def test_property_basis_is_reduced_groebner_basis_of_the_ideal(polys, order):
     other = MonomialOrder.grevlex(["y", "z", "x"])
     H = groebner(polys, other)
     assert all(reduce(g, H, other).is_zero() for g in G)
+
+
+@_PROP
+@given(_polys, _orders_st)
+def test_property_flint_and_own_buchberger_agree(polys, order):
+    assert groebner(polys, order) == groebner(polys, order, method="buchberger")
 
 
 @_PROP

@@ -33,6 +33,7 @@ import flint
 from trigfactor.errors import IdealError, TimeoutExceeded
 from trigfactor.groebner_pairs import buchberger as _buchberger
 from trigfactor.groebner_pairs import interreduce as _interreduce
+from trigfactor.groebner_pairs import naive_reduced_basis as _naive_reduced_basis
 
 __all__ = [
     "MonomialOrder",
@@ -485,7 +486,10 @@ def _disjoint(a, b):
     return not any(map(min, a, b))
 
 
-def groebner(polys, order, *, deadline=None):
+_METHODS = ("auto", "buchberger")
+
+
+def groebner(polys, order, *, deadline=None, method="auto"):
     """Reduced Gröbner basis over Q.
 
     Parameters
@@ -497,6 +501,13 @@ def groebner(polys, order, *, deadline=None):
         means that order on the context's generators in context order.
     deadline : float, optional
         A :func:`time.monotonic` value; past it the computation stops.
+    method : {"auto", "buchberger"}
+        ``"auto"`` first lets FLINT's naive Buchberger (``buchberger_naive``)
+        try a graded or native order, within the size limits
+        :data:`trigfactor.groebner_pairs.NAIVE_LIMITS`; small bases come 5-6x
+        faster from it.  Past the limits, and for block orders, the
+        Gebauer–Möller engine of :mod:`trigfactor.groebner_pairs` computes the
+        basis, which ``"buchberger"`` asks for from the start.
 
     Returns
     -------
@@ -523,7 +534,11 @@ def groebner(polys, order, *, deadline=None):
     [x - y, y^2 - 1/2]
     >>> groebner([x, 1 - x], "lex")
     [1]
+    >>> groebner([x**2 + y**2 - 1, x - y], "grevlex", method="buchberger")
+    [x - y, y^2 - 1/2]
     """
+    if method not in _METHODS:
+        raise IdealError(f"method must be one of {_METHODS!r}, not {method!r}", method)
     polys = [p for p in polys]
     ctx = _context_of(polys)
     polys = [p for p in polys if not p.is_zero()]
@@ -532,7 +547,7 @@ def groebner(polys, order, *, deadline=None):
     if isinstance(polys[0], flint.fmpz_mpoly):
         ctx = flint.fmpq_mpoly_ctx.get(ctx.names(), ctx.ordering())
     order = _as_order(order, ctx)
-    real, work = _groebner_work(polys, order, ctx, deadline)
+    real, work = _groebner_work(polys, order, ctx, deadline, method)
     if real is None:
         return work        # FGLM's answer, already in ctx
     if work is None:
@@ -540,7 +555,7 @@ def groebner(polys, order, *, deadline=None):
     return [real.from_work(w, ctx) for w in work]
 
 
-def _groebner_work(polys, order, ctx, deadline):
+def _groebner_work(polys, order, ctx, deadline, method="auto"):
     """The reduced basis of nonzero ``polys`` (of ``ctx``'s generators) for ``order``.
 
     Returns ``(real, work)``: the realisation and the reduced basis as primitive
@@ -558,7 +573,7 @@ def _groebner_work(polys, order, ctx, deadline):
         # homogenised basis is completed, where every step keeps its degree.
         from trigfactor.fglm import _fglm, _is_zero_dimensional
         source = MonomialOrder.grevlex(order.variables)
-        sreal, swork = _groebner_work(polys, source, ctx, deadline)
+        sreal, swork = _groebner_work(polys, source, ctx, deadline, method)
         if swork is None:
             return sreal, None
         # The signs of the monic basis; the source context is native, its
@@ -591,6 +606,16 @@ def _groebner_work(polys, order, ctx, deadline):
             homogeneous = all(sum(w.monomial(0)) == sum(w.monomial(len(w) - 1)) for w in work)
             if not homogeneous:
                 terms = [(w.monoms(), w.coeffs()) for w in work]
+        if method == "auto":
+            # FLINT runs on the inputs as they are: its size limits, not a
+            # homogenisation, keep the coefficient growth in check.
+            if real.identity and not homogeneous:
+                work = [real.ctx.from_dict(dict(zip(*t))).primitive()[1] for t in terms]
+            naive = _naive_reduced_basis(real, work)
+            if naive is not None:
+                if naive[0].is_constant():
+                    return real, None
+                return real, sorted(naive, key=lambda w: real.work_key(w.monomial(0)))
         if not homogeneous:
             # Homogeneous computations keep every reduction inside one degree;
             # run directly, sugar or not, small random 4-variable ideals went

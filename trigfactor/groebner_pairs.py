@@ -30,10 +30,20 @@ import flint
 
 from trigfactor.errors import TimeoutExceeded
 
-__all__ = ["buchberger", "interreduce", "reducers"]
+__all__ = ["buchberger", "interreduce", "naive_reduced_basis", "reducers", "NAIVE_LIMITS"]
 
 
 _MIN_BITS = 16   # field width to start from (tests lower it to exercise repacking)
+
+# (basis length, terms of a polynomial, coefficient bits) past which FLINT's
+# naive Buchberger is abandoned for :func:`buchberger`.  FLINT's pair loop runs
+# in C, without criteria: on the ~120 small bases the decomposition of the
+# paper's Eq. (1) asks for it is 2-4x faster than this module, on the few with
+# long polynomials (a 4-generator elimination reaching degree 8, the full
+# 12-generator system) 2-3x slower, and on katsura6 6x slower.  These limits
+# keep the first kind and stop the others early (the decomposition of Eq. (1)
+# went 211-299 ms -> 180-244 ms; limits of (40, 400, 512) gave 177-265 ms).
+NAIVE_LIMITS = (24, 40, 400)
 
 
 class _Packing:
@@ -322,6 +332,25 @@ def buchberger(real, work_polys, sugars, deadline, homogeneous=False):
             return None
         add(h, s)
     return [polys[g] for g in active]
+
+
+def naive_reduced_basis(real, work_polys, limits=NAIVE_LIMITS):
+    """The reduced basis by FLINT's naive Buchberger, or ``None`` past ``limits``.
+
+    Only for a native realisation (FLINT's own order on the working context).
+    Returns primitive working polynomials with positive leading coefficients,
+    unsorted: ``[1]`` for the unit ideal.
+    """
+    basis, done = flint.fmpz_mpoly_vec(work_polys, real.ctx).buchberger_naive(limits=limits)
+    if not done:
+        return None
+    out = []
+    for g in basis.autoreduction(groebner=True):
+        if g.is_constant():
+            return [real.ctx.constant(1)]
+        g = g.primitive()[1]
+        out.append(-g if g.leading_coefficient() < 0 else g)
+    return out
 
 
 def interreduce(real, basis):
