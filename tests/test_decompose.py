@@ -17,7 +17,7 @@ from trigfactor.backends import parse_poly
 from trigfactor.backends import singular
 from trigfactor.decompose import (Decomposition, minimal_primes, primary_decomposition,
                                   verify_minimal_primes)
-from trigfactor.decompose_ops import (contains_all, gb, intersect, radical_contains,
+from trigfactor.decompose_ops import (contains_all, dimension_of, gb, intersect, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose_certify import certify_prime
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
@@ -203,6 +203,36 @@ def test_verification_with_large_products_matches_singular_char():
     ref = singular.minimal_primes([text(p) for p in with_circles(P, circles, ctx)],
                                   ["L"] + list(names[:-1]), "Char", timeout=120)
     assert match_components([c.prime for c in dec], ref, ctx)
+
+
+FREE_CIRCLES = [
+    # one 4R chain of the paper's Eq. (1) in the ring of both chains: psi_a, psi_b occur
+    # in no generator (left out, then put back; 16 half-tangent charts before, 4 now)
+    (("s_phi_a", "c_phi_a", "s_phi_b", "c_phi_b", "s_psi_a", "c_psi_a", "s_psi_b",
+      "c_psi_b", "L"),
+     ["4050*c_phi_a*c_phi_b - 4050*s_phi_a*s_phi_b + 90*L*(c_phi_a + c_phi_b) + L**2 + 3425",
+      "11250*c_phi_a*c_phi_b - 11250*s_phi_a*s_phi_b + 150*L*(c_phi_a + c_phi_b) + L**2"
+      " + 10625"],
+     [("c_phi_a", "s_phi_a"), ("c_phi_b", "s_phi_b"), ("c_psi_a", "s_psi_a"),
+      ("c_psi_b", "s_psi_b")], 3, "Char"),     # (minAssGTZ takes > 120 s here)
+    (("s_x", "c_x", "s_y", "c_y", "s_z", "c_z"),
+     ["(s_z - s_x)*(-2*c_z + s_z - 2)*(s_z + c_z + 1)"],
+     [("c_x", "s_x"), ("c_y", "s_y"), ("c_z", "s_z")], 5, "GTZ"),
+]
+
+
+@needs_singular
+@pytest.mark.parametrize("names,polys,circles,count,method", FREE_CIRCLES)
+def test_minimal_primes_with_free_circles_match_singular(names, polys, circles, count, method):
+    ctx = flint.fmpq_mpoly_ctx.get(names, "degrevlex")
+    P = [from_text(p, ctx) for p in polys]
+    dec = minimal_primes(P, circles)
+    assert dec.verified and dec.stats["free_circles"] >= 1 and len(dec) == count
+    ref = singular.minimal_primes([text(p) for p in with_circles(P, circles, ctx)],
+                                  list(names), method, timeout=120)
+    assert match_components([c.prime for c in dec], ref, ctx)
+    # every component has the free circles' dimension added
+    assert all(c.dimension == dimension_of(gb(c.prime, ctx), ctx) for c in dec)
 
 
 PRIMARY = [

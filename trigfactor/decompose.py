@@ -605,6 +605,9 @@ def minimal_primes(polys, circles=(), *, strategy="auto", deadline=None, verify=
                          f"not {strategy!r}.", strategy)
     _deadline_ok(deadline)
     ctx, wctx, pairs, gens = _prepare(polys, circles)
+    reduced = _without_free_circles(wctx, pairs, gens)
+    if reduced is not None:
+        return _with_free_circles(ctx, wctx, reduced, deadline, verify, strategy, progress)
     plan = None
     if strategy in ("auto", "blocks"):
         from trigfactor.decompose_blocks import plan_blocks
@@ -666,7 +669,7 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
     ctx, wctx, pairs, gens = _prepare(polys, circles)
     reduced = _without_free_circles(wctx, pairs, gens)
     if reduced is not None:
-        return _primary_with_free_circles(ctx, wctx, reduced, deadline, verify)
+        return _with_free_circles(ctx, wctx, reduced, deadline, verify)
     stats = {}
     t0 = time.perf_counter()
     found = gtz_primary(gens, wctx, deadline, stats)
@@ -697,24 +700,34 @@ def _without_free_circles(wctx, pairs, gens):
     return sub_gens, sub_circles, [g[c] ** 2 + g[s] ** 2 - 1 for c, s in free]
 
 
-def _primary_with_free_circles(ctx, wctx, reduced, deadline, verify):
-    """The primary decomposition with the free circles left out, then put back.
+def _with_free_circles(ctx, wctx, reduced, deadline, verify, strategy=None, progress=None):
+    """The primary decomposition (``strategy`` ``None``) or the minimal primes with the
+    free circles left out, then put back.
 
     ``A = Q[c, s]/<c^2 + s^2 - 1>`` is flat over Q with geometrically integral fibres,
     so for ``Q'`` primary to ``P'`` in the other generators ``Q' ⊗ A`` is primary to the
     prime ``P' ⊗ A`` (Matsumura, Thm. 23.2: the associated primes of ``M ⊗ A`` lie over
-    those of ``M``, one per fibre, a domain), and intersections and irredundancy carry
-    over: the decomposition of the smaller ideal (verified there) with the circles added
-    is that of the whole.  Without this, one unused angle took the decomposition of a
-    two-angle ideal from 2 s to beyond 150 s.
+    those of ``M``, one per fibre, a domain), and intersections, radicals and
+    irredundancy carry over: the decomposition of the smaller ideal (verified there)
+    with the circles added is that of the whole.  Without this, one unused angle took
+    the primary decomposition of a two-angle ideal from 2 s to beyond 150 s, and two
+    unused angles made the minimal primes of one 4R chain's equations search 16
+    half-tangent charts instead of 4 (0.27 s against 0.06 s).
     """
     sub_gens, sub_circles, circle_polys = reduced
-    dec = primary_decomposition(sub_gens, sub_circles, deadline=deadline, verify=verify)
+    if strategy is None:
+        dec = primary_decomposition(sub_gens, sub_circles, deadline=deadline, verify=verify)
+    else:
+        dec = minimal_primes(sub_gens, sub_circles, strategy=strategy, deadline=deadline,
+                             verify=verify, progress=progress)
     comps = []
     for c in dec.components:
-        Q = gb([to_context(p, wctx) for p in c.primary] + circle_polys, wctx, deadline=deadline)
         P = gb([to_context(p, wctx) for p in c.prime] + circle_polys, wctx, deadline=deadline)
+        Q = None
+        if c.primary is not None:
+            Q = gb([to_context(p, wctx) for p in c.primary] + circle_polys, wctx,
+                   deadline=deadline)
         comps.append(Component(_to_input(P, ctx), c.dimension + len(circle_polys),
-                               _to_input(Q, ctx)))
+                               None if Q is None else _to_input(Q, ctx)))
     stats = dict(dec.stats, free_circles=len(circle_polys))
-    return Decomposition(_sorted_components(comps), "gtz", dec.verified, "primary", stats)
+    return Decomposition(_sorted_components(comps), dec.strategy, dec.verified, dec.kind, stats)

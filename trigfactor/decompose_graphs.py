@@ -193,8 +193,19 @@ def check_graph(basis, base, base_names, maps, ctx, deadline=None, proved=None):
             return False                   # y_i - r_i with r_i free of y_i (and of the others)
     if not _proved_prime(base, base_names, deadline, {} if proved is None else proved):
         return False
-    return same_ideal(gb([to_context(p, ctx) for p in base] + list(maps), ctx, deadline=deadline),
-                      basis)
+    gens = [to_context(p, ctx) for p in base] + list(maps)
+    # Equality by zero remainders, which prove membership whatever the divisors
+    # are: <base> + <maps> in <basis>, and basis in it, because modulo the maps
+    # b(x, y) is b(x, r(x)), which must lie in <base>.  (A Gröbner basis of the
+    # graph, as the search computes, only when a remainder is not zero.)
+    images = list(ctx.gens())
+    for q in maps:
+        y = next(i for i, e in enumerate(q.degrees()) if e and i not in inside)
+        images[y] = ctx.gens()[y] - q
+    if contains_all(basis, gens, ctx) and all(reduces_to_zero(b.compose(*images), gens[:len(base)],
+                                                               ctx) for b in basis):
+        return True
+    return same_ideal(gb(gens, ctx, deadline=deadline), basis)
 
 
 def _proved_prime(base, names, deadline, proved):
