@@ -28,7 +28,7 @@ from functools import lru_cache
 import flint
 
 from trigfactor.errors import TimeoutExceeded
-from trigfactor.groebner import MonomialOrder, groebner, leading_monomial
+from trigfactor.groebner import MonomialOrder, _groebner_pair, groebner, leading_monomial
 from trigfactor.groebner import reduce as _gb_reduce
 
 __all__ = [
@@ -130,7 +130,13 @@ def gb(polys, ctx, order=None, deadline=None):
         for p in polys[1:]:
             g = g.gcd(p)
         return [g / g.leading_coefficient()]
-    return groebner(polys, order if order is not None else grevlex_of(ctx), deadline=deadline)
+    if order is not None:
+        return groebner(polys, order, deadline=deadline)
+    basis, integer = _groebner_pair(polys, grevlex_of(ctx), ctx, deadline)
+    if integer is not None and integer[0].context().ordering() == flint.Ordering.degrevlex:
+        # the integer basis FLINT reduces by in reduces_to_zero, for free
+        _remember_zvec(basis, flint.fmpz_mpoly_vec(integer, integer[0].context()))
+    return basis
 
 
 def is_unit(basis):
@@ -153,13 +159,31 @@ def _zvec(basis, ctx):
         return hit[1]
     zctx = flint.fmpz_mpoly_ctx.get(tuple(ctx.names()), "degrevlex")
     vec = flint.fmpz_mpoly_vec([_zpoly(g, zctx) for g in basis], zctx)
-    if len(_ZCACHE) > 512:
-        _ZCACHE.clear()
-    _ZCACHE[id(basis)] = (basis, vec)
+    _remember_zvec(basis, vec)
     return vec
 
 
+def _remember_zvec(basis, vec):
+    if len(_ZCACHE) > 512:
+        _ZCACHE.clear()
+    _ZCACHE[id(basis)] = (basis, vec)
+
+
+_ZPOLYS = {}   # id(p) -> (p, integer multiple): the search tests the same objects often
+
+
 def _zpoly(p, zctx):
+    hit = _ZPOLYS.get(id(p))
+    if hit is not None and hit[0] is p and hit[1].context() is zctx:
+        return hit[1]
+    z = _zpoly_of(p, zctx)
+    if len(_ZPOLYS) > 4096:
+        _ZPOLYS.clear()
+    _ZPOLYS[id(p)] = (p, z)
+    return z
+
+
+def _zpoly_of(p, zctx):
     d = p.to_dict()
     den = flint.fmpz(1)
     for c in d.values():
@@ -408,6 +432,25 @@ def small_power_in(q, G, ctx, powers=3, max_terms=2000):
     >>> small_power_in(x, gb([x**2, y], ctx), ctx), small_power_in(x, gb([x**4], ctx), ctx)
     (True, False)
     """
+    if q.is_zero() or is_unit(G):
+        return True
+    if not G:
+        return False
+    if ctx.ordering() == flint.Ordering.degrevlex and q.context() is ctx:
+        # In FLINT's integers, each power from the remainder of the one before:
+        # a remainder is c * q**k modulo the ideal for an integer c != 0, so a zero
+        # one proves membership whatever G is, and the products stay small.
+        vec = _zvec(G, ctx)
+        z = _zpoly(q, vec[0].context())
+        power = z
+        for k in range(powers):
+            if k and len(power) > max_terms:
+                return False
+            power = power.reduction_primitive_part(vec)
+            if power.is_zero():
+                return True
+            power = power * z
+        return False
     power = q
     for k in range(powers):
         if k and len(power) > max_terms:

@@ -547,12 +547,21 @@ def groebner(polys, order, *, deadline=None, method="auto"):
     if isinstance(polys[0], flint.fmpz_mpoly):
         ctx = flint.fmpq_mpoly_ctx.get(ctx.names(), ctx.ordering())
     order = _as_order(order, ctx)
+    return _groebner_pair(polys, order, ctx, deadline, method)[0]
+
+
+def _groebner_pair(polys, order, ctx, deadline, method="auto"):
+    """``(basis, integer)``: the reduced basis of nonzero ``polys`` in ``ctx`` and, when
+    the computation ran in FLINT's own order on ``ctx``'s generators, the same
+    elements as primitive ``fmpz_mpoly`` of that working context (else ``None``)."""
     real, work = _groebner_work(polys, order, ctx, deadline, method)
     if real is None:
-        return work        # FGLM's answer, already in ctx
+        return work, None        # FGLM's answer, already in ctx
     if work is None:
-        return [ctx.constant(1)]
-    return [real.from_work(w, ctx) for w in work]
+        return [ctx.constant(1)], None
+    # (a homogenised computation's context has one generator more: not ctx's)
+    same = real.identity and real.ctx.nvars() == ctx.nvars()
+    return [real.from_work(w, ctx) for w in work], (work if same else None)
 
 
 def _groebner_work(polys, order, ctx, deadline, method="auto"):
