@@ -209,12 +209,29 @@ def check_graph(basis, base, base_names, maps, ctx, deadline=None, proved=None):
 
 
 def _proved_prime(base, names, deadline, proved):
-    """``certify_prime`` of a reduced basis in the context of ``names``, memoised by identity."""
+    """``certify_prime`` of a reduced basis in the context of ``names``, memoised by
+    identity and by shape.
+
+    The shape is the basis with its generators renamed by position.  Equal shapes
+    mean that renaming the generators maps one ideal onto the other, a ring
+    isomorphism: the second chain of a symmetric linkage is the first one renamed,
+    and its curve needs no certificate of its own.
+    """
     from trigfactor.decompose_certify import certify_prime
     hit = proved.get(id(base))
     if hit is None or hit[0] is not base:
-        hit = proved[id(base)] = (base, certify_prime(base, working_context(names), deadline))
+        shape = _shape(base, len(names))
+        known = proved.get(shape)
+        if known is None:
+            known = proved[shape] = certify_prime(base, working_context(names), deadline)
+        hit = proved[id(base)] = (base, known)
     return hit[1]
+
+
+def _shape(base, n):
+    positional = working_context([f"_x{i}" for i in range(n)])
+    return ("shape",) + tuple(sorted(str(p.compose(*positional.gens(), ctx=positional))
+                                     for p in base))
 
 
 def check_family(members, family, ctx, deadline=None, proved=None):
