@@ -28,7 +28,8 @@ from functools import lru_cache
 import flint
 
 from trigfactor.errors import TimeoutExceeded
-from trigfactor.groebner import MonomialOrder, _groebner_pair, groebner, leading_monomial
+from trigfactor.groebner import (MonomialOrder, _groebner_pair, groebner, integer_multiple,
+                                  leading_monomial)
 from trigfactor.groebner import reduce as _gb_reduce
 
 __all__ = [
@@ -158,7 +159,7 @@ def _zvec(basis, ctx):
     if hit is not None and hit[0] is basis:
         return hit[1]
     zctx = flint.fmpz_mpoly_ctx.get(tuple(ctx.names()), "degrevlex")
-    vec = flint.fmpz_mpoly_vec([_zpoly(g, zctx) for g in basis], zctx)
+    vec = flint.fmpz_mpoly_vec([integer_multiple(g, zctx) for g in basis], zctx)
     _remember_zvec(basis, vec)
     return vec
 
@@ -167,30 +168,6 @@ def _remember_zvec(basis, vec):
     if len(_ZCACHE) > 512:
         _ZCACHE.clear()
     _ZCACHE[id(basis)] = (basis, vec)
-
-
-_ZPOLYS = {}   # id(p) -> (p, integer multiple): the search tests the same objects often
-
-
-def _zpoly(p, zctx):
-    hit = _ZPOLYS.get(id(p))
-    if hit is not None and hit[0] is p and hit[1].context() is zctx:
-        return hit[1]
-    z = _zpoly_of(p, zctx)
-    if len(_ZPOLYS) > 4096:
-        _ZPOLYS.clear()
-    _ZPOLYS[id(p)] = (p, z)
-    return z
-
-
-def _zpoly_of(p, zctx):
-    d = p.to_dict()
-    den = flint.fmpz(1)
-    for c in d.values():
-        q = c.q
-        if q != 1:
-            den = den * q // den.gcd(q)
-    return zctx.from_dict({e: (c * den).p for e, c in d.items()})
 
 
 def reduces_to_zero(p, basis, ctx, order=None):
@@ -209,7 +186,7 @@ def reduces_to_zero(p, basis, ctx, order=None):
         return True
     if order is None and ctx.ordering() == flint.Ordering.degrevlex and p.context() is ctx:
         vec = _zvec(basis, ctx)
-        return _zpoly(p, vec[0].context() if len(vec) else None).reduction_primitive_part(vec).is_zero()
+        return integer_multiple(p, vec[0].context() if len(vec) else None).reduction_primitive_part(vec).is_zero()
     return _gb_reduce(p, basis, order if order is not None else grevlex_of(ctx)).is_zero()
 
 
@@ -441,7 +418,7 @@ def small_power_in(q, G, ctx, powers=3, max_terms=2000):
         # a remainder is c * q**k modulo the ideal for an integer c != 0, so a zero
         # one proves membership whatever G is, and the products stay small.
         vec = _zvec(G, ctx)
-        z = _zpoly(q, vec[0].context())
+        z = integer_multiple(q, vec[0].context())
         power = z
         for k in range(powers):
             if k and len(power) > max_terms:

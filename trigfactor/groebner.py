@@ -399,12 +399,6 @@ class _Realisation:
             coeffs = [(c * den).p for c in coeffs]
         return p.monoms(), coeffs, den
 
-    def user_terms(self, p):
-        """``(monoms, coeffs)`` of an integer multiple of the user polynomial
-        ``p``; only when :attr:`identity` (user coordinates are order coordinates)."""
-        monoms, coeffs, _ = self._integer_terms(p)
-        return monoms, coeffs
-
     def to_work_scaled(self, p):
         """``(w, s)``: the primitive working ``fmpz_mpoly`` ``w = s * p`` of the
         user polynomial ``p`` (``fmpq_mpoly`` or ``fmpz_mpoly``), ``s`` rational."""
@@ -559,9 +553,41 @@ def _groebner_pair(polys, order, ctx, deadline, method="auto"):
         return work, None        # FGLM's answer, already in ctx
     if work is None:
         return [ctx.constant(1)], None
+    basis = [real.from_work(w, ctx) for w in work]
     # (a homogenised computation's context has one generator more: not ctx's)
-    same = real.identity and real.ctx.nvars() == ctx.nvars()
-    return [real.from_work(w, ctx) for w in work], (work if same else None)
+    if real.identity and real.ctx.nvars() == ctx.nvars():
+        for q, w in zip(basis, work):
+            _remember_integer(q, w)
+        return basis, work
+    return basis, None
+
+
+_INTEGERS = {}   # id(p) -> (p, primitive integer multiple), for inputs met again
+
+
+def integer_multiple(p, zctx):
+    """The primitive ``fmpz_mpoly`` of ``zctx`` (``p``'s generators) that is a positive
+    rational multiple of the ``fmpq_mpoly`` ``p``; memoised by identity.
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
+    >>> x, y = ctx.gens()
+    >>> integer_multiple(x / 2 - y / 3, flint.fmpz_mpoly_ctx.get(("x", "y"), "degrevlex"))
+    3*x - 2*y
+    """
+    hit = _INTEGERS.get(id(p))
+    if hit is not None and hit[0] is p and hit[1].context() is zctx:
+        return hit[1]
+    monoms, coeffs, _ = _Realisation._integer_terms(p)
+    w = zctx.from_dict(dict(zip(monoms, coeffs))).primitive()[1]
+    _remember_integer(p, w)
+    return w
+
+
+def _remember_integer(p, w):
+    if len(_INTEGERS) >= 4096:
+        _INTEGERS.clear()
+    _INTEGERS[id(p)] = (p, w)
 
 
 def _groebner_work(polys, order, ctx, deadline, method="auto"):
@@ -603,23 +629,18 @@ def _groebner_work(polys, order, ctx, deadline, method="auto"):
         # Native to FLINT and graded (or univariate).
         real = _Realisation.get(order, names)
         if real.identity:
-            # Order coordinates are the user's: one pass over the terms serves
-            # the homogeneity test, the working polynomials or the homogenisation.
-            terms = [real.user_terms(p) for p in polys]
-            homogeneous = all(len(set(map(sum, monoms))) == 1 for monoms, _ in terms)
-            if homogeneous:
-                work = [real.ctx.from_dict(dict(zip(*t))).primitive()[1] for t in terms]
+            # Order coordinates are the user's; inputs are often the outputs of
+            # earlier bases, whose integer forms are remembered.
+            work = [integer_multiple(p, real.ctx) for p in polys]
         else:
             work = [real.to_work(p) for p in polys]
-            # graded: the first term has the largest degree, the last the smallest
-            homogeneous = all(sum(w.monomial(0)) == sum(w.monomial(len(w) - 1)) for w in work)
-            if not homogeneous:
-                terms = [(w.monoms(), w.coeffs()) for w in work]
+        # graded: the first term has the largest degree, the last the smallest
+        homogeneous = all(sum(w.monomial(0)) == sum(w.monomial(len(w) - 1)) for w in work)
+        if not homogeneous:
+            terms = [(w.monoms(), w.coeffs()) for w in work]
         if method == "auto":
             # FLINT runs on the inputs as they are: its size limits, not a
             # homogenisation, keep the coefficient growth in check.
-            if real.identity and not homogeneous:
-                work = [real.ctx.from_dict(dict(zip(*t))).primitive()[1] for t in terms]
             naive = _naive_reduced_basis(real, work)
             if naive is not None:
                 if naive[0].is_constant():
