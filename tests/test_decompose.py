@@ -252,16 +252,29 @@ PRIMARY = [
     (("s_x", "c_x", "s_y", "c_y", "s_z", "c_z"),
      ["(s_z - s_x)*(-2*c_z + s_z - 2)*(s_z + c_z + 1)"],
      [("c_x", "s_x"), ("c_y", "s_y"), ("c_z", "s_z")]),
+    # radical, so its minimal primes are its decomposition (found by fuzzing: GTZ's
+    # minimal polynomials over Q(L) ran past 60 s; Singular 0.05 s)
+    (("s_x", "c_x", "s_y", "c_y", "s_z", "c_z", "L"),
+     ["9*c_x**2 - 1", "2*c_y + 1", "s_z + L**2 - 2"],
+     [("c_x", "s_x"), ("c_y", "s_y"), ("c_z", "s_z")]),
 ]
 
 
 @needs_singular
 @pytest.mark.parametrize("names,polys,circles", PRIMARY)
-def test_primary_decomposition_matches_singular(names, polys, circles):
+@pytest.mark.parametrize("strategy", ["auto", "gtz"])
+def test_primary_decomposition_matches_singular(names, polys, circles, strategy):
+    if strategy == "gtz" and "L" in names:
+        pytest.skip("GTZ runs past 60 s here: the case the radical test is for")
     ctx = flint.fmpq_mpoly_ctx.get(names, "degrevlex")
     P = [from_text(p, ctx) for p in polys]
-    dec = primary_decomposition(P, circles)
+    dec = primary_decomposition(P, circles, strategy=strategy)
     assert dec.kind == "primary" and dec.verified
+    if strategy == "gtz":
+        assert dec.strategy == "gtz"
+    elif dec.strategy == "radical":
+        # the radical test answered: every component is its own prime
+        assert all(comp.primary == comp.prime for comp in dec)
     ref = singular.primary_decomposition([text(p) for p in with_circles(P, circles, ctx)],
                                          list(names))
     assert len(ref) == len(dec)
@@ -284,6 +297,8 @@ def test_primary_decomposition_embedded_component():
     ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
     x, y = ctx.gens()
     dec = primary_decomposition([x**2, x*y])
+    assert dec.strategy == "gtz"                       # not radical: GTZ
+    assert primary_decomposition([x * y]).strategy == "radical"
     assert [(c.primary, c.prime) for c in dec] == [([x], [x]), ([y, x**2], [y, x])]
     q, p = dec[1]
     assert dec[1].dimension == 0 and p == [y, x]
@@ -430,4 +445,5 @@ def test_strategy_is_recorded():
     w = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
     x, y = w.gens()
     assert minimal_primes([x*y]).strategy == "gtz"
-    assert primary_decomposition([x*y]).strategy == "gtz"
+    assert primary_decomposition([x*y]).strategy == "radical"
+    assert primary_decomposition([x*y], strategy="gtz").strategy == "gtz"

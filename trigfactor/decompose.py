@@ -59,11 +59,11 @@ from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of
 from trigfactor.decompose_certify import certify_prime
 from trigfactor.decompose_graphs import check_family, check_graph
 from trigfactor.decompose_split import SplitEngine
-from trigfactor.errors import IdealError, VerificationError
+from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
 
 __all__ = ["Component", "Decomposition", "minimal_primes", "primary_decomposition",
            "verify_minimal_primes", "verify_primary", "check_lift_certificate", "krull_bound",
-           "STRATEGIES"]
+           "STRATEGIES", "RADICAL_SHARE", "RADICAL_SECONDS"]
 
 #: Strategies accepted by :func:`minimal_primes`.
 STRATEGIES = ("auto", "halftangent", "gtz", "blocks")
@@ -640,7 +640,10 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
     polys, circles, deadline, verify
         As for :func:`minimal_primes`.
     strategy : {"auto", "gtz"}
-        ``"auto"`` is ``"gtz"``.
+        ``"auto"`` first tests whether the ideal is radical, the intersection of its
+        minimal primes (under a share :data:`RADICAL_SHARE` of the time left), and
+        then returns them (strategy ``"radical"``); otherwise, and with ``"gtz"``,
+        the GTZ algorithm runs.
 
     Returns
     -------
@@ -670,6 +673,10 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
     reduced = _without_free_circles(wctx, pairs, gens)
     if reduced is not None:
         return _with_free_circles(ctx, wctx, reduced, deadline, verify)
+    if strategy == "auto":
+        dec = _radical_primary(polys, circles, gens, wctx, deadline, verify)
+        if dec is not None:
+            return dec
     stats = {}
     t0 = time.perf_counter()
     found = gtz_primary(gens, wctx, deadline, stats)
@@ -680,6 +687,38 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
         stats["verify_seconds"] = time.perf_counter() - t1
     comps = [Component(_to_input(P, ctx), d, _to_input(Q, ctx)) for Q, P, d in found]
     return Decomposition(_sorted_components(comps), "gtz", bool(verify), "primary", stats)
+
+
+#: Share of the time left (seconds without a deadline) that the radical test of
+#: :func:`primary_decomposition` may take before GTZ runs instead.
+RADICAL_SHARE, RADICAL_SECONDS = 0.25, 10.0
+
+
+def _radical_primary(polys, circles, gens, wctx, deadline, verify):
+    """The minimal primes as the primary decomposition if the ideal is radical, else ``None``.
+
+    A radical ideal is the intersection of its minimal primes, and they are then an
+    irredundant primary decomposition (none contains another, so none is embedded).  GTZ
+    reaches it through minimal polynomials over ``Q(U)``, which may cost far more:
+    ``9 cos(x)^2 - 1, 2 cos(y) + 1, sin(z) + L^2 - 2`` ran past 30 s, against 0.2 s so.
+    The test is the intersection of the (verified) minimal primes compared with the ideal,
+    under a budget; past it, or for an ideal that is not radical, ``None``.
+    """
+    now = time.monotonic()
+    budget = now + (RADICAL_SECONDS if deadline is None else RADICAL_SHARE * (deadline - now))
+    try:
+        dec = minimal_primes(polys, circles, deadline=budget, verify=verify)
+        G = gb(gens, wctx, deadline=budget)
+        primes = [[to_context(p, wctx) for p in c.prime] for c in dec.components]
+        if not primes:
+            return dec if is_unit(G) else None
+        full = _intersection(primes, wctx, budget)
+    except TimeoutExceeded:
+        return None
+    if not (contains_all(G, full, wctx) and contains_all(full, G, wctx)):
+        return None
+    comps = [Component(c.prime, c.dimension, c.prime) for c in dec.components]
+    return Decomposition(comps, "radical", dec.verified, "primary", dict(dec.stats))
 
 
 def _without_free_circles(wctx, pairs, gens):
