@@ -345,7 +345,9 @@ class TrigPoly:
         return to_half_tangent(self, names)
 
     def __str__(self):
-        return str(self.to_sympy())
+        # sympy's text of to_sympy(), written directly (trigfactor.printing)
+        from .printing import trig_str
+        return trig_str(self)
 
     def __repr__(self):
         return f"TrigPoly({str(self)!r}, ring={self._ring!r})"
