@@ -104,3 +104,53 @@ def test_ideal_operations_agree():
     assert I.contains("(cos(x) - cos(y))*sin(x)") and not I.contains("sin(x)")
     assert (P + Q).dimension() == 0
     assert I.radical_contains("cos(x) - cos(y)")
+
+
+# -------------------------------------------- trig_generators against its first algorithm
+
+def _reference_trig_generators(I):
+    """The algorithm as first written: a new Gröbner basis of the kept generators per keep."""
+    from trigfactor.factor import normalize
+    from trigfactor.groebner import groebner, reduce
+    from trigfactor.ideal import _order
+    ring = I.ring
+    if I.is_unit():
+        return [ring.one()]
+    cands, seen = [], set()
+    for p in list(I._basis()) + [g._poly for g in I.generators]:
+        t = ring.from_flint(p)
+        if t.is_zero:
+            continue
+        _, t = normalize(t)
+        if t not in seen:
+            seen.add(t)
+            cands.append(t)
+    cands.sort(key=lambda t: (len(t.fourier()), sum(t.degrees()), str(t._poly)))
+    order = _order(ring, "grevlex", None)
+    target, kept = I._basis(), []
+    circles = I.circle_relations()
+    current = groebner(circles, order)
+    for t in cands:
+        if not reduce(t._poly, current, order).is_zero():
+            kept.append(t)
+            current = groebner([k._poly for k in kept] + circles, order)
+            if current == target:
+                break
+    return kept
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_trig_generators_match_the_reference(seed):
+    """Incremental integer bases and the leading-monomial stop give the same generators."""
+    import random
+    rnd = random.Random(seed)
+    R = TrigRing(["x", "y"], ["L"])
+    terms = ["cos(x)", "sin(x)", "cos(y)", "sin(y)", "cos(x + y)", "sin(x - y)", "L", "L**2", "1"]
+    gens = []
+    for _ in range(rnd.randint(1, 3)):
+        picked = rnd.sample(terms, rnd.randint(2, 4))
+        gens.append(" + ".join(f"({rnd.randint(-3, 3) or 1})*{t}" for t in picked))
+    I = R.ideal(gens)
+    for P in [I] + list(I.minimal_primes()):
+        assert [str(g) for g in P.trig_generators()] == \
+            [str(g) for g in _reference_trig_generators(P)]

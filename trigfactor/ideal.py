@@ -122,6 +122,7 @@ class TrigIdeal:
         if _basis is not None:
             self._gb_cache["grevlex"] = _basis
         self._prime = _prime
+        self._trig_gens = None
         self._dimension = None
 
     # -- basic data --------------------------------------------------------------
@@ -241,8 +242,11 @@ class TrigIdeal:
     def dimension(self):
         """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode."""
         if self._dimension is None:
-            from .idealops import dimension
-            self._dimension = dimension(self._basis())
+            from .idealops import basis_dimension, dimension
+            basis = self._basis()
+            # read off the reduced basis itself (idealops.dimension would recompute it)
+            self._dimension = (basis_dimension(basis, self._ring.ctx) if basis
+                               else dimension(basis))
         return self._dimension
 
     def intersect(self, other):
@@ -328,9 +332,16 @@ class TrigIdeal:
         zeros (circle relations) dropped, each normalised (integer coefficients,
         positive leading term); then, from the sparsest down, a generator is
         kept only when the ones kept before do not already generate it.
+        Computed once per ideal (a new list is returned each time).
         """
+        if self._trig_gens is None:
+            self._trig_gens = tuple(self._trig_generators())
+        return list(self._trig_gens)
+
+    def _trig_generators(self):
         from .factor import normalize
-        from .groebner import groebner, reduce
+        from .groebner import groebner
+        from .idealops import IntegerGrevlex
         ring = self._ring
         if self.is_unit():
             return [ring.one()]
@@ -346,17 +357,29 @@ class TrigIdeal:
             seen.add(t)
             cands.append(t)
         cands.sort(key=lambda t: (len(t.fourier()), sum(t.degrees()), str(t._poly)))
-        order = _order(ring, "grevlex", None)
-        target = self._basis()
-        kept = []
+        # The tests run in FLINT's integer grevlex context (ring generator order, the
+        # order of the basis): a candidate is kept when it does not reduce to zero
+        # modulo the basis of the ones kept before, which grows by one polynomial at a
+        # time.  The kept ones generate the ideal once their basis has its leading
+        # monomials: they generate a subideal, and a subideal with the same leading
+        # ideal is the ideal itself.
+        work = IntegerGrevlex(ring.generator_names)
+        target = work.leading_monomials(work.integral(g) for g in self._basis())
         circles = self.circle_relations()
-        current = groebner(circles, order)
+        current = [work.integral(c) for c in circles]    # a reduced basis already
+        kept = []
         for t in cands:
-            if not reduce(t._poly, current, order).is_zero():
-                kept.append(t)
-                current = groebner([k._poly for k in kept] + circles, order)
-                if current == target:
-                    break
+            w = work.integral(t._poly)
+            if work.contains(current, w):
+                continue
+            kept.append(t)
+            grown = work.extend(current, w)
+            if grown is None:        # past FLINT's limits: the engine's Buchberger
+                grown = [work.integral(g) for g in groebner(
+                    [k._poly for k in kept] + circles, _order(ring, "grevlex", None))]
+            current = grown
+            if work.leading_monomials(current) == target:
+                break
         return kept
 
     # -- decomposition ------------------------------------------------------------------

@@ -23,7 +23,7 @@ Examples
 import flint
 
 from trigfactor.errors import IdealError
-from trigfactor.groebner import MonomialOrder, _context_of, _reduce_many, groebner
+from trigfactor.groebner import MonomialOrder, _context_of, _reduce_many, groebner, integer_multiple
 
 __all__ = [
     "contains",
@@ -37,6 +37,8 @@ __all__ = [
     "dimension",
     "maximal_independent_set",
     "vector_space_dimension",
+    "basis_dimension",
+    "IntegerGrevlex",
 ]
 
 
@@ -414,3 +416,85 @@ def _count_standard(lms, n, memo):
         total += _count_standard(sub, last, memo)
     memo[(lms, n)] = total
     return total
+
+
+# -- work on a known grevlex basis ------------------------------------------------------
+#
+# A TrigIdeal keeps its reduced grevlex basis; the functions below use it as it is (no
+# second Gröbner basis of a Gröbner basis) and do their zero tests in FLINT's integer
+# context, where ``reduction_primitive_part`` is one C call.
+
+
+def basis_dimension(basis, ctx):
+    """Krull dimension from a reduced grevlex basis (:func:`dimension` without its basis).
+
+    ``basis`` must be the reduced basis for grevlex on ``ctx``'s generators in context
+    order (as :func:`groebner` returns it); ``-1`` for the unit ideal.
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y", "z"), "degrevlex")
+    >>> x, y, z = ctx.gens()
+    >>> basis_dimension(groebner([x*y, x*z], _grevlex(ctx)), ctx)
+    2
+    """
+    if _is_unit(basis):
+        return -1
+    hit = _min_hitting_set(_leading_supports(basis, ctx), ctx.nvars())
+    return ctx.nvars() - bin(hit).count("1")
+
+
+class IntegerGrevlex:
+    """Ideal membership and growing bases in FLINT's integer grevlex context (internal).
+
+    ``names`` are the generators, most significant first; polynomials of any rational
+    context with these generators in this order are taken as integer multiples
+    (:meth:`integral`).  A zero test modulo a grevlex Gröbner basis is then
+    ``reduction_primitive_part`` (zero exactly when the polynomial is in the ideal), and
+    :meth:`extend` completes a reduced basis by one more polynomial with FLINT's
+    Buchberger, within ``limits`` (else ``None``, and the caller computes it otherwise).
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> work = IntegerGrevlex(("x", "y"))
+    >>> basis = work.extend([work.integral(x**2 + y**2 - 1)], work.integral(x/2 - y))
+    >>> [str(g) for g in basis], work.contains(basis, work.integral(5*y**2 - 1))
+    (['x - 2*y', '5*y^2 - 1'], True)
+    """
+
+    def __init__(self, names):
+        self.ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "degrevlex")
+
+    def integral(self, p):
+        """An integer multiple of the rational polynomial ``p``, in :attr:`ctx`."""
+        if p.is_zero():
+            return self.ctx.from_dict({})
+        return integer_multiple(p, self.ctx)
+
+    def contains(self, basis, w):
+        """True when ``w`` is in the ideal of the grevlex Gröbner basis ``basis``."""
+        if w.is_zero():
+            return True
+        if not basis:
+            return False
+        return w.reduction_primitive_part(flint.fmpz_mpoly_vec(basis, self.ctx)).is_zero()
+
+    def extend(self, basis, w, limits=None):
+        """The reduced basis of ``basis + [w]`` (``basis`` reduced), or ``None`` past ``limits``.
+
+        FLINT's naive Buchberger (``limits`` default
+        :data:`trigfactor.groebner_pairs.NAIVE_LIMITS`): its pair loop runs in C, faster
+        here than a Buchberger with criteria written in Python that reduces only the
+        new pairs.
+        """
+        from trigfactor.groebner_pairs import NAIVE_LIMITS
+        vec = flint.fmpz_mpoly_vec(list(basis) + [w], self.ctx)
+        out, done = vec.buchberger_naive(limits=limits or NAIVE_LIMITS)
+        if not done:
+            return None
+        return list(out.autoreduction(groebner=True))
+
+    @staticmethod
+    def leading_monomials(basis):
+        """The set of leading exponent vectors (grevlex) of integer polynomials."""
+        return {tuple(int(e) for e in w.monomial(0)) for w in basis}

@@ -247,8 +247,11 @@ class TrigRing:
 
     def _reduce(self, poly):
         """Canonical form of a flint polynomial of this ring's context."""
+        # degrees read once: reducing by one circle does not raise the degree in
+        # another s_k (and a remainder by a circle that no longer applies is a no-op)
+        degs = poly.degrees()
         for s_flint, c_flint, circle in self._circle_data():
-            if poly.degrees()[s_flint] >= 2:
+            if degs[s_flint] >= 2:
                 poly = poly % circle
         return poly
 
