@@ -66,7 +66,9 @@ def _engine():
 
 
 def _to_ring(R, expr):
-    return R.parse(str(expr))
+    # the sympy expression itself: parsing matches symbols by name, so printing it and
+    # reading the text back gave the same element, slower
+    return R.parse(expr)
 
 
 def _strs(polys):

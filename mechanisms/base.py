@@ -62,7 +62,12 @@ def numeric_function(exprs, angles, variables):
     # the numpy module itself, not the name "numpy": the same printer and the same code,
     # without lambdify's ``from numpy import *`` (which loads numpy's lazy submodules,
     # about 0.2 s on the first call in a process)
-    fn = sp.lambdify(symbols, list(exprs), modules=[np])
+    try:
+        # no docstring: lambdify would print every expression once more for it (str() of
+        # the whole list, a third of its time); the generated code is the same
+        fn = sp.lambdify(symbols, list(exprs), modules=[np], docstring_limit=0)
+    except TypeError:  # pragma: no cover - sympy < 1.13 has no docstring_limit
+        fn = sp.lambdify(symbols, list(exprs), modules=[np])
 
     def call(values):
         return np.array(fn(*[float(v) for v in values]), dtype=float)

@@ -511,7 +511,8 @@ def _build_constraints(lk, distances, angle_map, angle_order, substitute):
     by_name = {k.name: k for k in lk.links}
     owners = lk.point_links()
     subs = lk.parameter_values() if substitute else {}
-    loc = {(k.name, p): tuple(sp.sympify(c).subs(subs) for c in xy)
+    # (subs only where a parameter occurs: most local coordinates are plain numbers)
+    loc = {(k.name, p): tuple(_substituted(c, subs) for c in xy)
            for k in lk.links for p, xy in k.points}
     frame = lk.frame
     fixed = {}
@@ -601,9 +602,16 @@ def _build_constraints(lk, distances, angle_map, angle_order, substitute):
         joints=tuple(joints), distance_links=tuple(converted))
 
 
+def _substituted(c, subs):
+    c = sp.sympify(c)
+    return c.subs(subs) if subs and c.free_symbols else c
+
+
 def _reduce_circle(expr, angles):
     """Replace ``sin(a)**2`` by ``1 - cos(a)**2`` for every angle symbol ``a``."""
     expr = sp.expand(expr)
+    if not any(isinstance(p.base, sp.sin) for p in expr.atoms(sp.Pow)):
+        return expr        # no power of a sine: the expanded polynomial is already the answer
     gens = [f(a) for a in angles for f in (sp.cos, sp.sin)]
     gens = [g for g in gens if expr.has(g)]
     if not gens:

@@ -60,7 +60,7 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     inactive, inactive_exact = _inactive(system, pts, tangents, joints, contains, conditions)
     chars["exact"].update({f"inactive {k}": v for k, v in inactive_exact.items()})
     generators = _strs(gens)        # printed once: the concise equations reuse the texts
-    equations = (_plane_equations(system, P, dof, relations)
+    equations = (_plane_equations(system, P, dof, relations, gens)
                  or _concise(R, gens, relations, generators))
     info = {"dof": dof, "characteristics": chars, "inactive_joints": list(inactive),
             "equations": list(equations)}
@@ -150,12 +150,18 @@ def _inactive(system, samples, tangents, joints, contains, conditions):
     return [j.name for j in system.joints if j.name in names], exact
 
 
-def _plane_equations(system, P, dof, relations):
-    """Generators of the projection onto the system's plane (its linear relations if enough)."""
+def _plane_equations(system, P, dof, relations, gens=None):
+    """Generators of the projection onto the system's plane (its linear relations if enough).
+
+    ``gens`` are generators of ``P`` (its trig generators), for :func:`_relation_is_projection`.
+    """
     if not system.plane or dof >= len(system.plane):
         return ()
-    Pp = P.projection(list(system.plane))
     mine = [(t, r) for t, r in relations if set(r[0]) <= set(system.plane)]
+    if mine and gens is not None and _relation_is_projection(system, P, dof, gens, relations,
+                                                              mine):
+        return tuple(t for t, _ in mine)
+    Pp = P.projection(list(system.plane))
     if mine:
         polys = [q for _, r in mine for q in relation_polys(r)]
         if Pp.ring.ideal(polys) == Pp:
@@ -164,6 +170,33 @@ def _plane_equations(system, P, dof, relations):
     if proj and not (len(proj) == 1 and proj[0].is_constant):
         return _strs(proj)
     return ()
+
+
+def _relation_is_projection(system, P, dof, gens, relations, mine):
+    """True when one linear relation of the plane generates the projection ``Pp`` (proved).
+
+    For a curve (``dof`` 1) in a plane of two angles and one relation ``u = c`` of the
+    plane (``u`` one angle or a sum or difference of two): its ideal ``Q`` is prime of
+    dimension 1 (the coordinate ring is that of a circle), and ``Q`` lies in ``Pp``, a
+    prime (``P`` is).  So ``Pp = Q`` unless ``Pp`` is a point, i.e. both plane angles take
+    finitely many values on ``P``.  A plane angle ``a`` takes infinitely many when ``P``
+    cut by ``a = pi/2`` is zero-dimensional: a constant angle gives either the empty set
+    or all of ``P`` (dimension 1).  The slice is solved with the component's relations
+    substituted (:class:`~mechanisms.relations.Reduced`, the same dimension), much cheaper
+    than the elimination; False (the caller eliminates) when no slice decides.
+    """
+    plane = list(system.plane)
+    R = P.ring
+    if dof != 1 or len(plane) != 2 or len(mine) != 1 or any(d != 1 for d in R.denominators):
+        return False
+    from .relations import Reduced
+    from .sampling import base_substitution
+    for a in plane:
+        sub = base_substitution(R, [r for _, r in relations])
+        sub.add_point(a, 0, 1)
+        if Reduced(R, list(gens), sub).dimension() == 0:
+            return True
+    return False
 
 
 def _concise(R, gens, relations, texts=None):

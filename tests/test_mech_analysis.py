@@ -126,3 +126,16 @@ def test_eight_link_text(eight_link_report):
     text = eight_link_report.text()
     assert "Table 1" in text and "Table 2" in text and "T(1^4^5) II" in text
     assert "No transition configurations between modes 2 and 5, 3 and 4." in text
+
+
+def test_plane_relation_shortcut_matches_the_projection(eight_link_report):
+    """The slice argument of modes._relation_is_projection gives what the elimination gives."""
+    from mechanisms.modes import _plane_equations
+    from mechanisms.relations import linear_relations
+    system = eight_link_report.system
+    for mode in eight_link_report.modes:
+        P = mode.ideal
+        rels = linear_relations(P.ring, P, system.angles)
+        fast = _plane_equations(system, P, mode.dof, rels, P.trig_generators())
+        slow = _plane_equations(system, P, mode.dof, rels)      # projection and comparison
+        assert fast == slow

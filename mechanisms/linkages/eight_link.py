@@ -99,6 +99,13 @@ def eight_link_linkage(a1=45, a2=75, L1=25):
                    parameters=params)
 
 
+def _eq1(a1, a2, L1):
+    """The four Eq. (1) expressions (sympy) at rational parameters."""
+    L = _L
+    return [a * sp.cos(x + y) + L * (sp.cos(x) + sp.cos(y)) + (L ** 2 - L1 ** 2) / (2 * a) + a
+            for x, y in ((_PA, _PB), (_QA, _QB)) for a in (a1, a2)]
+
+
 def paper_equations(a1=45, a2=75, L1=25):
     """The paper's equations at the given parameters (sympy, signs derived and checked).
 
@@ -119,8 +126,7 @@ def paper_equations(a1=45, a2=75, L1=25):
     """
     a1, a2, L1 = (sp.Rational(v) for v in (a1, a2, L1))
     L = _L
-    out = {"eq1": [a * sp.cos(x + y) + L * (sp.cos(x) + sp.cos(y)) + (L ** 2 - L1 ** 2) / (2 * a) + a
-                   for x, y in ((_PA, _PB), (_QA, _QB)) for a in (a1, a2)]}
+    out = {"eq1": _eq1(a1, a2, L1)}
     k1 = (L ** 2 - L1 ** 2) / (2 * a1 * a2) - 1
     k2 = -(a1 + a2) * (L ** 2 - L1 ** 2) / (2 * L * a1 * a2)
     out["k1"], out["k2"] = sp.expand(k1), sp.factor(k2)
@@ -178,7 +184,8 @@ class EightLink(LinkagePlugin):
                                  f"a1={a1}, a2={a2}, L1={L1}", piece=p)
         con = eight_link_linkage(a1, a2, L1).constraints(
             distances=True, angle_map=ANGLE_MAP, angles=COORDINATES[:4])
-        paper = paper_equations(a1, a2, L1)["eq1"]
+        # Eq. (1) only: the other equations of paper_equations are not needed here
+        paper = _eq1(*(sp.Rational(v) for v in (a1, a2, L1)))
         # the model orders the distance equations A11B11, A12B12, A21B21, A22B22
         scales = (2 * a1, 2 * a2, 2 * a1, 2 * a2)
         for geo, eq, k in zip(con.equations, paper, scales):
