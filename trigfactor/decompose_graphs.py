@@ -41,10 +41,10 @@ Examples
 from itertools import product
 
 from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of, gb,
-                                      is_unit, reduces_to_zero, same_ideal, to_context,
-                                      working_context)
+                                      integer_basis, is_unit, reduces_to_zero, same_ideal,
+                                      to_context, working_context)
 from trigfactor.fglm import _is_zero_dimensional, _standard_monomials
-from trigfactor.groebner import leading_monomial
+from trigfactor.groebner import integer_multiple, leading_monomial
 
 __all__ = ["graph_components", "check_graph", "check_family", "degree_over",
            "CIRCLE_ISOMETRIES", "MAX_MAPS"]
@@ -143,14 +143,24 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
     Qu = sorted((q for q in (to_context(q, ctx) for q in Q) if str(q) not in circles), key=len)
     images = _images(x_pairs, ctx)
     ycoords = [i for pair in y_pairs for i in pair]
+    # the candidate test in FLINT's integers: compositions there need no conversion
+    # before the reduction (256 candidates, one or two generators each)
+    vec = integer_basis(Pu, ctx)
+    zctx = vec[0].context()
+    Qz = [integer_multiple(q, zctx) for q in Qu]
+    zimages = [tuple(integer_multiple(a, zctx) for a in pair) for pair in images]
     found = []
     for choice in product(range(len(images)), repeat=len(y_pairs)):
         check_deadline(deadline)
+        zsubs = list(zctx.gens())
+        for (c, s), k in zip(y_pairs, choice):
+            zsubs[c], zsubs[s] = zimages[k]
+        if not all(q.compose(*zsubs, ctx=zctx).reduction_primitive_part(vec).is_zero()
+                   for q in Qz):
+            continue
         subs = list(ctx.gens())
         for (c, s), k in zip(y_pairs, choice):
             subs[c], subs[s] = images[k]
-        if not all(reduces_to_zero(q.compose(*subs), Pu, ctx) for q in Qu):
-            continue
         maps = [ctx.gens()[i] - subs[i] for i in ycoords]
         G = gb(Pu + maps, ctx, deadline=deadline)
         if is_unit(G) or any(same_ideal(G, H) for H, _ in found):

@@ -36,7 +36,7 @@ __all__ = [
     "working_context", "to_context", "fresh_name", "grevlex_of", "gb", "is_unit",
     "reduces_to_zero", "contains_all", "saturate", "quotient", "intersect",
     "radical_contains", "independent_set", "dimension_of", "check_deadline",
-    "leading_exponents", "same_ideal", "block_order",
+    "leading_exponents", "same_ideal", "block_order", "integer_basis",
 ]
 
 
@@ -136,7 +136,7 @@ def gb(polys, ctx, order=None, deadline=None):
     basis, integer = _groebner_pair(polys, grevlex_of(ctx), ctx, deadline)
     if integer is not None and integer[0].context().ordering() == flint.Ordering.degrevlex:
         # the integer basis FLINT reduces by in reduces_to_zero, for free
-        _remember_zvec(basis, flint.fmpz_mpoly_vec(integer, integer[0].context()))
+        _rememberinteger_basis(basis, flint.fmpz_mpoly_vec(integer, integer[0].context()))
     return basis
 
 
@@ -153,18 +153,26 @@ def is_unit(basis):
 _ZCACHE = {}
 
 
-def _zvec(basis, ctx):
-    """FLINT integer vector of a grevlex basis in the working context (cached by identity)."""
+def integer_basis(basis, ctx):
+    """FLINT integer vector of a grevlex basis in the working context (cached by identity).
+
+    FLINT reduces by integer polynomials only (``reduction_primitive_part``, one C call):
+    membership tests modulo ``basis`` run there.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> [str(w) for w in integer_basis(gb([x - y/2, y**2 - 1], ctx), ctx)]
+    ['2*x - y', 'y^2 - 1']
+    """
     hit = _ZCACHE.get(id(basis))
     if hit is not None and hit[0] is basis:
         return hit[1]
     zctx = flint.fmpz_mpoly_ctx.get(tuple(ctx.names()), "degrevlex")
     vec = flint.fmpz_mpoly_vec([integer_multiple(g, zctx) for g in basis], zctx)
-    _remember_zvec(basis, vec)
+    _rememberinteger_basis(basis, vec)
     return vec
 
 
-def _remember_zvec(basis, vec):
+def _rememberinteger_basis(basis, vec):
     if len(_ZCACHE) > 512:
         _ZCACHE.clear()
     _ZCACHE[id(basis)] = (basis, vec)
@@ -185,7 +193,7 @@ def reduces_to_zero(p, basis, ctx, order=None):
     if is_unit(basis):
         return True
     if order is None and ctx.ordering() == flint.Ordering.degrevlex and p.context() is ctx:
-        vec = _zvec(basis, ctx)
+        vec = integer_basis(basis, ctx)
         return integer_multiple(p, vec[0].context() if len(vec) else None).reduction_primitive_part(vec).is_zero()
     return _gb_reduce(p, basis, order if order is not None else grevlex_of(ctx)).is_zero()
 
@@ -417,7 +425,7 @@ def small_power_in(q, G, ctx, powers=3, max_terms=2000):
         # In FLINT's integers, each power from the remainder of the one before:
         # a remainder is c * q**k modulo the ideal for an integer c != 0, so a zero
         # one proves membership whatever G is, and the products stay small.
-        vec = _zvec(G, ctx)
+        vec = integer_basis(G, ctx)
         z = integer_multiple(q, vec[0].context())
         power = z
         for k in range(powers):
