@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from trigfactor.backends import parse_poly
 from trigfactor.backends import singular
 from trigfactor.decompose import (Decomposition, minimal_primes, primary_decomposition,
-                                  verify_minimal_primes)
+                                  verify_minimal_primes, verify_primary)
 from trigfactor.decompose_ops import (contains_all, dimension_of, gb, intersect, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose_certify import certify_prime
@@ -257,6 +257,14 @@ PRIMARY = [
     (("s_x", "c_x", "s_y", "c_y", "s_z", "c_z", "L"),
      ["9*c_x**2 - 1", "2*c_y + 1", "s_z + L**2 - 2"],
      [("c_x", "s_x"), ("c_y", "s_y"), ("c_z", "s_z")]),
+    # not radical, a parameter: the top components come by separators from the minimal
+    # primes (found by fuzzing: GTZ's minimal polynomials over Q(L) ran past 60 s)
+    (("s_x", "c_x", "s_y", "c_y", "L"),
+     ["(L**2 - 2)**3*(3*c_y - 1)**3*(s_x + 1 - c_x)"],
+     [("c_x", "s_x"), ("c_y", "s_y")]),
+    (("s_x", "c_x", "s_y", "c_y", "s_z", "c_z", "L"),
+     ["(-2*c_z + 2*s_z - 2)**2*(c_x - c_y + 1)"],
+     [("c_x", "s_x"), ("c_y", "s_y"), ("c_z", "s_z")]),
 ]
 
 
@@ -264,7 +272,7 @@ PRIMARY = [
 @pytest.mark.parametrize("names,polys,circles", PRIMARY)
 @pytest.mark.parametrize("strategy", ["auto", "gtz"])
 def test_primary_decomposition_matches_singular(names, polys, circles, strategy):
-    if strategy == "gtz" and "L" in names:
+    if strategy == "gtz" and "9*c_x**2 - 1" in polys:
         pytest.skip("GTZ runs past 60 s here: the case the radical test is for")
     ctx = flint.fmpq_mpoly_ctx.get(names, "degrevlex")
     P = [from_text(p, ctx) for p in polys]
@@ -291,6 +299,22 @@ def test_primary_decomposition_matches_singular(names, polys, circles, strategy)
                            for o in dec)
         if isolated:
             assert same_ideal(comp.primary, ref[hits[0]][0], ctx)
+
+
+@pytest.mark.parametrize("names,polys,circles", PRIMARY[:8])
+def test_primary_by_separators_and_by_forms_agree(names, polys, circles):
+    """The two ways to the top components (minimal primes and separators; GTZ's forms
+    and minimal polynomials) give the same verified decomposition."""
+    from trigfactor.decompose_primary import gtz_primary
+    ctx = working_context(names)
+    gens = [from_text(p, ctx) for p in polys]
+    gens += [from_text(f"{c}**2 + {s}**2 - 1", ctx) for c, s in circles]
+    results = []
+    for separators in (True, False):
+        found = gtz_primary(gens, ctx, circles=circles, separators=separators)
+        verify_primary(gens, [(Q, P) for Q, P, _ in found], ctx)
+        results.append(sorted(str(P) for _, P, _ in found))
+    assert results[0] == results[1]
 
 
 def test_primary_decomposition_embedded_component():

@@ -679,7 +679,9 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
             return dec
     stats = {}
     t0 = time.perf_counter()
-    found = gtz_primary(gens, wctx, deadline, stats)
+    names = wctx.names()
+    found = gtz_primary(gens, wctx, deadline, stats,
+                        circles=[(names[c], names[s]) for c, s in pairs])
     stats["search_seconds"] = time.perf_counter() - t0
     if verify:
         t1 = time.perf_counter()

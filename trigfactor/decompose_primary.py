@@ -24,9 +24,10 @@ algorithms and comparisons* (1999).
 
 import random
 
-from trigfactor.decompose_ops import (check_deadline, contains_all, gb, independent_set,
-                                      intersect, is_unit, leading_exponents, quotient,
-                                      radical_contains, same_ideal, saturate)
+from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of, gb,
+                                      independent_set, intersect, is_unit, leading_exponents,
+                                      quotient, radical_contains, reduces_to_zero, same_ideal,
+                                      saturate)
 from trigfactor.decompose_certify import (irreducible_z_factors, minimal_polynomial,
                                           normalize, zero_dim_data)
 from trigfactor.errors import IdealError
@@ -129,7 +130,52 @@ def _zero_dim_primary(G, ctx, U, deadline, rng, depth=0, max_forms=40):
     raise IdealError("GTZ primary decomposition: no separating linear form found", G)
 
 
-def _decompose(gens, ctx, deadline, rng, stats, depth=0):
+def _by_separators(G, ctx, U, primes, deadline):
+    """The primary components ``(Q, P)`` of ``I`` whose primes meet ``Q[U]`` only in 0,
+    from the minimal primes of ``I`` (Shimoyama–Yokoyama).
+
+    Those primes are the minimal primes ``P_i`` of dimension ``|U|`` with ``P_i^e``
+    proper: the primes of the zero-dimensional ``I^e``, all maximal, hence minimal.
+    For ``s`` in every other minimal prime but not in ``P_i`` (a product of one
+    element of each), ``I^e : s^oo`` is the ``P_i^e``-primary component of ``I^e``, so
+    ``Q_i = (I : s^oo)^e ∩ Q[x]``, a saturation and a contraction: no minimal
+    polynomial over ``Q(U)``, which GTZ needs and which may cost far more.
+    """
+    out = []
+    for i, P in enumerate(primes):
+        if dimension_of(P, ctx) != len(U):
+            continue
+        J = G
+        for j, P2 in enumerate(primes):
+            if j != i:
+                # P2 is not inside P (distinct minimal primes): one of its elements is
+                # outside; the shortest keeps the saturation small
+                g = min((g for g in P2 if not reduces_to_zero(g, P, ctx)), key=len)
+                J = saturate(J, g, ctx, deadline)
+        Q = contract(J, ctx, U, deadline)
+        if not is_unit(Q):            # P^e is the unit ideal: P meets Q[U]
+            out.append((Q, P))
+    return out
+
+
+def _top_components(G, ctx, U, deadline, rng, circles, separators=True):
+    """``(Q, P)`` for the primary components of ``I^e`` (``I = <G>``): by separators
+    from the minimal primes when the engine finds them, else by GTZ's forms."""
+    from trigfactor.decompose import minimal_primes
+    primes = None
+    if separators:
+        try:
+            primes = [c.prime for c in minimal_primes(G, circles, deadline=deadline,
+                                                      verify=False)]
+        except IdealError:
+            pass
+    if primes:
+        return _by_separators(G, ctx, U, primes, deadline)
+    return [(contract(Qg, ctx, U, deadline), contract(Rg, ctx, U, deadline))
+            for Qg, Rg in _zero_dim_primary(G, ctx, U, deadline, rng)]
+
+
+def _decompose(gens, ctx, deadline, rng, stats, depth=0, circles=(), separators=True):
     check_deadline(deadline)
     G = gb(gens, ctx, deadline=deadline)
     if is_unit(G):
@@ -138,11 +184,8 @@ def _decompose(gens, ctx, deadline, rng, stats, depth=0):
     n = ctx.nvars()
     U = independent_set(leading_exponents(G, ctx), n)
     _, _, _, hs = zero_dim_data(G, ctx, U, deadline)
-    out = []
-    for Qg, Rg in _zero_dim_primary(G, ctx, U, deadline, rng):
-        Q = contract(Qg, ctx, U, deadline)
-        P = contract(Rg, ctx, U, deadline)
-        out.append((Q, P, len(U)))
+    out = [(Q, P, len(U))
+           for Q, P in _top_components(G, ctx, U, deadline, rng, circles, separators)]
     if not hs:
         return out
     h = hs[0]
@@ -156,7 +199,8 @@ def _decompose(gens, ctx, deadline, rng, stats, depth=0):
             break
         s += 1
         hp = hp * h
-    rest = _decompose(list(G) + [hp], ctx, deadline, rng, stats, depth + 1)
+    rest = _decompose(list(G) + [hp], ctx, deadline, rng, stats, depth + 1, circles,
+                      separators)
     return out + rest
 
 
@@ -190,10 +234,14 @@ def _clean(items, ctx, deadline):
     return comps
 
 
-def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1):
+def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separators=True):
     """Irredundant primary decomposition ``[(primary, prime, dim), ...]`` of ``<gens>``.
 
-    Bases are reduced grevlex bases in the working context ``ctx``.
+    Bases are reduced grevlex bases in the working context ``ctx``; ``circles`` are
+    the ``(c, s)`` name pairs of its circles (for the minimal primes of each step).
+    ``separators=False`` takes the top components by GTZ's linear forms and minimal
+    polynomials over ``Q(U)`` rather than by separators from the minimal primes
+    (:func:`_by_separators`), which is also the fallback when those cannot be found.
 
     Examples
     --------
@@ -204,7 +252,8 @@ def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1):
     """
     stats = {} if stats is None else stats
     rng = random.Random(seed)
-    items = _decompose(list(gens), ctx, deadline, rng, stats)
+    items = _decompose(list(gens), ctx, deadline, rng, stats, circles=tuple(circles),
+                       separators=separators)
     return _clean(items, ctx, deadline)
 
 
