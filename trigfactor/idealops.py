@@ -39,6 +39,8 @@ __all__ = [
     "vector_space_dimension",
     "basis_dimension",
     "IntegerGrevlex",
+    "reflect",
+    "reflection_between",
 ]
 
 
@@ -479,22 +481,140 @@ class IntegerGrevlex:
             return False
         return w.reduction_primitive_part(flint.fmpz_mpoly_vec(basis, self.ctx)).is_zero()
 
-    def extend(self, basis, w, limits=None):
-        """The reduced basis of ``basis + [w]`` (``basis`` reduced), or ``None`` past ``limits``.
+    def extend(self, basis, w, limits=None, *, reduced=True):
+        """A grevlex Gröbner basis of ``basis + [w]`` (``basis`` one), or ``None`` past ``limits``.
 
         FLINT's naive Buchberger (``limits`` default
         :data:`trigfactor.groebner_pairs.NAIVE_LIMITS`): its pair loop runs in C, faster
         here than a Buchberger with criteria written in Python that reduces only the
-        new pairs.
+        new pairs.  The result is the reduced basis, or with ``reduced=False`` a minimal
+        one (:meth:`minimal`): the same ideal, so the same membership answers, and the
+        same leading monomials, without FLINT's autoreduction, which takes most of the
+        time of a small completion (the trig generators of the 8-link's curves: 5.5 ms
+        -> 2.5 ms each).
+
+        >>> import flint
+        >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+        >>> x, y = ctx.gens()
+        >>> work = IntegerGrevlex(("x", "y"))
+        >>> circle = work.integral(x**2 + y**2 - 1)
+        >>> basis = work.extend([circle], work.integral(x - 2*y), reduced=False)
+        >>> sorted(work.leading_monomials(basis)) == sorted(work.leading_monomials(
+        ...     work.extend([circle], work.integral(x - 2*y))))
+        True
         """
         from trigfactor.groebner_pairs import NAIVE_LIMITS
         vec = flint.fmpz_mpoly_vec(list(basis) + [w], self.ctx)
         out, done = vec.buchberger_naive(limits=limits or NAIVE_LIMITS)
         if not done:
             return None
+        if not reduced:
+            return self.minimal(out)
         return list(out.autoreduction(groebner=True))
 
     @staticmethod
+    def minimal(basis):
+        """The elements of a Gröbner basis whose leading monomials generate its leading ideal.
+
+        One element per minimal leading monomial (the first of equal ones): a minimal
+        Gröbner basis of the same ideal.  Taken by increasing total degree of the
+        leading monomial, so every proper divisor of a leading monomial is met first
+        (and is kept, or has a kept divisor of its own).
+        """
+        basis = list(basis)
+        lms = [tuple(int(e) for e in w.monomial(0)) for w in basis]
+        order = sorted(range(len(lms)), key=lambda i: sum(lms[i]))
+        kept, heads = [], []
+        for i in order:
+            m = lms[i]
+            if any(all(a <= b for a, b in zip(h, m)) for h in heads):
+                continue
+            heads.append(m)
+            kept.append(basis[i])
+        return kept
+
+    @staticmethod
     def leading_monomials(basis):
-        """The set of leading exponent vectors (grevlex) of integer polynomials."""
+        """The set of leading exponent vectors (grevlex) of integer polynomials.
+
+        For a reduced or a minimal Gröbner basis: the minimal generators of its leading
+        ideal, so two such bases of ideals ``J`` in ``I`` give equal sets exactly when
+        ``J = I``.
+        """
         return {tuple(int(e) for e in w.monomial(0)) for w in basis}
+
+
+# -- reflections: negating some generators ----------------------------------------------
+#
+# Negating generators (``s_a -> -s_a``: the angle ``a -> -a``) keeps every monomial, so it
+# keeps every monomial order: it maps a reduced Gröbner basis to one of the image ideal,
+# each element up to the sign of its leading coefficient.
+
+
+def reflect(poly, flips):
+    """``poly`` with the generators at the indices ``flips`` negated.
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> reflect(x**2*y + x*y + 3, [0])
+    x^2*y - x*y + 3
+    """
+    if not flips:
+        return poly
+    ctx = poly.context()
+    images = list(ctx.gens())
+    for i in flips:
+        images[i] = -images[i]
+    return poly.compose(*images, ctx=ctx)      # one C call (a loop over the terms: 2x slower)
+
+
+def reflection_between(A, B, candidates):
+    """Indices among ``candidates`` whose negation maps ``A`` onto ``B``, or ``None``.
+
+    ``A`` and ``B`` are lists of polynomials of one context; the answer ``F`` (the one
+    with fewest indices, then the smallest bitmask) has ``B[i] = lam_i * reflect(A[i], F)``
+    for every ``i`` with nonzero rationals ``lam_i``.  Term by term that says
+    ``B_e / A_e = lam (-1)**<F, e>``: the same supports, ratios ``+-r`` of one element's
+    first ratio ``r``, and a parity equation ``<F, e + e0> = [ratio = -r]`` per term
+    (``e0`` the first term), solved by trying the subsets of ``candidates``.
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> reflection_between([x + y, y**2 - 1], [x - y, y**2 - 1], [0, 1])
+    (0,)
+    >>> reflection_between([x + y], [x + 2*y], [0, 1]) is None
+    True
+    """
+    if len(A) != len(B):
+        return None
+    k = len(candidates)
+    eqs = {}
+    for g, h in zip(A, B):
+        dg = dict(zip(g.monoms(), g.coeffs()))
+        dh = dict(zip(h.monoms(), h.coeffs()))
+        if dg.keys() != dh.keys():
+            return None
+        if not dg:
+            continue
+        e0 = next(iter(dg))
+        r0 = dh[e0] / dg[e0]
+        for e, c in dg.items():
+            r = dh[e] / c
+            if r == r0:
+                bit = 0
+            elif r == -r0:
+                bit = 1
+            else:
+                return None
+            v = 0
+            for j, i in enumerate(candidates):
+                if (e[i] + e0[i]) & 1:
+                    v |= 1 << j
+            if eqs.setdefault(v, bit) != bit:
+                return None
+    for m in sorted(range(1 << k), key=lambda m: (m.bit_count(), m)):
+        if all((m & v).bit_count() & 1 == bit for v, bit in eqs.items()):
+            return tuple(candidates[j] for j in range(k) if m >> j & 1)
+    return None

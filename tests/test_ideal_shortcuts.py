@@ -1,0 +1,140 @@
+"""Shortcuts of TrigIdeal against the slow routes: reflections, peers, minimal bases, degrees."""
+
+import random
+
+import flint
+import pytest
+
+from trigfactor import TrigRing
+from trigfactor.groebner import MonomialOrder, groebner
+from trigfactor.ideal import TrigIdeal
+from trigfactor.idealops import IntegerGrevlex, reflect, reflection_between
+
+
+@pytest.fixture(scope="module")
+def eq1():
+    """The minimal primes of the 8-link's Eq. (1) (curves related by reflections)."""
+    from mechanisms.registry import get_linkage
+    s = get_linkage("eight-link").build()
+    R = TrigRing(list(s.angles), variables=list(s.variables))
+    return R, list(R.ideal([R.parse(e) for e in s.equations]).minimal_primes())
+
+
+def _fresh(R, P):
+    return TrigIdeal(R, list(P.generators), _basis=list(P._basis()), _prime=True)
+
+
+def test_mirrored_trig_generators_and_projections_match_slow_route(eq1):
+    R, primes = eq1
+    fast = [_fresh(R, P) for P in primes]
+    slow = [_fresh(R, P) for P in primes]
+    related = 0
+    for k, P in enumerate(fast):
+        related += P.reflection_of(fast[:k]) is not None
+        assert [str(g) for g in P.trig_generators()] == [str(g) for g in slow[k].trig_generators()]
+    assert related >= 3                # the L -> -L pair and two phi-reflected curves
+    plane = ["phi_a", "psi_a"]
+    for P, Q in zip(fast, slow):
+        if P.dimension() != 1:
+            continue
+        fp, sp_ = P.projection(plane), Q.projection(plane)
+        assert [str(g) for g in fp.generators] == [str(g) for g in sp_.generators]
+        assert [str(g) for g in fp.trig_generators()] == [str(g) for g in sp_.trig_generators()]
+        assert P.projection(plane) is fp                  # per-object memo
+
+
+def test_peer_choice_over_a_permutation(eq1):
+    R, primes = eq1
+    fast = [_fresh(R, P) for P in primes]
+    for k, P in enumerate(fast):
+        P._peers = tuple(fast[:k])                      # peers only: no reflections
+        slow = _fresh(R, primes[k])
+        assert [str(g) for g in P.trig_generators()] == [str(g) for g in slow.trig_generators()]
+
+
+def test_projection_basis_is_the_groebner_basis(eq1):
+    R, primes = eq1
+    for P in primes:
+        for names in (["phi_a", "psi_a"], ["psi_a", "psi_b", "L"], ["L"], ["phi_b"]):
+            Pp = _fresh(R, P).projection(names)
+            again = TrigIdeal(Pp.ring, list(Pp.generators))
+            assert Pp._basis() == again._basis()
+
+
+def _random_ideal(rng, R):
+    terms = []
+    for _ in range(3):
+        m = [rng.randint(-2, 2) for _ in R.angles]
+        f = rng.choice(["cos", "sin"])
+        arg = " + ".join(f"{c}*{a}" for c, a in zip(m, R.angles))
+        terms.append(f"{rng.randint(-3, 3)}*{f}({arg}) + {rng.randint(-3, 3)}*L")
+    return R.ideal([terms[0] + " + " + terms[1], terms[2] + " - 1"])
+
+
+def test_reflection_of_random_ideals():
+    rng = random.Random(5)
+    R = TrigRing(["x", "y"], ["L"])
+    names = R.generator_names
+    for _ in range(12):
+        I = _random_ideal(rng, R)
+        if I.is_unit():
+            continue
+        flips = sorted(rng.sample([names.index("s_x"), names.index("s_y"), names.index("L")],
+                                  rng.randint(1, 2)))
+        image = TrigIdeal(R, [R.from_flint(reflect(g.poly, flips)) for g in I.generators])
+        found = image.reflection_of([I])
+        assert found is not None and found[0] is I
+        # the reflected basis (reused through the mirror) is the computed one
+        fresh = TrigIdeal(R, list(image.generators))
+        assert image._basis() == fresh._basis()
+        assert [str(g) for g in image.trig_generators()] == [str(g) for g in fresh.trig_generators()]
+
+
+def test_reflection_between_rejects_other_ratios():
+    ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    x, y = ctx.gens()
+    assert reflection_between([x * y + x], [x * y + 2 * x], [0, 1]) is None   # not +-1 ratios
+    assert reflection_between([x * y + 1], [x * y - 1], [0, 1]) == (0,)        # -1 * (-xy + 1)
+    assert reflection_between([x * y + x + 1], [x * y - x + 1], [1]) is None   # needs x negated
+    assert reflection_between([x * y + x], [-x * y + x], [0, 1]) == (1,)
+    assert reflection_between([x], [x, y], [0]) is None
+
+
+def test_minimal_extension_matches_reduced():
+    rng = random.Random(3)
+    names = ("s", "c", "t", "d", "L")
+    ctx = flint.fmpq_mpoly_ctx.get(names, "lex")
+    s, c, t, d, L = ctx.gens()
+    work = IntegerGrevlex(names)
+    circles = [work.integral(g) for g in groebner([s**2 + c**2 - 1, t**2 + d**2 - 1],
+                                                 MonomialOrder.grevlex(list(names)))]
+    for _ in range(10):
+        basis_r = basis_m = circles
+        for _ in range(3):
+            w = work.integral(rng.randint(1, 3) * s * d - rng.randint(-2, 2) * c * L
+                              + rng.randint(-3, 3) * t + L**2 - rng.randint(0, 4))
+            basis_r = work.extend(basis_r, w)
+            basis_m = work.extend(basis_m, w, reduced=False)
+            if basis_r is None or basis_m is None:
+                break
+            assert work.leading_monomials(basis_r) == work.leading_monomials(basis_m)
+            assert len(basis_m) == len(basis_r)
+            assert all(work.contains(basis_m, g) for g in basis_r)
+            assert all(work.contains(basis_r, g) for g in basis_m)
+
+
+def test_degrees_match_the_term_loop():
+    rng = random.Random(1)
+    R = TrigRing(["a", "b", "c"], ["L"])
+    for _ in range(300):
+        terms = []
+        for _ in range(rng.randint(1, 5)):
+            m = [rng.randint(-3, 3) for _ in range(3)]
+            f = rng.choice(["cos", "sin"])
+            terms.append(f"{rng.randint(-5, 5)}*L**{rng.randint(0, 2)}*{f}({m[0]}*a + {m[1]}*b + {m[2]}*c)")
+        p = R(" + ".join(terms))
+        if p.is_zero:
+            continue
+        monoms = p.poly.monoms()
+        assert p.degrees() == tuple(int(max(e[2 * k] + e[2 * k + 1] for e in monoms))
+                                    for k in range(3))
