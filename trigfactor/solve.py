@@ -56,7 +56,9 @@ def _shape_position(ring, basis, rng, attempts=12):
     std = _standard_monomials([max(g.monoms(), key=key) for g in basis], n)
     dim = len(std)
     one = std.index((0,) * n)
-    columns = _multiplication_maps(basis, order, ring.ctx, std)
+    columns = _reduced_multiplication_maps(basis, key, std)
+    if columns is None:
+        columns = _multiplication_maps(basis, order, ring.ctx, std)
     # x_i in the standard basis: the normal form of x_i * 1
     coords = [[columns[i][one].get(r, 0) for r in range(dim)] for i in range(n)]
     for attempt in range(attempts):
@@ -74,6 +76,76 @@ def _shape_position(ring, basis, rng, attempts=12):
         sols = [flint.fmpq_poly([sol[k, i + 1] for k in range(dim)]) for i in range(n)]
         return q, sols
     raise VerificationError("could not put a zero-dimensional prime in shape position", basis)
+
+
+def _reduced_multiplication_maps(basis, key, std):
+    """The maps of :func:`trigfactor.fglm._multiplication_maps` from a reduced basis, or None.
+
+    ``basis`` is a reduced Gröbner basis (monic, every tail standard) for the order of
+    the sort ``key``, ``std`` its standard monomials.  Normal forms are unique, so they
+    may be found by linear algebra instead of division: a border monomial (``x_j``
+    times a standard one) that leads an element ``g`` has the normal form ``m - g``;
+    any other has a variable ``x_i`` with ``m / x_i`` non-standard, itself on the border
+    (``m = x_j s`` with ``i != j``: ``m / x_i = x_j (s / x_i)``), and
+    ``NF(m) = sum c_t NF(x_i t)`` over the terms ``c_t t`` of ``NF(m / x_i)``, where every
+    ``x_i t`` is standard or a border monomial below ``m`` (``t < m / x_i``).  So the
+    border is walked in increasing order, each normal form from earlier ones, with no
+    polynomial division (the small quotients of real solving: a few dozen rational
+    operations instead of a batch reduction).  None when the basis is not reduced.
+    """
+    n = len(std[0]) if std else 0
+    col = {m: k for k, m in enumerate(std)}
+    border = sorted({m[:j] + (m[j] + 1,) + m[j + 1:] for m in std for j in range(n)} - set(col),
+                    key=key)
+    lead = {}
+    for g in basis:
+        terms = dict(zip(g.monoms(), g.coeffs()))
+        lead[max(terms, key=key)] = terms
+    nf = {}
+    for m in border:
+        terms = lead.get(m)
+        if terms is not None:
+            c0 = terms[m]
+            vec = {}
+            for e, c in terms.items():
+                if e == m:
+                    continue
+                r = col.get(e)
+                if r is None:
+                    return None          # a tail that is not standard: not reduced
+                vec[r] = -c / c0
+            nf[m] = vec
+            continue
+        for i in range(n):
+            d = m[:i] + (m[i] - 1,) + m[i + 1:] if m[i] else None
+            if d is not None and d not in col:
+                break
+        else:
+            return None                  # a minimal non-standard monomial that leads nothing
+        below = nf.get(d)
+        if below is None:
+            return None
+        vec = {}
+        for r, c in below.items():
+            t = std[r]
+            u = t[:i] + (t[i] + 1,) + t[i + 1:]
+            k = col.get(u)
+            if k is not None:
+                vec[k] = vec.get(k, 0) + c
+                continue
+            w = nf.get(u)
+            if w is None:
+                return None
+            for k, c2 in w.items():
+                vec[k] = vec.get(k, 0) + c * c2
+        nf[m] = {k: c for k, c in vec.items() if c != 0}
+
+    def vector(e):
+        if e in col:
+            return {col[e]: flint.fmpq(1)}
+        return {k: flint.fmpq(c) for k, c in nf[e].items()}
+
+    return [[vector(m[:j] + (m[j] + 1,) + m[j + 1:]) for m in std] for j in range(n)]
 
 
 def _horner(poly, x):
@@ -114,8 +186,14 @@ def real_solutions(ideal, inequalities=(), *, digits=10, strict=True):
     out = []
     for q, sols in _prime_shapes(ideal, rng):
         ineq_polys = [_compose_univariate(h._poly, sols, q) for h in inequalities]
-        for k, root0 in enumerate(_real_roots(q)):
-            point = _refine_point(q, k, sols, ineq_polys, digits, strict, names, ring.nangles)
+        # the roots at the first precision of _refine_point, isolated once for all of
+        # them: the same balls it would compute (the root finder is deterministic), and
+        # the same count as at any precision (real roots are certified, in ascending order)
+        with flint.ctx.workprec(_start_precision(digits)):
+            roots = _real_roots(q)
+        for k in range(len(roots)):
+            point = _refine_point(q, k, sols, ineq_polys, digits, strict, names, ring.nangles,
+                                  roots=roots)
             if point is None:
                 continue
             out.append(_to_point(ring, point))
@@ -160,12 +238,20 @@ def _compose_univariate(h, sols, q):
     return acc
 
 
-def _refine_point(q, k, sols, ineq_polys, digits, strict, names, ring_angles):
+def _start_precision(digits):
+    """The working precision (bits) of the first attempt of :func:`_refine_point`."""
+    return max(64, int(digits * 3.33) + 32)
+
+
+def _refine_point(q, k, sols, ineq_polys, digits, strict, names, ring_angles, roots=None):
+    """The ``k``-th real point, or None when an inequality fails (``roots``: those of ``q``
+    at the start precision, when the caller has them)."""
     tol = flint.arb(10) ** (-digits) / 2
-    prec = max(64, int(digits * 3.33) + 32)
+    prec = _start_precision(digits)
     while prec < 200000:
         with flint.ctx.workprec(prec):
-            roots = _real_roots(q)
+            if roots is None:
+                roots = _real_roots(q)
             z = roots[k]
             vals = [_horner(s, z) for s in sols]
             if all(v.rad() < tol for v in vals) and _angles_certain(vals, sols, q, ring_angles):
@@ -185,6 +271,7 @@ def _refine_point(q, k, sols, ineq_polys, digits, strict, names, ring_angles):
                 if decided:
                     return {n: v for n, v in zip(names, vals)} if keep else None
         prec *= 2
+        roots = None
     raise VerificationError("real root refinement did not converge", q)
 
 
