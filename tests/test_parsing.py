@@ -308,3 +308,33 @@ def test_arbitrary_text_never_crashes(data):
         R.parse(text)
     except TrigParseError:
         pass
+
+
+# -- shortcuts of the parser against the general route ------------------------------------
+
+@settings(max_examples=60, deadline=None)
+@given(st.data())
+def test_parse_all_is_parse_of_each(data):
+    """parse_all (one memo of subexpressions) gives each expression's own parse."""
+    ring = data.draw(rings(denominators=True))
+    exprs = data.draw(st.lists(trig_exprs(ring), min_size=1, max_size=4))
+    exprs = exprs + [e * 2 for e in exprs]          # shared subexpressions
+    assert ring.parse_all(exprs) == [ring.parse(e) for e in exprs]
+
+
+def test_plain_linear_forms_match_the_expanded_route():
+    from trigfactor import parsing
+    R2 = TrigRing(["x", "y"], ["L"])
+    x, y, L = sympy.symbols("x y L")
+    args = [x, x + y, x - y, 2 * x - 3 * y, sympy.Rational(1, 2) * x + y, -x, 3 * x]
+    for arg in args:
+        plain = parsing._plain_linear_form(R2, arg)
+        assert plain is not None
+        coeffs = {}
+        for term in sympy.Add.make_args(sympy.expand(arg)):
+            c, rest = term.as_coeff_Mul()
+            coeffs[rest.name] = coeffs.get(rest.name, 0) + c
+        assert plain == coeffs
+    # not plain: the general route (and its errors) takes them
+    for arg in (sympy.Mul(2, x + y, evaluate=False), x + sympy.pi, L * x, x + 1, sympy.Symbol("z")):
+        assert parsing._plain_linear_form(R2, arg) is None

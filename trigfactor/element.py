@@ -121,8 +121,10 @@ class TrigPoly:
         """Trig degrees of all angles, as a tuple in ring order."""
         if self._poly.is_zero():
             return (-1,) * self._ring.nangles
-        monoms = self._poly.monoms()
-        return tuple(int(max(e[2 * k] + e[2 * k + 1] for e in monoms)) for k in range(self._ring.nangles))
+        from .multiple_angle import trig_degrees
+        # the largest deg(s_k) + deg(c_k) of a term, read with flint calls (the
+        # canonical form has deg(s_k) <= 1), not a loop over the terms
+        return tuple(trig_degrees(self._ring, self._poly))
 
     def free_names(self):
         """Names of the angles and variables the element depends on."""

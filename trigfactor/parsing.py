@@ -24,7 +24,7 @@ from sympy.parsing.sympy_parser import auto_number, standard_transformations
 from .cs_form import parse_long_expr
 from .errors import IncompatibleRingError, TrigParseError
 
-__all__ = ["FloatLiteral", "parse", "to_expr"]
+__all__ = ["FloatLiteral", "parse", "parse_all", "to_expr"]
 
 _TRIG = (sympy.cos, sympy.sin)
 
@@ -87,7 +87,17 @@ def to_expr(ring, x):
         raise TrigParseError(f"cannot read {text!r}: {exc}", x) from None
 
 
-def parse(ring, x, *, floats="error"):
+def parse_all(ring, xs, *, floats="error"):
+    """Elements of ``ring`` from each of ``xs`` (see :meth:`TrigRing.parse_all`).
+
+    The same as ``[parse(ring, x) for x in xs]``; the walks share their memo of
+    subexpressions (canonical forms depend only on the node and the ring).
+    """
+    memos = {}
+    return [parse(ring, x, floats=floats, _memos=memos) for x in xs]
+
+
+def parse(ring, x, *, floats="error", _memos=None):
     """Element of ``ring`` from ``x`` (see :meth:`TrigRing.parse`)."""
     from .element import TrigPoly, _as_fmpq
     from .multiple_angle import coarsen
@@ -111,11 +121,13 @@ def parse(ring, x, *, floats="error"):
         raise TrigParseError(f"cannot read an object of type {type(expr).__name__} as a trig polynomial", x)
     if not isinstance(expr, sympy.Expr):
         raise TrigParseError(f"{expr} is not an expression (an equation or a boolean?)", expr)
-    extra = _extra_denominators(ring, expr, floats)
+    forms = {}
+    memos = _memos if _memos is not None else {}
+    extra = _extra_denominators(ring, expr, floats, forms)
     if all(e == 1 for e in extra):
-        return ring._element(_Walker(ring, floats).walk(expr))
+        return ring._element(_Walker(ring, floats, forms, memos.setdefault(ring, {})).walk(expr))
     fine = ring.with_denominators(extra)
-    p = fine._element(_Walker(fine, floats).walk(expr))
+    p = fine._element(_Walker(fine, floats, forms, memos.setdefault(fine, {})).walk(expr))
     try:
         return coarsen(p, ring)
     except TrigParseError:
@@ -159,6 +171,9 @@ def _linear_form(ring, func, floats="error"):
     ``cos(0.5*phi)`` is ``cos(phi/2)`` with ``floats="exact"`` or ``"decimal"``.
     """
     arg = func.args[0]
+    plain = _plain_linear_form(ring, arg)
+    if plain is not None:
+        return plain, 0
     try:
         arg = _rationalize(arg, floats)
     except TrigParseError as exc:
@@ -193,16 +208,45 @@ def _linear_form(ring, func, floats="error"):
     return coeffs, quarter % 4
 
 
-def _extra_denominators(ring, expr, floats="error"):
+def _plain_linear_form(ring, arg):
+    """The ``{angle: Rational}`` of an argument that is already a plain linear form, or None.
+
+    An angle, or a sum of angles and rational multiples of angles (sympy's flattened
+    ``Add`` of ``Symbol`` and ``Mul(Rational, Symbol)``): ``expand`` leaves such an
+    argument as it is, so :func:`_linear_form` would read exactly these terms; the
+    expansion is skipped (it was most of the time of parsing a joint's ``cos``).
+    Anything else (floats, ``pi``, products of sums, unknown names) returns None and
+    takes the general route, with its errors.
+    """
+    terms = arg.args if isinstance(arg, sympy.Add) else (arg,)
+    coeffs = {}
+    for term in terms:
+        if type(term) is sympy.Symbol:
+            coeff, rest = sympy.S.One, term
+        elif (type(term) is sympy.Mul and len(term.args) == 2 and term.args[0].is_Rational
+              and type(term.args[1]) is sympy.Symbol):
+            coeff, rest = term.args
+        else:
+            return None
+        if rest.name not in ring.angles:
+            return None
+        coeffs[rest.name] = coeffs.get(rest.name, 0) + coeff
+    return coeffs
+
+
+def _extra_denominators(ring, expr, floats="error", memo=None):
     """Further division of each angle unit that the cos/sin arguments of ``expr`` need.
 
     Refuses a multiple of the resulting unit above :data:`MAX_MULTIPLE`
-    before any ring with that unit is made.
+    before any ring with that unit is made.  ``memo``, a dict, receives the
+    :func:`_linear_form` of every cos/sin node, for the walker.
     """
     extra = {a: 1 for a in ring.angles}
     forms = []
     for func in expr.atoms(*_TRIG):
-        coeffs, _ = _linear_form(ring, func, floats)
+        coeffs, quarter = _linear_form(ring, func, floats)
+        if memo is not None:
+            memo[func] = (coeffs, quarter)
         forms.append((func, coeffs))
         for name, r in coeffs.items():
             d = ring.denominators[ring.angle_index(name)]
@@ -231,12 +275,26 @@ def _gcd(a, b):
 class _Walker:
     """One pass over a sympy tree, producing the canonical flint form."""
 
-    def __init__(self, ring, floats):
+    def __init__(self, ring, floats, forms=None, memo=None):
         self.ring = ring
         self.ctx = ring.ctx
         self.floats = floats
+        # the linear forms of the cos/sin nodes, read once by _extra_denominators (they
+        # do not depend on the angle units, so they serve a finer ring as well)
+        self.forms = forms if forms is not None else {}
+        # canonical forms of the subexpressions walked so far (in this ring): a node met
+        # again (sin(a)**2 in several joints' expressions) is not walked twice
+        self.memo = memo if memo is not None else {}
 
     def walk(self, e):
+        if e.is_Atom:
+            return self._walk(e)
+        hit = self.memo.get(e)
+        if hit is None:
+            hit = self.memo[e] = self._walk(e)
+        return hit
+
+    def _walk(self, e):
         ring, ctx = self.ring, self.ctx
         if e.is_Rational:
             return ctx.constant(flint.fmpq(int(e.p), int(e.q)))
@@ -313,7 +371,8 @@ class _Walker:
     def _trig(self, e):
         from .multiple_angle import cis
         ring = self.ring
-        coeffs, quarter = _linear_form(ring, e, self.floats)
+        form = self.forms.get(e)
+        coeffs, quarter = form if form is not None else _linear_form(ring, e, self.floats)
         m = []
         for a, d in zip(ring.angles, ring.denominators):
             r = coeffs.get(a, 0) * d

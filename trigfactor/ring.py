@@ -337,6 +337,18 @@ class TrigRing:
         from .parsing import parse
         return parse(self, x, floats=floats)
 
+    def parse_all(self, xs, *, floats="error"):
+        """``[self.parse(x) for x in xs]``, sharing the work on repeated subexpressions.
+
+        Examples
+        --------
+        >>> R = TrigRing(["a", "b"])
+        >>> [str(p) for p in R.parse_all(["cos(a)**2*sin(b)", "cos(a)**2 - 1"])]
+        ['sin(b)/2 - sin(2*a - b)/4 + sin(2*a + b)/4', 'cos(2*a)/2 - 1/2']
+        """
+        from .parsing import parse_all
+        return parse_all(self, xs, floats=floats)
+
     def from_cs(self, expr):
         """Element from a polynomial in the generators ``c_*``, ``s_*`` and the variables.
 
