@@ -65,12 +65,6 @@ def _engine():
         raise AnalysisError(f"the trigfactor engine is not available: {exc}") from None
 
 
-def _to_ring(R, expr):
-    # the sympy expression itself: parsing matches symbols by name, so printing it and
-    # reading the text back gave the same element, slower
-    return R.parse(expr)
-
-
 def _strs(polys):
     return tuple(str(p) for p in polys)
 
@@ -158,8 +152,8 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     timings = {}
     t0 = time.perf_counter()
     R = tf.TrigRing(list(system.angles), variables=list(system.variables))
-    eqs = [_to_ring(R, e) for e in system.equations]
-    ineqs = [_to_ring(R, q) for q in system.inequalities]
+    eqs = R.parse_all(system.equations)        # the sympy expressions, parsed directly
+    ineqs = R.parse_all(system.inequalities)
     say(f"decomposing {len(system.equations)} loop equations in {', '.join(system.coordinates)}")
     primes, strategy = decompose(R, eqs, system.angles, timeout=timeout, progress=say,
                                   plane=tuple(system.plane or ()))
@@ -168,7 +162,10 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     admissible = admissible_fn(system)
     raw, discarded = [], []
     t1 = time.perf_counter()
-    for P in primes:
+    for k, P in enumerate(primes):
+        # a component that is an earlier one reflected (a -> -a in some angles, checked on
+        # the bases) reuses its trig generators' tests and its projections
+        P.reflection_of(primes[:k])
         dof = P.dimension()
         gens = P.trig_generators()
         if dof < 0:
@@ -188,7 +185,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     say(f"{len(raw)} motion modes; computing characteristics")
     t2 = time.perf_counter()
     joints = joint_functions(system, R)       # compiled once for every mode
-    conditions = RingConditions(system, R)    # points parsed once for every mode
+    conditions = RingConditions(system, R, joints.polys)   # parsed once for every mode
     modes = [mode_data(system, R, P, dof, gens, rels, sol, admissible, samples, rng, joints,
                        contains=member, conditions=conditions)
              for P, dof, gens, rels, sol, member in raw]

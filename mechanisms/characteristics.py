@@ -62,7 +62,10 @@ SYMMETRY_KINDS = ("line", "bisector", "half-turn")
 
 
 def _scale(positions):
-    return max([1.0] + [float(np.hypot(*p)) for p in positions.values()])
+    # numpy's hypot of the whole column: the same values as point by point (math.hypot
+    # may differ in the last bit)
+    arr = np.array(list(positions.values()), float).reshape(-1, 2)
+    return max([1.0] + np.hypot(arr[:, 0], arr[:, 1]).tolist())
 
 
 def four_bar_loops(system):
@@ -104,7 +107,7 @@ def four_bar_loops(system):
     return tuple(found)
 
 
-def chain_shape(positions, chain, rtol=1e-7):
+def chain_shape(positions, chain, rtol=1e-7, *, scale=None):
     """Shape of a closed 4R chain at a configuration.
 
     Parameters
@@ -113,24 +116,30 @@ def chain_shape(positions, chain, rtol=1e-7):
     chain : tuple of four point names, in cyclic order
     rtol : float
         Relative tolerance (times the configuration's size).
+    scale : float, optional
+        The configuration's size (``_scale(positions)``), when the caller has it.
 
     Returns
     -------
     str
         ``"parallelogram"``, ``"anti-parallelogram"``, ``"folded"`` or ``"general"``.
     """
-    p1, p2, p3, p4 = (np.asarray(positions[n], float) for n in chain)
-    tol = rtol * _scale(positions)
-    sides = [p2 - p1, p3 - p2, p4 - p3, p1 - p4]
+    # coordinates as Python floats: the same IEEE operations as on numpy's 2-vectors
+    # (component by component), without the small-array overhead; hypot stays numpy's
+    (x1, y1), (x2, y2), (x3, y3), (x4, y4) = (
+        [float(v) for v in np.asarray(positions[n], float)] for n in chain)
+    scale = _scale(positions) if scale is None else scale
+    tol = rtol * scale
+    sides = [(x2 - x1, y2 - y1), (x3 - x2, y3 - y2), (x4 - x3, y4 - y3), (x1 - x4, y1 - y4)]
     cross = lambda u, v: u[0] * v[1] - u[1] * v[0]
     lengths = [np.hypot(*s) for s in sides]
     collinear = all(abs(cross(sides[0], s)) < tol * max(1.0, lengths[0]) for s in sides[1:])
     if collinear and min(lengths) > tol:
         return "folded"
-    if np.hypot(*(p1 - p2 + p3 - p4)) < tol:
+    if np.hypot(x1 - x2 + x3 - x4, y1 - y2 + y3 - y4) < tol:
         return "parallelogram"
     equal = abs(lengths[0] - lengths[2]) < tol and abs(lengths[1] - lengths[3]) < tol
-    if equal and abs(cross(p3 - p1, p4 - p2)) < tol * _scale(positions):
+    if equal and abs(cross((x3 - x1, y3 - y1), (x4 - x2, y4 - y2))) < tol * scale:
         return "anti-parallelogram"
     return "general"
 
@@ -195,7 +204,7 @@ def _apply(m, v, p):
     return (m[0][0] * p[0] + m[0][1] * p[1] + v[0], m[1][0] * p[0] + m[1][1] * p[1] + v[1])
 
 
-def find_symmetries(system, positions, rtol=1e-7):
+def find_symmetries(system, positions, rtol=1e-7, *, scale=None):
     """Symmetries of a configuration relative to the frame points.
 
     Returns
@@ -206,18 +215,25 @@ def find_symmetries(system, positions, rtol=1e-7):
     if len(system.frame_points) < 2:
         return {}
     o, x = (positions[n] for n in system.frame_points[:2])
-    if np.hypot(*(x - o)) < rtol * _scale(positions):
+    scale = _scale(positions) if scale is None else scale
+    if np.hypot(*(x - o)) < rtol * scale:
         return {}
     names = [p for p, _ in system.points]
     arr = np.array([positions[n] for n in names])
-    tol = rtol * _scale(positions)
+    tol = rtol * scale
     link_sets = {frozenset(pts) for _, pts in system.links}
     out = {}
     for kind in SYMMETRY_KINDS:
         m, v = _isometry(kind, o, x)
         m = np.array(m, float)
         images = arr @ m.T + np.array(v, float)
-        cands = [list(np.nonzero(np.hypot(*(arr - img).T) < tol)[0]) for img in images]
+        # distances of every image to every point at once (row i: image of point i),
+        # elementwise the same differences and hypot as one image at a time
+        near = np.hypot(arr[None, :, 0] - images[:, None, 0],
+                        arr[None, :, 1] - images[:, None, 1]) < tol
+        cands = [[] for _ in names]
+        for r, c in zip(*(k.tolist() for k in np.nonzero(near))):   # row-major: c ascending
+            cands[r].append(c)
         perm = _match(names, cands, link_sets)
         if perm is not None:
             out[kind] = perm
@@ -253,12 +269,17 @@ def symmetry_conditions(system, kind, perm):
     return out
 
 
-def coincident_pairs(system, positions, rtol=1e-7):
+def coincident_pairs(system, positions, rtol=1e-7, *, scale=None):
     """Pairs of distinct points at the same position, in point order."""
     names = [p for p, _ in system.points]
-    tol = rtol * _scale(positions)
-    return [(a, b) for a, b in itertools.combinations(names, 2)
-            if np.hypot(*(positions[a] - positions[b])) < tol]
+    tol = rtol * (_scale(positions) if scale is None else scale)
+    if len(names) < 2:
+        return []
+    arr = np.array([positions[n] for n in names], float)
+    # all pairs i < j in the order of itertools.combinations, in one hypot call
+    i, j = np.triu_indices(len(names), 1)
+    close = np.hypot(arr[i, 0] - arr[j, 0], arr[i, 1] - arr[j, 1]) < tol
+    return [(names[a], names[b]) for a, b in zip(i[close].tolist(), j[close].tolist())]
 
 
 def coincidence_conditions(system, pair):
@@ -354,10 +375,12 @@ def configuration_characteristics(system, coords, rtol=1e-7):
         "coincident": [(a, b), ...]}`` plus whatever the system's characteristic hook adds.
     """
     pos = system.positions(coords)
+    scale = _scale(pos)          # the configuration's size, computed once for every test
     out = {
-        "chains": {"-".join(c): chain_shape(pos, c, rtol) for c in four_bar_loops(system)},
-        "symmetries": find_symmetries(system, pos, rtol),
-        "coincident": coincident_pairs(system, pos, rtol),
+        "chains": {"-".join(c): chain_shape(pos, c, rtol, scale=scale)
+                   for c in four_bar_loops(system)},
+        "symmetries": find_symmetries(system, pos, rtol, scale=scale),
+        "coincident": coincident_pairs(system, pos, rtol, scale=scale),
     }
     collinear = _all_collinear(pos, rtol)
     if collinear:

@@ -26,7 +26,6 @@ Examples
 
 from __future__ import annotations
 
-import math
 from fractions import Fraction
 
 import sympy as sp
@@ -57,10 +56,16 @@ class Membership:
         self._basis = flint.fmpz_mpoly_vec(basis, self._ctx) if basis else None
 
     def _integral(self, p):
-        """An integer multiple of the fmpq_mpoly ``p`` in the working context."""
-        terms = p.to_dict()
-        den = math.lcm(*(int(c.q) for c in terms.values())) if terms else 1
-        return self._ctx.from_dict({e: int(c.p) * (den // int(c.q)) for e, c in terms.items()})
+        """An integer multiple of the fmpq_mpoly ``p`` in the working context.
+
+        The engine's conversion, memoised by identity: the candidate relations and the
+        conditions of characteristics are the same objects for every component, so
+        they are converted once (a nonzero multiple answers the same zero test).
+        """
+        from trigfactor.groebner import integer_multiple
+        if p.is_zero():
+            return self._ctx.from_dict({})
+        return integer_multiple(p, self._ctx)
 
     def __call__(self, p):
         """True when the element ``p`` lies in the ideal."""
@@ -79,6 +84,9 @@ class RingConditions:
     system : MechanismSystem
     R : TrigRing
         The ring of the analysis (the system's angles and variables).
+    joints : sequence of TrigPoly, optional
+        The joints' ``cos``, ``sin`` as elements of ``R`` (in joint order), when parsed
+        already (:func:`~mechanisms.modes.joint_functions`).
 
     Examples
     --------
@@ -90,15 +98,28 @@ class RingConditions:
     ['-2*cos(theta_crank)', '-2*sin(theta_crank)']
     """
 
-    def __init__(self, system, R):
+    def __init__(self, system, R, joints=None):
         self.system, self.R = system, R
         self._exprs = system.point_expressions()
         self._points = {}
         self._joints = {}
+        if joints is not None:      # the joints' (cos, sin) already parsed, in joint order
+            self._joints = {i: tuple(joints[2 * i:2 * i + 2]) for i in range(len(joints) // 2)}
+        # conditions already built, per question: the modes of one analysis ask the same
+        # ones, and the same objects convert once for every membership test
+        self._built = {}
+
+    def _memo(self, key, build):
+        if key not in self._built:
+            self._built[key] = build()
+        return self._built[key]
 
     def _point(self, name):
-        if name not in self._points:
-            self._points[name] = tuple(self.R.parse(c) for c in self._exprs[name])
+        if not self._points:
+            # every point at once: their coordinates share subexpressions (parse_all)
+            names = list(self._exprs)
+            flat = self.R.parse_all([c for n in names for c in self._exprs[n]])
+            self._points = {n: tuple(flat[2 * i:2 * i + 2]) for i, n in enumerate(names)}
         return self._points[name]
 
     def joint(self, index):
@@ -110,15 +131,22 @@ class RingConditions:
 
     def chain(self, chain, shape):
         """:func:`~mechanisms.characteristics.chain_conditions` (``[]`` for other shapes)."""
-        return ch.chain_polynomials([self._point(n) for n in chain], shape)
+        return list(self._memo(("chain", tuple(chain), shape), lambda: ch.chain_polynomials(
+            [self._point(n) for n in chain], shape)))
 
     def coincidence(self, pair):
         """:func:`~mechanisms.characteristics.coincidence_conditions`, zeros dropped."""
-        a, b = (self._point(n) for n in pair)
-        return [e for e in (a[0] - b[0], a[1] - b[1]) if not e.is_zero]
+        def build():
+            a, b = (self._point(n) for n in pair)
+            return [e for e in (a[0] - b[0], a[1] - b[1]) if not e.is_zero]
+        return list(self._memo(("coincidence", tuple(pair)), build))
 
     def symmetry(self, kind, perm):
         """:func:`~mechanisms.characteristics.symmetry_conditions`, zeros dropped."""
+        key = ("symmetry", kind, tuple(perm.items()))
+        return list(self._memo(key, lambda: self._symmetry(kind, perm)))
+
+    def _symmetry(self, kind, perm):
         m = self._matrix(kind)
         if m is None:      # the sympy numerators may carry a factor of |OX|^2: parse them
             return [self.R.parse(e) for e in ch.symmetry_conditions(self.system, kind, perm)]

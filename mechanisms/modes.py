@@ -24,11 +24,6 @@ from .sampling import more_samples
 __all__ = ["mode_data", "assign_ids", "joint_functions"]
 
 
-def _to_ring(R, expr):
-    """An element of ``R`` from a sympy expression (parsed directly: no detour through text)."""
-    return R.parse(expr)
-
-
 def _strs(polys):
     return tuple(str(p) for p in polys)
 
@@ -81,7 +76,8 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
 
 def joint_functions(system, R):
     """The joints' ``(cos, sin)`` (in joint order) as :class:`TrigFunctions` of ``R``."""
-    return TrigFunctions(R, [_to_ring(R, e) for j in system.joints for e in (j.cos, j.sin)])
+    # parsed together: the joints' expressions share most of their subexpressions
+    return TrigFunctions(R, R.parse_all([e for j in system.joints for e in (j.cos, j.sin)]))
 
 
 def _intersect_chars(list_of_chars):

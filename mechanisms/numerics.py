@@ -131,7 +131,9 @@ def wrap_angles(x, n_angles):
     """
     y = np.array(x, float)
     a = np.mod(y[..., :n_angles] + math.pi, 2 * math.pi) - math.pi
-    a = np.where(np.isclose(a, -math.pi, rtol=0, atol=1e-12), math.pi, a)
+    # np.isclose(a, -pi, rtol=0, atol=1e-12) is |a - (-pi)| <= 1e-12 + 0 * pi for finite a
+    # and False for inf/nan, as this is: the same test without isclose's overhead
+    a = np.where(np.abs(a + math.pi) <= 1e-12, math.pi, a)
     y[..., :n_angles] = a
     return y
 
@@ -168,6 +170,7 @@ class TrigFunctions:
         for a, d, (c, s) in zip(R.angles, R.denominators, R.cs_pairs):
             self._units.append((d, names.index(s), names.index(c)))
         self._vars = [names.index(v) for v in R.variables]
+        self.polys = tuple(polys)          # the elements compiled, for exact use elsewhere
         flint_polys = [p.poly for p in polys]
         self._values = _MonomialTable(flint_polys, len(names))
         # stacked derivatives: for each angle d/ds then d/dc, then each variable
@@ -216,11 +219,13 @@ class _MonomialTable:
         index, rows = {}, []
         for q in polys:
             row = {}
-            for e, c in q.to_dict().items():
-                key = tuple(int(k) for k in e)
-                row[index.setdefault(key, len(index))] = int(c.p) / int(c.q)
+            # the terms in their order (as to_dict gives them): the same columns; the
+            # exponents are converted to Python ints once per distinct monomial
+            for e, c in zip(q.monoms(), q.coeffs()):
+                row[index.setdefault(e, len(index))] = int(c.p) / int(c.q)
             rows.append(row)
-        self.exponents = np.array(list(index), dtype=np.int64).reshape(len(index), nvars)
+        self.exponents = np.array([tuple(map(int, e)) for e in index],
+                                  dtype=np.int64).reshape(len(index), nvars)
         self.coefficients = np.zeros((len(rows), len(index)))
         for r, row in enumerate(rows):
             for j, c in row.items():

@@ -116,11 +116,19 @@ def linear_relations(R, P, angles, contains=None):
 
 
 def _mul(z, w):
+    # a factor 1 (the relations' theta = 0) returns the other one: the same Fractions
+    if w[1] == 0 and w[0] == 1:
+        return z
+    if z[1] == 0 and z[0] == 1:
+        return w
     return (z[0] * w[0] - z[1] * w[1], z[0] * w[1] + z[1] * w[0])
 
 
 def _power(z, k):
     """``z**k`` on the unit circle (``k < 0``: powers of the conjugate)."""
+    if z[1] == 0 and (z[0] == 1 or z[0] == -1):
+        # +-1 (theta = 0 or pi): its own conjugate, the power read off the parity
+        return (Fraction(-1 if z[0] == -1 and k % 2 else 1), Fraction(0))
     if k < 0:
         z, k = (z[0], -z[1]), -k
     out = (Fraction(1), Fraction(0))
@@ -220,6 +228,8 @@ class Reduced:
         if not free and not R.variables:
             self._constants = [self._constant_value(p) for p in polys]
             return
+        import flint
+
         import trigfactor as tf
         R2 = self.ring = tf.TrigRing(free, variables=list(R.variables))
         gens2 = dict(zip(R2.generator_names, R2.ctx.gens()))
@@ -229,8 +239,12 @@ class Reduced:
                 continue
             f, (zc, zs) = sub.forms[a]
             C, S = _unit_power(R2, f)
-            images[c] = (C * zc - S * zs).poly
-            images[s] = (S * zc + C * zs).poly
+            zc = flint.fmpq(zc.numerator, zc.denominator)
+            zs = flint.fmpq(zs.numerator, zs.denominator)
+            # products by constants and sums of canonical forms stay canonical: the
+            # polynomials the ring's elements would give, without building them
+            images[c] = C * zc - S * zs
+            images[s] = S * zc + C * zs
         self._args = [images[n] if n in images else gens2[n] for n in R.generator_names]
         self.ideal = R2.ideal(self.substitute(polys))
 
@@ -307,18 +321,23 @@ class Reduced:
 
 
 def _unit_power(R2, form):
-    """``(cos u, sin u)`` of ``u = sum form[b] b`` as elements of ``R2`` (angle units 1).
+    """``(cos u, sin u)`` of ``u = sum form[b] b``: canonical flint polynomials of ``R2``.
 
     ``cos u + i sin u`` is the product of the ``(cos b + i sin b)**e_b``, multiplied out
-    in the ring (canonical after every product), so no expression text is built and
-    parsed: a substitution is made for every slice and pair of modes.
+    in the ring's context and put in canonical form after every product (as the ring's
+    elements multiply), so no expression text is built and parsed: a substitution is
+    made for every slice and pair of modes.  The first factor is taken as it is (the
+    product of ``1`` and a canonical form is that form).
     """
-    z = (R2.one(), R2.zero())
+    ctx, reduce = R2.ctx, R2._reduce
+    z = None
     for b, e in form.items():
-        w = (R2.cos(b), R2.sin(b) if e > 0 else -R2.sin(b))
+        cos_b, sin_b = R2.cos(b).poly, R2.sin(b).poly
+        w = (cos_b, sin_b if e > 0 else -sin_b)
         for _ in range(abs(e)):
-            z = (z[0] * w[0] - z[1] * w[1], z[0] * w[1] + z[1] * w[0])
-    return z
+            z = w if z is None else (reduce(z[0] * w[0]) - reduce(z[1] * w[1]),
+                                     reduce(z[0] * w[1]) + reduce(z[1] * w[0]))
+    return z if z is not None else (ctx.constant(1), ctx.constant(0))
 
 
 def _wrap(v):
