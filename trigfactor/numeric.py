@@ -23,30 +23,37 @@ def evaluate(p, values):
     missing = [n for n in p.free_names() if n not in values]
     if missing:
         raise TrigParseError(f"no value given for {missing}", missing)
-    bases = []
+    # From the multiple-angle form, not the (c, s) polynomial: powers of sin and cos up
+    # to the degree cancel to a few terms (sin(A)**2*sin(B)**2 with multiples up to 8
+    # lost 1e-9 of relative accuracy that way); cos(m.u) is accurate to rounding.
+    units = []
     for a, d in zip(ring.angles, ring.denominators):
-        if a in values:
-            u = np.asarray(values[a], dtype=float) / d
-            bases += [np.sin(u), np.cos(u)]
-        else:
-            bases += [None, None]
-    for v in ring.variables:
-        bases.append(np.asarray(values[v], dtype=float) if v in values else None)
-    powers = {}
-
-    def power(i, k):
-        key = (i, k)
-        if key not in powers:
-            powers[key] = bases[i] ** int(k)
-        return powers[key]
-
+        units.append(np.asarray(values[a], dtype=float) / d if a in values else None)
+    variables = [np.asarray(values[v], dtype=float) if v in values else None
+                 for v in ring.variables]
     total = 0.0
-    for e, c in p._poly.to_dict().items():
-        term = float(c.p) / float(c.q)
-        for i, k in enumerate(e):
+    for (m, kind), c in p.fourier().items():
+        arg = 0.0
+        for k, u in zip(m, units):
             if k:
-                term = term * power(i, k)
-        total = total + term
-    shape = np.broadcast_shapes(*[np.shape(b) for b in bases if b is not None]) if any(
-        b is not None for b in bases) else ()
+                arg = arg + int(k) * u
+        wave = (np.cos(arg) if kind == "cos" else np.sin(arg)) if any(m) else 1.0
+        total = total + _coefficient(c, variables) * wave
+    given = [b for b in units + variables if b is not None]
+    shape = np.broadcast_shapes(*[np.shape(b) for b in given]) if given else ()
     return np.broadcast_to(np.asarray(total, dtype=float), shape) if shape else np.float64(total)
+
+
+def _coefficient(c, variables):
+    """A Fourier coefficient (a rational, or a flint polynomial in the variables) at the
+    variables' values."""
+    if not hasattr(c, "to_dict"):
+        return float(c.p) / float(c.q) if hasattr(c, "q") else float(c)
+    total = 0.0
+    for e, q in c.to_dict().items():
+        term = float(q.p) / float(q.q) if hasattr(q, "q") else float(q)
+        for k, x in zip(e, variables):
+            if k:
+                term = term * x ** int(k)
+        total = total + term
+    return total
