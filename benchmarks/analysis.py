@@ -52,8 +52,11 @@ def main(argv=None):
         cases.append(Case(label,
                           ours=lambda p={"a1": a1, "a2": a2, "L1": L1}, r=runs: whole_analysis(p, r),
                           peers={"Sing minAssGTZ(Eq. 1)": peer("singular", "minimal_primes", text,
-                                                               names, "GTZ", timeout=args.timeout)}))
-    print_table(run_cases(cases, repeat=args.repeat, peer_repeat=1))
+                                                               names, "GTZ", inner=3,
+                                                               timeout=args.timeout)}))
+    # Singular's clock moves in 10 ms steps and this machine's speed drifts: the mean of
+    # three runs in a process, the median of three processes
+    print_table(run_cases(cases, repeat=args.repeat, peer_repeat=3))
     print("\nsteps of our analysis (median wall-clock seconds of the timed runs):")
     for label, runs in steps.items():
         print(format_steps(label, runs[1:] or runs))      # runs[0] is the warm-up

@@ -181,8 +181,13 @@ def _prepare(polys, circles):
     gens = [to_context(p, wctx) for p in conv]
     g = wctx.gens()
     gens += [g[c] ** 2 + g[s] ** 2 - 1 for c, s in pairs]
-    gens = [p for p in gens if not p.is_zero()]
-    return ctx, wctx, pairs, gens
+    # (a TrigIdeal's generators include its circle relations: each once, so that no
+    # basis computation pairs a polynomial with its copy)
+    unique = {}
+    for p in gens:
+        if not p.is_zero():
+            unique.setdefault(str(p), p)
+    return ctx, wctx, pairs, list(unique.values())
 
 
 def _deadline_ok(deadline):
