@@ -471,3 +471,53 @@ def test_strategy_is_recorded():
     assert minimal_primes([x*y]).strategy == "gtz"
     assert primary_decomposition([x*y]).strategy == "radical"
     assert primary_decomposition([x*y], strategy="gtz").strategy == "gtz"
+
+
+# ---------------------------------------------------------------------- graphs over circles
+
+_ISO = [(1, 0, 1), (1, 0, -1), (-1, 0, 1), (-1, 0, -1), (1, 1, 1), (1, 1, -1), (-1, 1, 1),
+        (-1, 1, -1)]   # (sign of c', index of the image of c in (c, s), sign of s')
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.one_of(st.none(), st.tuples(st.integers(0, 2), st.integers(0, 7))),
+                min_size=3, max_size=3),
+       st.one_of(st.none(), st.integers(-3, 3)))
+def test_property_graphs_over_circles_are_recognised_and_prime(maps, value):
+    """Angles either free or an isometric image of a free angle, L free or constant: the
+    reduced basis is recognised as a graph over circles, which certify_prime accepts."""
+    names = ("c0", "s0", "c1", "s1", "c2", "s2", "L")
+    ctx = working_context(names)
+    g = ctx.gens()
+    free = [k for k, m in enumerate(maps) if m is None or maps[m[0]] is not None or m[0] == k]
+    polys = [g[2 * k] ** 2 + g[2 * k + 1] ** 2 - 1 for k in free]
+    for k, m in enumerate(maps):
+        if k in free:
+            continue
+        src, (a, i, b) = m[0], _ISO[m[1]]
+        cs = (g[2 * src], g[2 * src + 1])
+        polys += [g[2 * k] - a * cs[i], g[2 * k + 1] - b * cs[1 - i]]
+    if value is not None:
+        polys.append(g[6] - value)
+    G = gb(polys, ctx)
+    from trigfactor.decompose_certify import is_graph_over_circles
+    assert is_graph_over_circles(G, ctx)
+    assert certify_prime(G, ctx)
+    assert dimension_of(G, ctx) == len(free) + (value is None)
+
+
+def test_graphs_over_circles_reject_fibre_products_and_agree_with_singular():
+    from trigfactor.decompose_certify import is_graph_over_circles
+    names = ("c1", "s1", "c2", "s2", "L")
+    ctx = working_context(names)
+    c1, s1, c2, s2, L = ctx.gens()
+    # cos(a) = -cos(b): two components (s1 = +-s2), not a graph
+    split = gb([c1 + c2, c1**2 + s1**2 - 1, c2**2 + s2**2 - 1], ctx)
+    assert not is_graph_over_circles(split, ctx) and not certify_prime(split, ctx)
+    # a circle of radius 2 is no circle relation (still prime, by the general route)
+    assert not is_graph_over_circles(gb([c1**2 + s1**2 - 4, c2, s2, L], ctx), ctx)
+    if singular.available():
+        graph = gb([L - 25, c1 + c2, s1 - s2, c2**2 + s2**2 - 1], ctx)
+        assert is_graph_over_circles(graph, ctx)
+        ref = singular.minimal_primes([text(p) for p in graph], list(names), "GTZ", timeout=60)
+        assert len(ref) == 1 and same_ideal(graph, ref[0], ctx)

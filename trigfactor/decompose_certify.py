@@ -41,7 +41,7 @@ from trigfactor.errors import IdealError, TimeoutExceeded
 from trigfactor.fglm import _form_matrix, _multiplication_maps, _standard_monomials
 from trigfactor.groebner import _reduce_many, leading_monomial
 
-__all__ = ["certify_prime", "zero_dim_data", "field_by_fiber", "minimal_polynomial",
+__all__ = ["certify_prime", "is_graph_over_circles", "zero_dim_data", "field_by_fiber", "minimal_polynomial",
            "irreducible_z_factors", "independent_sets", "normalize", "poly_key"]
 
 
@@ -334,6 +334,47 @@ def _zero_dim_candidates(G, ctx, max_sets, deadline):
     return candidates
 
 
+def is_graph_over_circles(P, ctx):
+    """Whether the ideal of ``P`` is, by its generators alone, a graph over circles: prime.
+
+    The test: every generator of degree one, ``a y + t``, has a variable ``y`` that occurs
+    in no other generator (and each its own); the others are, up to a scalar,
+    ``u**2 + w**2 - 1`` on pairwise disjoint pairs of the remaining variables.  Then
+    ``Q[x]/<P>`` is ``Q[x minus the y's]`` modulo those circle relations: a tensor product
+    of circles and lines, geometrically integral each, hence a domain.  No basis is
+    needed (the components ``L = +-25`` of the paper's Eq. (1), ``phi_b = pi - phi_a`` and
+    ``psi_b = pi - psi_a``: about 6 ms each by the fibre certificate, 0.1 ms so).
+
+    >>> ctx = working_context(["c1", "s1", "c2", "s2", "L"]); c1, s1, c2, s2, L = ctx.gens()
+    >>> is_graph_over_circles([L - 25, c1 + c2, s1 - s2, c2**2 + s2**2 - 1], ctx)
+    True
+    >>> is_graph_over_circles([L - 25, c1 + c2, c2**2 + s2**2 - 1, c1**2 + s1**2 - 1], ctx)
+    False
+    """
+    occurs = [{i for i, d in enumerate(g.degrees()) if d} for g in P]
+    solved, rest = set(), []
+    for k, g in enumerate(P):
+        if g.total_degree() != 1:
+            rest.append(k)
+            continue
+        elsewhere = set().union(*(occurs[j] for j in range(len(P)) if j != k))
+        free = sorted(occurs[k] - elsewhere - solved)
+        if not free:
+            return False
+        solved.add(free[0])
+    used = set()
+    for k in rest:
+        g = P[k]
+        vs = occurs[k]
+        if len(vs) != 2 or vs & (used | solved) or len(g) != 3:
+            return False
+        u, w = (ctx.gens()[i] for i in sorted(vs))
+        if g != g.leading_coefficient() * (u**2 + w**2 - 1):
+            return False
+        used |= vs
+    return True
+
+
 def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tries=12,
                   minimal_polynomials=True):
     """Prove that the ideal of the reduced grevlex basis ``P`` is prime; ``False`` if no proof found.
@@ -360,6 +401,8 @@ def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tr
     rng = rng or random.Random(1)
     if not P or is_unit(P):
         return bool(not P)
+    if is_graph_over_circles(P, ctx):
+        return True
     candidates = _zero_dim_candidates(P, ctx, max_sets, deadline)
     for _, _, U, B, D, hs in candidates:
         field = field_by_fiber(B, ctx, U, D, hs, rng, tries=fiber_tries, deadline=deadline)
