@@ -428,8 +428,9 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         uix = {n: i for i, n in enumerate(uctx.names())}
         xp, yp = ([(uix[names[pairs[a][0]]], uix[names[pairs[a][1]]]) for a in side[k][1]]
                   for k in ("p", "q"))
+        # (``images`` is the run's memo: chart images of filters, degrees of curves)
         graphs, complete = graph_components(uctx, P, Q, pnames, qnames, xp, yp, shared[0],
-                                            deadline)
+                                            deadline, memo=images)
         stats["graph_components"] = stats.get("graph_components", 0) + len(graphs)
         # the verification proves a graph prime through its base, and a complete family's
         # intersection by its count (decompose_graphs)

@@ -107,7 +107,18 @@ def _images(x_pairs, ctx):
     return out
 
 
-def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=None):
+def _degree(P, names, v, deadline, memo):
+    """:func:`degree_over` in the context of ``names``, memoised in the dict ``memo`` by
+    shape (positional renamings keep it: the second chain of a symmetric linkage)."""
+    if memo is None:
+        return degree_over(P, working_context(names), v, deadline)
+    key = ("degree", names.index(v)) + _shape(P, len(names))
+    if key not in memo:
+        memo[key] = degree_over(P, working_context(names), v, deadline)
+    return memo[key]
+
+
+def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=None, memo=None):
     """Minimal primes of ``P + Q`` that are graphs ``y = rho(x)`` (module docstring).
 
     Parameters
@@ -120,6 +131,8 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
         Indices in ``ctx`` of ``(c, s)`` of the angles of ``P`` and of ``Q``.
     v : str
         The one generator both share.
+    memo : dict, optional
+        A memo for the run (degrees of curves by shape).
 
     Returns
     -------
@@ -129,10 +142,10 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
         whether they are all the minimal primes of ``P + Q``.  ``([], False)`` when the
         method does not apply (not two curves over ``v``, too many candidate maps).
     """
-    pctx, qctx = working_context(pnames), working_context(qnames)
     if len(x_pairs) == 0 or len(y_pairs) == 0 or (8 * len(x_pairs)) ** len(y_pairs) > MAX_MAPS:
         return [], False
-    DP, DQ = degree_over(P, pctx, v, deadline), degree_over(Q, qctx, v, deadline)
+    DP, DQ = _degree(P, tuple(pnames), v, deadline, memo), _degree(Q, tuple(qnames), v, deadline,
+                                                                  memo)
     if DP is None or DQ is None or DQ > DP:
         # a graph's field is K_P and contains K_Q: DQ divides DP
         return [], False
@@ -270,8 +283,8 @@ def check_family(members, family, ctx, deadline=None, proved=None):
     """
     proved = {} if proved is None else proved
     P, pn, Q, qn, v = (family[k] for k in ("P", "pnames", "Q", "qnames", "v"))
-    DP = degree_over(P, working_context(pn), v, deadline)
-    DQ = degree_over(Q, working_context(qn), v, deadline)
+    DP = _degree(P, tuple(pn), v, deadline, proved)
+    DQ = _degree(Q, tuple(qn), v, deadline, proved)
     if DP is None or DQ is None or len(members) != DQ:
         return None
     if not (_proved_prime(P, pn, deadline, proved) and _proved_prime(Q, qn, deadline, proved)):
