@@ -139,6 +139,10 @@ class SplitEngine:
             got = [(f, self._key(f)) for f in (normalize(f) for f, _ in p.factor()[1])
                    if not f.is_constant()]
             self._fcache[k] = got
+            for f, kf in got:
+                # an irreducible factor is its own factorization: the search meets the
+                # factors again as generators of the nodes it split into
+                self._fcache.setdefault(kf, [(f, kf)])
         self._remember(p, k, got)
         return got
 
