@@ -136,7 +136,8 @@ def main(argv=None):
     """Run the benchmark and print the table."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3, help="timed runs of ours (median)")
-    ap.add_argument("--peer-repeat", type=int, default=1, help="peer processes (median)")
+    ap.add_argument("--peer-repeat", type=int, default=3,
+                    help="peer processes (median; this machine's speed drifts)")
     ap.add_argument("--timeout", type=float, default=120.0, help="seconds per peer process")
     ap.add_argument("--quick", action="store_true", help="Singular minAssGTZ only")
     ap.add_argument("--triangular", action="store_true",
