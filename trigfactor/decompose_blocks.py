@@ -460,14 +460,13 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         return _minimal(graphs + rest, uctx)
     budget = time.monotonic() + fiber_budget
     try:
-        rest = _chart_primes(uctx, upairs, G, e, known,
+        return _chart_primes(uctx, upairs, G, e, known,
                              budget if deadline is None else min(budget, deadline), stats, images)
     except TimeoutExceeded:
         if deadline is not None and time.monotonic() >= deadline:
             raise
-        rest = _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
-                            pairs, names, deadline, stats, images)
-    return _minimal(graphs + rest, uctx)
+    return _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
+                        pairs, names, deadline, stats, images)
 
 
 def _on_variety(G, K, ctx, deadline):

@@ -41,8 +41,9 @@ from trigfactor.errors import IdealError, TimeoutExceeded
 from trigfactor.fglm import _form_matrix, _multiplication_maps, _standard_monomials
 from trigfactor.groebner import _reduce_many, leading_monomial
 
-__all__ = ["certify_prime", "is_graph_over_circles", "zero_dim_data", "field_by_fiber", "minimal_polynomial",
-           "irreducible_z_factors", "independent_sets", "normalize", "poly_key"]
+__all__ = ["certify_prime", "is_graph_over_circles", "zero_dim_data", "field_by_fiber",
+           "minimal_polynomial", "irreducible_z_factors", "independent_sets", "normalize",
+           "poly_key"]
 
 
 def poly_key(p):

@@ -136,7 +136,7 @@ def gb(polys, ctx, order=None, deadline=None):
     basis, integer = _groebner_pair(polys, grevlex_of(ctx), ctx, deadline)
     if integer is not None and integer[0].context().ordering() == flint.Ordering.degrevlex:
         # the integer basis FLINT reduces by in reduces_to_zero, for free
-        _rememberinteger_basis(basis, flint.fmpz_mpoly_vec(integer, integer[0].context()))
+        _remember_integer_basis(basis, flint.fmpz_mpoly_vec(integer, integer[0].context()))
     return basis
 
 
@@ -168,11 +168,11 @@ def integer_basis(basis, ctx):
         return hit[1]
     zctx = flint.fmpz_mpoly_ctx.get(tuple(ctx.names()), "degrevlex")
     vec = flint.fmpz_mpoly_vec([integer_multiple(g, zctx) for g in basis], zctx)
-    _rememberinteger_basis(basis, vec)
+    _remember_integer_basis(basis, vec)
     return vec
 
 
-def _rememberinteger_basis(basis, vec):
+def _remember_integer_basis(basis, vec):
     if len(_ZCACHE) > 512:
         _ZCACHE.clear()
     _ZCACHE[id(basis)] = (basis, vec)

@@ -498,7 +498,7 @@ def groebner(polys, order, *, deadline=None, method="auto"):
     method : {"auto", "buchberger"}
         ``"auto"`` first lets FLINT's naive Buchberger (``buchberger_naive``)
         try a graded or native order, within the size limits
-        :data:`trigfactor.groebner_pairs.NAIVE_LIMITS`; small bases come 5-6x
+        :data:`trigfactor.groebner_pairs.NAIVE_LIMITS`; small bases come 2-4x
         faster from it.  Past the limits, and for block orders, the
         Gebauer–Möller engine of :mod:`trigfactor.groebner_pairs` computes the
         basis, which ``"buchberger"`` asks for from the start.
