@@ -678,15 +678,16 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
     reduced = _without_free_circles(wctx, pairs, gens)
     if reduced is not None:
         return _with_free_circles(ctx, wctx, reduced, deadline, verify)
+    primes = None
     if strategy == "auto":
-        dec = _radical_primary(polys, circles, gens, wctx, deadline, verify)
+        dec, primes = _radical_primary(polys, circles, gens, wctx, deadline, verify)
         if dec is not None:
             return dec
     stats = {}
     t0 = time.perf_counter()
     names = wctx.names()
     found = gtz_primary(gens, wctx, deadline, stats,
-                        circles=[(names[c], names[s]) for c, s in pairs])
+                        circles=[(names[c], names[s]) for c, s in pairs], primes=primes)
     stats["search_seconds"] = time.perf_counter() - t0
     if verify:
         t1 = time.perf_counter()
@@ -702,7 +703,9 @@ RADICAL_SHARE, RADICAL_SECONDS = 0.25, 10.0
 
 
 def _radical_primary(polys, circles, gens, wctx, deadline, verify):
-    """The minimal primes as the primary decomposition if the ideal is radical, else ``None``.
+    """``(decomposition, primes)``: the minimal primes as the primary decomposition if the
+    ideal is radical, else ``None``; and the minimal primes as ``(basis, dimension)`` in
+    ``wctx`` (``None`` past the budget), which GTZ's first step then takes over.
 
     A radical ideal is the intersection of its minimal primes, and they are then an
     irredundant primary decomposition (none contains another, so none is embedded).  GTZ
@@ -715,17 +718,20 @@ def _radical_primary(polys, circles, gens, wctx, deadline, verify):
     budget = now + (RADICAL_SECONDS if deadline is None else RADICAL_SHARE * (deadline - now))
     try:
         dec = minimal_primes(polys, circles, deadline=budget, verify=verify)
-        G = gb(gens, wctx, deadline=budget)
-        primes = [[to_context(p, wctx) for p in c.prime] for c in dec.components]
-        if not primes:
-            return dec if is_unit(G) else None
-        full = _intersection(primes, wctx, budget)
     except TimeoutExceeded:
-        return None
+        return None, None
+    primes = [([to_context(p, wctx) for p in c.prime], c.dimension) for c in dec.components]
+    try:
+        G = gb(gens, wctx, deadline=budget)
+        if not primes:
+            return (dec if is_unit(G) else None), primes
+        full = _intersection([P for P, _ in primes], wctx, budget)
+    except TimeoutExceeded:
+        return None, primes
     if not (contains_all(G, full, wctx) and contains_all(full, G, wctx)):
-        return None
+        return None, primes
     comps = [Component(c.prime, c.dimension, c.prime) for c in dec.components]
-    return Decomposition(comps, "radical", dec.verified, "primary", dict(dec.stats))
+    return Decomposition(comps, "radical", dec.verified, "primary", dict(dec.stats)), primes
 
 
 def _without_free_circles(wctx, pairs, gens):

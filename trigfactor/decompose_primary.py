@@ -24,10 +24,9 @@ algorithms and comparisons* (1999).
 
 import random
 
-from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of, gb,
-                                      independent_set, intersect, is_unit, leading_exponents,
-                                      quotient, radical_contains, reduces_to_zero, same_ideal,
-                                      saturate)
+from trigfactor.decompose_ops import (check_deadline, contains_all, gb, independent_set,
+                                      intersect, is_unit, leading_exponents, quotient,
+                                      radical_contains, reduces_to_zero, same_ideal, saturate)
 from trigfactor.decompose_certify import (irreducible_z_factors, minimal_polynomial,
                                           normalize, zero_dim_data)
 from trigfactor.errors import IdealError
@@ -142,11 +141,11 @@ def _by_separators(G, ctx, U, primes, deadline):
     polynomial over ``Q(U)``, which GTZ needs and which may cost far more.
     """
     out = []
-    for i, P in enumerate(primes):
-        if dimension_of(P, ctx) != len(U):
+    for i, (P, dim) in enumerate(primes):
+        if dim != len(U):
             continue
         J = G
-        for j, P2 in enumerate(primes):
+        for j, (P2, _) in enumerate(primes):
             if j != i:
                 # P2 is not inside P (distinct minimal primes): one of its elements is
                 # outside; the shortest keeps the saturation small
@@ -158,24 +157,25 @@ def _by_separators(G, ctx, U, primes, deadline):
     return out
 
 
-def _top_components(G, ctx, U, deadline, rng, circles, separators=True):
+def _top_components(G, ctx, U, deadline, rng, circles, separators=True, primes=None):
     """``(Q, P)`` for the primary components of ``I^e`` (``I = <G>``): by separators
-    from the minimal primes when the engine finds them, else by GTZ's forms."""
+    from the minimal primes (``primes``, ``(basis, dimension)`` pairs in ``ctx``, when the
+    caller has them) when the engine finds them, else by GTZ's forms."""
     from trigfactor.decompose import minimal_primes
-    primes = None
-    if separators:
+    if separators and primes is None:
         try:
-            primes = [c.prime for c in minimal_primes(G, circles, deadline=deadline,
-                                                      verify=False)]
+            primes = [(c.prime, c.dimension)
+                      for c in minimal_primes(G, circles, deadline=deadline, verify=False)]
         except IdealError:
             pass
-    if primes:
+    if separators and primes:
         return _by_separators(G, ctx, U, primes, deadline)
     return [(contract(Qg, ctx, U, deadline), contract(Rg, ctx, U, deadline))
             for Qg, Rg in _zero_dim_primary(G, ctx, U, deadline, rng)]
 
 
-def _decompose(gens, ctx, deadline, rng, stats, depth=0, circles=(), separators=True):
+def _decompose(gens, ctx, deadline, rng, stats, depth=0, circles=(), separators=True,
+               primes=None):
     check_deadline(deadline)
     G = gb(gens, ctx, deadline=deadline)
     if is_unit(G):
@@ -185,7 +185,7 @@ def _decompose(gens, ctx, deadline, rng, stats, depth=0, circles=(), separators=
     U = independent_set(leading_exponents(G, ctx), n)
     _, _, _, hs = zero_dim_data(G, ctx, U, deadline)
     out = [(Q, P, len(U))
-           for Q, P in _top_components(G, ctx, U, deadline, rng, circles, separators)]
+           for Q, P in _top_components(G, ctx, U, deadline, rng, circles, separators, primes)]
     if not hs:
         return out
     h = hs[0]
@@ -234,7 +234,8 @@ def _clean(items, ctx, deadline):
     return comps
 
 
-def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separators=True):
+def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separators=True,
+                primes=None):
     """Irredundant primary decomposition ``[(primary, prime, dim), ...]`` of ``<gens>``.
 
     Bases are reduced grevlex bases in the working context ``ctx``; ``circles`` are
@@ -242,6 +243,8 @@ def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separa
     ``separators=False`` takes the top components by GTZ's linear forms and minimal
     polynomials over ``Q(U)`` rather than by separators from the minimal primes
     (:func:`_by_separators`), which is also the fallback when those cannot be found.
+    ``primes`` are the minimal primes of ``<gens>`` as ``(basis, dimension)`` pairs in
+    ``ctx`` when the caller has computed them (the radical test has).
 
     Examples
     --------
@@ -253,7 +256,7 @@ def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separa
     stats = {} if stats is None else stats
     rng = random.Random(seed)
     items = _decompose(list(gens), ctx, deadline, rng, stats, circles=tuple(circles),
-                       separators=separators)
+                       separators=separators, primes=primes)
     return _clean(items, ctx, deadline)
 
 
