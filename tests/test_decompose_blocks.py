@@ -182,3 +182,25 @@ def test_progress_messages():
     assert sums and all(re.fullmatch(r"    sum \d+/\d+ \(dimension [12]\): \d+ components? in "
                                      r"\d+\.\d s(, fiber product split by a resultant)?", m)
                         for m in sums), sums
+
+
+@pytest.mark.parametrize("a1, a2, L1", [(45, 75, 25), (40, 70, 20)])
+def test_chart_search_with_and_without_resultants_agree(a1, a2, L1):
+    """The chart ring of a 4R chain has three variables: ``"auto"`` takes no resultants
+    there (:data:`~trigfactor.decompose_split.RESULTANT_MIN_VARS`); forcing them on gives
+    the same primes by another path (resultant splits)."""
+    from trigfactor.decompose_charts import charts
+    from trigfactor.decompose_split import RESULTANT_MIN_VARS, SplitEngine
+    ctx = working_context(["c0", "s0", "c1", "s1", "L"])
+    c0, s0, c1, s1, L = ctx.gens()
+    eqs = [2*a*(a*(c0*c1 - s0*s1) + L*(c0 + c1) + a) + L**2 - L1**2 for a in (a1, a2)]
+    chart = charts(ctx, [(0, 1), (2, 3)])[0]
+    T = [chart.forward(p) for p in eqs]
+    assert chart.tctx.nvars() < RESULTANT_MIN_VARS
+    runs = {}
+    for flag in ("auto", True, False):
+        eng = SplitEngine(chart.tctx, chart.inequations(), min_dim=1, resultants=flag)
+        runs[flag] = (sorted(str(P) for P, _ in eng.run(T)), eng.stats["resultant_splits"])
+    assert runs["auto"] == runs[False] and runs["auto"][1] == 0
+    assert runs[True][0] == runs["auto"][0] and runs[True][1] > 0
+    assert len(runs["auto"][0]) == 3          # L = 25, L = -25 and the curve

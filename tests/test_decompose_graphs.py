@@ -214,3 +214,61 @@ def test_verification_with_a_family_still_catches_a_missing_member():
     verify_minimal_primes(gens, [G for G, _ in found], w, certificates=certs)
     with pytest.raises(VerificationError):
         verify_minimal_primes(gens, [G for G, _ in found[:3]], w, certificates=certs[:3])
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(f=st.tuples(*[st.integers(-4, 4)] * 4),
+       choice=st.tuples(st.integers(0, 7), st.integers(0, 7)), swap=st.booleans(),
+       order=st.sampled_from([NAMES, ("d1", "t1", "d2", "t2") + NAMES[:4] + ("L",),
+                              ("c1", "s1", "d2", "t2", "c2", "s2", "d1", "t1", "L"),
+                              ("L",) + NAMES[:-1]]))
+def test_graph_basis_without_groebner_equals_the_basis(f, choice, swap, order):
+    """The graph's basis built from the renamed ``P`` (``_graph_basis``) is the reduced
+    grevlex basis that ``gb`` computes from ``P`` and the maps, whatever the variable order
+    (``x`` before or after ``y``, renamings that keep or break the order)."""
+    from trigfactor.decompose_graphs import _graph_basis
+    a, b, c, d = f
+
+    def polys(c1, s1, c2, s2, L):
+        return [c1 + c2 - (a * L + b) / 5, c1 * c2 - s1 * s2 - (c * L + d) / 7]
+    w = working_context(order)
+    g = dict(zip(w.names(), w.gens()))
+    ys = [("d1", "t1"), ("d2", "t2")]
+    xs = [("c1", "s1"), ("c2", "s2")]
+    if swap:
+        xs.reverse()
+    for P in chain_curves(polys):
+        Pw = gb([to_context(p, w) for p in P], w)
+        maps, signed = [], {}
+        for (cy, sy), (cx, sx), k in zip(ys, xs, choice):
+            (sa, i), (sb, j) = CIRCLE_ISOMETRIES[k]
+            for y, sign, x in ((cy, sa, (cx, sx)[i]), (sy, sb, (cx, sx)[j])):
+                maps.append(g[y] - sign * g[x])
+                signed[w.names().index(y)] = (sign, w.names().index(x))
+        assert _graph_basis(Pw, maps, signed, w) == gb(Pw + maps, w)
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_outside_by_support_agrees_with_rabinowitsch(seed):
+    """``_outside_by_support`` says "outside the radical" only where Rabinowitsch's test
+    (one more variable, a Gröbner basis) says so too."""
+    import random
+    from trigfactor.decompose_blocks import _outside_by_support
+    from trigfactor.decompose_ops import is_unit, radical_contains
+    rng = random.Random(seed)
+    w = working_context(("x", "y", "z", "L"))
+    gens = w.gens()
+
+    def poly(terms):
+        out = w.from_dict({})
+        for _ in range(terms):
+            m = gens[rng.randrange(4)] ** rng.randint(0, 2) * gens[rng.randrange(4)] ** rng.randint(0, 1)
+            out += rng.randint(-3, 3) * m
+        return out
+    G = gb([poly(3) for _ in range(rng.randint(1, 3))], w)
+    f = poly(2)
+    if not G or is_unit(G) or f.is_zero():
+        return
+    if _outside_by_support(G, f, w):
+        assert not radical_contains(G, f, w)

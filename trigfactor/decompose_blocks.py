@@ -72,8 +72,8 @@ from trigfactor.decompose_charts import charts
 from trigfactor.decompose_curves import curve_from_fibers
 from trigfactor.decompose_graphs import graph_components
 from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of,
-                                      fresh_name, gb, is_unit, radical_contains, to_context,
-                                      working_context)
+                                      fresh_name, gb, is_unit, leading_exponents, radical_contains,
+                                      to_context, working_context)
 from trigfactor.decompose_split import SplitEngine
 from trigfactor.errors import TimeoutExceeded
 
@@ -384,7 +384,8 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     ``say(message)`` after each sum decomposed."""
     say = say or (lambda msg: None)
     sums = []
-    short = lambda B, names: [to_context(p, uctx) for p in _short_generators(B, names)]
+    memo = {}
+    short = lambda B, names: [to_context(p, uctx) for p in _short_generators(B, names, memo)]
     qshort = [short(Q, qnames) for Q, *_ in comps]
     for P, *_ in cur:
         Pu = short(P, pnames)
@@ -411,7 +412,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # the search starts from the reduced basis of the sum: of the generator lists
         # tried (both bases, short ones) the least sensitive to the variable order
         new = _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
-                          pairs, names, deadline, stats, fiber_budget, images, graphs)
+                          pairs, names, deadline, stats, fiber_budget, images, graphs, memo)
         found += new
         how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
@@ -420,8 +421,9 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
 
 
 def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, pairs, names,
-                deadline, stats, fiber_budget, images=None, use_graphs=True):
-    """Minimal primes (of dimension >= e) of the sum with reduced basis ``G``."""
+                deadline, stats, fiber_budget, images=None, use_graphs=True, shorts=None):
+    """Minimal primes (of dimension >= e) of the sum with reduced basis ``G``; ``shorts``
+    is the memo of :func:`_short_generators`."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
     graphs = []
     if fiber and e <= 1 and use_graphs:
@@ -434,8 +436,10 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         stats["graph_components"] = stats.get("graph_components", 0) + len(graphs)
         # the verification proves a graph prime through its base, and a complete family's
         # intersection by its count (decompose_graphs)
+        # (with short generators of P and Q: the verification multiplies those of P + Q)
         family = {"P": P, "pnames": tuple(pnames), "Q": Q, "qnames": tuple(qnames),
-                  "v": shared[0]} if complete else None
+                  "v": shared[0], "pshort": _short_generators(P, pnames, shorts),
+                  "qshort": _short_generators(Q, qnames, shorts)} if complete else None
         graphs = [(Gr, 1, {"graph": {"base": P, "names": tuple(pnames), "maps": maps,
                                      "family": family}})
                   for Gr, maps in graphs]
@@ -470,14 +474,42 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
 
 
 def _on_variety(G, K, ctx, deadline):
-    """Whether ``V(G)`` lies in ``V(K)``: every element of ``K`` in the radical of ``G``.
+    """Whether ``V(G)`` lies in ``V(K)``: every element of ``K`` in the radical of ``G``
+    (``G`` a reduced grevlex basis).
 
     On the paper's Eq. (1) the sums of a chain's curve with the other chain's ``L = 25``
     component lie on the component ``L = 25`` of both chains, but are not radical: the
     ideal containment that comes first does not see it.  A small power of each generator
     in the sum usually shows it (0.1 ms); Rabinowitsch's test decides otherwise (5 ms).
+
+    Most answers are no, and most of those are seen first without a basis: an element of
+    ``K`` whose variables hold no leading monomial of ``G`` is outside the radical
+    (:func:`_outside_by_support`; the big sum of Eq. (1) against ``L = 25`` took two
+    Rabinowitsch bases, 9 ms, for ``L + 25`` and ``L - 25``).
     """
+    if any(_outside_by_support(G, k, ctx) for k in K):
+        return False
     return all(radical_contains(G, k, ctx, deadline) for k in K)
+
+
+def _outside_by_support(G, f, ctx):
+    """True when the nonzero ``f`` is provably outside the radical of the proper ideal with
+    Gröbner basis ``G``: its variables ``U`` support no leading monomial of ``G``.
+
+    Then ``<G> ∩ Q[U] = 0`` (the leading monomial of a nonzero element of it would be a
+    multiple of a leading monomial of ``G``, hence in ``Q[U]``), so no power of ``f`` in
+    ``Q[U]`` lies in ``<G>``.  A constant ``f`` is the case ``U = {}``.
+
+    >>> ctx = working_context(["x", "y", "L"]); x, y, L = ctx.gens()
+    >>> G = gb([x**2 - L, y - x], ctx)
+    >>> _outside_by_support(G, L + 1, ctx), _outside_by_support(G, x*L, ctx)
+    (True, False)
+    """
+    if f.is_zero() or not G or is_unit(G):
+        return False
+    support = {i for i, d in enumerate(f.degrees()) if d}
+    return all(not {i for i, d in enumerate(e) if d} <= support
+               for e in leading_exponents(G, ctx))
 
 
 def _chart_primes(ctx, pairs, gens, e, known, deadline, stats, images=None):
@@ -538,20 +570,36 @@ def _chart_image(chart, K, images=None):
     return img
 
 
-def _short_generators(basis, names):
+def _short_generators(basis, names, memo=None):
     """A few elements of the reduced grevlex ``basis`` (context of ``names``) generating it.
 
     The search engine splits on factors of its generators, so a sum is searched from
     short generator lists: the sparsest elements first, each kept only when the ones
     kept before do not generate it, until they generate the whole basis.
+
+    ``memo`` (a dict) remembers the choice by the basis' exponents and coefficients,
+    which a positional renaming keeps: the second chain of a symmetric linkage is the
+    first one renamed, and its components need no bases of their own.
     """
     ctx = working_context(names)
     basis = [to_context(p, ctx) for p in basis]
+    if memo is not None:
+        key = (len(names),) + tuple(tuple((e, str(c)) for e, c in zip(p.monoms(), p.coeffs()))
+                                    for p in basis)
+        if key not in memo:
+            kept = {id(p): k for k, p in enumerate(basis)}
+            memo[key] = [kept[id(p)] for p in _short_generators(basis, names)]
+        return [basis[k] for k in memo[key]]
     kept, current = [], []
+    # fewer elements than the height generate no ideal of that height (Krull): the first
+    # ones are kept without a basis each
+    height = ctx.nvars() - dimension_of(basis, ctx) if basis else 0
     for p in sorted(basis, key=lambda p: (len(p), p.total_degree(), str(p))):
         if current and contains_all(current, [p], ctx):
             continue
         kept.append(p)
+        if len(kept) < height:
+            continue
         current = gb(kept, ctx)
         if len(current) == len(basis) and contains_all(current, basis, ctx):
             break

@@ -84,7 +84,7 @@ def _lc_in(g, order, xs):
     return xpart, ctx.from_dict(terms)
 
 
-def zero_dim_data(G, ctx, U, deadline=None):
+def zero_dim_data(G, ctx, U, deadline=None, memo=None):
     """Block basis of ``I`` for ``x' > U``, ``dim_K K[x']/I^e`` and the leading coefficients.
 
     Parameters
@@ -93,6 +93,8 @@ def zero_dim_data(G, ctx, U, deadline=None):
         Generators (any basis) of ``I`` in ``ctx``.
     U : tuple of int
         A maximal independent set of variable indices.
+    memo : dict, optional
+        Remembers the block basis (see :func:`~trigfactor.decompose_ops.gb`).
 
     Returns
     -------
@@ -113,7 +115,7 @@ def zero_dim_data(G, ctx, U, deadline=None):
         order = block_order([[names[i] for i in xs], [names[i] for i in U]])
     else:
         order = grevlex_of(ctx)
-    B = gb(G, ctx, order, deadline=deadline)
+    B = gb(G, ctx, order, deadline=deadline, memo=memo)
     leads, hfac = [], {}
     for g in B:
         xpart, lc = _lc_in(g, order, xs)
@@ -300,7 +302,7 @@ def _field_by_minimal_polynomials(B, ctx, U, D, rng, tries, deadline):
     return None
 
 
-def _zero_dim_candidates(G, ctx, max_sets, deadline):
+def _zero_dim_candidates(G, ctx, max_sets, deadline, memo=None):
     """:func:`zero_dim_data` for up to ``max_sets`` maximal independent sets, cheapest first.
 
     The cost is that of the saturations a certificate needs: the number and total degree
@@ -316,7 +318,7 @@ def _zero_dim_candidates(G, ctx, max_sets, deadline):
     for U in sets[:max_sets]:
         start = time.monotonic()
         if budget is None:
-            B, _, D, hs = zero_dim_data(G, ctx, U, deadline)
+            B, _, D, hs = zero_dim_data(G, ctx, U, deadline, memo)
             # the other sets may cost orders of magnitude more (a 53-element basis: 0.1 s
             # for U = {L}, no answer in 270 s for an angle): they get a budget
             budget = max(0.2, 3 * (time.monotonic() - start))
@@ -377,7 +379,7 @@ def is_graph_over_circles(P, ctx):
 
 
 def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tries=12,
-                  minimal_polynomials=True):
+                  minimal_polynomials=True, memo=None):
     """Prove that the ideal of the reduced grevlex basis ``P`` is prime; ``False`` if no proof found.
 
     The proof (module docstring): for a maximal independent set ``U``, ``K[x']/P^e`` is a
@@ -388,6 +390,7 @@ def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tr
     ``fiber_tries`` fibres are tried per set; ``minimal_polynomials=False`` gives up
     (``False``) when none is a field instead of computing minimal polynomials over ``K``,
     which can cost far more than the rest (450 s on a non-prime fiber product of Eq. (1)).
+    ``memo`` (a dict) remembers the first block basis (:func:`zero_dim_data`).
 
     Examples
     --------
@@ -404,7 +407,7 @@ def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tr
         return bool(not P)
     if is_graph_over_circles(P, ctx):
         return True
-    candidates = _zero_dim_candidates(P, ctx, max_sets, deadline)
+    candidates = _zero_dim_candidates(P, ctx, max_sets, deadline, memo)
     for _, _, U, B, D, hs in candidates:
         field = field_by_fiber(B, ctx, U, D, hs, rng, tries=fiber_tries, deadline=deadline)
         if field:

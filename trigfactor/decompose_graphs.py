@@ -59,10 +59,12 @@ CIRCLE_ISOMETRIES = tuple(((a, i), (b, 1 - i)) for i in (0, 1) for a in (1, -1) 
 MAX_MAPS = 4096
 
 
-def degree_over(P, ctx, v, deadline=None):
+def degree_over(P, ctx, v, deadline=None, memo=None):
     """``dim_K K[x]/P^e`` over ``K = Q(v)`` for a curve ``P`` (reduced grevlex basis in
     ``ctx``, ``v`` the name of one generator); ``None`` unless ``{v}`` is a maximal
-    independent set (``P`` one-dimensional and meeting ``Q[v]`` in zero).
+    independent set (``P`` one-dimensional and meeting ``Q[v]`` in zero).  ``memo``
+    remembers the block basis (:func:`~trigfactor.decompose_ops.gb`; the primality
+    certificate of ``P`` computes the same one).
 
     >>> from trigfactor.decompose_ops import working_context, gb
     >>> ctx = working_context(("c", "s", "v")); c, s, v = ctx.gens()
@@ -85,7 +87,7 @@ def degree_over(P, ctx, v, deadline=None):
         return None                    # an element in v alone (L - 25), or not a curve
     xs = [i for i in range(ctx.nvars()) if i != vi]
     order = block_order([[names[i] for i in xs], [v]])
-    B = gb(P, ctx, order, deadline=deadline)
+    B = gb(P, ctx, order, deadline=deadline, memo=memo)
     if any(all(g.degrees()[i] == 0 for i in xs) for g in B):
         return None                    # P meets Q[v]: v is not independent
     # dimension one and v independent: K[x]/P^e is finite, of the staircase's size
@@ -107,6 +109,58 @@ def _images(x_pairs, ctx):
     return out
 
 
+def _signed_images(x_pairs):
+    """:func:`_images` as ``((sign, index), (sign, index))``: ``c' = sign * x_index``."""
+    out = []
+    for pair in x_pairs:
+        for (a, i), (b, j) in CIRCLE_ISOMETRIES:
+            out.append(((a, pair[i]), (b, pair[j])))
+    return out
+
+
+def _graph_basis(P, maps, signed, ctx, deadline=None):
+    """Reduced grevlex basis of ``<P> + <maps>``, the graph ``y = rho(x)`` over the reduced
+    basis ``P`` (in ``ctx``), ``signed[y] = (sign, x)`` for ``y - sign * x`` in ``maps``.
+
+    When every ``x`` comes before its ``y`` in the order and ``rho`` is a bijection, the
+    basis is ``{x - sign y}`` together with the reduced basis ``B`` of ``P`` written in
+    ``y`` (``x = sign y`` substituted): their leading monomials are coprime, so the
+    S-pairs between them reduce to zero, and no term of one is divisible by a leading
+    monomial of another when ``B`` has none of degree one.  When the renaming of ``P``'s
+    variables is order-preserving, ``P`` written in ``y`` is already ``B`` (up to signs
+    that leave the leading monomials in place).  On the paper's Eq. (1): 4 bases in 9
+    variables (6 ms) replaced by two renamings and two bases in 5 of them.  Otherwise
+    (or when a check fails) the basis is computed.
+
+    >>> ctx = working_context(("c1", "s1", "c2", "s2", "v")); c1, s1, c2, s2, v = ctx.gens()
+    >>> P = gb([c1 - v, c1**2 + s1**2 - 1], ctx)
+    >>> maps = [c2 - c1, s2 + s1]
+    >>> _graph_basis(P, maps, {2: (1, 0), 3: (-1, 1)}, ctx) == gb(P + maps, ctx)
+    True
+    """
+    n = ctx.nvars()
+    xs = {x: (sign, y) for y, (sign, x) in signed.items()}
+    used = sorted({i for p in P for i, d in enumerate(p.degrees()) if d})
+    if len(xs) != len(signed) or any(x >= y for x, (_, y) in xs.items()) \
+            or any(i in signed for i in used):
+        return gb(list(P) + list(maps), ctx, deadline=deadline)
+    g = ctx.gens()
+    back = list(g)
+    for x, (sign, y) in xs.items():
+        back[x] = sign * g[y]
+    moved = [p.compose(*back) for p in P]
+    moved = [p / p.leading_coefficient() for p in moved]
+    image = [xs[i][1] if i in xs else i for i in used]
+    if image != sorted(image) or len(set(image)) != len(image):
+        moved = gb(moved, ctx, deadline=deadline)
+    if any(p.total_degree() <= 1 for p in moved):
+        return gb(list(P) + list(maps), ctx, deadline=deadline)
+    linear = [g[x] - sign * g[y] for x, (sign, y) in xs.items()]
+    # sorted as gb() sorts: by leading monomial, ascending in grevlex
+    return sorted(moved + linear,
+                  key=lambda p: (sum(p.monoms()[0]), tuple(-e for e in reversed(p.monoms()[0]))))
+
+
 def _degree(P, names, v, deadline, memo):
     """:func:`degree_over` in the context of ``names``, memoised in the dict ``memo`` by
     shape (positional renamings keep it: the second chain of a symmetric linkage)."""
@@ -114,7 +168,7 @@ def _degree(P, names, v, deadline, memo):
         return degree_over(P, working_context(names), v, deadline)
     key = ("degree", names.index(v)) + _shape(P, len(names))
     if key not in memo:
-        memo[key] = degree_over(P, working_context(names), v, deadline)
+        memo[key] = degree_over(P, working_context(names), v, deadline, memo)
     return memo[key]
 
 
@@ -155,6 +209,7 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
     # cheapest test first; the circles of y map to circles of x (in P): no test
     Qu = sorted((q for q in (to_context(q, ctx) for q in Q) if str(q) not in circles), key=len)
     images = _images(x_pairs, ctx)
+    signs = _signed_images(x_pairs)
     ycoords = [i for pair in y_pairs for i in pair]
     # the candidate test in FLINT's integers: compositions there need no conversion
     # before the reduction (256 candidates, one or two generators each)
@@ -172,10 +227,12 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
                    for q in Qz):
             continue
         subs = list(ctx.gens())
+        signed = {}
         for (c, s), k in zip(y_pairs, choice):
             subs[c], subs[s] = images[k]
+            signed[c], signed[s] = signs[k]
         maps = [ctx.gens()[i] - subs[i] for i in ycoords]
-        G = gb(Pu + maps, ctx, deadline=deadline)
+        G = _graph_basis(Pu, maps, signed, ctx, deadline)
         if is_unit(G) or any(same_ideal(G, H) for H, _ in found):
             continue                   # two maps that agree on V(P)
         found.append((G, maps))
@@ -246,7 +303,8 @@ def _proved_prime(base, names, deadline, proved):
         shape = _shape(base, len(names))
         known = proved.get(shape)
         if known is None:
-            known = proved[shape] = certify_prime(base, working_context(names), deadline)
+            known = proved[shape] = certify_prime(base, working_context(names), deadline,
+                                                  memo=proved)
         hit = proved[id(base)] = (base, known)
     return hit[1]
 
@@ -295,4 +353,26 @@ def check_family(members, family, ctx, deadline=None, proved=None):
     if any(same_ideal(members[i], members[j])
            for i in range(len(members)) for j in range(i + 1, len(members))):
         return None
-    return S
+    # fewer generators of S when the family has some that generate P and Q (the
+    # verification multiplies them with the other components': 20 x 7 products on the
+    # paper's Eq. (1), 8 x 7 so)
+    short = []
+    for basis, names, key in ((P, pn, "pshort"), (Q, qn, "qshort")):
+        sub = family.get(key)
+        if not sub or not _generates(sub, basis, names, deadline, proved):
+            sub = basis
+        short += [to_context(p, ctx) for p in sub]
+    return short
+
+
+def _generates(polys, basis, names, deadline, proved):
+    """Whether ``polys`` generate the ideal of the reduced grevlex ``basis`` (context of
+    ``names``); memoised in ``proved`` by shape (positional renamings keep the answer)."""
+    if not all(p.context() is basis[0].context() for p in polys):
+        return False
+    key = ("generates", _shape(polys, len(names))) + _shape(basis, len(names))
+    if key not in proved:
+        wctx = working_context(names)
+        proved[key] = same_ideal(gb([to_context(p, wctx) for p in polys], wctx,
+                                    deadline=deadline), [to_context(p, wctx) for p in basis])
+    return proved[key]

@@ -113,13 +113,24 @@ def grevlex_of(ctx):
     return _grevlex(tuple(ctx.names()))
 
 
-def gb(polys, ctx, order=None, deadline=None):
+def gb(polys, ctx, order=None, deadline=None, memo=None):
     """Reduced Gröbner basis of ``polys`` (in ``ctx``), grevlex unless ``order`` is given.
+
+    ``memo``, a dict, remembers the answer by the identity of the polynomials (the
+    entry keeps them alive) and the order: one verification asks for the same block
+    basis of a curve for its degree and for its primality certificate.
 
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
     >>> gb([x**2 - y, x*y - 1], ctx)
     [y^2 - x, x*y - 1, x^2 - y]
     """
+    if memo is not None:
+        polys = list(polys)
+        key = ("gb", tuple(ctx.names()), order) + tuple(id(p) for p in polys)
+        hit = memo.get(key)
+        if hit is None or any(a is not b for a, b in zip(hit[0], polys)):
+            hit = memo[key] = (polys, gb(polys, ctx, order, deadline))
+        return list(hit[1])
     check_deadline(deadline)
     polys = [p for p in polys if not p.is_zero()]
     if not polys:

@@ -38,7 +38,17 @@ from trigfactor.decompose_certify import (field_by_fiber, irreducible_z_factors,
                                           normalize, poly_key, zero_dim_data)
 from trigfactor.errors import IdealError
 
-__all__ = ["SplitEngine", "variables_of"]
+__all__ = ["RESULTANT_MIN_VARS", "SplitEngine", "variables_of"]
+
+#: Resultant splitting (step 3) runs in rings of at least this many variables.  In
+#: smaller ones a Gröbner basis (FLINT's, in C) costs less than factoring the resultants
+#: it would replace: the chart ring ``(t_phi_a, t_phi_b, L)`` of a 4R chain of the paper's
+#: Eq. (1) took 27 ms with resultants (25 nodes, 11 ms of them factoring resultants) and
+#: 15 ms without (9 nodes).  Measured over the 530 fuzzed circle ideals, with the same
+#: primes: no resultants below five variables was faster on most (geometric mean of the
+#: time ratios 0.88) and on the triangular 8-link (1.7 s either way); none at all made
+#: the direct half-tangent search of Eq. (1) (chart rings of five variables) 5x slower.
+RESULTANT_MIN_VARS = 5
 
 
 def variables_of(p):
@@ -65,8 +75,9 @@ class SplitEngine:
         ideal contains one of them is dropped (used for components already known).
     deadline : float, optional
         :func:`time.monotonic` deadline.
-    resultants : bool
-        Use resultant splitting (step 3).
+    resultants : bool or "auto"
+        Use resultant splitting (step 3): always, never, or (``"auto"``, the default)
+        in rings of at least :data:`RESULTANT_MIN_VARS` variables.
     min_dim : int
         Primes of smaller dimension are not wanted (a Krull bound: every minimal
         prime of an ideal with ``r`` generators in ``N`` variables has dimension
@@ -83,7 +94,7 @@ class SplitEngine:
     #: Entries of the polynomial memos (objects they keep alive) before they are reset.
     _MEMO_SIZE = 200000
 
-    def __init__(self, ctx, inequations=(), filters=(), deadline=None, resultants=True,
+    def __init__(self, ctx, inequations=(), filters=(), deadline=None, resultants="auto",
                  seed=1, min_dim=0):
         self.ctx = ctx
         self.min_dim = min_dim
@@ -94,7 +105,9 @@ class SplitEngine:
                 self.ineqs[poly_key(f)] = f
         self.filters = [list(F) for F in filters]
         self.deadline = deadline
-        self.use_resultants = resultants
+        if resultants == "auto":
+            resultants = ctx.nvars() >= RESULTANT_MIN_VARS
+        self.use_resultants = bool(resultants)
         self.rng = random.Random(seed)
         # Memo tables.  fmpq_mpoly is unhashable and its text (poly_key) costs microseconds,
         # while the search meets the same polynomial objects over and over (every node

@@ -392,11 +392,11 @@ class _Realisation:
         """``(monoms, coeffs, den)``: ``den * p`` has the integer ``coeffs``."""
         coeffs = p.coeffs()
         den = flint.fmpz(1)
-        if isinstance(p, flint.fmpq_mpoly):
-            for c in coeffs:
-                if c.q != 1:
-                    den = den * c.q // den.gcd(c.q)
-            coeffs = [(c * den).p for c in coeffs]
+        if isinstance(p, flint.fmpq_mpoly) and coeffs:
+            # an fmpq_poly keeps its coefficients over their least common denominator:
+            # FLINT finds it in C (a quarter of this conversion's time in Python)
+            line = flint.fmpq_poly(coeffs)
+            den, coeffs = line.denom(), line.numer().coeffs()
         return p.monoms(), coeffs, den
 
     def to_work_scaled(self, p):
