@@ -10,8 +10,9 @@ timeout (see :mod:`benchmarks._peers`).  Ratios above 1 mean the peer was slower
 Each problem is timed along two paths: the engine call
 (:func:`trigfactor.decompose.minimal_primes` on flint polynomials, strategy
 ``"auto"``) and the public API (``R.ideal(...).minimal_primes()``, which builds the
-ideal from trig polynomials and takes the ``"factor"`` strategy for the principal J
-and ``"blocks"`` for Eq. (1)).  For Eq. (1) the direct ``"halftangent"`` strategy
+ideal from trig polynomials -- parsed from text once, before the clock starts, as
+Singular reads its input before its ``timer`` -- and takes the ``"factor"`` strategy
+for the principal J and ``"blocks"`` for Eq. (1)).  For Eq. (1) the direct ``"halftangent"`` strategy
 (what ``"auto"`` did before ``"blocks"``) is timed too.
 
 The 8-link with triangular ternary links (``--triangular``; Singular's ``minAssChar``
@@ -120,9 +121,11 @@ def cases(timeout=120.0, quick=False, triangular=False):
         out.append(Case(label + ", engine, search only",
                         ours=lambda p=polys, c=circles: minimal_primes(p, c, verify=False),
                         peers={"Sing GTZ": peers["Sing GTZ"]}))
-        # a new ideal every run: a TrigIdeal caches its Groebner bases
+        # a new ideal every run (a TrigIdeal caches its Groebner bases) from ring elements
+        # parsed once: Singular's clock, too, starts after its ideal is read
+        elements = [ring.parse(x) for x in trig]
         out.append(Case(label + ", public API R.ideal(...).minimal_primes()",
-                        ours=lambda R=ring, t=trig: R.ideal(t).minimal_primes(),
+                        ours=lambda R=ring, t=elements: R.ideal(t).minimal_primes(),
                         peers={"Sing GTZ": peers["Sing GTZ"]}))
         if len(circles) > 2:
             out.append(Case(label + ", engine, halftangent (before blocks)",
