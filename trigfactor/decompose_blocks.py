@@ -70,7 +70,7 @@ from dataclasses import dataclass
 from trigfactor.decompose_certify import certify_prime
 from trigfactor.decompose_charts import charts
 from trigfactor.decompose_curves import curve_from_fibers
-from trigfactor.decompose_graphs import graph_components
+from trigfactor.decompose_graphs import curve_degree, graph_components
 from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of,
                                       fresh_name, gb, is_unit, leading_exponents, radical_contains,
                                       to_context, working_context)
@@ -231,7 +231,7 @@ def plan_blocks(ctx, pairs, gens):
 
 
 def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=None,
-                          fiber_budget=FIBER_BUDGET, graphs=True, progress=None):
+                          fiber_budget=FIBER_BUDGET, graphs=True, progress=None, memo=None):
     """Minimal primes of a circle ideal that splits into blocks (see the module docstring).
 
     Parameters
@@ -258,6 +258,10 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
         tests turn it off to exercise the other paths on the same inputs.
     progress : callable, optional
         ``progress(message)`` after each block and each combination step.
+    memo : dict, optional
+        The run's memo of values that depend only on their arguments (chart images of
+        filters, degrees and block bases of curves); the caller hands the same dict to
+        the verification, which then does not compute them again.
 
     Returns
     -------
@@ -308,7 +312,8 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
         side = {"p": (cur_names, sorted(cur_angles - set(blk.angles))),
                 "q": (blk.names, list(blk.angles))}
         cur = _combine(uctx, upairs, cur, comps, cur_names, blk.names, shared, e, side,
-                       pairs, names, deadline, stats, fiber_budget, say, graphs)
+                       pairs, names, deadline, stats, fiber_budget, say, graphs,
+                       {} if memo is None else memo)
         cur_names = unames
         say(f"  combined with group {k}: {len(cur)} components")
     stats["sum_seconds"] = time.perf_counter() - t1
@@ -379,32 +384,47 @@ def _to_full(ctx, comps, certificates):
 
 
 def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, names,
-             deadline, stats, fiber_budget, say=None, graphs=True):
+             deadline, stats, fiber_budget, say=None, graphs=True, images=None):
     """Minimal primes of ``I_cur + I_block`` from the components of both (in ``uctx``);
-    ``say(message)`` after each sum decomposed."""
+    ``say(message)`` after each sum decomposed; ``images`` is the run's memo."""
     say = say or (lambda msg: None)
     sums = []
     memo = {}
+    images = {} if images is None else images
     short = lambda B, names: [to_context(p, uctx) for p in _short_generators(B, names, memo)]
     qshort = [short(Q, qnames) for Q, *_ in comps]
     for P, *_ in cur:
         Pu = short(P, pnames)
         for (Q, *_), Qu in zip(comps, qshort):
-            G = gb(Pu + Qu, uctx, deadline=deadline)
-            if is_unit(G):
-                continue
-            d = dimension_of(G, uctx)
+            if _dominant_curves(P, Q, pnames, qnames, shared, deadline, images):
+                # a fiber product of two curves over the line of v: finite fibres and
+                # cofinite images make it a curve; its basis waits until it is needed
+                # (graphs that are all of it need none: 3.4 ms on the paper's Eq. (1))
+                d, G = 1, None
+            else:
+                G = gb(Pu + Qu, uctx, deadline=deadline)
+                if is_unit(G):
+                    continue
+                d = dimension_of(G, uctx)
             if d < e:
                 stats["sums_skipped"] += 1          # below Krull's bound: no minimal prime
                 continue
-            sums.append((d, G, P, Q))
+            sums.append((d, G, P, Q, Pu + Qu))
     sums.sort(key=lambda x: -x[0])
-    found, images = [], {}
-    for k, (d, G, P, Q) in enumerate(sums, 1):
+    found = []
+    for k, (d, G, P, Q, gens) in enumerate(sums, 1):
         check_deadline(deadline)
         # V(P + Q) lies on a component found (only one of at least its dimension can hold it)
-        if any(dK >= d and (contains_all(G, K, uctx) or _on_variety(G, K, uctx, deadline))
-               for K, dK, *_ in found):
+        lies_on = False
+        for K, dK, *_ in found:
+            if dK < d or (G is None and _over_points(K, shared[0], uctx)):
+                continue                # (a curve over the v-line lies over no finite set)
+            if G is None:
+                G = gb(gens, uctx, deadline=deadline)
+            if contains_all(G, K, uctx) or _on_variety(G, K, uctx, deadline):
+                lies_on = True
+                break
+        if lies_on:
             stats["sums_skipped"] += 1
             continue
         stats["sums"] += 1
@@ -412,7 +432,8 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # the search starts from the reduced basis of the sum: of the generator lists
         # tried (both bases, short ones) the least sensitive to the variable order
         new = _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
-                          pairs, names, deadline, stats, fiber_budget, images, graphs, memo)
+                          pairs, names, deadline, stats, fiber_budget, images, graphs, memo,
+                          gens)
         found += new
         how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
@@ -420,10 +441,30 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     return _minimal(found, uctx)
 
 
+def _dominant_curves(P, Q, pnames, qnames, shared, deadline, memo):
+    """Whether ``P`` and ``Q`` are curves over the one variable they share, each meeting
+    ``Q[v]`` in zero (:func:`~trigfactor.decompose_graphs.curve_degree`, memoised)."""
+    if len(shared) != 1:
+        return False
+    v = shared[0]
+    return (curve_degree(P, tuple(pnames), v, deadline, memo) is not None
+            and curve_degree(Q, tuple(qnames), v, deadline, memo) is not None)
+
+
+def _over_points(K, v, ctx):
+    """Whether the basis ``K`` has a non-constant element in ``v`` alone: ``V(K)`` lies over
+    finitely many values of ``v``."""
+    vi = ctx.names().index(v)
+    return any(not k.is_constant() and all(d == 0 for i, d in enumerate(k.degrees()) if i != vi)
+               for k in K)
+
+
 def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, pairs, names,
-                deadline, stats, fiber_budget, images=None, use_graphs=True, shorts=None):
-    """Minimal primes (of dimension >= e) of the sum with reduced basis ``G``; ``shorts``
-    is the memo of :func:`_short_generators`."""
+                deadline, stats, fiber_budget, images=None, use_graphs=True, shorts=None,
+                gens=None):
+    """Minimal primes (of dimension >= e) of the sum with reduced basis ``G`` (``None``:
+    not computed yet, from ``gens`` when needed); ``shorts`` is the memo of
+    :func:`_short_generators`."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
     graphs = []
     if fiber and e <= 1 and use_graphs:
@@ -446,6 +487,8 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         if complete:
             return graphs
         known = list(known) + graphs
+    if G is None:
+        G = gb(gens, uctx, deadline=deadline)
     if not graphs and G and certify_prime(G, uctx, deadline, max_sets=1, fiber_tries=3,
                                           minimal_polynomials=False):
         # one fibre that is a field and the saturations: the sum is prime (the two L = 25
@@ -594,6 +637,8 @@ def _short_generators(basis, names, memo=None):
     # fewer elements than the height generate no ideal of that height (Krull): the first
     # ones are kept without a basis each
     height = ctx.nvars() - dimension_of(basis, ctx) if basis else 0
+    if len(basis) <= height:
+        return basis                  # a complete intersection: none is redundant
     for p in sorted(basis, key=lambda p: (len(p), p.total_degree(), str(p))):
         if current and contains_all(current, [p], ctx):
             continue

@@ -22,7 +22,7 @@ fewer, the graphs found are still minimal primes and the caller searches for the
 
 Measured on the paper's Eq. (1) (the sum of the two chains' curve components, four
 graphs): 0.33 s by the half-tangent chart search, about 10 ms here (one block basis for
-the degrees, 256 candidate maps, four bases of graphs).
+the degrees, 256 candidate maps, the graphs from renamings of ``P``: :func:`_graph_basis`).
 
 Examples
 --------
@@ -46,7 +46,7 @@ from trigfactor.decompose_ops import (block_order, check_deadline, contains_all,
 from trigfactor.fglm import _is_zero_dimensional, _standard_monomials
 from trigfactor.groebner import integer_multiple, leading_monomial
 
-__all__ = ["graph_components", "check_graph", "check_family", "degree_over",
+__all__ = ["graph_components", "check_graph", "check_family", "degree_over", "curve_degree",
            "CIRCLE_ISOMETRIES", "MAX_MAPS"]
 
 #: ``(c', s')`` as ``((sign, 0 or 1), (sign, 0 or 1))``: ``c' = sign * (c, s)[index]``; the
@@ -128,9 +128,10 @@ def _graph_basis(P, maps, signed, ctx, deadline=None):
     S-pairs between them reduce to zero, and no term of one is divisible by a leading
     monomial of another when ``B`` has none of degree one.  When the renaming of ``P``'s
     variables is order-preserving, ``P`` written in ``y`` is already ``B`` (up to signs
-    that leave the leading monomials in place).  On the paper's Eq. (1): 4 bases in 9
-    variables (6 ms) replaced by two renamings and two bases in 5 of them.  Otherwise
-    (or when a check fails) the basis is computed.
+    that leave the leading monomials in place), and so it is when the renamed ``P`` is the
+    order-preserving renaming of ``P`` (a symmetric ``P``).  On the paper's Eq. (1): 4
+    bases in 9 variables (6 ms) replaced by renamings.  Otherwise (or when a check
+    fails) the basis is computed.
 
     >>> ctx = working_context(("c1", "s1", "c2", "s2", "v")); c1, s1, c2, s2, v = ctx.gens()
     >>> P = gb([c1 - v, c1**2 + s1**2 - 1], ctx)
@@ -152,7 +153,14 @@ def _graph_basis(P, maps, signed, ctx, deadline=None):
     moved = [p / p.leading_coefficient() for p in moved]
     image = [xs[i][1] if i in xs else i for i in used]
     if image != sorted(image) or len(set(image)) != len(image):
-        moved = gb(moved, ctx, deadline=deadline)
+        # not order-preserving; but when P is symmetric (the two joints of a 4R chain
+        # swapped) its renamed basis is the order-preserving renaming of P, reduced
+        straight = list(g)
+        for x, y in zip(sorted(xs), sorted(y for _, y in xs.values())):
+            straight[x] = g[y]
+        keys = {str(p.compose(*straight)) for p in P}
+        if len(keys) != len(moved) or any(str(p) not in keys for p in moved):
+            moved = gb(moved, ctx, deadline=deadline)
     if any(p.total_degree() <= 1 for p in moved):
         return gb(list(P) + list(maps), ctx, deadline=deadline)
     linear = [g[x] - sign * g[y] for x, (sign, y) in xs.items()]
@@ -161,7 +169,7 @@ def _graph_basis(P, maps, signed, ctx, deadline=None):
                   key=lambda p: (sum(p.monoms()[0]), tuple(-e for e in reversed(p.monoms()[0]))))
 
 
-def _degree(P, names, v, deadline, memo):
+def curve_degree(P, names, v, deadline=None, memo=None):
     """:func:`degree_over` in the context of ``names``, memoised in the dict ``memo`` by
     shape (positional renamings keep it: the second chain of a symmetric linkage)."""
     if memo is None:
@@ -198,8 +206,8 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
     """
     if len(x_pairs) == 0 or len(y_pairs) == 0 or (8 * len(x_pairs)) ** len(y_pairs) > MAX_MAPS:
         return [], False
-    DP, DQ = _degree(P, tuple(pnames), v, deadline, memo), _degree(Q, tuple(qnames), v, deadline,
-                                                                  memo)
+    DP = curve_degree(P, tuple(pnames), v, deadline, memo)
+    DQ = curve_degree(Q, tuple(qnames), v, deadline, memo)
     if DP is None or DQ is None or DQ > DP:
         # a graph's field is K_P and contains K_Q: DQ divides DP
         return [], False
@@ -341,8 +349,8 @@ def check_family(members, family, ctx, deadline=None, proved=None):
     """
     proved = {} if proved is None else proved
     P, pn, Q, qn, v = (family[k] for k in ("P", "pnames", "Q", "qnames", "v"))
-    DP = _degree(P, tuple(pn), v, deadline, proved)
-    DQ = _degree(Q, tuple(qn), v, deadline, proved)
+    DP = curve_degree(P, tuple(pn), v, deadline, proved)
+    DQ = curve_degree(Q, tuple(qn), v, deadline, proved)
     if DP is None or DQ is None or len(members) != DQ:
         return None
     if not (_proved_prime(P, pn, deadline, proved) and _proved_prime(Q, qn, deadline, proved)):

@@ -144,11 +144,25 @@ def gb(polys, ctx, order=None, deadline=None, memo=None):
         return [g / g.leading_coefficient()]
     if order is not None:
         return groebner(polys, order, deadline=deadline)
+    key = (ctx,) + tuple(id(p) for p in polys)
+    hit = _REDUCED.get(key)
+    if hit is not None and all(a is b for a, b in zip(hit, polys)):
+        # the input is an earlier answer, element for element: it is its own basis
+        # (callers hand reduced bases back, to saturations and certificates)
+        return list(hit)
     basis, integer = _groebner_pair(polys, grevlex_of(ctx), ctx, deadline)
     if integer is not None and integer[0].context().ordering() == flint.Ordering.degrevlex:
         # the integer basis FLINT reduces by in reduces_to_zero, for free
         _remember_integer_basis(basis, flint.fmpz_mpoly_vec(integer, integer[0].context()))
+    if len(_REDUCED) >= 2048:
+        _REDUCED.clear()
+    _REDUCED[(ctx,) + tuple(id(p) for p in basis)] = tuple(basis)
     return basis
+
+
+#: Reduced grevlex bases :func:`gb` returned, by the identities of their elements (the
+#: entry keeps them alive, so an identity is not reused while it is there).
+_REDUCED = {}
 
 
 def is_unit(basis):
