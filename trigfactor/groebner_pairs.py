@@ -23,6 +23,7 @@ decide (``tests/test_groebner.py`` runs both engines side by side).
 """
 
 import heapq
+import operator
 import struct
 import time
 
@@ -345,11 +346,39 @@ def naive_reduced_basis(real, work_polys, limits=NAIVE_LIMITS):
     if not done:
         return None
     out = []
-    for g in basis.autoreduction(groebner=True):
+    for g in _reduced(list(basis), real.ctx, real.work_key):
         if g.is_constant():
             return [real.ctx.constant(1)]
         g = g.primitive()[1]
         out.append(-g if g.leading_coefficient() < 0 else g)
+    return out
+
+
+def _reduced(basis, ctx, key):
+    """The reduced basis (up to scalars) of the Gröbner basis ``basis`` (``fmpz_mpoly``,
+    FLINT's order on ``ctx``; ``key`` sorts exponent tuples in that order).
+
+    Elements whose leading monomial another's divides are dropped (the first of equal
+    ones stays); the others are reduced in increasing order of leading monomial, each by
+    the reduced ones before it.  Its leading term stays, and its tail terms are smaller
+    than that leading monomial, so only elements with smaller leading monomials divide
+    them: the remainder is the tail's normal form modulo the whole basis, unique, so one
+    pass gives the reduced basis.  FLINT's ``autoreduction`` gives the same and took
+    8.5 ms against 1.5 ms on the 26-element basis of the paper's Eq. (1).
+    """
+    basis = [g for g in basis if not g.is_zero()]
+    if any(g.is_constant() for g in basis):
+        return [ctx.constant(1)]
+    lms = [g.monomial(0) for g in basis]
+    keep = []
+    for i, m in enumerate(lms):
+        if not any(j != i and (lms[j] != m or j < i) and all(map(operator.le, lms[j], m))
+                   for j in range(len(lms))):
+            keep.append(basis[i])
+    keep.sort(key=lambda g: key(g.monomial(0)))
+    out = keep[:1]
+    for g in keep[1:]:
+        out.append(g.reduction_primitive_part(flint.fmpz_mpoly_vec(out, ctx)))
     return out
 
 
