@@ -155,8 +155,9 @@ class LocalSingular:
                   'print("@@CONST " + string(F[1][1]));\n'
                   'int i; for (i = 2; i <= ncols(F[1]); i++) '
                   '{ print("@@FACTOR " + string(F[2][i]) + " " + string(F[1][i])); }\nquit;\n')
-        out = subprocess.run([self.program, "-q", "--no-rc", "--no-warn"], input=script,
-                             capture_output=True, text=True, timeout=120).stdout
+        # (a fixed seed, as in trigfactor.backends.singular: the same path every run)
+        out = subprocess.run([self.program, "-q", "--no-rc", "--no-warn", "--random=1"],
+                             input=script, capture_output=True, text=True, timeout=120).stdout
         back = {f"x({i + 1})": v for i, v in enumerate(variables)}
 
         def rename(s):

@@ -563,3 +563,45 @@ def test_buchberger_is_pair_for_pair_the_tuple_engine(min_bits, system, order):
             (None if expected is None else [str(g) for g in expected])
     finally:
         groebner_pairs._MIN_BITS = saved
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 10**6), ordering=st.sampled_from(["degrevlex", "deglex", "lex"]))
+def test_one_pass_reduction_equals_flint_autoreduction(seed, ordering):
+    """``groebner_pairs._reduced`` (minimal basis, one ascending pass) gives FLINT's
+    ``autoreduction`` of the same naive basis, element for element up to sign."""
+    import operator
+    import random
+    from trigfactor.groebner_pairs import _reduced
+    rng = random.Random(seed)
+    ctx = flint.fmpz_mpoly_ctx.get(("x", "y", "z"), ordering)
+    gens = ctx.gens()
+
+    def poly():
+        out = ctx.from_dict({})
+        for _ in range(rng.randint(1, 4)):
+            m = ctx.constant(rng.randint(-5, 5))
+            for g in gens:
+                m = m * g ** rng.randint(0, 2)
+            out += m
+        return out
+    polys = [p for p in (poly() for _ in range(rng.randint(1, 4))) if not p.is_zero()]
+    if not polys:
+        return
+    basis, done = flint.fmpz_mpoly_vec(polys, ctx).buchberger_naive(limits=(30, 30, 200))
+    if not done:
+        return
+    key = {"lex": tuple, "deglex": lambda e: (sum(e), tuple(e)),
+           "degrevlex": lambda e: (sum(e), tuple(map(operator.neg, reversed(e))))}[ordering]
+
+    def norm(ps):
+        out = []
+        for p in ps:
+            p = p.primitive()[1]
+            out.append(str(-p if p.leading_coefficient() < 0 else p))
+        return sorted(out)
+    ours = _reduced(list(basis), ctx, key)
+    if any(p.is_constant() for p in ours):
+        assert any(p.is_constant() for p in basis.autoreduction(groebner=True))
+        return
+    assert norm(ours) == norm(basis.autoreduction(groebner=True))

@@ -1,8 +1,9 @@
 """Singular (https://www.singular.uni-kl.de) as an independent reference system.
 
-Every helper builds one Singular script, runs ``Singular -q --no-warn --no-rc`` on
-it in a fresh process (start-up is about 20 ms, loading ``primdec.lib`` a little
-more), and parses the answer back.  The script
+Every helper builds one Singular script, runs ``Singular -q --no-warn --no-rc
+--random=1`` on it (a fixed seed: the same path every run) in a fresh process
+(start-up is about 20 ms, loading ``primdec.lib`` a little more), and parses the
+answer back.  The script
 
 * creates ``ring tf_r = 0, (x(1..n)), <order>;`` -- the caller's variables are
   renamed ``x(1)...x(n)`` in their given order, so any identifier is allowed --
@@ -58,7 +59,11 @@ __all__ = [
 PROGRAM = "Singular"
 _PROGRAM = ExternalProgram(PROGRAM, r"version (\d[\w.]*)", "Singular",
                            "on Debian: apt-get install -y singular")
-FLAGS = ("-q", "--no-warn", "--no-rc")
+#: ``--random`` fixes the seed of Singular's random generator, which otherwise comes
+#: from the clock (in seconds): its randomised algorithms then take the same path on
+#: every run.  With the clock's seed ``minAssGTZ`` of the Appendix B ideal, 0.5-0.9 s
+#: in 20 runs, once ran past the tests' 60 s timeout.
+FLAGS = ("-q", "--no-warn", "--no-rc", "--random=1")
 
 #: Global orders accepted in an order spec, Singular's names first; the aliases are
 #: the names :class:`trigfactor.groebner.MonomialOrder` uses.
