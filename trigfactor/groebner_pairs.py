@@ -44,7 +44,12 @@ _MIN_BITS = 16   # field width to start from (tests lower it to exercise repacki
 # 12-generator system) 2-3x slower, and on katsura6 6x slower.  These limits
 # keep the first kind and stop the others early (the decomposition of Eq. (1)
 # went 211-299 ms -> 180-244 ms; limits of (40, 400, 512) gave 177-265 ms).
-NAIVE_LIMITS = (24, 40, 400)
+# Those measurements paid for FLINT's ``autoreduction`` of the answer, which is
+# slow on long bases (8.5 ms for the 26 elements of the full Eq. (1), whose naive
+# basis took 2 ms); with the one-pass reduction of :func:`_reduced` 40 elements are
+# worth it: Eq. (1) 64 -> 60 ms, the 530 fuzzed circle ideals 0.86 of the time
+# (geometric mean), katsura6 (41 elements) unchanged.
+NAIVE_LIMITS = (40, 40, 400)
 
 
 class _Packing:
