@@ -46,10 +46,12 @@ _MIN_BITS = 16   # field width to start from (tests lower it to exercise repacki
 # went 211-299 ms -> 180-244 ms; limits of (40, 400, 512) gave 177-265 ms).
 # Those measurements paid for FLINT's ``autoreduction`` of the answer, which is
 # slow on long bases (8.5 ms for the 26 elements of the full Eq. (1), whose naive
-# basis took 2 ms); with the one-pass reduction of :func:`_reduced` 40 elements are
-# worth it: Eq. (1) 64 -> 60 ms, the 530 fuzzed circle ideals 0.86 of the time
-# (geometric mean), katsura6 (41 elements) unchanged.
-NAIVE_LIMITS = (40, 40, 400)
+# basis took 2 ms); with the one-pass reduction of :func:`_reduced` larger limits
+# are worth it.  (40, 40, 400): Eq. (1) 64 -> 60 ms, the 530 fuzzed circle ideals
+# 0.86 of the time (geometric mean).  (60, 60, 800) on top: the same there, katsura6
+# 100 -> 71 ms, and the full Eq. (1) with ``L`` first in the order (whose naive
+# basis passes 40 elements on the way) 13 ms -> 4 ms.
+NAIVE_LIMITS = (60, 60, 800)
 
 
 class _Packing:
