@@ -376,16 +376,14 @@ def _reduced(basis, ctx, key):
     basis = [g for g in basis if not g.is_zero()]
     if any(g.is_constant() for g in basis):
         return [ctx.constant(1)]
-    lms = [g.monomial(0) for g in basis]
-    keep = []
-    for i, m in enumerate(lms):
-        if not any(j != i and (lms[j] != m or j < i) and all(map(operator.le, lms[j], m))
-                   for j in range(len(lms))):
-            keep.append(basis[i])
-    keep.sort(key=lambda g: key(g.monomial(0)))
-    out = keep[:1]
-    for g in keep[1:]:
-        out.append(g.reduction_primitive_part(flint.fmpz_mpoly_vec(out, ctx)))
+    # ascending: a leading monomial can only be divided by the ones before it
+    items = sorted(((g.monomial(0), g) for g in basis), key=lambda mg: key(mg[0]))
+    lms, out = [], []
+    for m, g in items:
+        if any(all(map(operator.le, k, m)) for k in lms):
+            continue
+        lms.append(m)
+        out.append(g.reduction_primitive_part(flint.fmpz_mpoly_vec(out, ctx)) if out else g)
     return out
 
 
