@@ -626,26 +626,33 @@ def _short_generators(basis, names, memo=None):
     """
     ctx = working_context(names)
     basis = [to_context(p, ctx) for p in basis]
-    if memo is not None:
-        key = (len(names),) + tuple(tuple((e, str(c)) for e, c in zip(p.monoms(), p.coeffs()))
-                                    for p in basis)
-        if key not in memo:
-            kept = {id(p): k for k, p in enumerate(basis)}
-            memo[key] = [kept[id(p)] for p in _short_generators(basis, names)]
-        return [basis[k] for k in memo[key]]
-    kept, current = [], []
+    if memo is None:
+        return [basis[k] for k in _short_indices(basis, ctx)]
+    key = (len(names),) + tuple(tuple((e, str(c)) for e, c in zip(p.monoms(), p.coeffs()))
+                                for p in basis)
+    if key not in memo:
+        memo[key] = _short_indices(basis, ctx)
+    return [basis[k] for k in memo[key]]
+
+
+def _short_indices(basis, ctx):
+    """Positions in ``basis`` of the elements :func:`_short_generators` keeps."""
     # fewer elements than the height generate no ideal of that height (Krull): the first
     # ones are kept without a basis each
     height = ctx.nvars() - dimension_of(basis, ctx) if basis else 0
     if len(basis) <= height:
-        return basis                  # a complete intersection: none is redundant
-    for p in sorted(basis, key=lambda p: (len(p), p.total_degree(), str(p))):
+        return list(range(len(basis)))  # a complete intersection: none is redundant
+    kept, current = [], []
+    order = sorted(range(len(basis)),
+                   key=lambda k: (len(basis[k]), basis[k].total_degree(), str(basis[k])))
+    for k in order:
+        p = basis[k]
         if current and contains_all(current, [p], ctx):
             continue
-        kept.append(p)
+        kept.append(k)
         if len(kept) < height:
             continue
-        current = gb(kept, ctx)
+        current = gb([basis[j] for j in kept], ctx)
         if len(current) == len(basis) and contains_all(current, basis, ctx):
             break
     return kept

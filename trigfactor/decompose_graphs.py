@@ -139,7 +139,6 @@ def _graph_basis(P, maps, signed, ctx, deadline=None):
     >>> _graph_basis(P, maps, {2: (1, 0), 3: (-1, 1)}, ctx) == gb(P + maps, ctx)
     True
     """
-    n = ctx.nvars()
     xs = {x: (sign, y) for y, (sign, x) in signed.items()}
     used = sorted({i for p in P for i, d in enumerate(p.degrees()) if d})
     if len(xs) != len(signed) or any(x >= y for x, (_, y) in xs.items()) \

@@ -12,9 +12,10 @@ and finds the minimal primes of ``I : (prod of inequations)^oo``:
    inequations (a prime containing ``p_j``, ``j < i``, is found in branch ``j``).
 2. **Linear substitution.**  A generator ``a*x + b`` with ``a`` constant and ``x``
    absent from ``b`` eliminates ``x`` from the other generators.
-3. **Resultants.**  FLINT resultants of pairs of generators are elements of the
-   ideal in fewer variables; they are factored and split on like generators, and
-   an irreducible new one is kept as a generator.
+3. **Resultants** (in rings of at least :data:`RESULTANT_MIN_VARS` variables).  FLINT
+   resultants of pairs of generators are elements of the ideal in fewer variables;
+   they are factored and split on like generators, and an irreducible new one is kept
+   as a generator.
 4. **Gröbner basis**, factoring its elements and splitting again.
 5. **GTZ finish** on a leaf whose basis elements are all irreducible: a maximal
    independent set ``U`` makes the ideal zero-dimensional over ``K = Q(U)``; the
