@@ -567,14 +567,20 @@ def test_buchberger_is_pair_for_pair_the_tuple_engine(min_bits, system, order):
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 10**6), ordering=st.sampled_from(["degrevlex", "deglex", "lex"]))
-def test_one_pass_reduction_equals_flint_autoreduction(seed, ordering):
-    """``groebner_pairs._reduced`` (minimal basis, one ascending pass) gives FLINT's
-    ``autoreduction`` of the same naive basis, element for element up to sign."""
-    import operator
+def test_naive_basis_reduction_equals_flint_autoreduction(seed, ordering):
+    """``groebner_pairs.naive_reduced_basis`` (FLINT's naive basis reduced by
+    :func:`~trigfactor.groebner_pairs.interreduce`) gives FLINT's ``autoreduction`` of the
+    same naive basis, element for element up to sign."""
     import random
-    from trigfactor.groebner_pairs import _reduced
+    from trigfactor.groebner import _Realisation
+    from trigfactor.groebner_pairs import naive_reduced_basis
     rng = random.Random(seed)
-    ctx = flint.fmpz_mpoly_ctx.get(("x", "y", "z"), ordering)
+    names = ("x", "y", "z")
+    make = {"lex": MonomialOrder.lex, "deglex": MonomialOrder.deglex,
+            "degrevlex": MonomialOrder.grevlex}[ordering]
+    real = _Realisation.get(make(list(names)), names)
+    ctx = real.ctx
+    assert ctx.ordering() == getattr(flint.Ordering, ordering)
     gens = ctx.gens()
 
     def poly():
@@ -588,11 +594,12 @@ def test_one_pass_reduction_equals_flint_autoreduction(seed, ordering):
     polys = [p for p in (poly() for _ in range(rng.randint(1, 4))) if not p.is_zero()]
     if not polys:
         return
-    basis, done = flint.fmpz_mpoly_vec(polys, ctx).buchberger_naive(limits=(30, 30, 200))
+    limits = (30, 30, 200)
+    basis, done = flint.fmpz_mpoly_vec(polys, ctx).buchberger_naive(limits=limits)
+    ours = naive_reduced_basis(real, polys, limits)
+    assert (ours is None) == (not done)
     if not done:
         return
-    key = {"lex": tuple, "deglex": lambda e: (sum(e), tuple(e)),
-           "degrevlex": lambda e: (sum(e), tuple(map(operator.neg, reversed(e))))}[ordering]
 
     def norm(ps):
         out = []
@@ -600,7 +607,6 @@ def test_one_pass_reduction_equals_flint_autoreduction(seed, ordering):
             p = p.primitive()[1]
             out.append(str(-p if p.leading_coefficient() < 0 else p))
         return sorted(out)
-    ours = _reduced(list(basis), ctx, key)
     if any(p.is_constant() for p in ours):
         assert any(p.is_constant() for p in basis.autoreduction(groebner=True))
         return

@@ -23,7 +23,6 @@ decide (``tests/test_groebner.py`` runs both engines side by side).
 """
 
 import heapq
-import operator
 import struct
 import time
 
@@ -46,8 +45,8 @@ _MIN_BITS = 16   # field width to start from (tests lower it to exercise repacki
 # went 211-299 ms -> 180-244 ms; limits of (40, 400, 512) gave 177-265 ms).
 # Those measurements paid for FLINT's ``autoreduction`` of the answer, which is
 # slow on long bases (8.5 ms for the 26 elements of the full Eq. (1), whose naive
-# basis took 2 ms); with the one-pass reduction of :func:`_reduced` larger limits
-# are worth it.  (40, 40, 400): Eq. (1) 64 -> 60 ms, the 530 fuzzed circle ideals
+# basis took 2 ms); reduced by :func:`interreduce` instead, larger limits are worth
+# it.  (40, 40, 400): Eq. (1) 64 -> 60 ms, the 530 fuzzed circle ideals
 # 0.86 of the time (geometric mean).  (60, 60, 800) on top: the same there, katsura6
 # 100 -> 71 ms, and the full Eq. (1) with ``L`` first in the order (whose naive
 # basis passes 40 elements on the way) 13 ms -> 4 ms.
@@ -353,37 +352,13 @@ def naive_reduced_basis(real, work_polys, limits=NAIVE_LIMITS):
     if not done:
         return None
     out = []
-    for g in _reduced(list(basis), real.ctx, real.work_key):
+    # (FLINT's own ``autoreduction`` gives the same basis, but took 8.5 ms against
+    # 0.4 ms here on the 26 elements of the paper's full Eq. (1))
+    for g in interreduce(real, list(basis)):
         if g.is_constant():
             return [real.ctx.constant(1)]
         g = g.primitive()[1]
         out.append(-g if g.leading_coefficient() < 0 else g)
-    return out
-
-
-def _reduced(basis, ctx, key):
-    """The reduced basis (up to scalars) of the Gröbner basis ``basis`` (``fmpz_mpoly``,
-    FLINT's order on ``ctx``; ``key`` sorts exponent tuples in that order).
-
-    Elements whose leading monomial another's divides are dropped (the first of equal
-    ones stays); the others are reduced in increasing order of leading monomial, each by
-    the reduced ones before it.  Its leading term stays, and its tail terms are smaller
-    than that leading monomial, so only elements with smaller leading monomials divide
-    them: the remainder is the tail's normal form modulo the whole basis, unique, so one
-    pass gives the reduced basis.  FLINT's ``autoreduction`` gives the same and took
-    8.5 ms against 1.5 ms on the 26-element basis of the paper's Eq. (1).
-    """
-    basis = [g for g in basis if not g.is_zero()]
-    if any(g.is_constant() for g in basis):
-        return [ctx.constant(1)]
-    # ascending: a leading monomial can only be divided by the ones before it
-    items = sorted(((g.monomial(0), g) for g in basis), key=lambda mg: key(mg[0]))
-    lms, out = [], []
-    for m, g in items:
-        if any(all(map(operator.le, k, m)) for k in lms):
-            continue
-        lms.append(m)
-        out.append(g.reduction_primitive_part(flint.fmpz_mpoly_vec(out, ctx)) if out else g)
     return out
 
 
