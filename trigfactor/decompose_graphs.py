@@ -41,8 +41,8 @@ Examples
 from itertools import product
 
 from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of, gb,
-                                      integer_basis, is_unit, reduces_to_zero, same_ideal,
-                                      to_context, working_context)
+                                      grevlex_of, integer_basis, is_unit, reduces_to_zero,
+                                      same_ideal, to_context, working_context)
 from trigfactor.fglm import _is_zero_dimensional, _standard_monomials
 from trigfactor.groebner import integer_multiple, leading_monomial
 
@@ -97,20 +97,10 @@ def degree_over(P, ctx, v, deadline=None, memo=None):
     return len(_standard_monomials(leads, len(xs)))
 
 
-def _images(x_pairs, ctx):
-    """For every angle ``(c, s)`` of ``x_pairs`` (indices in ``ctx``), its eight images
-    ``(c', s')`` under :data:`CIRCLE_ISOMETRIES`."""
-    g = ctx.gens()
-    out = []
-    for c, s in x_pairs:
-        cs = (g[c], g[s])
-        for (a, i), (b, j) in CIRCLE_ISOMETRIES:
-            out.append((a * cs[i], b * cs[j]))
-    return out
-
-
 def _signed_images(x_pairs):
-    """:func:`_images` as ``((sign, index), (sign, index))``: ``c' = sign * x_index``."""
+    """For every angle ``(c, s)`` of ``x_pairs`` (indices in the context), its eight images
+    ``(c', s')`` under :data:`CIRCLE_ISOMETRIES`, as ``((sign, index), (sign, index))``:
+    ``c' = sign * x_index``."""
     out = []
     for pair in x_pairs:
         for (a, i), (b, j) in CIRCLE_ISOMETRIES:
@@ -164,8 +154,8 @@ def _graph_basis(P, maps, signed, ctx, deadline=None):
         return gb(list(P) + list(maps), ctx, deadline=deadline)
     linear = [g[x] - sign * g[y] for x, (sign, y) in xs.items()]
     # sorted as gb() sorts: by leading monomial, ascending in grevlex
-    return sorted(moved + linear,
-                  key=lambda p: (sum(p.monoms()[0]), tuple(-e for e in reversed(p.monoms()[0]))))
+    key = grevlex_of(ctx).sort_key(ctx.names())
+    return sorted(moved + linear, key=lambda p: key(p.monoms()[0]))
 
 
 def curve_degree(P, names, v, deadline=None, memo=None):
@@ -215,8 +205,9 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
     circles = {str(g[c] ** 2 + g[s] ** 2 - 1) for c, s in y_pairs}
     # cheapest test first; the circles of y map to circles of x (in P): no test
     Qu = sorted((q for q in (to_context(q, ctx) for q in Q) if str(q) not in circles), key=len)
-    images = _images(x_pairs, ctx)
     signs = _signed_images(x_pairs)
+    gens = ctx.gens()
+    images = [tuple(sign * gens[i] for sign, i in pair) for pair in signs]
     ycoords = [i for pair in y_pairs for i in pair]
     # the candidate test in FLINT's integers: compositions there need no conversion
     # before the reduction (256 candidates, one or two generators each)
