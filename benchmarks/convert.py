@@ -40,8 +40,8 @@ import sympy  # noqa: E402
 from sympy.simplify.fu import TR8  # noqa: E402
 
 from trigfactor import TrigRing  # noqa: E402
-from trigfactor.half_tangent import numerator  # noqa: E402
-from trigfactor.multiple_angle import fourier_terms  # noqa: E402
+from trigfactor.core.half_tangent import numerator  # noqa: E402
+from trigfactor.core.multiple_angle import fourier_terms  # noqa: E402
 
 CLOCK = time.thread_time
 

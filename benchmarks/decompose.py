@@ -1,4 +1,4 @@
-"""Decomposition benchmark: trigfactor.decompose against Singular and Macaulay2, side by side.
+"""Decomposition benchmark: trigfactor.decompose.dispatch against Singular and Macaulay2, side by side.
 
 Cases (issue 4): the Appendix B ideal J, the paper's Eq. (1) at two parameter
 sets.  Our side is timed in this process (CPU, median after a warm-up) with the
@@ -8,7 +8,7 @@ the search alone); the peers (Singular ``minAssGTZ`` and ``minAssChar``, Macaula
 timeout (see :mod:`benchmarks._peers`).  Ratios above 1 mean the peer was slower.
 
 Each problem is timed along two paths: the engine call
-(:func:`trigfactor.decompose.minimal_primes` on flint polynomials, strategy
+(:func:`trigfactor.decompose.dispatch.minimal_primes` on flint polynomials, strategy
 ``"auto"``) and the public API (``R.ideal(...).minimal_primes()``, which builds the
 ideal from trig polynomials -- parsed from text once, before the clock starts, as
 Singular reads its input before its ``timer`` -- and takes the ``"factor"`` strategy
@@ -32,7 +32,7 @@ import flint  # noqa: E402
 
 from benchmarks._peers import Case, peer, print_table, run_cases  # noqa: E402
 from trigfactor import TrigRing  # noqa: E402
-from trigfactor.decompose import minimal_primes  # noqa: E402
+from trigfactor.decompose.dispatch import minimal_primes  # noqa: E402
 
 __all__ = ["appendix_b", "eq1", "appendix_b_trig", "eq1_trig", "triangular_trig", "cases", "main"]
 

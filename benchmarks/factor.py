@@ -1,4 +1,4 @@
-"""Benchmark: trigfactor.factor beside raw FLINT, the sympy route and Singular, in one run.
+"""Benchmark: trigfactor.factoring.factorization beside raw FLINT, the sympy route and Singular, in one run.
 
     python benchmarks/factor.py            # full run (a few minutes)
     python benchmarks/factor.py --quick    # fewer repetitions, smaller scaling table
@@ -54,7 +54,7 @@ import flint  # noqa: E402
 import sympy  # noqa: E402
 
 from trigfactor import TrigRing, factor  # noqa: E402
-from trigfactor.half_tangent import numerator  # noqa: E402
+from trigfactor.core.half_tangent import numerator  # noqa: E402
 
 CLOCK = time.thread_time
 
@@ -171,7 +171,7 @@ def appendix_b(quick):
     t["sympy route"] = median_cold(lambda: sympy_route(cs, names), 5 if quick else 9)
     sympy_route(cs, names)
     t["sympy route, warm"] = median_of(lambda: sympy_route(cs, names), 5 if quick else 9)
-    from trigfactor.cs_form import flint_to_sympy
+    from trigfactor.core.cs_form import flint_to_sympy
     numer_text = str(flint_to_sympy(N, ["ta", "tb"]))
     peers = singular_times(numer_text, ["ta", "tb"], quick)
 

@@ -30,7 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))   # run from a c
 
 import flint  # noqa: E402
 
-from trigfactor.groebner import MonomialOrder, groebner  # noqa: E402
+from trigfactor.groebner.bases import MonomialOrder, groebner  # noqa: E402
 
 SINGULAR = shutil.which("Singular")
 
@@ -180,9 +180,9 @@ def _ratio(ours, other):
 def time_decomposition(repeat):
     """Median CPU seconds of ``minimal_primes`` on Eq. (1) (a=45, 75, L1=25), with
     and without verification, and the number and CPU time of its Gröbner calls."""
-    import trigfactor.groebner as engine
+    import trigfactor.groebner.bases as engine
     from benchmarks.decompose import eq1
-    from trigfactor.decompose import minimal_primes
+    from trigfactor.decompose.dispatch import minimal_primes
 
     ctx, polys, circles = eq1(45, 75, 25)
     out = {}

@@ -90,7 +90,7 @@ def angle_blocks(polys, angles):
     >>> angle_blocks([P("x", "y"), P("z"), P("y"), P()], ["x", "y", "z"])
     [[0, 2], [1], [3]]
     """
-    from trigfactor.decompose_blocks import angle_blocks as engine_blocks
+    from trigfactor.decompose.blocks import angle_blocks as engine_blocks
     _engine()
     return engine_blocks([{a for a in angles if p.degree(a) > 0} for p in polys])
 
@@ -100,7 +100,7 @@ def decompose(R, polys, angles, timeout=None, progress=None, plane=()):
 
     When the equations fall into groups sharing no angle (only ordinary variables, such
     as the two chains of the 8-link sharing ``L``), the engine's ``"blocks"`` strategy
-    (``trigfactor.decompose_blocks``) decomposes each group in the ring of its own angles
+    (``trigfactor.decompose.blocks``) decomposes each group in the ring of its own angles
     and combines the components (sums decomposed again, fiber products over a shared
     variable split by a resultant when they are slow); otherwise it decomposes them
     directly.  ``angles`` and ``plane`` are accepted for compatibility: the engine finds

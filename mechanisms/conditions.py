@@ -62,7 +62,7 @@ class Membership:
         conditions of characteristics are the same objects for every component, so
         they are converted once (a nonzero multiple answers the same zero test).
         """
-        from trigfactor.groebner import integer_multiple
+        from trigfactor.groebner.bases import integer_multiple
         if p.is_zero():
             return self._ctx.from_dict({})
         return integer_multiple(p, self._ctx)

@@ -15,9 +15,9 @@ from hypothesis import strategies as st
 
 from conftest import fourier_polys, rings, trig_exprs
 from trigfactor import TrigParseError, TrigRing
-from trigfactor.half_tangent import numerator, numerator_fourier, numerator_to_full_angles, \
+from trigfactor.core.half_tangent import numerator, numerator_fourier, numerator_to_full_angles, \
     numerator_to_half_angles, tangent_context
-from trigfactor.multiple_angle import coarsen, fourier_terms, refine
+from trigfactor.core.multiple_angle import coarsen, fourier_terms, refine
 
 
 def _draw_poly(data, **ring_kwargs):

@@ -1,4 +1,4 @@
-"""Tests of :mod:`trigfactor.decompose` (minimal primes, primary decomposition of circle ideals).
+"""Tests of :mod:`trigfactor.decompose.dispatch` (minimal primes, primary decomposition of circle ideals).
 
 References come from Singular (``minAssGTZ``, ``primdecGTZ``) run in the test through
 :mod:`trigfactor.backends.singular`; those tests skip when Singular is not installed.
@@ -15,11 +15,11 @@ from hypothesis import strategies as st
 
 from trigfactor.backends import parse_poly
 from trigfactor.backends import singular
-from trigfactor.decompose import (Decomposition, minimal_primes, primary_decomposition,
+from trigfactor.decompose.dispatch import (Decomposition, minimal_primes, primary_decomposition,
                                   verify_minimal_primes, verify_primary)
-from trigfactor.decompose_ops import (contains_all, dimension_of, gb, intersect, radical_contains,
+from trigfactor.groebner.engine_ops import (contains_all, dimension_of, gb, intersect, radical_contains,
                                       to_context, working_context)
-from trigfactor.decompose_certify import certify_prime
+from trigfactor.decompose.certify import certify_prime
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
 
 needs_singular = pytest.mark.skipif(not singular.available(),
@@ -305,7 +305,7 @@ def test_primary_decomposition_matches_singular(names, polys, circles, strategy)
 def test_primary_by_separators_and_by_forms_agree(names, polys, circles):
     """The two ways to the top components (minimal primes and separators; GTZ's forms
     and minimal polynomials) give the same verified decomposition."""
-    from trigfactor.decompose_primary import gtz_primary
+    from trigfactor.decompose.primary import gtz_primary
     ctx = working_context(names)
     gens = [from_text(p, ctx) for p in polys]
     gens += [from_text(f"{c}**2 + {s}**2 - 1", ctx) for c, s in circles]
@@ -500,14 +500,14 @@ def test_property_graphs_over_circles_are_recognised_and_prime(maps, value):
     if value is not None:
         polys.append(g[6] - value)
     G = gb(polys, ctx)
-    from trigfactor.decompose_certify import is_graph_over_circles
+    from trigfactor.decompose.certify import is_graph_over_circles
     assert is_graph_over_circles(G, ctx)
     assert certify_prime(G, ctx)
     assert dimension_of(G, ctx) == len(free) + (value is None)
 
 
 def test_graphs_over_circles_reject_fibre_products_and_agree_with_singular():
-    from trigfactor.decompose_certify import is_graph_over_circles
+    from trigfactor.decompose.certify import is_graph_over_circles
     names = ("c1", "s1", "c2", "s2", "L")
     ctx = working_context(names)
     c1, s1, c2, s2, L = ctx.gens()

@@ -1,4 +1,4 @@
-"""Tests of the ``"blocks"`` strategy (:mod:`trigfactor.decompose_blocks`).
+"""Tests of the ``"blocks"`` strategy (:mod:`trigfactor.decompose.blocks`).
 
 Every result is compared with the direct strategy (``"halftangent"``) and, where Singular
 is installed, with its ``minAssGTZ`` (run through :mod:`trigfactor.backends.singular`):
@@ -13,9 +13,9 @@ import pytest
 from ideal_helpers import assert_match, from_text, text
 from trigfactor import TimeoutExceeded, TrigRing
 from trigfactor.backends import singular
-from trigfactor.decompose import minimal_primes
-from trigfactor.decompose_blocks import angle_blocks, blocks_minimal_primes, plan_blocks
-from trigfactor.decompose_ops import to_context, working_context
+from trigfactor.decompose.dispatch import minimal_primes
+from trigfactor.decompose.blocks import angle_blocks, blocks_minimal_primes, plan_blocks
+from trigfactor.groebner.engine_ops import to_context, working_context
 
 
 # --------------------------------------------------------------------------- helpers
@@ -187,10 +187,10 @@ def test_progress_messages():
 @pytest.mark.parametrize("a1, a2, L1", [(45, 75, 25), (40, 70, 20)])
 def test_chart_search_with_and_without_resultants_agree(a1, a2, L1):
     """The chart ring of a 4R chain has three variables: ``"auto"`` takes no resultants
-    there (:data:`~trigfactor.decompose_split.RESULTANT_MIN_VARS`); forcing them on gives
+    there (:data:`~trigfactor.decompose.split.RESULTANT_MIN_VARS`); forcing them on gives
     the same primes by another path (resultant splits)."""
-    from trigfactor.decompose_charts import charts
-    from trigfactor.decompose_split import RESULTANT_MIN_VARS, SplitEngine
+    from trigfactor.decompose.charts import charts
+    from trigfactor.decompose.split import RESULTANT_MIN_VARS, SplitEngine
     ctx = working_context(["c0", "s0", "c1", "s1", "L"])
     c0, s0, c1, s1, L = ctx.gens()
     eqs = [2*a*(a*(c0*c1 - s0*s1) + L*(c0 + c1) + a) + L**2 - L1**2 for a in (a1, a2)]

@@ -19,12 +19,12 @@ from hypothesis import given, settings, strategies as st
 from ideal_helpers import from_text, needs_singular, same, text
 from trigfactor import TrigRing
 from trigfactor.backends import singular
-from trigfactor.decompose_blocks import blocks_minimal_primes
-from trigfactor.decompose_certify import certify_prime, field_by_fiber, zero_dim_data
-from trigfactor.decompose_curves import curve_from_fibers, degree
-from trigfactor.decompose_ops import (_extended, _saturate_linear, block_order, contains_all, gb,
+from trigfactor.decompose.blocks import blocks_minimal_primes
+from trigfactor.decompose.certify import certify_prime, field_by_fiber, zero_dim_data
+from trigfactor.decompose.curves import curve_from_fibers, degree
+from trigfactor.groebner.engine_ops import (_extended, _saturate_linear, block_order, contains_all, gb,
                                       intersect, to_context, working_context)
-from trigfactor.groebner import groebner
+from trigfactor.groebner.bases import groebner
 
 DATA = Path(__file__).parent / "data"
 

@@ -1,4 +1,4 @@
-"""Graph components of fiber products of curves (:mod:`trigfactor.decompose_graphs`).
+"""Graph components of fiber products of curves (:mod:`trigfactor.decompose.graphs`).
 
 References: Singular's ``minAssGTZ`` of the sum ``P + Q`` (ideal equality both ways);
 graphs built by hand from the isometry that made ``Q`` out of ``P`` (Hypothesis); a cubic
@@ -12,11 +12,11 @@ from hypothesis import strategies as st
 from ideal_helpers import assert_match, needs_singular, same, singular_primes
 
 from trigfactor import TrigRing, VerificationError
-from trigfactor.decompose import minimal_primes, verify_minimal_primes
-from trigfactor.decompose_certify import certify_prime
-from trigfactor.decompose_graphs import (CIRCLE_ISOMETRIES, check_graph, degree_over,
+from trigfactor.decompose.dispatch import minimal_primes, verify_minimal_primes
+from trigfactor.decompose.certify import certify_prime
+from trigfactor.decompose.graphs import (CIRCLE_ISOMETRIES, check_graph, degree_over,
                                          graph_components)
-from trigfactor.decompose_ops import contains_all, gb, to_context, working_context
+from trigfactor.groebner.engine_ops import contains_all, gb, to_context, working_context
 
 NAMES = ("c1", "s1", "c2", "s2", "d1", "t1", "d2", "t2", "L")
 PN, QN = ("c1", "s1", "c2", "s2", "L"), ("d1", "t1", "d2", "t2", "L")
@@ -181,7 +181,7 @@ def test_graphs_found_with_the_shared_variable_first_in_the_order():
 
 def test_family_certificate_counts_distinct_members():
     """The fiber product's radical is the members' intersection only with all of them."""
-    from trigfactor.decompose_graphs import check_family
+    from trigfactor.decompose.graphs import check_family
     (P,) = chain_curves(eq1_chain(45, 75, 25))
     Q = image(P, (0, 0), False)
     w = working_context(NAMES)
@@ -226,7 +226,7 @@ def test_graph_basis_without_groebner_equals_the_basis(f, choice, swap, order):
     """The graph's basis built from the renamed ``P`` (``_graph_basis``) is the reduced
     grevlex basis that ``gb`` computes from ``P`` and the maps, whatever the variable order
     (``x`` before or after ``y``, renamings that keep or break the order)."""
-    from trigfactor.decompose_graphs import _graph_basis
+    from trigfactor.decompose.graphs import _graph_basis
     a, b, c, d = f
 
     def polys(c1, s1, c2, s2, L):
@@ -254,8 +254,8 @@ def test_outside_by_support_agrees_with_rabinowitsch(seed):
     """``_outside_by_support`` says "outside the radical" only where Rabinowitsch's test
     (one more variable, a Gröbner basis) says so too."""
     import random
-    from trigfactor.decompose_blocks import _outside_by_support
-    from trigfactor.decompose_ops import is_unit, radical_contains
+    from trigfactor.decompose.blocks import _outside_by_support
+    from trigfactor.groebner.engine_ops import is_unit, radical_contains
     rng = random.Random(seed)
     w = working_context(("x", "y", "z", "L"))
     gens = w.gens()

@@ -29,9 +29,9 @@ from hypothesis import strategies as st
 from conftest import fourier_polys, parity_polys
 from trigfactor import (Factorization, IncompatibleRingError, TrigFactorError, TrigRing,
                         VerificationError, factor, gcd, sqf_list)
-from trigfactor.factor import _factor_key, normalize
-from trigfactor.half_tangent import numerator
-from trigfactor.multiple_angle import coarsen, refine
+from trigfactor.factoring.factorization import _factor_key, normalize
+from trigfactor.core.half_tangent import numerator
+from trigfactor.core.multiple_angle import coarsen, refine
 
 DATA = Path(__file__).resolve().parent / "data" / "reference_factor.json"
 
@@ -447,7 +447,7 @@ def _numerator_of_factor(f, ring):
     """sympy numerator (in the t of ``ring``) of a factor, squared first when it is a half-angle one."""
     g = f if f.ring is ring else coarsen(f * f, ring)
     N, _ = numerator(g)
-    from trigfactor.cs_form import flint_to_sympy
+    from trigfactor.core.cs_form import flint_to_sympy
     return flint_to_sympy(N, [f"t_{a}" for a in ring.angles] + list(ring.variables)), f.ring is not ring
 
 
@@ -530,7 +530,7 @@ def test_committed_singular_reference():
     R = TrigRing(["phi_a", "psi_a"])
     g = R(APPENDIX_B_G)
     N, d = numerator(g)
-    from trigfactor.cs_form import flint_to_sympy
+    from trigfactor.core.cs_form import flint_to_sympy
     assert sympy.expand(flint_to_sympy(N, ["ta", "tb"]) - sympy.sympify(case["poly"])) == 0
     F = factor(g)
     gens = sympy.symbols("ta tb")
@@ -668,7 +668,7 @@ def _same_factorization(F, G):
 
 def _general_paths(monkeypatch):
     """Force the composing conversions: no memoised images, no factor maps."""
-    import trigfactor.half_tangent as ht
+    import trigfactor.core.half_tangent as ht
     monkeypatch.setattr(ht, "_IMAGE_TERMS", 0)
     monkeypatch.setattr(ht, "_factor_map", lambda ring, e: None)
 
@@ -676,7 +676,7 @@ def _general_paths(monkeypatch):
 @pytest.fixture
 def maps_at_once(monkeypatch):
     """Factor maps from the first factor on (normally built once degrees recur)."""
-    import trigfactor.half_tangent as ht
+    import trigfactor.core.half_tangent as ht
     monkeypatch.setattr(ht, "_MAP_AFTER", 0)
 
 
@@ -691,7 +691,7 @@ def test_fast_paths_agree_with_composing_ones(data):
     p = R.one()
     for _ in range(data.draw(st.integers(1, 3))):
         p = p * data.draw(fourier_polys(R, max_terms=3, max_freq=2, nonzero=True))
-    import trigfactor.half_tangent as ht
+    import trigfactor.core.half_tangent as ht
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(ht, "_MAP_AFTER", 0)
         fast = [factor(p), factor(p, half_angles=False), sqf_list(p)]
@@ -724,7 +724,7 @@ def test_fast_paths_examples(maps_at_once, monkeypatch):
 
 def test_factor_maps_are_checked_when_built(maps_at_once, monkeypatch):
     """A map whose images disagree with the independent conversions is never used."""
-    import trigfactor.half_tangent as ht
+    import trigfactor.core.half_tangent as ht
     real = ht.numerator_element_fourier
 
     def wrong(ring, N, e):
@@ -739,7 +739,7 @@ def test_factor_maps_are_checked_when_built(maps_at_once, monkeypatch):
 
 def test_factor_maps_are_built_once_degrees_recur():
     """A single factorization converts by the composes; maps come once the degrees recur."""
-    import trigfactor.half_tangent as ht
+    import trigfactor.core.half_tangent as ht
     R = TrigRing(["phi", "psi"], ["_recur_test"])
     p = R("(cos(phi) + 2*cos(psi))*(cos(psi) - 3*cos(phi) + 1)")
     F = factor(p)

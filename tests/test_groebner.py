@@ -1,4 +1,4 @@
-"""Tests of :mod:`trigfactor.groebner`: reduced bases against Singular, and
+"""Tests of :mod:`trigfactor.groebner.bases`: reduced bases against Singular, and
 Hypothesis properties of the basis (membership, reducedness, the GB criterion)."""
 
 import re
@@ -12,7 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from trigfactor.errors import IdealError, TimeoutExceeded
-from trigfactor.groebner import (
+from trigfactor.groebner.bases import (
     MonomialOrder,
     groebner,
     is_groebner,
@@ -364,16 +364,16 @@ def test_property_generators_do_not_matter(polys, order, rnd):
 
 
 # ---------------------------------------------------------------------------
-# The packed pair bookkeeping (trigfactor.groebner_pairs) against the
+# The packed pair bookkeeping (trigfactor.groebner.buchberger) against the
 # tuple-based engine it replaced: same primitives, same pair selection, and
 # pair for pair the same computation.
 # ---------------------------------------------------------------------------
 
 import heapq  # noqa: E402
 
-from trigfactor import groebner_pairs  # noqa: E402
-from trigfactor.groebner import _Realisation, _disjoint, _divides, _lcm  # noqa: E402
-from trigfactor.groebner_pairs import _Packing, _select, buchberger  # noqa: E402
+from trigfactor.groebner import buchberger as groebner_pairs  # noqa: E402
+from trigfactor.groebner.bases import _Realisation, _disjoint, _divides, _lcm  # noqa: E402
+from trigfactor.groebner.buchberger import _Packing, _select, buchberger  # noqa: E402
 
 
 def _t_reducers(basis, ctx):
@@ -569,11 +569,11 @@ def test_buchberger_is_pair_for_pair_the_tuple_engine(min_bits, system, order):
 @given(seed=st.integers(0, 10**6), ordering=st.sampled_from(["degrevlex", "deglex", "lex"]))
 def test_naive_basis_reduction_equals_flint_autoreduction(seed, ordering):
     """``groebner_pairs.naive_reduced_basis`` (FLINT's naive basis reduced by
-    :func:`~trigfactor.groebner_pairs.interreduce`) gives FLINT's ``autoreduction`` of the
+    :func:`~trigfactor.groebner.buchberger.interreduce`) gives FLINT's ``autoreduction`` of the
     same naive basis, element for element up to sign."""
     import random
-    from trigfactor.groebner import _Realisation
-    from trigfactor.groebner_pairs import naive_reduced_basis
+    from trigfactor.groebner.bases import _Realisation
+    from trigfactor.groebner.buchberger import naive_reduced_basis
     rng = random.Random(seed)
     names = ("x", "y", "z")
     make = {"lex": MonomialOrder.lex, "deglex": MonomialOrder.deglex,

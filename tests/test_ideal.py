@@ -110,9 +110,9 @@ def test_ideal_operations_agree():
 
 def _reference_trig_generators(I):
     """The algorithm as first written: a new Gröbner basis of the kept generators per keep."""
-    from trigfactor.factor import normalize
-    from trigfactor.groebner import groebner, reduce
-    from trigfactor.ideal import _order
+    from trigfactor.factoring.factorization import normalize
+    from trigfactor.groebner.bases import groebner, reduce
+    from trigfactor.ideal.trig_ideal import _order
     ring = I.ring
     if I.is_unit():
         return [ring.one()]

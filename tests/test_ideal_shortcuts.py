@@ -6,9 +6,9 @@ import flint
 import pytest
 
 from trigfactor import TrigRing
-from trigfactor.groebner import MonomialOrder, groebner
-from trigfactor.ideal import TrigIdeal
-from trigfactor.idealops import IntegerGrevlex, reflect, reflection_between
+from trigfactor.groebner.bases import MonomialOrder, groebner
+from trigfactor.ideal.trig_ideal import TrigIdeal
+from trigfactor.groebner.ideal_ops import IntegerGrevlex, reflect, reflection_between
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""Tests of :mod:`trigfactor.idealops` against Singular, and Hypothesis properties."""
+"""Tests of :mod:`trigfactor.groebner.ideal_ops` against Singular, and Hypothesis properties."""
 
 import re
 import shutil
@@ -10,8 +10,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from trigfactor.errors import IdealError
-from trigfactor.groebner import MonomialOrder, groebner
-from trigfactor.idealops import (
+from trigfactor.groebner.bases import MonomialOrder, groebner
+from trigfactor.groebner.ideal_ops import (
     contains,
     contains_all,
     dimension,

@@ -196,7 +196,7 @@ def test_float_multiples_of_angles():
 
 def test_large_multiples_are_refused_not_crashed():
     # expanding cos(m*phi) is a polynomial of degree m; beyond MAX_MULTIPLE it is refused
-    from trigfactor.parsing import MAX_MULTIPLE
+    from trigfactor.core.parsing import MAX_MULTIPLE
     _refused(f"cos({MAX_MULTIPLE + 1}*phi)", f"{MAX_MULTIPLE + 1} times the angle unit phi", "too large")
     _refused("sin(phi/5000)", "denominators={'phi': 5000}", ring=TrigRing(["phi"]))    # a multiple of 1
     p = R.parse("cos(120*phi)")
@@ -323,7 +323,7 @@ def test_parse_all_is_parse_of_each(data):
 
 
 def test_plain_linear_forms_match_the_expanded_route():
-    from trigfactor import parsing
+    from trigfactor.core import parsing
     R2 = TrigRing(["x", "y"], ["L"])
     x, y, L = sympy.symbols("x y L")
     args = [x, x + y, x - y, 2 * x - 3 * y, sympy.Rational(1, 2) * x + y, -x, 3 * x]

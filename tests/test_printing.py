@@ -1,6 +1,6 @@
 """``str`` of ring elements: the direct printer against sympy's printing of ``to_sympy()``.
 
-:func:`trigfactor.printing.trig_str` must give exactly sympy's text (the tests, the
+:func:`trigfactor.core.printing.trig_str` must give exactly sympy's text (the tests, the
 documentation and the JSON reports compare text), on any element: random ones from the
 shared strategies, with angle names whose alphabetical order differs from the ring's (the
 sign sympy chooses for ``sin(b - a)`` depends on it), several variables and finer angle
@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 from conftest import fourier_polys, rings, trig_exprs
 from trigfactor import TrigRing
-from trigfactor.printing import _terms, sympy_str, trig_str
+from trigfactor.core.printing import _terms, sympy_str, trig_str
 
 
 @settings(max_examples=300)

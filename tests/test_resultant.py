@@ -6,7 +6,7 @@ import sympy
 from fractions import Fraction
 
 from trigfactor import TrigRing, factor, resultant
-from trigfactor.resultant import angle_resultant
+from trigfactor.factoring.resultants import angle_resultant
 
 A1, A2, L1 = 45, 75, 25
 

@@ -4,9 +4,10 @@ import random
 
 import flint
 
-from trigfactor import TrigRing, solve
-from trigfactor.fglm import _multiplication_maps, _standard_monomials
-from trigfactor.groebner import MonomialOrder
+from trigfactor import TrigRing
+from trigfactor.ideal import solve
+from trigfactor.groebner.fglm import _multiplication_maps, _standard_monomials
+from trigfactor.groebner.bases import MonomialOrder
 
 
 def _zero_dimensional(rng, R):

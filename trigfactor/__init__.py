@@ -5,13 +5,13 @@ The ring :class:`TrigRing` owns angle and variable names; its elements
 multiple-angle, ``(c, s)`` and half-tangent forms.  See ``docs/`` for the concepts.
 """
 
-from .errors import (IdealError, IncompatibleRingError, SizeLimitError, TimeoutExceeded,
+from trigfactor.errors import (IdealError, IncompatibleRingError, SizeLimitError, TimeoutExceeded,
                      TrigFactorError, TrigParseError, VerificationError)
-from .element import TrigPoly
-from .ring import TrigRing
-from .factor import Factorization, factor, gcd, sqf_list
-from .resultant import resultant
-from .ideal import TrigIdeal
+from trigfactor.core.element import TrigPoly
+from trigfactor.core.ring import TrigRing
+from trigfactor.factoring.factorization import Factorization, factor, gcd, sqf_list
+from trigfactor.factoring.resultants import resultant
+from trigfactor.ideal.trig_ideal import TrigIdeal
 
 __all__ = [
     "TrigRing", "TrigPoly", "TrigIdeal", "Factorization", "factor", "gcd", "sqf_list", "resultant",

@@ -10,7 +10,7 @@ import argparse
 import json
 import sys
 
-from .errors import TrigFactorError
+from trigfactor.errors import TrigFactorError
 
 __all__ = ["main", "APPENDIX_B_G"]
 
@@ -25,7 +25,7 @@ def _names(text):
 
 
 def _ring(args):
-    from .ring import TrigRing
+    from trigfactor.core.ring import TrigRing
     angles = _names(args.angles)
     if not angles and not _names(args.vars):
         raise TrigFactorError("give the angles with --angles (comma-separated)")
@@ -52,7 +52,7 @@ def _cmd_convert(args):
 
 
 def _cmd_factor(args):
-    from .factor import factor
+    from trigfactor.factoring.factorization import factor
     ring = _ring(args)
     p = ring.parse(args.expr, floats=args.floats)
     f = factor(p, half_angles=not args.full_angles)
@@ -82,8 +82,8 @@ def _cmd_decompose(args):
 
 
 def _cmd_example(args):
-    from .factor import factor
-    from .ring import TrigRing
+    from trigfactor.factoring.factorization import factor
+    from trigfactor.core.ring import TrigRing
     ring = TrigRing(["phi_a", "psi_a"])
     g = ring.parse(APPENDIX_B_G)
     f = factor(g)

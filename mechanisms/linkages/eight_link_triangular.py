@@ -42,8 +42,8 @@ in 300 s; the engine's decomposition 2.6 s).  :func:`~mechanisms.analysis.decomp
 the two chains in their own rings (under a second each), the sums of their components, and
 splits the fiber product of the two general branches over ``L`` by the factors of a
 resultant; the curve over each factor comes from its fibres
-(:mod:`trigfactor.decompose_curves`) and is proved prime with one fibre that is a field
-(:mod:`trigfactor.decompose_certify`).  The whole analysis takes about 5 s; see
+(:mod:`trigfactor.decompose.curves`) and is proved prime with one fibre that is a field
+(:mod:`trigfactor.decompose.certify`).  The whole analysis takes about 5 s; see
 ``tests/test_mech_triangular.py`` for the checks.
 
 Examples

@@ -79,7 +79,7 @@ DEFAULT_TIMEOUT = 60.0
 """Seconds a helper waits for a reference system unless told otherwise (``None``: no limit)."""
 
 
-from ..errors import BackendError, BackendUnavailableError  # noqa: E402  (re-exported)
+from trigfactor.errors import BackendError, BackendUnavailableError  # noqa: E402  (re-exported)
 
 
 class TimedResult(namedtuple("TimedResult", ["value", "cpu", "wall"])):

@@ -66,7 +66,7 @@ _PROGRAM = ExternalProgram(PROGRAM, r"version (\d[\w.]*)", "Singular",
 FLAGS = ("-q", "--no-warn", "--no-rc", "--random=1")
 
 #: Global orders accepted in an order spec, Singular's names first; the aliases are
-#: the names :class:`trigfactor.groebner.MonomialOrder` uses.
+#: the names :class:`trigfactor.groebner.bases.MonomialOrder` uses.
 ORDERS = {"dp": "dp", "Dp": "Dp", "lp": "lp", "rp": "rp",
           "grevlex": "dp", "deglex": "Dp", "lex": "lp"}
 

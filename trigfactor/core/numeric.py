@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import TrigParseError
+from trigfactor.errors import TrigParseError
 
 __all__ = ["evaluate"]
 

@@ -1,4 +1,4 @@
-"""FGLM: change of monomial order for zero-dimensional ideals (used by :func:`trigfactor.groebner.groebner`).
+"""FGLM: change of monomial order for zero-dimensional ideals (used by :func:`trigfactor.groebner.bases.groebner`).
 
 The walk over monomials in the target order decides linear dependencies modulo a
 prime, then the coefficients come from one exact rational solve, and the result is
@@ -11,7 +11,7 @@ import time
 import flint
 
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
-from trigfactor.groebner import _divides, _reduce_many
+from trigfactor.groebner.bases import _divides, _reduce_many
 
 __all__ = []
 

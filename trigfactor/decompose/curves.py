@@ -30,11 +30,11 @@ import time
 import flint
 import numpy as np
 
-from trigfactor.decompose_ops import (check_deadline, contains_all, dimension_of, gb, grevlex_of,
+from trigfactor.groebner.engine_ops import (check_deadline, contains_all, dimension_of, gb, grevlex_of,
                                       is_unit, leading_exponents, working_context)
-from trigfactor.decompose_certify import certify_prime, independent_sets  # noqa: F401 (doctests)
+from trigfactor.decompose.certify import certify_prime, independent_sets  # noqa: F401 (doctests)
 from trigfactor.errors import IdealError
-from trigfactor.fglm import _is_zero_dimensional, _multiplication_maps, _standard_monomials
+from trigfactor.groebner.fglm import _is_zero_dimensional, _multiplication_maps, _standard_monomials
 
 __all__ = ["curve_from_fibers", "degree", "hilbert_numerator"]
 
@@ -299,7 +299,7 @@ def curve_from_fibers(G, ctx, deadline=None, max_fibers=150):
 
     Examples
     --------
-    >>> from trigfactor.decompose_ops import intersect
+    >>> from trigfactor.groebner.engine_ops import intersect
     >>> ctx = working_context(["x", "y", "z"]); x, y, z = ctx.gens()
     >>> P = gb([y**2 - x**3, z - x*y], ctx)
     >>> G = intersect(P, [x - 2, y - 5, z - 7], ctx)     # the curve and a point off it

@@ -15,7 +15,7 @@ from numbers import Integral
 
 import flint
 
-from .errors import IncompatibleRingError, TrigParseError
+from trigfactor.errors import IncompatibleRingError, TrigParseError
 
 __all__ = ["TrigPoly"]
 
@@ -121,7 +121,7 @@ class TrigPoly:
         """Trig degrees of all angles, as a tuple in ring order."""
         if self._poly.is_zero():
             return (-1,) * self._ring.nangles
-        from .multiple_angle import trig_degrees
+        from trigfactor.core.multiple_angle import trig_degrees
         # the largest deg(s_k) + deg(c_k) of a term, read with flint calls (the
         # canonical form has deg(s_k) <= 1), not a loop over the terms
         return tuple(trig_degrees(self._ring, self._poly))
@@ -297,7 +297,7 @@ class TrigPoly:
         >>> p.evaluate(phi=np.array([0.0, np.pi / 2]), L=1).round(12).tolist()
         [1.0, -1.0]
         """
-        from .numeric import evaluate
+        from trigfactor.core.numeric import evaluate
         return evaluate(self, dict(values or {}, **kwargs))
 
     # -- conversions ---------------------------------------------------------------
@@ -310,7 +310,7 @@ class TrigPoly:
         when the ring has none), never zero.
         """
         if self._fourier is None:
-            from .multiple_angle import fourier_terms
+            from trigfactor.core.multiple_angle import fourier_terms
             self._fourier = fourier_terms(self)
         return self._fourier
 
@@ -320,7 +320,7 @@ class TrigPoly:
         A linear combination of ``cos``/``sin`` of integer combinations of the
         angles, with coefficients polynomial in the variables.
         """
-        from .multiple_angle import to_sympy
+        from trigfactor.core.multiple_angle import to_sympy
         return to_sympy(self)
 
     def to_cs(self, names=None):
@@ -328,27 +328,27 @@ class TrigPoly:
 
         ``names`` may map angle -> ``(c_name, s_name)`` to print other generator names.
         """
-        from .cs_form import to_cs
+        from trigfactor.core.cs_form import to_cs
         return to_cs(self, names)
 
     def to_cs_text(self):
         """The canonical form as sympy-parsable text (``**`` for powers)."""
-        from .cs_form import to_cs_text
+        from trigfactor.core.cs_form import to_cs_text
         return to_cs_text(self)
 
     def to_half_tangent(self, names=None):
-        """The half-tangent form: a :class:`~trigfactor.half_tangent.HalfTangentForm`.
+        """The half-tangent form: a :class:`~trigfactor.core.half_tangent.HalfTangentForm`.
 
         ``numerator`` is a sympy polynomial ``N`` in ``t_<angle>`` = tan(angle/2)
         (in the ring's angle unit) and the variables, ``exponents`` the ``d_k``
         with ``self = N / prod (1 + t_k**2)**d_k``.
         """
-        from .half_tangent import to_half_tangent
+        from trigfactor.core.half_tangent import to_half_tangent
         return to_half_tangent(self, names)
 
     def __str__(self):
-        # sympy's text of to_sympy(), written directly (trigfactor.printing)
-        from .printing import trig_str
+        # sympy's text of to_sympy(), written directly (trigfactor.core.printing)
+        from trigfactor.core.printing import trig_str
         return trig_str(self)
 
     def __repr__(self):

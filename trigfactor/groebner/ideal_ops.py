@@ -1,4 +1,4 @@
-"""Operations on polynomial ideals over Q, built on :func:`trigfactor.groebner.groebner`.
+"""Operations on polynomial ideals over Q, built on :func:`trigfactor.groebner.bases.groebner`.
 
 An ideal is given by a list of generators, python-flint ``fmpq_mpoly`` of one
 context; results that are ideals are reduced Gröbner bases in that same context,
@@ -23,7 +23,7 @@ Examples
 import flint
 
 from trigfactor.errors import IdealError
-from trigfactor.groebner import MonomialOrder, _context_of, _reduce_many, groebner, integer_multiple
+from trigfactor.groebner.bases import MonomialOrder, _context_of, _reduce_many, groebner, integer_multiple
 
 __all__ = [
     "contains",
@@ -485,7 +485,7 @@ class IntegerGrevlex:
         """A grevlex Gröbner basis of ``basis + [w]`` (``basis`` one), or ``None`` past ``limits``.
 
         FLINT's naive Buchberger (``limits`` default
-        :data:`trigfactor.groebner_pairs.NAIVE_LIMITS`): its pair loop runs in C, faster
+        :data:`trigfactor.groebner.buchberger.NAIVE_LIMITS`): its pair loop runs in C, faster
         here than a Buchberger with criteria written in Python that reduces only the
         new pairs.  The result is the reduced basis, or with ``reduced=False`` a minimal
         one (:meth:`minimal`): the same ideal, so the same membership answers, and the
@@ -503,7 +503,7 @@ class IntegerGrevlex:
         ...     work.extend([circle], work.integral(x - 2*y))))
         True
         """
-        from trigfactor.groebner_pairs import NAIVE_LIMITS
+        from trigfactor.groebner.buchberger import NAIVE_LIMITS
         vec = flint.fmpz_mpoly_vec(list(basis) + [w], self.ctx)
         out, done = vec.buchberger_naive(limits=limits or NAIVE_LIMITS)
         if not done:

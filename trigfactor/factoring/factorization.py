@@ -18,7 +18,7 @@ frequencies and text (:func:`_factor_key`).
 
 Cost: for Appendix B's ``g`` the FLINT factorization of the numerator is
 about two thirds of the time.  The rest is kept small by working over Z
-(:func:`~trigfactor.half_tangent.integer_numerator`), memoised per-ring
+(:func:`~trigfactor.core.half_tangent.integer_numerator`), memoised per-ring
 conversion data (monomial images one way; the other way integer matrices of
 the linear back-conversion, built and checked once factors of the same
 degrees recur) and by printing a factor for the sort only when its other keys
@@ -35,15 +35,15 @@ from fractions import Fraction
 import flint
 import sympy
 
-from .errors import TrigFactorError, VerificationError
-from .half_tangent import (
+from trigfactor.errors import TrigFactorError, VerificationError
+from trigfactor.core.half_tangent import (
     integer_numerator,
     numerator,
     numerator_normal_factors,
     numerator_to_half_angles,
     tangent_context,
 )
-from .multiple_angle import coarsen, refine
+from trigfactor.core.multiple_angle import coarsen, refine
 
 __all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
 
@@ -85,16 +85,16 @@ class Factorization:
 
         The product is formed in :attr:`ring`.  Half-angle factors are
         multiplied in the half-angle ring; then either their product is
-        brought to :attr:`ring` (:func:`~trigfactor.multiple_angle.coarsen`,
+        brought to :attr:`ring` (:func:`~trigfactor.core.multiple_angle.coarsen`,
         which fails unless it lies there) or ``p`` and the full-angle part are
-        brought to the half-angle ring (:func:`~trigfactor.multiple_angle.refine`,
+        brought to the half-angle ring (:func:`~trigfactor.core.multiple_angle.refine`,
         an injective ring map, so equality there is equality in :attr:`ring`).
         Coarsening goes through the multiple-angle form (tens of microseconds
         per term of the product), refining is one ``compose`` whose cost grows
         with ``p``: a ``p`` small beside the half-angle product is refined.
         """
-        from .element import TrigPoly
-        from .errors import TrigFactorError
+        from trigfactor.core.element import TrigPoly
+        from trigfactor.errors import TrigFactorError
         ring = self.ring
         if not isinstance(p, TrigPoly):
             return self.expand() == p
@@ -245,7 +245,7 @@ def _sort_factors(factors, prefixes):
 def _numerator_factors(p, squarefree=False):
     """``(content, [(F, mult, e)], pi_mult, d)`` of the half-tangent numerator of ``p``.
 
-    The numerator is factored over Z (:func:`~trigfactor.half_tangent.integer_numerator`;
+    The numerator is factored over Z (:func:`~trigfactor.core.half_tangent.integer_numerator`;
     FLINT is a little faster there than over Q): ``content`` is an fmpq, ``F``
     are flint's primitive integer factors (fmpz_mpoly), ``e`` their degrees in
     the ``t_k``; ``pi_mult[k]`` is the drop of the numerator's ``t_k``-degree
@@ -277,7 +277,7 @@ def _normal_factors(ring, Fs, e):
     """``[(lam, q, key)]``: the normalised factors ``q = lam * F(t) prod cos(u_k/2)^e_k`` (see :func:`normalize`).
 
     Each element and its multiple-angle terms come from one rewriting of ``F``
-    (:func:`~trigfactor.half_tangent.numerator_normal_factors`: for small
+    (:func:`~trigfactor.core.half_tangent.numerator_normal_factors`: for small
     degrees one matrix product for all ``Fs``), so normalising needs no second
     conversion; ``q`` carries its terms, ``lam`` is an fmpq and ``key`` is
     :func:`_key_prefix` of ``q`` or None.
@@ -416,7 +416,7 @@ def factor(p, *, half_angles=True, verify=True):
     >>> print(factor(R("cos(phi) - cos(psi)"), half_angles=False))
     cos(phi) - cos(psi)
     """
-    from .element import TrigPoly
+    from trigfactor.core.element import TrigPoly
     if not isinstance(p, TrigPoly):
         raise TrigFactorError(f"factor expects a TrigPoly, not {type(p).__name__}; parse it with a TrigRing", p)
     ring = p.ring
@@ -439,7 +439,7 @@ def sqf_list(p, *, verify=True):
     >>> print(sqf_list(R("(1 - cos(x))**2*cos(x)")))
     4*cos(x)*sin(x/2)**4
     """
-    from .element import TrigPoly
+    from trigfactor.core.element import TrigPoly
     if not isinstance(p, TrigPoly):
         raise TrigFactorError(f"sqf_list expects a TrigPoly, not {type(p).__name__}", p)
     ring = p.ring
@@ -484,7 +484,7 @@ def gcd(p, q):
     >>> print(gcd(R("cos(phi) - cos(psi)"), R("sin(phi) - sin(psi)")))
     sin(phi/2 - psi/2)
     """
-    from .element import TrigPoly
+    from trigfactor.core.element import TrigPoly
     for x in (p, q):
         if not isinstance(x, TrigPoly):
             raise TrigFactorError(f"gcd expects TrigPoly arguments, not {type(x).__name__}", x)

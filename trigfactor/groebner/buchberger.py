@@ -1,4 +1,4 @@
-"""Buchberger's algorithm for :mod:`trigfactor.groebner`: pair bookkeeping on packed monomials.
+"""Buchberger's algorithm for :mod:`trigfactor.groebner.bases`: pair bookkeeping on packed monomials.
 
 FLINT does the polynomial arithmetic (S-polynomials, reductions); what is left
 in Python is the Gebauer–Möller pair update, run once per new basis element
@@ -163,7 +163,7 @@ def buchberger(real, work_polys, sugars, deadline, homogeneous=False):
 
     Parameters
     ----------
-    real : trigfactor.groebner._Realisation
+    real : trigfactor.groebner.bases._Realisation
         The order's realisation: working FLINT context, coordinates, sort key.
     work_polys : list of flint.fmpz_mpoly
         Primitive generators in ``real.ctx``.

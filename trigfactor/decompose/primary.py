@@ -24,10 +24,10 @@ algorithms and comparisons* (1999).
 
 import random
 
-from trigfactor.decompose_ops import (check_deadline, contains_all, gb, independent_set,
+from trigfactor.groebner.engine_ops import (check_deadline, contains_all, gb, independent_set,
                                       intersect, is_unit, leading_exponents, quotient,
                                       radical_contains, reduces_to_zero, same_ideal, saturate)
-from trigfactor.decompose_certify import (irreducible_z_factors, minimal_polynomial,
+from trigfactor.decompose.certify import (irreducible_z_factors, minimal_polynomial,
                                           normalize, zero_dim_data)
 from trigfactor.errors import IdealError
 
@@ -38,7 +38,7 @@ def contract(polys, ctx, U, deadline=None):
     """``I^e ∩ Q[x]`` for the extension of ``I`` to ``Q(U)[x']``: saturation by the
     leading coefficients of the block basis.
 
-    >>> from trigfactor.decompose_ops import working_context
+    >>> from trigfactor.groebner.engine_ops import working_context
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
     >>> contract([x*y, x**2], ctx, (1,))
     [x]
@@ -161,7 +161,7 @@ def _top_components(G, ctx, U, deadline, rng, circles, separators=True, primes=N
     """``(Q, P)`` for the primary components of ``I^e`` (``I = <G>``): by separators
     from the minimal primes (``primes``, ``(basis, dimension)`` pairs in ``ctx``, when the
     caller has them) when the engine finds them, else by GTZ's forms."""
-    from trigfactor.decompose import minimal_primes
+    from trigfactor.decompose.dispatch import minimal_primes
     if separators and primes is None:
         try:
             primes = [(c.prime, c.dimension)
@@ -248,7 +248,7 @@ def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separa
 
     Examples
     --------
-    >>> from trigfactor.decompose_ops import working_context
+    >>> from trigfactor.groebner.engine_ops import working_context
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
     >>> [(Q, P) for Q, P, d in gtz_primary([x**2, x*y], ctx)]
     [([x], [x]), ([y, x^2], [y, x])]
@@ -269,7 +269,7 @@ def is_primary_to(Q, P, ctx, deadline=None):
 
     Examples
     --------
-    >>> from trigfactor.decompose_ops import working_context
+    >>> from trigfactor.groebner.engine_ops import working_context
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
     >>> is_primary_to(gb([y, x**2], ctx), gb([x, y], ctx), ctx)
     True

@@ -1,4 +1,4 @@
-"""Minimal primes block by block: the ``"blocks"`` strategy of :func:`trigfactor.decompose.minimal_primes`.
+"""Minimal primes block by block: the ``"blocks"`` strategy of :func:`trigfactor.decompose.dispatch.minimal_primes`.
 
 When the generators of a circle ideal fall into groups that share no angle -- only
 ordinary variables, like the two 4R chains of the paper's 8-link, which share the
@@ -30,12 +30,12 @@ Algorithm
      radical; found components prune the search of the next sums;
    * sums are taken in order of decreasing dimension, so large components come first.
 
-   A sum that one fibre proves prime (:mod:`trigfactor.decompose_certify`, no
+   A sum that one fibre proves prime (:mod:`trigfactor.decompose.certify`, no
    saturation needed) is its own minimal prime, without a search.
 4. **Fiber products.**  A sum of two components that share exactly one variable
    ``v`` is a fiber product over ``v``.  When both are curves over ``v``, its
    components that are graphs of circle isometries (``psi_a = -phi_a``, ...) come
-   first (:mod:`trigfactor.decompose_graphs`); when they account for the whole degree
+   first (:mod:`trigfactor.decompose.graphs`); when they account for the whole degree
    over ``Q(v)`` they are all its minimal primes, otherwise the rest is split as below.
    Other fiber products get a direct decomposition; when it takes more than
    ``fiber_budget`` seconds the sum is split by the irreducible (trig) factors ``F`` of
@@ -45,12 +45,12 @@ Algorithm
    are among those of the ``P + Q + F``.
 5. **Minimal set**: components containing another are dropped.
 
-The caller (:func:`trigfactor.decompose.minimal_primes`) verifies the final list with
-:func:`~trigfactor.decompose.verify_minimal_primes` like every other strategy.
+The caller (:func:`trigfactor.decompose.dispatch.minimal_primes`) verifies the final list with
+:func:`~trigfactor.decompose.dispatch.verify_minimal_primes` like every other strategy.
 
 Examples
 --------
->>> from trigfactor.decompose_ops import working_context
+>>> from trigfactor.groebner.engine_ops import working_context
 >>> ctx = working_context(["c1", "s1", "c2", "s2", "L"])
 >>> c1, s1, c2, s2, L = ctx.gens()
 >>> gens = [c1 - L, c2 - L, 4*L**2 - 1, c1**2 + s1**2 - 1, c2**2 + s2**2 - 1]
@@ -67,14 +67,14 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from trigfactor.decompose_certify import certify_prime
-from trigfactor.decompose_charts import charts
-from trigfactor.decompose_curves import curve_from_fibers
-from trigfactor.decompose_graphs import curve_degree, graph_components
-from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of,
+from trigfactor.decompose.certify import certify_prime
+from trigfactor.decompose.charts import charts
+from trigfactor.decompose.curves import curve_from_fibers
+from trigfactor.decompose.graphs import curve_degree, graph_components
+from trigfactor.groebner.engine_ops import (block_order, check_deadline, contains_all, dimension_of,
                                       fresh_name, gb, is_unit, leading_exponents, radical_contains,
                                       to_context, working_context)
-from trigfactor.decompose_split import SplitEngine
+from trigfactor.decompose.split import SplitEngine
 from trigfactor.errors import TimeoutExceeded
 
 __all__ = ["FIBER_BUDGET", "Block", "BlockPlan", "angle_blocks", "plan_blocks",
@@ -188,7 +188,7 @@ def plan_blocks(ctx, pairs, gens):
 
     Examples
     --------
-    >>> from trigfactor.decompose_ops import working_context
+    >>> from trigfactor.groebner.engine_ops import working_context
     >>> ctx = working_context(["c1", "s1", "c2", "s2"]); c1, s1, c2, s2 = ctx.gens()
     >>> plan_blocks(ctx, [(0, 1), (2, 3)], [c1 - c2]) is None
     True
@@ -254,7 +254,7 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
         Seconds of direct decomposition a fiber product gets before the resultant split.
     graphs : bool
         Look for the components of a fiber product of two curves that are graphs of
-        circle isometries first (:mod:`trigfactor.decompose_graphs`; default).  The
+        circle isometries first (:mod:`trigfactor.decompose.graphs`; default).  The
         tests turn it off to exercise the other paths on the same inputs.
     progress : callable, optional
         ``progress(message)`` after each block and each combination step.
@@ -329,7 +329,7 @@ def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats):
     The block is rewritten with its angles renamed by position (``_c0, _s0, ...``), so
     that blocks equal up to renaming share one decomposition (``cache``).
     """
-    from trigfactor.decompose import minimal_primes
+    from trigfactor.decompose.dispatch import minimal_primes
     names = ctx.names()
     taken = set(names)
     generic = list(blk.names)
@@ -443,7 +443,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
 
 def _dominant_curves(P, Q, pnames, qnames, shared, deadline, memo):
     """Whether ``P`` and ``Q`` are curves over the one variable they share, each meeting
-    ``Q[v]`` in zero (:func:`~trigfactor.decompose_graphs.curve_degree`, memoised)."""
+    ``Q[v]`` in zero (:func:`~trigfactor.decompose.graphs.curve_degree`, memoised)."""
     if len(shared) != 1:
         return False
     v = shared[0]
@@ -727,9 +727,9 @@ def _trig_factor_ideals(r, ctx, two_pairs, names):
     A full-angle factor ``f`` gives ``[f]``; a half-angle factor gives ``[f cos w, f sin w]``
     (both full-angle, with the zeros of ``f``), ``w`` the half-angle that makes them so.
     """
-    from trigfactor.factor import factor
-    from trigfactor.multiple_angle import coarsen
-    from trigfactor.ring import TrigRing
+    from trigfactor.factoring.factorization import factor
+    from trigfactor.core.multiple_angle import coarsen
+    from trigfactor.core.ring import TrigRing
     taken = set(names)
     angles = [fresh_name(f"_u{j}", taken) for j in range(2)]
     ring = TrigRing(angles, cs_names={a: (names[c], names[s]) for a, (c, s) in zip(angles, two_pairs)})

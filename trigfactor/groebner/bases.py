@@ -1,7 +1,7 @@
 """Reduced Gröbner bases over Q of python-flint ``fmpq_mpoly`` polynomials.
 
 The engine is Buchberger's algorithm with the Gebauer–Möller criteria and the
-sugar selection strategy (:mod:`trigfactor.groebner_pairs`).  The pair
+sugar selection strategy (:mod:`trigfactor.groebner.buchberger`).  The pair
 bookkeeping is Python, on packed monomials; every polynomial operation
 (S-polynomials, reductions, the final inter-reduction) is one call into FLINT,
 on integer polynomials (``fmpz_mpoly``) kept primitive, which controls
@@ -31,9 +31,9 @@ import time
 import flint
 
 from trigfactor.errors import IdealError, TimeoutExceeded
-from trigfactor.groebner_pairs import buchberger as _buchberger
-from trigfactor.groebner_pairs import interreduce as _interreduce
-from trigfactor.groebner_pairs import naive_reduced_basis as _naive_reduced_basis
+from trigfactor.groebner.buchberger import buchberger as _buchberger
+from trigfactor.groebner.buchberger import interreduce as _interreduce
+from trigfactor.groebner.buchberger import naive_reduced_basis as _naive_reduced_basis
 
 __all__ = [
     "MonomialOrder",
@@ -498,9 +498,9 @@ def groebner(polys, order, *, deadline=None, method="auto"):
     method : {"auto", "buchberger"}
         ``"auto"`` first lets FLINT's naive Buchberger (``buchberger_naive``)
         try a graded or native order, within the size limits
-        :data:`trigfactor.groebner_pairs.NAIVE_LIMITS`; small bases come 2-4x
+        :data:`trigfactor.groebner.buchberger.NAIVE_LIMITS`; small bases come 2-4x
         faster from it.  Past the limits, and for block orders, the
-        Gebauer–Möller engine of :mod:`trigfactor.groebner_pairs` computes the
+        Gebauer–Möller engine of :mod:`trigfactor.groebner.buchberger` computes the
         basis, which ``"buchberger"`` asks for from the start.
 
     Returns
@@ -606,7 +606,7 @@ def _groebner_work(polys, order, ctx, deadline, method="auto"):
         # Singular does in 1 ms did not finish in 60 s).  So: a grevlex basis
         # first; for a zero-dimensional ideal FGLM converts it, otherwise the
         # homogenised basis is completed, where every step keeps its degree.
-        from trigfactor.fglm import _fglm, _is_zero_dimensional
+        from trigfactor.groebner.fglm import _fglm, _is_zero_dimensional
         source = MonomialOrder.grevlex(order.variables)
         sreal, swork = _groebner_work(polys, source, ctx, deadline, method)
         if swork is None:

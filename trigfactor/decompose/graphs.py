@@ -26,7 +26,7 @@ the degrees, 256 candidate maps, the graphs from renamings of ``P``: :func:`_gra
 
 Examples
 --------
->>> from trigfactor.decompose_ops import working_context, gb
+>>> from trigfactor.groebner.engine_ops import working_context, gb
 >>> ctx = working_context(("c1", "s1", "c2", "s2", "v"))
 >>> def curve(names):                                  # cos = v on a circle
 ...     k = working_context(names); c, s, v = k.gens()
@@ -40,11 +40,11 @@ Examples
 
 from itertools import product
 
-from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, dimension_of, gb,
+from trigfactor.groebner.engine_ops import (block_order, check_deadline, contains_all, dimension_of, gb,
                                       grevlex_of, integer_basis, is_unit, reduces_to_zero,
                                       same_ideal, to_context, working_context)
-from trigfactor.fglm import _is_zero_dimensional, _standard_monomials
-from trigfactor.groebner import integer_multiple, leading_monomial
+from trigfactor.groebner.fglm import _is_zero_dimensional, _standard_monomials
+from trigfactor.groebner.bases import integer_multiple, leading_monomial
 
 __all__ = ["graph_components", "check_graph", "check_family", "degree_over", "curve_degree",
            "CIRCLE_ISOMETRIES", "MAX_MAPS"]
@@ -63,10 +63,10 @@ def degree_over(P, ctx, v, deadline=None, memo=None):
     """``dim_K K[x]/P^e`` over ``K = Q(v)`` for a curve ``P`` (reduced grevlex basis in
     ``ctx``, ``v`` the name of one generator); ``None`` unless ``{v}`` is a maximal
     independent set (``P`` one-dimensional and meeting ``Q[v]`` in zero).  ``memo``
-    remembers the block basis (:func:`~trigfactor.decompose_ops.gb`; the primality
+    remembers the block basis (:func:`~trigfactor.groebner.engine_ops.gb`; the primality
     certificate of ``P`` computes the same one).
 
-    >>> from trigfactor.decompose_ops import working_context, gb
+    >>> from trigfactor.groebner.engine_ops import working_context, gb
     >>> ctx = working_context(("c", "s", "v")); c, s, v = ctx.gens()
     >>> degree_over(gb([c - v, c**2 + s**2 - 1], ctx), ctx, "v")
     2
@@ -245,7 +245,7 @@ def check_graph(basis, base, base_names, maps, ctx, deadline=None, proved=None):
     ``base`` is a reduced grevlex basis in the context of ``base_names`` (names of
     ``ctx``) and ``maps`` are polynomials ``y_i - r_i`` with distinct generators ``y_i``
     outside ``base_names`` and ``r_i`` in ``Q[base_names]``.  If ``base`` is prime
-    (:func:`~trigfactor.decompose_certify.certify_prime`, memoised in the dict ``proved``
+    (:func:`~trigfactor.decompose.certify.certify_prime`, memoised in the dict ``proved``
     by identity) and ``basis`` generates ``<base> + <maps>``, then ``ctx``'s ring modulo
     it is ``Q[base_names]/<base>`` with free variables adjoined: a domain.
 
@@ -295,7 +295,7 @@ def _proved_prime(base, names, deadline, proved):
     isomorphism: the second chain of a symmetric linkage is the first one renamed,
     and its curve needs no certificate of its own.
     """
-    from trigfactor.decompose_certify import certify_prime
+    from trigfactor.decompose.certify import certify_prime
     hit = proved.get(id(base))
     if hit is None or hit[0] is not base:
         shape = _shape(base, len(names))

@@ -34,12 +34,12 @@ import time
 
 import flint
 
-from trigfactor.decompose_ops import (block_order, check_deadline, contains_all, fresh_name, gb,
+from trigfactor.groebner.engine_ops import (block_order, check_deadline, contains_all, fresh_name, gb,
                                       grevlex_of, independent_set, is_unit, leading_exponents,
                                       saturate, to_context, working_context)
 from trigfactor.errors import IdealError, TimeoutExceeded
-from trigfactor.fglm import _form_matrix, _multiplication_maps, _standard_monomials
-from trigfactor.groebner import _reduce_many, leading_monomial
+from trigfactor.groebner.fglm import _form_matrix, _multiplication_maps, _standard_monomials
+from trigfactor.groebner.bases import _reduce_many, leading_monomial
 
 __all__ = ["certify_prime", "is_graph_over_circles", "zero_dim_data", "field_by_fiber",
            "minimal_polynomial", "irreducible_z_factors", "independent_sets", "normalize",
@@ -94,7 +94,7 @@ def zero_dim_data(G, ctx, U, deadline=None, memo=None):
     U : tuple of int
         A maximal independent set of variable indices.
     memo : dict, optional
-        Remembers the block basis (see :func:`~trigfactor.decompose_ops.gb`).
+        Remembers the block basis (see :func:`~trigfactor.groebner.engine_ops.gb`).
 
     Returns
     -------

@@ -21,8 +21,8 @@ import flint
 import sympy
 from sympy.parsing.sympy_parser import auto_number, standard_transformations
 
-from .cs_form import parse_long_expr
-from .errors import IncompatibleRingError, TrigParseError
+from trigfactor.core.cs_form import parse_long_expr
+from trigfactor.errors import IncompatibleRingError, TrigParseError
 
 __all__ = ["FloatLiteral", "parse", "parse_all", "to_expr"]
 
@@ -99,8 +99,8 @@ def parse_all(ring, xs, *, floats="error"):
 
 def parse(ring, x, *, floats="error", _memos=None):
     """Element of ``ring`` from ``x`` (see :meth:`TrigRing.parse`)."""
-    from .element import TrigPoly, _as_fmpq
-    from .multiple_angle import coarsen
+    from trigfactor.core.element import TrigPoly, _as_fmpq
+    from trigfactor.core.multiple_angle import coarsen
 
     if floats not in ("error", "exact", "decimal"):
         raise TrigParseError(f"floats must be 'error', 'exact' or 'decimal', not {floats!r}", floats)
@@ -369,7 +369,7 @@ class _Walker:
         return result
 
     def _trig(self, e):
-        from .multiple_angle import cis
+        from trigfactor.core.multiple_angle import cis
         ring = self.ring
         form = self.forms.get(e)
         coeffs, quarter = form if form is not None else _linear_form(ring, e, self.floats)

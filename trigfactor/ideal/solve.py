@@ -22,7 +22,7 @@ import random
 
 import flint
 
-from .errors import IdealError, VerificationError
+from trigfactor.errors import IdealError, VerificationError
 
 __all__ = ["real_solutions", "RealPoint"]
 
@@ -47,8 +47,8 @@ def _shape_position(ring, basis, rng, attempts=12):
     For a prime ``q`` is irreducible.  ``attempts`` linear forms are tried (the first
     fixed, the others drawn from ``rng``).
     """
-    from .fglm import _form_matrix, _multiplication_maps, _standard_monomials
-    from .groebner import MonomialOrder
+    from trigfactor.groebner.fglm import _form_matrix, _multiplication_maps, _standard_monomials
+    from trigfactor.groebner.bases import MonomialOrder
     names = tuple(ring.generator_names)
     n = len(names)
     order = MonomialOrder.grevlex(list(names))
@@ -79,7 +79,7 @@ def _shape_position(ring, basis, rng, attempts=12):
 
 
 def _reduced_multiplication_maps(basis, key, std):
-    """The maps of :func:`trigfactor.fglm._multiplication_maps` from a reduced basis, or None.
+    """The maps of :func:`trigfactor.groebner.fglm._multiplication_maps` from a reduced basis, or None.
 
     ``basis`` is a reduced Gröbner basis (monic, every tail standard) for the order of
     the sort ``key``, ``std`` its standard monomials.  Normal forms are unique, so they

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import flint
 import sympy
 
-from .errors import TrigParseError
+from trigfactor.errors import TrigParseError
 
 __all__ = ["HalfTangentForm", "to_half_tangent", "from_half_tangent", "tangent_context",
            "numerator", "integer_numerator", "numerator_to_half_angles", "numerator_to_full_angles", "numerator_fourier",
@@ -129,7 +129,7 @@ def integer_numerator(p, degrees=None):
     fmpz (the lcm of the denominators of the canonical form) and ``d`` the
     degrees, as for :func:`numerator`.
     """
-    from .multiple_angle import homogenised, trig_degrees
+    from trigfactor.core.multiple_angle import homogenised, trig_degrees
     ring = p.ring
     n = ring.nangles
     zctx = integer_tangent_context(ring)
@@ -204,7 +204,7 @@ def numerator(p, degrees=None):
 
 def to_half_tangent(p, names=None):
     """The :class:`HalfTangentForm` of ``p``; ``names`` maps angles to other ``t`` names."""
-    from .cs_form import flint_to_sympy
+    from trigfactor.core.cs_form import flint_to_sympy
     ring = p.ring
     N, d = numerator(p)
     t_names = list(default_t_names(ring))
@@ -359,7 +359,7 @@ def _series_subs(ring, full):
     ``2^-sum(e)`` and the shift of the frequencies.
     """
     def build():
-        from .multiple_angle import series_context
+        from trigfactor.core.multiple_angle import series_context
         zctx, _ = series_context(ring)
         zg = zctx.gens()
         unit = zg[-1]
@@ -377,7 +377,7 @@ def _series_subs(ring, full):
 
 
 def _series_terms(ring, full, poly, e, normalise=False):
-    from .multiple_angle import collect_fourier
+    from trigfactor.core.multiple_angle import collect_fourier
     zctx, subs = _series_subs(ring, full)
     series = poly.compose(*subs, ctx=zctx)
     if full:
@@ -437,7 +437,7 @@ def numerator_normal_factors(ring, Ns, e):
     """``[(lam, q, key)]``: :func:`numerator_normal_factor` of polynomials of the same degrees ``e`` (internal).
 
     Integer ones of small degrees go through :func:`_factor_map`, which also
-    gives ``key``, the sort key ``trigfactor.factor._factor_key(q)`` without
+    gives ``key``, the sort key ``trigfactor.factoring.factorization._factor_key(q)`` without
     its last part (the text); ``key`` is None otherwise.
     """
     fmap = None
@@ -483,7 +483,7 @@ class _FactorMap:
 
     Rows ``0 .. ncs-1`` are the coefficients of the canonical form at the
     exponents ``cs_keys``, the other rows the multiple-angle coefficients at
-    ``terms_keys`` (sorted as :func:`~trigfactor.multiple_angle.collect_fourier`
+    ``terms_keys`` (sorted as :func:`~trigfactor.core.multiple_angle.collect_fourier`
     sorts them, so the first nonzero row is the leading term);
     ``columns[index[j]]`` lists the ``(row, value)`` pairs of the image of
     ``t^j``, every value ``scale`` times the exact rational entry.  Plain
@@ -507,8 +507,8 @@ def _factor_map(ring, e):
     e = tuple(e)
 
     def build():
-        from .multiple_angle import variable_context
-        from .ring import TrigRing
+        from trigfactor.core.multiple_angle import variable_context
+        from trigfactor.core.ring import TrigRing
         size = 1
         for x in e:
             size *= x + 1
@@ -572,15 +572,15 @@ def _check_map(aux, generic, e, element, terms):
 
     ``element`` must be ``generic(t) prod cos(u_k/2)^e_k``.  Its multiple-angle
     terms are recomputed from its canonical form
-    (:func:`~trigfactor.multiple_angle.fourier_terms`), and its canonical form
+    (:func:`~trigfactor.core.multiple_angle.fourier_terms`), and its canonical form
     is mapped forward to a half-tangent numerator: in the chart ``t`` itself
     for even ``e`` (``cos^2(u/2) = 1/(1 + t^2)``), in the chart
     ``w = tan(u/4)`` of the half-angle ring otherwise, where ``t = 2w/(1 - w^2)``
     and ``cos(u/2) = (1 - w^2)/(1 + w^2)`` make the numerator
     ``sum_j f_j (2w)^j (1 - w^2)^(e - j)``.
     """
-    from .errors import VerificationError
-    from .multiple_angle import fourier_terms
+    from trigfactor.errors import VerificationError
+    from trigfactor.core.multiple_angle import fourier_terms
     n = aux.nangles
     if all(x % 2 == 0 for x in e):
         want, got = generic, numerator(element, [x // 2 for x in e])[0]
@@ -695,7 +695,7 @@ def _normal_images(fmap, accs):
 
 
 def _finish(fmap, poly, g, terms, nonzero, vdeg):
-    """``(lam, q, key)``; ``key`` is ``trigfactor.factor._factor_key(q)`` without the text."""
+    """``(lam, q, key)``; ``key`` is ``trigfactor.factoring.factorization._factor_key(q)`` without the text."""
     if g != 1:
         poly = poly / g
     element = fmap.target._element(poly)
@@ -717,7 +717,7 @@ def from_half_tangent(ring, numerator_expr, exponents):
     >>> print(R.from_half_tangent("2*t_phi", {"phi": 1}))
     sin(phi)
     """
-    from .cs_form import sympy_to_flint
+    from trigfactor.core.cs_form import sympy_to_flint
     tctx = tangent_context(ring)
     if isinstance(exponents, dict):
         unknown = set(exponents) - set(ring.angles)
@@ -731,7 +731,7 @@ def from_half_tangent(ring, numerator_expr, exponents):
     else:
         if isinstance(numerator_expr, str):
             from sympy.parsing.sympy_parser import convert_xor, standard_transformations
-            from .cs_form import parse_long_expr
+            from trigfactor.core.cs_form import parse_long_expr
             local = {nm: sympy.Symbol(nm) for nm in tctx.names()}
             try:
                 numerator_expr = parse_long_expr(numerator_expr.strip() or "0", local,

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import flint
 
-from .errors import TrigParseError
+from trigfactor.errors import TrigParseError
 
 __all__ = ["fourier_terms", "to_sympy", "from_fourier", "coarsen", "refine", "variable_context"]
 
@@ -164,7 +164,7 @@ def collect_fourier(ring, series, shift, step, scale, normalise=False):
     Returns the dict of :func:`fourier_terms`, sorted the same way; with
     ``normalise``, ``(terms, lam)`` where ``lam`` makes the terms integer with
     gcd 1 and a positive leading term (``terms`` are then those of ``lam`` times
-    the series, see :func:`trigfactor.factor.normalize`).
+    the series, see :func:`trigfactor.factoring.factorization.normalize`).
     """
     n = ring.nangles
     nv = len(ring.variables)
@@ -316,7 +316,7 @@ def cis(ring, m):
 
 def _embed_coefficient(ring, coef):
     """A coefficient (rational, flint poly in the variables, or sympy) as a flint poly of ``ring.ctx``."""
-    from .element import _as_fmpq
+    from trigfactor.core.element import _as_fmpq
     ctx = ring.ctx
     q = _as_fmpq(coef)
     if q is not None:

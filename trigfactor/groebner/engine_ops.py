@@ -1,6 +1,6 @@
 """Small ideal operations used by the decomposition engine.
 
-Everything here is a thin layer over :func:`trigfactor.groebner.groebner`: no
+Everything here is a thin layer over :func:`trigfactor.groebner.bases.groebner`: no
 Gröbner engine of its own.  The decomposition works in *working contexts*:
 ``fmpq_mpoly`` contexts whose FLINT ordering is ``degrevlex`` on the working
 generator order, so that the first term FLINT stores is the grevlex leading
@@ -17,7 +17,7 @@ saturate, quotient, intersect, radical_contains
 independent_set, dimension_of
     Krull dimension and a maximal independent set from leading monomials.
 
-These helpers are internal to :mod:`trigfactor.decompose` (they assume their
+These helpers are internal to :mod:`trigfactor.decompose.dispatch` (they assume their
 inputs are already in one working context) but documented and tested like the
 rest.
 """
@@ -28,9 +28,9 @@ from functools import lru_cache
 import flint
 
 from trigfactor.errors import TimeoutExceeded
-from trigfactor.groebner import (MonomialOrder, _groebner_pair, groebner, integer_multiple,
+from trigfactor.groebner.bases import (MonomialOrder, _groebner_pair, groebner, integer_multiple,
                                   leading_monomial)
-from trigfactor.groebner import reduce as _gb_reduce
+from trigfactor.groebner.bases import reduce as _gb_reduce
 
 __all__ = [
     "working_context", "to_context", "fresh_name", "grevlex_of", "gb", "is_unit",
@@ -105,7 +105,7 @@ def block_order(blocks):
 
 
 def grevlex_of(ctx):
-    """The grevlex :class:`~trigfactor.groebner.MonomialOrder` on ``ctx``'s generator order.
+    """The grevlex :class:`~trigfactor.groebner.bases.MonomialOrder` on ``ctx``'s generator order.
 
     >>> grevlex_of(working_context(["a", "b"]))
     MonomialOrder.grevlex(['a', 'b'])

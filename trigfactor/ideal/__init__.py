@@ -1,0 +1,8 @@
+"""Ideal layer: :class:`TrigIdeal` (ideals of trig polynomials, their decompositions and
+the reuse of symmetries between components) and certified real solving.
+"""
+
+from trigfactor.ideal.solve import RealPoint, real_solutions
+from trigfactor.ideal.trig_ideal import CSPolynomial, TrigIdeal
+
+__all__ = ["TrigIdeal", "CSPolynomial", "real_solutions", "RealPoint"]
