@@ -27,14 +27,14 @@ Examples
 
 from .errors import (AnalysisError, LinkageError, MechanismError, NumericsError,
                      ParameterError, PluginError)
-from .model import FloatingFrame, GroundFrame, JointSpec, Link, Linkage, LoopConstraints
+from .model import FloatingFrame, GroundFrame, JointSpec, Link, Linkage, LoopConstraints, Slider
 from .base import LinkagePlugin, MechanismSystem, system_from_linkage
 from .registry import Registry, default_registry, get_linkage
 
 __all__ = [
     "AnalysisError", "LinkageError", "MechanismError", "NumericsError", "ParameterError",
     "PluginError",
-    "Link", "Linkage", "GroundFrame", "FloatingFrame", "JointSpec", "LoopConstraints",
+    "Link", "Linkage", "GroundFrame", "FloatingFrame", "Slider", "JointSpec", "LoopConstraints",
     "LinkagePlugin", "MechanismSystem", "system_from_linkage",
     "Registry", "default_registry", "get_linkage",
     "analyze",

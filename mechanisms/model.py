@@ -1,8 +1,9 @@
-"""Planar linkages with revolute joints, and their loop-closure equations.
+"""Planar linkages with revolute and prismatic joints, and their loop-closure equations.
 
 A :class:`Link` is a rigid body with named points in exact local coordinates.  A point
-name shared by two or more links is a revolute joint.  A :class:`Linkage` joins links,
-a frame and exact parameter values; :meth:`Linkage.constraints` turns it into trig
+name shared by two or more links is a revolute joint; a :class:`Slider` moves a point
+of one link along a line of another (a prismatic joint).  A :class:`Linkage` joins links,
+sliders, a frame and exact parameter values; :meth:`Linkage.constraints` turns it into trig
 polynomial equations (sympy expressions in ``cos``/``sin`` of link angles and in ordinary
 variables) ready for ``TrigRing.parse``.
 
@@ -18,7 +19,9 @@ Coordinates
 Each placed link ``k`` gets an orientation angle ``theta_k`` (or a plug-in's own angle
 expression, see ``angle_map``).  A point ``q`` of link ``k`` placed from its point ``p``
 is at ``P_p + R(theta_k) (q_local - p_local)``.  Positions are propagated from the frame
-along a spanning tree; a joint reached twice gives two closure equations (x and y).  With
+along a spanning tree; a joint reached twice gives two closure equations (x and y).  A
+slider's displacement is an ordinary variable (``s_<slider>``); its line gives two
+equations, or places a link of the tree (:mod:`mechanisms.loops`).  With
 ``distances=True``, binary links whose two joints are placed by the other links become
 distance equations ``|P_p - P_q|**2 - d**2`` (the paper's Eq. (1) before division).
 
@@ -43,259 +46,30 @@ A four-bar (ground 4, crank 2, coupler 4, rocker 2):
 
 from __future__ import annotations
 
-import re
-from dataclasses import dataclass, field, replace
-from fractions import Fraction
-from math import isfinite
+from dataclasses import dataclass, replace
 from typing import Mapping
 
 import sympy as sp
-from sympy.parsing.sympy_parser import (auto_number, auto_symbol, parse_expr, rationalize)
 
 from .errors import LinkageError
+from .loops import JointSpec, LoopConstraints, build_constraints
+from .parts import _IDENT, FloatingFrame, GroundFrame, Link, Slider, _frame, exact_number
 
 __all__ = [
     "Link",
     "GroundFrame",
     "FloatingFrame",
+    "Slider",
     "Linkage",
     "JointSpec",
     "LoopConstraints",
     "exact_number",
 ]
 
-_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-_SAFE_EXPR = re.compile(r"^[A-Za-z0-9_+\-*/(). ]+$")
-_RATIONAL = re.compile(r"^\s*[+-]?\d+(\s*/\s*\d+)?\s*$")
-_DECIMAL = re.compile(r"^\s*[+-]?(\d+\.\d*|\.\d+|\d+)([eE][+-]?\d+)?\s*$")
-
-
-def exact_number(value, where="value"):
-    """Convert a number given as int, Fraction, finite float, sympy Rational or ``"7/2"``.
-
-    Parameters
-    ----------
-    value : int, Fraction, float, str or sympy.Rational
-        The number.  Floats are read by their shortest decimal form (``0.1`` is 1/10).
-    where : str
-        What the value is, for the error message.
-
-    Returns
-    -------
-    sympy.Rational
-
-    Raises
-    ------
-    LinkageError
-        If the value is not an exact finite rational number.
-
-    Examples
-    --------
-    >>> exact_number("7/2"), exact_number(0.25), exact_number(3)
-    (7/2, 1/4, 3)
-    >>> exact_number("x")
-    Traceback (most recent call last):
-    ...
-    mechanisms.errors.LinkageError: value: expected an exact number such as 3 or 7/2, not 'x'
-    """
-    if isinstance(value, bool):
-        raise LinkageError(f"{where}: expected an exact number, not {value!r}", piece=value)
-    if isinstance(value, int):
-        return sp.Integer(value)
-    if isinstance(value, Fraction):
-        return sp.Rational(value.numerator, value.denominator)
-    if isinstance(value, float):
-        if not isfinite(value):
-            raise LinkageError(f"{where}: expected a finite number, not {value!r}", piece=value)
-        return sp.Rational(repr(value))
-    if isinstance(value, str) and _RATIONAL.match(value):
-        num, _, den = value.replace(" ", "").partition("/")
-        if den and int(den) == 0:
-            raise LinkageError(f"{where}: division by zero in {value!r}", piece=value)
-        return sp.Rational(int(num), int(den or 1))
-    if isinstance(value, str) and _DECIMAL.match(value):
-        return sp.Rational(value.strip())          # exact decimal: "2.5" is 5/2
-    if isinstance(value, sp.Basic) and value.is_Rational:
-        return sp.Rational(value)
-    return _fail(value, where)
-
-
-def _fail(value, where):
-    raise LinkageError(f"{where}: expected an exact number such as 3 or 7/2, not {value!r}",
-                       piece=value)
-
-
-def _coordinate(value, where):
-    """A local coordinate: an exact number or an expression in parameter symbols."""
-    if isinstance(value, sp.Expr):
-        if value.has(sp.Float) or not value.is_rational_function():
-            raise LinkageError(f"{where}: coordinate {value} is not a rational expression of "
-                               "parameters (use exact numbers)", piece=value)
-        return value
-    if isinstance(value, str) and not _RATIONAL.match(value):
-        if not _SAFE_EXPR.match(value):
-            raise LinkageError(f"{where}: non-numeric coordinate {value!r} (use numbers, "
-                               "rationals like 7/2, or expressions in parameter names)", piece=value)
-        try:
-            expr = parse_expr(value, global_dict={"Integer": sp.Integer, "Rational": sp.Rational,
-                                                  "Float": sp.Float, "Symbol": sp.Symbol},
-                              transformations=(auto_symbol, auto_number, rationalize))
-        except Exception as exc:  # sympy raises many types on syntax errors
-            raise LinkageError(f"{where}: cannot read coordinate {value!r}: {exc}",
-                               piece=value) from None
-        if not isinstance(expr, sp.Expr) or not expr.is_rational_function():
-            raise LinkageError(f"{where}: non-numeric coordinate {value!r}", piece=value)
-        return expr
-    try:
-        return exact_number(value, where)
-    except LinkageError:
-        raise LinkageError(f"{where}: non-numeric coordinate {value!r} (use numbers, rationals "
-                           "like 7/2, or expressions in parameter names)", piece=value) from None
-
-
-@dataclass(frozen=True)
-class Link:
-    """A rigid link: named points in exact local coordinates.
-
-    Parameters
-    ----------
-    name : str
-        Link name, unique in its linkage.
-    points : mapping or sequence of pairs
-        ``{point_name: (x, y)}``; coordinates are ints, rationals (``"7/2"``), finite floats
-        (read exactly by their decimal form) or expressions in parameter names (``"a"``,
-        ``sympy.Symbol("a1")``).
-
-    Examples
-    --------
-    >>> Link("AA1", {"A": (0, 0), "A11": ("a1", 0), "A12": ("a2", 0)}).local("A11")
-    (a1, 0)
-    >>> Link("bad", {"P": (0, None)})
-    Traceback (most recent call last):
-    ...
-    mechanisms.errors.LinkageError: link 'bad', point 'P', y: non-numeric coordinate None (use numbers, rationals like 7/2, or expressions in parameter names)
-    """
-
-    name: str
-    points: tuple = field(default=())
-
-    def __post_init__(self):
-        if not isinstance(self.name, str) or not self.name:
-            raise LinkageError(f"link name must be a non-empty string, not {self.name!r}",
-                               piece=self.name)
-        items = self.points.items() if isinstance(self.points, Mapping) else self.points
-        out, seen = [], set()
-        for item in items:
-            try:
-                pname, xy = item
-            except (TypeError, ValueError):
-                raise LinkageError(f"link '{self.name}': point entry {item!r} is not "
-                                   "a (name, (x, y)) pair", piece=item) from None
-            if not isinstance(pname, str) or not _IDENT.match(pname):
-                raise LinkageError(f"link '{self.name}': point name {pname!r} must be an "
-                                   "identifier", piece=pname)
-            if pname in seen:
-                raise LinkageError(f"link '{self.name}': point '{pname}' given twice", piece=pname)
-            seen.add(pname)
-            if isinstance(xy, (str, bytes)) or not hasattr(xy, "__len__") or len(xy) != 2:
-                raise LinkageError(f"link '{self.name}', point '{pname}': expected two "
-                                   f"coordinates [x, y], not {xy!r}", piece=xy)
-            where = f"link '{self.name}', point '{pname}'"
-            out.append((pname, (_coordinate(xy[0], where + ", x"),
-                                _coordinate(xy[1], where + ", y"))))
-        object.__setattr__(self, "points", tuple(out))
-
-    @property
-    def point_names(self):
-        """Names of the points, in the given order."""
-        return tuple(p for p, _ in self.points)
-
-    def local(self, point):
-        """Local coordinates ``(x, y)`` of ``point``."""
-        for p, xy in self.points:
-            if p == point:
-                return xy
-        raise LinkageError(f"link '{self.name}' has no point '{point}'", piece=point)
-
-
-@dataclass(frozen=True)
-class GroundFrame:
-    """The link ``link`` is fixed; its local frame is the world frame."""
-
-    link: str
-
-
-@dataclass(frozen=True)
-class FloatingFrame:
-    """Joint ``origin`` at ``(0, 0)``, joint ``x_axis`` at ``(variable, 0)``, ``variable > 0``."""
-
-    origin: str
-    x_axis: str
-    variable: str = "L"
-
-
-def _frame(spec):
-    if isinstance(spec, (GroundFrame, FloatingFrame)):
-        return spec
-    if isinstance(spec, Mapping):
-        keys = set(spec)
-        if keys == {"ground"}:
-            return GroundFrame(str(spec["ground"]))
-        if keys in ({"origin", "x_axis"}, {"origin", "x_axis", "variable"}):
-            return FloatingFrame(str(spec["origin"]), str(spec["x_axis"]),
-                                 str(spec.get("variable", "L")))
-    raise LinkageError(f"frame: expected {{ground = LINK}} or {{origin = JOINT, x_axis = JOINT}}, "
-                       f"not {spec!r}", piece=spec)
-
-
-@dataclass(frozen=True)
-class JointSpec:
-    """Relative angle of ``links[1]`` with respect to ``links[0]`` at joint ``name``.
-
-    ``cos`` and ``sin`` are polynomial sympy expressions in the coordinates.
-    """
-
-    name: str
-    links: tuple
-    cos: sp.Expr
-    sin: sp.Expr
-
-
-@dataclass(frozen=True)
-class LoopConstraints:
-    """Loop-closure equations of a linkage and the expressions derived with them.
-
-    Attributes
-    ----------
-    angles, variables : tuple of str
-        Coordinate names (angles enter through cos/sin only).
-    equations : tuple of sympy.Expr
-        Trig polynomials that vanish on every configuration.
-    inequalities : tuple of sympy.Expr
-        Expressions that are positive on admissible configurations.
-    points : tuple of (str, (Expr, Expr))
-        World position of every point.
-    links : tuple of (str, tuple of str)
-        Every link with its point names (for drawing).
-    joints : tuple of JointSpec
-        Relative angle of each pair of links meeting at a joint.
-    distance_links : tuple of str
-        Binary links turned into distance equations.
-    """
-
-    angles: tuple
-    variables: tuple
-    equations: tuple
-    inequalities: tuple
-    points: tuple
-    links: tuple
-    joints: tuple
-    distance_links: tuple
-
 
 @dataclass(frozen=True)
 class Linkage:
-    """A planar linkage with revolute joints.
+    """A planar linkage with revolute joints and sliders.
 
     Parameters
     ----------
@@ -308,12 +82,17 @@ class Linkage:
     overconstrained : bool, optional
         Accept a generic DOF count <= 0 (a linkage mobile only by special geometry,
         such as an n-RR parallelogram).
+    sliders : sequence of Slider, optional
+        Prismatic joints; each one's ``moving`` link is filled in when the point is on
+        one link besides the guide.
 
     Raises
     ------
     LinkageError
         Naming the entry: unknown link in the frame, a dangling point where a joint was
-        meant, disconnected links, a rigid or over-determined structure, unknown parameters.
+        meant, disconnected links, a rigid or over-determined structure, unknown parameters,
+        a slider naming an unknown link or point, a line on its moving point's own link or
+        given by two coincident points (or a zero direction).
 
     Examples
     --------
@@ -329,6 +108,7 @@ class Linkage:
     frame: object
     parameters: tuple = ()
     overconstrained: bool = False
+    sliders: tuple = ()
 
     def __post_init__(self):
         links = tuple(self.links)
@@ -350,6 +130,7 @@ class Linkage:
         object.__setattr__(self, "links", links)
         object.__setattr__(self, "parameters", tuple(pvals))
         object.__setattr__(self, "frame", _frame(self.frame))
+        object.__setattr__(self, "sliders", self._resolve_sliders(tuple(self.sliders)))
         self._validate()
 
     # -- validation -----------------------------------------------------------------------
@@ -388,10 +169,11 @@ class Linkage:
             if isinstance(frame, GroundFrame) and link.name == frame.link:
                 continue
             joints = [p for p in link.point_names if len(owners[p]) > 1 or self._is_frame_point(p)]
-            if len(joints) < 2:
+            slid = sum((s.guide == link.name) + (s.moving == link.name) for s in self.sliders)
+            if len(joints) + slid < 2:
                 lonely = [p for p in link.point_names if p not in joints]
                 raise LinkageError(
-                    f"link '{link.name}' is attached by {len(joints)} joint(s) "
+                    f"link '{link.name}' is attached by {len(joints) + slid} joint(s) "
                     f"({', '.join(joints) or 'none'}); point(s) {', '.join(lonely)} are on this "
                     "link only: a joint needs the same point name on every link it connects",
                     piece=link.name)
@@ -412,16 +194,92 @@ class Linkage:
         by_name = {k.name: k for k in self.links}
         while todo:
             link = by_name[todo.pop()]
-            for p in link.point_names:
-                for other in owners[p]:
-                    if other not in seen:
-                        seen.add(other)
-                        todo.append(other)
+            near = [o for p in link.point_names for o in owners[p]]
+            near += [o for s in self.sliders for o in (s.guide, s.moving) if link.name in
+                     (s.guide, s.moving)]
+            for other in near:
+                if other not in seen:
+                    seen.add(other)
+                    todo.append(other)
         missing = [k.name for k in self.links if k.name not in seen]
         if missing:
             raise LinkageError(f"linkage '{self.name}' is disconnected: link(s) "
-                               f"{', '.join(missing)} share no joint with the frame's part",
+                               f"{', '.join(missing)} share no joint or slider with the frame's "
+                               "part",
                                piece=missing)
+
+    # -- sliders --------------------------------------------------------------------------
+    def _resolve_sliders(self, sliders):
+        """Check every slider against the links; fill in its moving link."""
+        by_name = {k.name: k for k in self.links}
+        owners = self.point_links()
+        seen, out = set(), []
+        for s in sliders:
+            if not isinstance(s, Slider):
+                raise LinkageError(f"linkage '{self.name}': {s!r} is not a Slider", piece=s)
+            where = f"slider '{s.name}'"
+            if s.name in seen:
+                raise LinkageError(f"{where} defined twice", piece=s.name)
+            seen.add(s.name)
+            if s.name in owners and len(owners[s.name]) > 1:
+                raise LinkageError(f"{where}: the name is already a revolute joint's",
+                                   piece=s.name)
+            if s.guide not in by_name:
+                raise LinkageError(f"{where}: guide: unknown link '{s.guide}' (links: "
+                                   f"{', '.join(by_name)})", piece=s.guide)
+            guide = by_name[s.guide]
+            for key in ("through", "to"):
+                p = getattr(s, key)
+                if p is not None and p not in guide.point_names:
+                    raise LinkageError(f"{where}: {key}: '{p}' is not a point of the guide "
+                                       f"'{s.guide}' (points: {', '.join(guide.point_names)})",
+                                       piece=p)
+            if s.point not in owners:
+                raise LinkageError(f"{where}: point: unknown point '{s.point}'", piece=s.point)
+            if s.point in guide.point_names:
+                raise LinkageError(f"{where}: the moving point '{s.point}' is on the guide "
+                                   f"'{s.guide}' itself; the line must be on another link",
+                                   piece=s.point)
+            holders = [k for k in owners[s.point] if k != s.guide]
+            moving = s.moving
+            if moving is not None:
+                if moving not in by_name:
+                    raise LinkageError(f"{where}: moving: unknown link '{moving}' (links: "
+                                       f"{', '.join(by_name)})", piece=moving)
+                if moving not in holders:
+                    raise LinkageError(f"{where}: moving: link '{moving}' has no point "
+                                       f"'{s.point}'", piece=moving)
+            elif len(holders) == 1 or not s.locked:
+                moving = holders[0]
+            else:
+                raise LinkageError(f"{where}: point '{s.point}' is on links "
+                                   f"{', '.join(holders)}: name the locked one (moving)",
+                                   piece=s.point)
+            self._check_line(s)
+            out.append(replace(s, moving=moving))
+        names = [p for p, _ in self.parameters]
+        if isinstance(self.frame, FloatingFrame):
+            names.append(self.frame.variable)
+        for s in out:
+            if s.displacement in names or not _IDENT.match(s.displacement):
+                raise LinkageError(f"slider '{s.name}': variable '{s.displacement}' is already "
+                                   "a parameter's or another variable's name", piece=s.displacement)
+            names.append(s.displacement)
+        return tuple(out)
+
+    def _check_line(self, s):
+        """The line's direction must not vanish at the parameter values."""
+        subs = self.parameter_values()
+        guide = next(k for k in self.links if k.name == s.guide)
+        if s.to is not None:
+            a, b = guide.local(s.through), guide.local(s.to)
+            d = tuple(sp.sympify(q - p).subs(subs) for p, q in zip(a, b))
+            what = f"line through '{s.through}' and '{s.to}': two coincident points"
+        else:
+            d = tuple(sp.sympify(c).subs(subs) for c in s.direction)
+            what = f"direction ({s.direction[0]}, {s.direction[1]}) is zero"
+        if all(sp.expand(c) == 0 for c in d):
+            raise LinkageError(f"slider '{s.name}': {what}", piece=s.name)
 
     # -- structure ------------------------------------------------------------------------
     def point_links(self):
@@ -437,13 +295,15 @@ class Linkage:
         return tuple((p, ks) for p, ks in self.point_links().items() if len(ks) > 1)
 
     def generic_dof(self):
-        """Grübler-Kutzbach count ``3(n - 1) - 2 j`` (ground) or ``3n - 3 - 2 j`` (floating).
+        """Grübler-Kutzbach count ``3(n - 1) - 2 j - c`` (ground) or ``3n - 3 - 2 j - c``.
 
-        A joint shared by ``k`` links counts as ``k - 1`` revolute joints.
+        A joint shared by ``k`` links counts as ``k - 1`` revolute joints; ``c`` counts
+        the sliders' constraints, 2 for a locked slider (a P pair), 1 for a pin in a slot.
         """
         n = len(self.links)
         j = sum(len(ks) - 1 for _, ks in self.joints())
-        return 3 * (n - 1) - 2 * j if isinstance(self.frame, GroundFrame) else 3 * n - 3 - 2 * j
+        c = sum(2 if s.locked else 1 for s in self.sliders)
+        return (3 * (n - 1) if isinstance(self.frame, GroundFrame) else 3 * n - 3) - 2 * j - c
 
     def parameter_values(self):
         """``{Symbol: Rational}`` for substitution."""
@@ -481,181 +341,10 @@ class Linkage:
         -------
         LoopConstraints
         """
-        return _build_constraints(self, distances, dict(angle_map or {}), angles, substitute)
-
-
-def _link_angle(link, angle_map):
-    expr = angle_map.get(link.name)
-    if expr is None:
-        return sp.Symbol("theta_" + re.sub(r"\W", "_", link.name))
-    if isinstance(expr, str):
-        if not _SAFE_EXPR.match(expr):
-            raise LinkageError(f"angle_map['{link.name}']: cannot read {expr!r}", piece=expr)
-        expr = parse_expr(expr, local_dict={"pi": sp.pi})
-    poly = sp.Poly(sp.expand(expr), *sorted(expr.free_symbols, key=str)) if expr.free_symbols else None
-    ok = poly is not None and poly.total_degree() <= 1 and all(
-        c.is_integer for m, c in poly.terms() if sum(m) == 1)
-    const = expr.subs({s: 0 for s in expr.free_symbols})
-    if not ok or not (2 * const / sp.pi).is_integer:
-        raise LinkageError(f"angle_map['{link.name}']: {expr} must be an integer combination of "
-                           "angles plus a multiple of pi/2", piece=expr)
-    return expr
-
-
-def _dir(theta):
-    c, s = sp.expand_trig(sp.cos(theta)), sp.expand_trig(sp.sin(theta))
-    return sp.expand(c), sp.expand(s)
-
-
-def _build_constraints(lk, distances, angle_map, angle_order, substitute):
-    by_name = {k.name: k for k in lk.links}
-    owners = lk.point_links()
-    subs = lk.parameter_values() if substitute else {}
-    # (subs only where a parameter occurs: most local coordinates are plain numbers)
-    loc = {(k.name, p): tuple(_substituted(c, subs) for c in xy)
-           for k in lk.links for p, xy in k.points}
-    frame = lk.frame
-    fixed = {}
-    if isinstance(frame, GroundFrame):
-        fixed_links = {frame.link}
-        for p, xy in by_name[frame.link].points:
-            fixed[p] = loc[(frame.link, p)]
-        variables = ()
-        inequalities = ()
-    else:
-        fixed_links = set()
-        X = sp.Symbol(frame.variable)
-        fixed[frame.origin] = (sp.Integer(0), sp.Integer(0))
-        fixed[frame.x_axis] = (X, sp.Integer(0))
-        variables = (frame.variable,)
-        inequalities = (X,)
-    # which binary links become distance equations
-    candidates = [k.name for k in lk.links if distances and k.name not in fixed_links
-                  and k.name not in angle_map and len(k.points) == 2 and all(len(owners[p]) > 1 or p in fixed
-                                                 for p in k.point_names)]
-    converted = list(candidates)
-    while True:
-        try:
-            placed, tree = _propagate(lk, fixed, fixed_links, set(converted))
-        except LinkageError:
-            if not converted:
-                raise
-            converted.pop(0)        # a link is only reachable through a binary link: keep it
-            continue
-        unplaced = [p for name in converted for p in by_name[name].point_names if p not in placed]
-        if not unplaced:
-            break
-        restore = next(name for name in converted if unplaced[0] in by_name[name].point_names)
-        converted.remove(restore)
-    thetas = {name: _link_angle(by_name[name], angle_map) for name in tree}
-    dirs = {name: _dir(t) for name, t in thetas.items()}
-    pos = dict(fixed)
-    equations = []
-    for name, base in tree.items():
-        c, s = dirs[name]
-        bx, by = loc[(name, base)]
-        px, py = pos[base]
-        for p in by_name[name].point_names:
-            qx, qy = loc[(name, p)]
-            dx, dy = qx - bx, qy - by
-            new = (sp.expand(px + c * dx - s * dy), sp.expand(py + s * dx + c * dy))
-            if p in pos:
-                if p != base:
-                    equations += [sp.expand(new[0] - pos[p][0]), sp.expand(new[1] - pos[p][1])]
-            else:
-                pos[p] = new
-    for name in converted:
-        p, q = by_name[name].point_names
-        (px, py), (qx, qy) = loc[(name, p)], loc[(name, q)]
-        d2 = (qx - px) ** 2 + (qy - py) ** 2
-        equations.append(sp.expand((pos[q][0] - pos[p][0]) ** 2 + (pos[q][1] - pos[p][1]) ** 2 - d2))
-        v = (qx - px, qy - py)
-        w = (pos[q][0] - pos[p][0], pos[q][1] - pos[p][1])
-        dirs[name] = (sp.expand((v[0] * w[0] + v[1] * w[1]) / d2),
-                      sp.expand((v[0] * w[1] - v[1] * w[0]) / d2))
-    for name in fixed_links:
-        dirs[name] = (sp.Integer(1), sp.Integer(0))
-    symbols = set()
-    for t in thetas.values():
-        symbols |= {s for s in t.free_symbols}
-    equations = [e for e in (_reduce_circle(e, symbols) for e in equations) if e != 0]
-    symbols = {str(s) for s in symbols}
-    if angle_order is None:
-        angle_order = []
-        for t in thetas.values():
-            angle_order += [str(s) for s in sorted(t.free_symbols, key=str)
-                            if str(s) not in angle_order]
-    elif set(angle_order) != symbols:
-        raise LinkageError(f"angles {tuple(angle_order)} do not match the link angles "
-                           f"{tuple(sorted(symbols))}", piece=tuple(angle_order))
-    joints = []
-    for p, ks in lk.joints():
-        for other in ks[1:]:
-            (c1, s1), (c2, s2) = dirs[ks[0]], dirs[other]
-            joints.append(JointSpec(p if len(ks) == 2 else f"{p}:{other}", (ks[0], other),
-                                    sp.expand(c1 * c2 + s1 * s2), sp.expand(c1 * s2 - s1 * c2)))
-    return LoopConstraints(
-        angles=tuple(angle_order), variables=variables, equations=tuple(equations),
-        inequalities=inequalities,
-        points=_unique_points(lk, pos),
-        links=tuple((k.name, k.point_names) for k in lk.links),
-        joints=tuple(joints), distance_links=tuple(converted))
-
-
-def _substituted(c, subs):
-    c = sp.sympify(c)
-    return c.subs(subs) if subs and c.free_symbols else c
-
-
-def _reduce_circle(expr, angles):
-    """Replace ``sin(a)**2`` by ``1 - cos(a)**2`` for every angle symbol ``a``."""
-    expr = sp.expand(expr)
-    if not any(isinstance(p.base, sp.sin) for p in expr.atoms(sp.Pow)):
-        return expr        # no power of a sine: the expanded polynomial is already the answer
-    gens = [f(a) for a in angles for f in (sp.cos, sp.sin)]
-    gens = [g for g in gens if expr.has(g)]
-    if not gens:
-        return expr
-    poly = sp.Poly(expr, *gens)
-    out = sp.Integer(0)
-    for monom, coeff in poly.terms():
-        term = coeff
-        for g, k in zip(gens, monom):
-            if isinstance(g, sp.sin) and k >= 2:
-                term *= g ** (k % 2) * (1 - sp.cos(g.args[0]) ** 2) ** (k // 2)
-            else:
-                term *= g ** k
-        out += term
-    return sp.expand(out)
-
-
-def _unique_points(lk, pos):
-    out, seen = [], set()
-    for k in lk.links:
-        for p in k.point_names:
-            if p not in seen:
-                seen.add(p)
-                out.append((p, pos[p]))
-    return tuple(out)
-
-
-def _propagate(lk, fixed, fixed_links, skip):
-    """Spanning tree: ``{link: base point}`` in placement order, and the placed points."""
-    placed = set(fixed)
-    tree = {}
-    pending = [k for k in lk.links if k.name not in fixed_links and k.name not in skip]
-    progress = True
-    while pending and progress:
-        progress = False
-        for link in list(pending):
-            base = next((p for p in link.point_names if p in placed), None)
-            if base is not None:
-                tree[link.name] = base
-                placed.update(link.point_names)
-                pending.remove(link)
-                progress = True
-    if pending:
-        raise LinkageError(f"linkage '{lk.name}' is disconnected: link(s) "
-                           f"{', '.join(k.name for k in pending)} cannot be placed from the frame",
-                           piece=[k.name for k in pending])
-    return placed, tree
+        angle_map = dict(angle_map or {})
+        for s in self.sliders:
+            if s.locked and s.moving in angle_map:
+                raise LinkageError(f"angle_map['{s.moving}']: the link is locked to its guide "
+                                   f"'{s.guide}' by slider '{s.name}' and turns with it",
+                                   piece=s.moving)
+        return build_constraints(self, distances, angle_map, angles, substitute)
