@@ -135,6 +135,9 @@ class MechanismSystem:
     characteristic_hook : callable or None
         ``hook(system, coords) -> dict`` of extra characteristics at a configuration.
     description : str
+    guides : tuple
+        The sliders' guides, for drawing: ``(name, point, (x, y), (dx, dy), locked)`` with
+        the world point of the line (displacement 0) and its world direction.
     """
 
     name: str
@@ -152,6 +155,7 @@ class MechanismSystem:
     mode_namer: Callable | None = None
     characteristic_hook: Callable | None = None
     description: str = ""
+    guides: tuple = ()
 
     @property
     def coordinates(self):
@@ -312,4 +316,4 @@ def system_from_linkage(linkage: Linkage, *, distances=True, angle_map=None, ang
         variables=con.variables, equations=con.equations, inequalities=con.inequalities,
         joints=con.joints, points=con.points, links=con.links, chains=tuple(chains),
         frame_points=frame_points, plane=plane, mode_namer=mode_namer,
-        characteristic_hook=characteristic_hook, description=description)
+        characteristic_hook=characteristic_hook, description=description, guides=con.guides)

@@ -290,17 +290,18 @@ def coincidence_conditions(system, pair):
 
 
 def joint_angles(system, coords):
-    """Relative angle (radians, in (-pi, pi]) of each joint entry of the system."""
+    """Relative angle (radians, in (-pi, pi]) of each joint entry; a slider's displacement."""
     vals = {}
     fn = system._joint_fn
     flat = fn(system.vector(coords) if isinstance(coords, dict) else coords)
     for i, j in enumerate(system.joints):
-        vals[j.name] = float(np.arctan2(flat[2 * i + 1], flat[2 * i]))
+        vals[j.name] = (float(flat[2 * i]) if getattr(j, "kind", "R") == "P"
+                        else float(np.arctan2(flat[2 * i + 1], flat[2 * i])))
     return vals
 
 
 def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None):
-    """Joints whose relative angle is stationary along every tangent direction.
+    """Joints whose relative angle (a slider's displacement) is stationary along every tangent.
 
     Parameters
     ----------
@@ -335,8 +336,11 @@ def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None):
     out = []
     for i, j in enumerate(system.joints):
         c, s = vals[2 * i], vals[2 * i + 1]
-        # d(theta) = c ds - s dc for theta = atan2(s, c), c^2 + s^2 = 1
-        dtheta = c * (grads[2 * i + 1] @ t) - s * (grads[2 * i] @ t)
+        if getattr(j, "kind", "R") == "P":
+            dtheta = grads[2 * i] @ t       # a slider: its displacement is stationary
+        else:
+            # d(theta) = c ds - s dc for theta = atan2(s, c), c^2 + s^2 = 1
+            dtheta = c * (grads[2 * i + 1] @ t) - s * (grads[2 * i] @ t)
         if np.max(np.abs(dtheta)) < rtol:
             out.append(j.name)
     return out

@@ -45,6 +45,7 @@ BUILTINS = {
     "eight-link": "mechanisms.linkages.eight_link:EightLink",
     "eight-link-triangular": "mechanisms.linkages.eight_link_triangular:EightLinkTriangular",
     "four-bar": "mechanisms.linkages.four_bar:FourBar",
+    "slider-crank": "mechanisms.linkages.slider_crank:SliderCrank",
     "rr-parallelogram": "mechanisms.linkages.rr_parallelogram:RRParallelogram",
 }
 _NAME = re.compile(r"^[a-z][a-z0-9]*(-[a-z0-9]+)*$")
