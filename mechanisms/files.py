@@ -15,13 +15,27 @@ is the same tree of tables, arrays and values)::
     [[links]]                              # at least two
     name = "ground"
     points = { O = [0, 0], C = ["a", 0] }  # local coordinates
+    [[sliders]]                            # optional: prismatic joints
+    name = "piston"                        # optional (default: the point's name + "_slide")
+    point = "B"                            # the moving point (on a link other than the guide)
+    guide = "ground"                       # the link carrying the line
+    line = ["O", "C"]                      # two points of the guide, or instead:
+    # through = "O" and direction = [1, 0]  (a point of the guide and a local direction)
+    locked = false                         # optional: true keeps the guide's orientation (P pair)
+    moving = "coupler"                     # optional: the moving link (when B is on several)
+    min = -3                               # optional stroke limits: min < s < max
+    max = 3
+    variable = "x"                         # optional: the displacement's name (s_<name>)
 
 Coordinates are numbers (floats are read exactly by their decimal form), rationals as
 strings (``"7/2"``) or expressions in parameter names (``"a/2 + 1"``).  A point name on
 several links is a revolute joint.  With a floating frame the joint ``origin`` sits at
 ``(0, 0)`` and the joint ``x_axis`` at ``(L, 0)``, ``L > 0`` an extra coordinate
 (``variable`` renames it).  Binary links whose two joints are placed by the other links
-become distance equations, as in the paper's Eq. (1).
+become distance equations, as in the paper's Eq. (1).  A slider's displacement ``s``
+is an ordinary coordinate: the moving point is at ``A + s d``, ``A`` the first point of
+``line`` (or ``through``) and ``d`` the line's direction in the guide's frame (the second
+point minus the first, or ``direction``), turned with the guide.
 
 Every problem raises :class:`~mechanisms.errors.LinkageError` (a
 :class:`~trigfactor.errors.TrigFactorError` and a :class:`ValueError`) whose message is
@@ -74,22 +88,25 @@ from typing import Mapping
 
 from .base import LinkagePlugin, system_from_linkage
 from .errors import LinkageError, ParameterError
-from .model import Link, Linkage, exact_number
+from .model import Link, Linkage, Slider, exact_number
 
 if sys.version_info >= (3, 11):
     import tomllib as _toml
 else:  # pragma: no cover - Python 3.10
     import tomli as _toml
 
-__all__ = ["TOP_KEYS", "LINK_KEYS", "FRAME_KEYS", "LinkageFile", "load_linkage_file", "loads",
+__all__ = ["TOP_KEYS", "LINK_KEYS", "SLIDER_KEYS", "FRAME_KEYS", "LinkageFile", "load_linkage_file", "loads",
            "linkage_from_data"]
 
 #: Keys accepted at the top level of a description file (``name``, ``frame``, ``links``
 #: are required).
 TOP_KEYS = ("name", "description", "frame", "parameters", "links", "angles", "plane",
-            "overconstrained")
+            "overconstrained", "sliders")
 #: Keys of one ``[[links]]`` entry.
 LINK_KEYS = ("name", "points")
+#: Keys of one ``[[sliders]]`` entry (``point``, ``guide`` and a line are required).
+SLIDER_KEYS = ("name", "point", "guide", "line", "through", "direction", "locked", "moving",
+               "min", "max", "variable")
 #: Keys of the ``frame`` table: ``ground``, or ``origin`` and ``x_axis`` (and ``variable``).
 FRAME_KEYS = ("ground", "origin", "x_axis", "variable")
 
@@ -97,6 +114,11 @@ FRAME_KEYS = ("ground", "origin", "x_axis", "variable")
 def _err(source, entry, problem, piece=None):
     return LinkageError(f"{source}: {entry}: {problem}" if entry else f"{source}: {problem}",
                         piece=piece)
+
+
+def _after_slider(msg):
+    """A model message without its ``slider 'NAME': `` prefix (the entry names the slider)."""
+    return re.sub(r"^slider '[^']+'(: )?", "", msg) or msg
 
 
 def _kind(value):
@@ -226,6 +248,7 @@ class LinkageFile(LinkagePlugin):
                             if "description" in data else f"linkage from {self.source}")
         self.parameters = self._parameters(data.get("parameters", {}))
         self._links = self._read_links(data["links"])
+        self._sliders = self._read_sliders(data.get("sliders", []))
         self._frame = self._read_frame(data["frame"])
         self._angles = self._read_angles(data.get("angles", {}))
         self._plane = self._read_plane(data.get("plane"))
@@ -299,6 +322,71 @@ class LinkageFile(LinkagePlugin):
                 out.append(Link(name, {p: tuple(xy) for p, xy in points.items()}))
             except LinkageError as exc:
                 raise _err(self.source, where, str(exc), exc.piece) from None
+        return out
+
+    def _read_sliders(self, sliders):
+        if not isinstance(sliders, list):
+            raise _err(self.source, "sliders", "expected an array of slider tables ([[sliders]]), "
+                                               f"not {_kind(sliders)}", sliders)
+        out = []
+        for i, entry in enumerate(sliders):
+            where = f"sliders[{i}]"
+            if not isinstance(entry, Mapping):
+                raise _err(self.source, where, f"expected a table with point, guide and line, "
+                                               f"not {_kind(entry)}", entry)
+            unknown = [k for k in entry if k not in SLIDER_KEYS]
+            if unknown:
+                raise _err(self.source, f"{where}.{unknown[0]}", "unknown key (allowed: "
+                                                                 f"{', '.join(SLIDER_KEYS)})",
+                           unknown[0])
+            for key in ("point", "guide"):
+                if key not in entry:
+                    raise _err(self.source, where, f"missing {key} (a slider needs point, guide "
+                                                   "and line)", key)
+            for key in ("name", "point", "guide", "through", "moving", "variable"):
+                if key in entry:
+                    self._string(entry[key], f"{where}.{key}")
+            name = entry.get("name", f"{entry['point']}_slide")
+            where = f"sliders[{i}] ({name})"
+            if ("line" in entry) == ("through" in entry or "direction" in entry):
+                raise _err(self.source, where, "give the line as line = [POINT, POINT], or as "
+                                               "through = POINT with direction = [dx, dy]", name)
+            if "line" in entry:
+                line = entry["line"]
+                if (not isinstance(line, list) or len(line) != 2
+                        or not all(isinstance(p, str) for p in line)):
+                    raise _err(self.source, f"{where}.line", "expected two point names of the "
+                                                             f"guide, not {line!r}", line)
+                through, to, direction = line[0], line[1], None
+            else:
+                if "through" not in entry or "direction" not in entry:
+                    raise _err(self.source, where, "through and direction go together", name)
+                through, to, direction = entry["through"], None, entry["direction"]
+                if (not isinstance(direction, list) or len(direction) != 2 or any(
+                        isinstance(c, bool) or not isinstance(c, (int, float, str))
+                        for c in direction)):
+                    raise _err(self.source, f"{where}.direction", "expected two coordinates "
+                                                                  f"[dx, dy], not {direction!r}",
+                               direction)
+            locked = entry.get("locked", False)
+            if not isinstance(locked, bool):
+                raise _err(self.source, f"{where}.locked", f"expected true or false, not "
+                                                           f"{locked!r}", locked)
+            stroke = []
+            for key in ("min", "max"):
+                value = entry.get(key)
+                if value is not None and (isinstance(value, bool)
+                                          or not isinstance(value, (int, float, str))):
+                    raise _err(self.source, f"{where}.{key}", "expected an exact number such as "
+                                                              f"3 or \"7/2\", not {value!r}", value)
+                stroke.append(value)
+            try:
+                out.append(Slider(name, point=entry["point"], guide=entry["guide"],
+                                  through=through, to=to, direction=direction,
+                                  moving=entry.get("moving"), locked=locked,
+                                  stroke=tuple(stroke), variable=entry.get("variable")))
+            except LinkageError as exc:
+                raise _err(self.source, where, _after_slider(str(exc)), exc.piece) from None
         return out
 
     def _link_names(self):
@@ -389,7 +477,7 @@ class LinkageFile(LinkagePlugin):
         params = self.resolve(overrides)
         try:
             return Linkage(self.name, self._links, frame=self._frame, parameters=params,
-                           overconstrained=self._overconstrained)
+                           overconstrained=self._overconstrained, sliders=self._sliders)
         except LinkageError as exc:
             raise self._structure_error(exc) from None
 
@@ -403,6 +491,11 @@ class LinkageFile(LinkagePlugin):
             if "on this link only" in msg:
                 msg += self._joint_hint(name)
             return _err(self.source, entry, msg, exc.piece)
+        m = re.match(r"^slider '([^']+)'", msg)
+        names = [s.name for s in self._sliders]
+        if m and m.group(1) in names:
+            entry = f"sliders[{names.index(m.group(1))}] ({m.group(1)})"
+            return _err(self.source, entry, _after_slider(msg), exc.piece)
         if msg.startswith("frame:"):
             return _err(self.source, "frame", msg[len("frame:"):].strip(), exc.piece)
         if "rigid or over-determined" in msg:
