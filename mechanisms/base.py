@@ -195,6 +195,12 @@ class MechanismSystem:
         return numeric_jacobian(exprs, self.angles, self.variables)
 
     @cached_property
+    def _guide_fn(self):
+        # each slider's line: world point and direction (drawing only)
+        exprs = [c for g in self.guides for xy in (g[2], g[3]) for c in xy]
+        return numeric_function(exprs, self.angles, self.variables)
+
+    @cached_property
     def _jacobian_fn(self):
         return numeric_jacobian(self.equations, self.angles, self.variables)
 

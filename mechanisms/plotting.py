@@ -31,6 +31,7 @@ from matplotlib.transforms import IdentityTransform
 
 from .errors import NumericsError
 from .numerics import CurveTracer, newton_project, wrap_angles
+from .plotting_sliders import draw_guides
 
 __all__ = ["MODE_COLORS", "mode_color", "mode_curves", "plane_figure", "draw_mechanism",
            "configurations_figure", "itinerary", "animate", "write_figures", "point_label"]
@@ -413,8 +414,10 @@ def draw_mechanism(system, coords, ax, title=None, labels=True, limits=None, pla
     configuration is drawn with each link on its own layer unless ``layered=False``.
     """
     pos = system.positions(coords)
-    if layered or (layered is None and _collinear(pos)):
+    # sliders are drawn as blocks on their guides, in the plane (never on layers)
+    if layered or (layered is None and not system.guides and _collinear(pos)):
         return _draw_layered(system, pos, ax, title, plain)
+    draw_guides(system, system.vector(coords) if isinstance(coords, dict) else coords, pos, ax)
     owners = {}
     for name, pts in system.links:
         for p in pts:
@@ -442,6 +445,7 @@ def draw_mechanism(system, coords, ax, title=None, labels=True, limits=None, pla
         else:
             ax.add_patch(Polygon(xy, closed=True, fc=c, ec=c, alpha=0.45, lw=2, zorder=2))
     drawn, segments = [], []
+    slid = {g[1] for g in system.guides}
     for name, pts in system.links:
         xy = np.array([pos[p] for p in pts])
         if len(pts) == 2:
@@ -455,7 +459,7 @@ def draw_mechanism(system, coords, ax, title=None, labels=True, limits=None, pla
         else:
             segments += [(xy[i], xy[(i + 1) % len(xy)]) for i in range(len(xy))]
     for p, xy in pos.items():
-        if len(owners.get(p, ())) < 2 and p not in system.frame_points:
+        if len(owners.get(p, ())) < 2 and p not in system.frame_points and p not in slid:
             continue
         ax.plot([xy[0]], [xy[1]], "o", ms=5.5, mfc="white", mec="black", mew=1.2, zorder=4)
         if not labels:

@@ -270,3 +270,19 @@ def test_file_slider_errors(slider, problem):
     assert "\n" not in msg and msg.startswith("sc.toml: sliders[0]"), msg
     assert "(piston)" in msg or "unknown key" in msg, msg
     assert problem in msg, msg
+
+
+def test_drawing_has_a_block_on_the_guide():
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Polygon
+    from mechanisms.plotting import draw_mechanism
+    system = SliderCrank().build()
+    conf = {"theta_crank": 0.0, "theta_coupler": math.asin(1 / 5),
+            "x": 2 + 5 * math.cos(math.asin(1 / 5))}
+    ax = Figure().add_subplot()
+    draw_mechanism(system, conf, ax)
+    (block,) = [p for p in ax.patches if isinstance(p, Polygon)]
+    centre = block.get_xy()[:4].mean(axis=0)
+    assert np.allclose(centre, [conf["x"], 1.0])
+    guide = [ln for ln in ax.lines if ln.get_linestyle() == "-."]
+    assert len(guide) == 1 and np.allclose(guide[0].get_ydata(), 1.0)
