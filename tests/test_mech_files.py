@@ -22,6 +22,7 @@ from mechanisms.errors import LinkageError, ParameterError
 from mechanisms.files import load_linkage_file, loads
 from mechanisms.linkages.four_bar import FourBar
 from mechanisms.linkages.rr_parallelogram import RRParallelogram
+from mechanisms.linkages.slider_crank import SliderCrank
 from mechanisms.numerics import max_residual
 from test_mech_analysis import _svd_dof, plugin_report
 
@@ -164,12 +165,35 @@ def test_rr_parallelogram_file_matches_plugin():
     assert [m.dof for m in analyze(lf.build(leg=6)).modes] == [1]
 
 
+def test_slider_crank_file_matches_plugin(capsys):
+    """The [[sliders]] example is the isosceles slider-crank plug-in (``x = 1 + s``)."""
+    lf = load_linkage_file(os.path.join(EXAMPLES, "slider_crank.toml"))
+    r = analyze(lf.build())
+    p = analyze(SliderCrank().build(crank=2, coupler=2, offset=0))
+    assert r.coordinates == ("phi", "psi", "s") and lf.build().inequalities == ()
+    assert sorted(m.dof for m in r.modes) == sorted(m.dof for m in p.modes) == [1, 1]
+    assert sorted(m.inactive_joints for m in r.modes) == sorted(m.inactive_joints
+                                                                for m in p.modes)
+    for rep, (phi, x, shift) in ((r, ("phi", "s", 1)), (p, ("theta_crank", "x", 0))):
+        assert sorted(round(t.configuration[phi], 9) for t in rep.transitions) == [
+            round(-math.pi / 2, 9), round(math.pi / 2, 9)]
+        for t in rep.transitions:
+            assert abs(t.configuration[x] + shift) < 1e-9      # B at the crank pivot
+            assert t.instantaneous_dof == _svd_dof(rep.system, t.configuration) == 2
+    assert [m.dof for m in analyze(lf.build(l=5, e=1)).modes] == [1]
+    path = os.path.join(EXAMPLES, "slider_crank.toml")
+    assert main(["analyze", "--file", path, "--json"]) == 0
+    doc = json.loads(capsys.readouterr()[0])
+    assert sorted(m["inactive_joints"] for m in doc["modes"]) == [[], ["P", "piston"]]
+
+
 #: Every file under examples/ and the test that analyses it.
 EXAMPLE_TESTS = {
     "eight_link.toml": "test_eight_link_file_matches_plugin",
     "four_bar.json": "test_four_bar_file_matches_plugin",
     "four_bar.toml": "test_four_bar_file_matches_plugin",
     "rr_parallelogram.toml": "test_rr_parallelogram_file_matches_plugin",
+    "slider_crank.toml": "test_slider_crank_file_matches_plugin",
 }
 
 
