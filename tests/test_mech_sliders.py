@@ -286,3 +286,62 @@ def test_drawing_has_a_block_on_the_guide():
     assert np.allclose(centre, [conf["x"], 1.0])
     guide = [ln for ln in ax.lines if ln.get_linestyle() == "-."]
     assert len(guide) == 1 and np.allclose(guide[0].get_ydata(), 1.0)
+
+
+def scotch_yoke(order):
+    """Crank ``O-P`` (length 2) whose pin ``P`` slides in the vertical slot of a yoke, the
+    yoke translating on the ground's x-axis (a locked slider): ``s_yoke = 2 cos(phi)``,
+    ``s_slot = 2 sin(phi)``.  The yoke shares no point with another link: it is placed by
+    the slider listed first (from its moving point, or from its guide)."""
+    sliders = {"slot": Slider("slot", point="P", guide="yoke", through="Y", to="Z"),
+               "yoke": Slider("yoke", point="Y", guide="ground", through="O", to="G",
+                              locked=True)}
+    lk = Linkage("Scotch yoke", [
+        Link("ground", {"O": (0, 0), "G": (1, 0)}), Link("crank", {"O": (0, 0), "P": (2, 0)}),
+        Link("yoke", {"Y": (0, 0), "Z": (0, 1)})], frame={"ground": "ground"},
+        sliders=[sliders[k] for k in order])
+    return system_from_linkage(lk)
+
+
+def test_scotch_yoke_placed_through_either_slider():
+    reports = [analyze(scotch_yoke(order)) for order in (("slot", "yoke"), ("yoke", "slot"))]
+    # placed from the crank's pin (the slot's guide from its moving point), or on the ground
+    import sympy as sp
+    slot_origin = {r.system.guides[0][0]: r.system.guides[0][2] for r in reports}
+    assert sp.Symbol("s_slot") in slot_origin["slot"][1].free_symbols
+    assert slot_origin["yoke"] == (0, 0)
+    for report in reports:
+        assert set(report.system.coordinates) == {"theta_crank", "s_slot", "s_yoke"}
+        check_against_singular(report)
+        assert [m.dof for m in report.modes] == [1] and not report.transitions
+        assert report.modes[0].inactive_joints == ()
+        for pt in newton_points(report.system, 10):
+            phi = pt["theta_crank"]
+            assert abs(pt["s_yoke"] - 2 * math.cos(phi)) < 1e-8
+            assert abs(pt["s_slot"] - 2 * math.sin(phi)) < 1e-8
+
+
+def test_model_errors_name_the_slider():
+    links = [Link("ground", {"O": (0, 0), "G": (1, 0)}), Link("crank", {"O": (0, 0), "P": (2, 0)}),
+             Link("yoke", {"Y": (0, 0), "Z": (0, 1)})]
+    ok = Slider("slot", point="P", guide="yoke", through="Y", to="Z")
+    bad = [(Slider("yoke", point="Y", guide="ground", through="O", direction=(0, 0)),
+            "slider 'yoke': direction (0, 0) is zero"),
+           (Slider("yoke", point="Y", guide="ground", through="O", to="G", variable="s_slot"),
+            "slider 'yoke': variable 's_slot' is already"),
+           (Slider("O", point="Y", guide="ground", through="O", to="G"),
+            "slider 'O': the name is already a revolute joint's")]
+    for slider, message in bad:
+        with pytest.raises(LinkageError, match=message.replace("(", r"\(").replace(")", r"\)")):
+            Linkage("x", links, frame={"ground": "ground"}, sliders=[ok, slider])
+    with pytest.raises(LinkageError, match="rigid or over-determined"):
+        Linkage("x", links, frame={"ground": "ground"},
+                sliders=[replace_locked(ok), Slider("yoke", point="Y", guide="ground",
+                                                    through="O", to="G", locked=True)])
+    with pytest.raises(LinkageError, match="attached by 1 joint"):
+        Linkage("x", links, frame={"ground": "ground"}, sliders=[])
+
+
+def replace_locked(slider):
+    from dataclasses import replace
+    return replace(slider, locked=True)
