@@ -23,7 +23,7 @@ True
 >>> reg.get("nine-link")
 Traceback (most recent call last):
 ...
-mechanisms.errors.PluginError: unknown linkage 'nine-link' (available: eight-link, eight-link-triangular, four-bar, rr-parallelogram)
+mechanisms.errors.PluginError: unknown linkage 'nine-link' (available: eight-link, eight-link-triangular, four-bar, rr-parallelogram, slider-crank)
 """
 
 from __future__ import annotations
