@@ -45,7 +45,7 @@ from sympy.parsing.sympy_parser import parse_expr
 from .errors import LinkageError
 from .parts import _SAFE_EXPR, GroundFrame
 
-__all__ = ["JointSpec", "LoopConstraints", "build_constraints"]
+__all__ = ["JointSpec", "LoopConstraints", "build_constraints", "locked_groups"]
 
 
 @dataclass(frozen=True)
@@ -154,11 +154,7 @@ def build_constraints(lk, distances, angle_map, angle_order, substitute):
             break
         restore = next(name for name in converted if unplaced[0] in by_name[name].point_names)
         converted.remove(restore)
-    locked = {s.moving: s.guide for s in sliders if s.locked}
-    thetas = {name: _link_angle(by_name[name], angle_map) for name in tree if name not in locked}
-    for name in tree:
-        if name in locked:
-            thetas[name] = _locked_angle(name, locked, thetas, fixed_links)
+    thetas = _angles(tree, by_name, angle_map, sliders, fixed_links)
     dirs = {name: _dir(t) for name, t in thetas.items()}
     for name in fixed_links:
         dirs[name] = (sp.Integer(1), sp.Integer(0))
@@ -182,17 +178,17 @@ def build_constraints(lk, distances, angle_map, angle_order, substitute):
             if via.moving == name:        # the moving point on the placed guide's line
                 (ax, ay), (ux, uy) = line(via)
                 px, py = ax + disp[via.name] * ux, ay + disp[via.name] * uy
-            else:                         # the guide's point from the placed moving point
-                gc, gs = c, s
+            else:                         # the guide (this link) from the placed moving point
                 dx, dy = local_dir[via.name]
-                ux, uy = gc * dx - gs * dy, gs * dx + gc * dy
-                px, py = pos[via.point][0] - disp[via.name] * ux, pos[via.point][1] - disp[via.name] * uy
+                ux, uy = c * dx - s * dy, s * dx + c * dy
+                px, py = (pos[via.point][0] - disp[via.name] * ux,
+                          pos[via.point][1] - disp[via.name] * uy)
         for p in by_name[name].point_names:
             qx, qy = loc[(name, p)]
             dx, dy = qx - bx, qy - by
             new = (sp.expand(px + c * dx - s * dy), sp.expand(py + s * dx + c * dy))
             if p in pos:
-                if p != base or via is not None:
+                if p != base:         # (a base placed by a slider is never placed before)
                     equations += [sp.expand(new[0] - pos[p][0]), sp.expand(new[1] - pos[p][1])]
             else:
                 pos[p] = new
@@ -247,21 +243,54 @@ def _relative(name, first, second, dirs):
                      sp.expand(c1 * s2 - s1 * c2))
 
 
-def _locked_angle(name, locked, thetas, fixed_links):
-    """The angle of a link locked to its guide: the guide's (followed along locked chains)."""
-    seen = {name}
-    while name in locked:
-        name = locked[name]
-        if name in fixed_links:
-            return sp.Integer(0)
-        if name in thetas:
-            return thetas[name]
-        if name in seen:
-            break
-        seen.add(name)
-    # a cycle of locked links none of which has an angle of its own: the cycle's first link
-    return sp.Symbol("theta_" + re.sub(r"\W", "_", name))
+def locked_groups(sliders):
+    """``{link: group}``: links joined by locked sliders turn together (one angle per group).
 
+    Examples
+    --------
+    >>> from mechanisms.parts import Slider
+    >>> g = locked_groups([Slider("a", point="P", guide="k", through="O", to="X", locked=True,
+    ...                           moving="m"), Slider("b", point="Q", guide="m", through="O",
+    ...                                               to="X", locked=True, moving="n")])
+    >>> g["k"] == g["m"] == g["n"]
+    True
+    """
+    parent = {}
+
+    def find(a):
+        while parent.setdefault(a, a) != a:
+            a = parent[a]
+        return a
+
+    for sl in sliders:
+        if sl.locked:
+            parent[find(sl.guide)] = find(sl.moving)
+    return {link: find(link) for link in parent}
+
+
+def _angles(tree, by_name, angle_map, sliders, fixed_links):
+    """Each placed link's angle.  Links of a locked group share one: 0 when the group holds
+    a fixed link, else its member's ``angle_map`` entry, else ``theta_<guide>`` of the
+    group's first guide that moves with no other link (the moving links follow their guides).
+    """
+    groups = locked_groups(sliders)
+    shared = {groups[k]: sp.Integer(0) for k in fixed_links if k in groups}
+    for name in groups:
+        if name in angle_map and groups[name] not in shared:
+            shared[groups[name]] = _link_angle(by_name[name], angle_map)
+    movers = {sl.moving for sl in sliders if sl.locked}
+    for name in by_name:               # the links' order: the first free guide names the angle
+        g = groups.get(name)
+        if g is not None and g not in shared and name not in movers:
+            shared[g] = _link_angle(by_name[name], angle_map)
+    thetas = {}
+    for name in tree:
+        g = groups.get(name)
+        if g is None:
+            thetas[name] = _link_angle(by_name[name], angle_map)
+        else:                          # (a cycle of locks has no free guide: its first link)
+            thetas[name] = shared.setdefault(g, _link_angle(by_name[name], angle_map))
+    return thetas
 
 def _local_direction(sl, loc, subs):
     """The line's direction in the guide's local frame (parameters substituted)."""

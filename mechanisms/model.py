@@ -52,7 +52,7 @@ from typing import Mapping
 import sympy as sp
 
 from .errors import LinkageError
-from .loops import JointSpec, LoopConstraints, build_constraints
+from .loops import JointSpec, LoopConstraints, build_constraints, locked_groups
 from .parts import _IDENT, FloatingFrame, GroundFrame, Link, Slider, _frame, exact_number
 
 __all__ = [
@@ -342,9 +342,12 @@ class Linkage:
         LoopConstraints
         """
         angle_map = dict(angle_map or {})
-        for s in self.sliders:
-            if s.locked and s.moving in angle_map:
-                raise LinkageError(f"angle_map['{s.moving}']: the link is locked to its guide "
-                                   f"'{s.guide}' by slider '{s.name}' and turns with it",
-                                   piece=s.moving)
+        groups = locked_groups(self.sliders)
+        fixed = self.frame.link if isinstance(self.frame, GroundFrame) else None
+        for name in angle_map:
+            same = [k for k in groups if k != name and groups.get(name) == groups[k]]
+            if same and (fixed in same or any(k in angle_map for k in same)):
+                raise LinkageError(f"angle_map['{name}']: the link turns with "
+                                   f"{', '.join(same)} (locked sliders): one angle for them "
+                                   "all, and none for links locked to the ground", piece=name)
         return build_constraints(self, distances, angle_map, angles, substitute)

@@ -345,3 +345,25 @@ def test_model_errors_name_the_slider():
 def replace_locked(slider):
     from dataclasses import replace
     return replace(slider, locked=True)
+
+
+def test_yoke_riding_on_a_ground_pin():
+    """The ground's pin ``G = (5, 0)`` slides in the yoke's horizontal rail, locked: the yoke
+    keeps the ground's orientation (the lock seen from the ground's side) and is placed from
+    the pin; the crank's pin slides in the yoke's vertical slot: ``s_rail = 5 - 2 cos(phi)``,
+    ``s_slot = 2 sin(phi)``."""
+    lk = Linkage("yoke on a pin", [
+        Link("ground", {"O": (0, 0), "G": (5, 0)}), Link("crank", {"O": (0, 0), "P": (2, 0)}),
+        Link("yoke", {"Y": (0, 0), "Z": (0, 1), "W": (1, 0)})], frame={"ground": "ground"},
+        sliders=[Slider("rail", point="G", guide="yoke", through="Y", to="W", locked=True),
+                 Slider("slot", point="P", guide="yoke", through="Y", to="Z")])
+    assert lk.sliders[0].moving == "ground" and lk.generic_dof() == 1
+    report = analyze(system_from_linkage(lk))
+    assert report.system.angles == ("theta_crank",)
+    check_against_singular(report)
+    assert [m.dof for m in report.modes] == [1]
+    for pt in newton_points(report.system, 10):
+        assert abs(pt["s_rail"] - 5 + 2 * math.cos(pt["theta_crank"])) < 1e-8
+        assert abs(pt["s_slot"] - 2 * math.sin(pt["theta_crank"])) < 1e-8
+    with pytest.raises(LinkageError, match=r"angle_map\['yoke'\]: the link turns with ground"):
+        lk.constraints(angle_map={"yoke": "phi"})
