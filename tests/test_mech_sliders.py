@@ -190,7 +190,8 @@ def test_elliptic_trammel():
     (mode,) = report.modes
     for pt in newton_points(report.system, 15) + [{k: float(v) for k, v in mode.sample.items()}]:
         th = pt["theta_bar"]
-        assert abs(pt["s_sA"] + 3 * math.cos(th)) < 1e-8 and abs(pt["s_sB"] - 3 * math.sin(th)) < 1e-8
+        assert abs(pt["s_sA"] + 3 * math.cos(th)) < 1e-8
+        assert abs(pt["s_sB"] - 3 * math.sin(th)) < 1e-8
         assert on_mode(mode, pt)
         assert np.linalg.matrix_rank(report.system.jacobian(pt), tol=1e-8) == 2
 

@@ -70,7 +70,7 @@ class SliderCrank(LinkagePlugin):
     parameters = {"crank": 2, "coupler": 5, "offset": 1}
 
     def build(self, **params):
-        """The :class:`~mechanisms.base.MechanismSystem` (plane ``theta_crank``-``theta_coupler``)."""
+        """The :class:`~mechanisms.base.MechanismSystem` (plane: crank and coupler angles)."""
         p = self.resolve(params)
         lk = slider_crank_linkage(p["crank"], p["coupler"], p["offset"])
         # both angles kept (no distance equation): the plane plot is crank against coupler
