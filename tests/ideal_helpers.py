@@ -10,7 +10,7 @@ import flint
 import pytest
 
 from trigfactor.backends import parse_poly, singular
-from trigfactor.groebner.engine_ops import contains_all, gb, to_context, working_context
+from trigfactor.groebner.ideal_ops import contains_all, gb, to_context, working_context
 
 __all__ = ["needs_singular", "text", "from_text", "same", "assert_match", "singular_primes"]
 

@@ -17,7 +17,7 @@ from trigfactor.backends import parse_poly
 from trigfactor.backends import singular
 from trigfactor.decompose.dispatch import (Decomposition, minimal_primes, primary_decomposition,
                                   verify_minimal_primes, verify_primary)
-from trigfactor.groebner.engine_ops import (contains_all, dimension_of, gb, intersect, radical_contains,
+from trigfactor.groebner.ideal_ops import (contains_all, dimension_of, gb, intersect, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose.certify import certify_prime
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError

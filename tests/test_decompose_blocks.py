@@ -15,7 +15,7 @@ from trigfactor import TimeoutExceeded, TrigRing
 from trigfactor.backends import singular
 from trigfactor.decompose.dispatch import minimal_primes
 from trigfactor.decompose.blocks import angle_blocks, blocks_minimal_primes, plan_blocks
-from trigfactor.groebner.engine_ops import to_context, working_context
+from trigfactor.groebner.ideal_ops import to_context, working_context
 
 
 # --------------------------------------------------------------------------- helpers

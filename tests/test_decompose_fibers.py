@@ -1,6 +1,6 @@
 """Fibre methods of the decomposition engine: prime certificates by one fibre
 (``decompose_certify``), curves from their fibres and Hilbert degrees (``decompose_curves``),
-and saturation by a linear form (``decompose_ops._saturate_linear``).
+and saturation by a linear form (``ideal_ops._saturate_linear``).
 
 References: Singular's ``minAssGTZ`` (an ideal is prime iff it is its only minimal prime),
 hand-derived primality (``x^2 = a u, y^2 = b u`` is prime iff ``b / a`` is not a square),
@@ -22,7 +22,7 @@ from trigfactor.backends import singular
 from trigfactor.decompose.blocks import blocks_minimal_primes
 from trigfactor.decompose.certify import certify_prime, field_by_fiber, zero_dim_data
 from trigfactor.decompose.curves import curve_from_fibers, degree
-from trigfactor.groebner.engine_ops import (_extended, _saturate_linear, block_order, contains_all, gb,
+from trigfactor.groebner.ideal_ops import (_extended, _saturate_linear, block_order, contains_all, gb,
                                       intersect, to_context, working_context)
 from trigfactor.groebner.bases import groebner
 

@@ -16,7 +16,7 @@ from trigfactor.decompose.dispatch import minimal_primes, verify_minimal_primes
 from trigfactor.decompose.certify import certify_prime
 from trigfactor.decompose.graphs import (CIRCLE_ISOMETRIES, check_graph, degree_over,
                                          graph_components)
-from trigfactor.groebner.engine_ops import contains_all, gb, to_context, working_context
+from trigfactor.groebner.ideal_ops import contains_all, gb, to_context, working_context
 
 NAMES = ("c1", "s1", "c2", "s2", "d1", "t1", "d2", "t2", "L")
 PN, QN = ("c1", "s1", "c2", "s2", "L"), ("d1", "t1", "d2", "t2", "L")
@@ -255,7 +255,7 @@ def test_outside_by_support_agrees_with_rabinowitsch(seed):
     (one more variable, a Gröbner basis) says so too."""
     import random
     from trigfactor.decompose.blocks import _outside_by_support
-    from trigfactor.groebner.engine_ops import is_unit, radical_contains
+    from trigfactor.groebner.ideal_ops import is_unit, radical_contains
     rng = random.Random(seed)
     w = working_context(("x", "y", "z", "L"))
     gens = w.gens()

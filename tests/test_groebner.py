@@ -372,7 +372,8 @@ def test_property_generators_do_not_matter(polys, order, rnd):
 import heapq  # noqa: E402
 
 from trigfactor.groebner import buchberger as groebner_pairs  # noqa: E402
-from trigfactor.groebner.bases import _Realisation, _disjoint, _divides, _lcm  # noqa: E402
+from trigfactor.groebner.orders import _Realisation  # noqa: E402
+from trigfactor.groebner.reduction import _disjoint, _divides, _lcm  # noqa: E402
 from trigfactor.groebner.buchberger import _Packing, _select, buchberger  # noqa: E402
 
 
@@ -572,7 +573,7 @@ def test_naive_basis_reduction_equals_flint_autoreduction(seed, ordering):
     :func:`~trigfactor.groebner.buchberger.interreduce`) gives FLINT's ``autoreduction`` of the
     same naive basis, element for element up to sign."""
     import random
-    from trigfactor.groebner.bases import _Realisation
+    from trigfactor.groebner.orders import _Realisation
     from trigfactor.groebner.buchberger import naive_reduced_basis
     rng = random.Random(seed)
     names = ("x", "y", "z")

@@ -8,7 +8,8 @@ import pytest
 from trigfactor import TrigRing
 from trigfactor.groebner.bases import MonomialOrder, groebner
 from trigfactor.ideal.trig_ideal import TrigIdeal
-from trigfactor.groebner.ideal_ops import IntegerGrevlex, reflect, reflection_between
+from trigfactor.groebner.membership import IntegerGrevlex
+from trigfactor.groebner.reflections import reflect, reflection_between
 
 
 @pytest.fixture(scope="module")

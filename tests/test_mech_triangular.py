@@ -128,7 +128,7 @@ def test_whole_decomposition_against_singular(system):
     are Singular's ``minAssGTZ`` primes, ideal by ideal (membership both ways)."""
     from ideal_helpers import from_text
     from trigfactor.backends import singular
-    from trigfactor.groebner.engine_ops import contains_all, gb, to_context, working_context
+    from trigfactor.groebner.ideal_ops import contains_all, gb, to_context, working_context
     R = trigfactor.TrigRing(list(system.coordinates[:4]), variables=["L"])
     eqs = [R.parse(str(e)) for e in system.equations]
     primes = R.ideal(eqs).minimal_primes(timeout=120)

@@ -6,7 +6,7 @@ import flint
 
 from trigfactor import TrigRing
 from trigfactor.ideal import solve
-from trigfactor.groebner.fglm import _multiplication_maps, _standard_monomials
+from trigfactor.groebner.fglm import multiplication_maps, standard_monomials
 from trigfactor.groebner.bases import MonomialOrder
 
 
@@ -28,10 +28,10 @@ def test_reduced_multiplication_maps_match_division():
     key = order.sort_key(names)
     for _ in range(8):
         basis = _zero_dimensional(rng, R)._basis()
-        std = _standard_monomials([max(g.monoms(), key=key) for g in basis], len(names))
+        std = standard_monomials([max(g.monoms(), key=key) for g in basis], len(names))
         fast = solve._reduced_multiplication_maps(basis, key, std)
         assert fast is not None
-        assert fast == _multiplication_maps(basis, order, R.ctx, std)
+        assert fast == multiplication_maps(basis, order, R.ctx, std)
 
 
 def test_reduced_multiplication_maps_refuse_a_basis_that_is_not_reduced():
@@ -40,7 +40,7 @@ def test_reduced_multiplication_maps_refuse_a_basis_that_is_not_reduced():
     key = MonomialOrder.grevlex(["x", "y"]).sort_key(("x", "y"))
     # both lead with y^2 (grevlex): not a reduced basis
     basis = [x - y - y**2 + 1, y**2 - 1]
-    std = _standard_monomials([(1, 0), (0, 2)], 2)
+    std = standard_monomials([(1, 0), (0, 2)], 2)
     assert solve._reduced_multiplication_maps(basis, key, std) is None
 
 

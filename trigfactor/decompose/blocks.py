@@ -50,7 +50,7 @@ The caller (:func:`trigfactor.decompose.dispatch.minimal_primes`) verifies the f
 
 Examples
 --------
->>> from trigfactor.groebner.engine_ops import working_context
+>>> from trigfactor.groebner.ideal_ops import working_context
 >>> ctx = working_context(["c1", "s1", "c2", "s2", "L"])
 >>> c1, s1, c2, s2, L = ctx.gens()
 >>> gens = [c1 - L, c2 - L, 4*L**2 - 1, c1**2 + s1**2 - 1, c2**2 + s2**2 - 1]
@@ -71,7 +71,7 @@ from trigfactor.decompose.certify import certify_prime
 from trigfactor.decompose.charts import charts
 from trigfactor.decompose.curves import curve_from_fibers
 from trigfactor.decompose.graphs import curve_degree, graph_components
-from trigfactor.groebner.engine_ops import (block_order, check_deadline, contains_all, dimension_of,
+from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of,
                                       fresh_name, gb, is_unit, leading_exponents, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose.split import SplitEngine
@@ -188,7 +188,7 @@ def plan_blocks(ctx, pairs, gens):
 
     Examples
     --------
-    >>> from trigfactor.groebner.engine_ops import working_context
+    >>> from trigfactor.groebner.ideal_ops import working_context
     >>> ctx = working_context(["c1", "s1", "c2", "s2"]); c1, s1, c2, s2 = ctx.gens()
     >>> plan_blocks(ctx, [(0, 1), (2, 3)], [c1 - c2]) is None
     True

@@ -34,12 +34,12 @@ import time
 
 import flint
 
-from trigfactor.groebner.engine_ops import (block_order, check_deadline, contains_all, fresh_name, gb,
+from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, fresh_name, gb,
                                       grevlex_of, independent_set, is_unit, leading_exponents,
                                       saturate, to_context, working_context)
 from trigfactor.errors import IdealError, TimeoutExceeded
-from trigfactor.groebner.fglm import _form_matrix, _multiplication_maps, _standard_monomials
-from trigfactor.groebner.bases import _reduce_many, leading_monomial
+from trigfactor.groebner.fglm import form_matrix, multiplication_maps, standard_monomials
+from trigfactor.groebner.reduction import leading_monomial, reduce_many
 
 __all__ = ["certify_prime", "is_graph_over_circles", "zero_dim_data", "field_by_fiber",
            "minimal_polynomial", "irreducible_z_factors", "independent_sets", "normalize",
@@ -94,7 +94,7 @@ def zero_dim_data(G, ctx, U, deadline=None, memo=None):
     U : tuple of int
         A maximal independent set of variable indices.
     memo : dict, optional
-        Remembers the block basis (see :func:`~trigfactor.groebner.engine_ops.gb`).
+        Remembers the block basis (see :func:`~trigfactor.groebner.ideal_ops.gb`).
 
     Returns
     -------
@@ -124,7 +124,7 @@ def zero_dim_data(G, ctx, U, deadline=None, memo=None):
             for f, _ in lc.factor()[1]:
                 f = normalize(f)
                 hfac.setdefault(poly_key(f), f)
-    D = len(_standard_monomials(leads, len(xs), limit=100000))
+    D = len(standard_monomials(leads, len(xs), limit=100000))
     return B, order, D, list(hfac.values())
 
 
@@ -163,13 +163,13 @@ def field_by_fiber(B, ctx, U, D, hs, rng=None, tries=12, deadline=None):
         F = gb(fiber, fctx, deadline=deadline)
         if is_unit(F):
             continue
-        std = _standard_monomials([p.monoms()[0] for p in F], len(xs))
+        std = standard_monomials([p.monoms()[0] for p in F], len(xs))
         if len(std) != D:
             continue                       # cannot happen when H(u0) != 0; be safe
         form = fctx.from_dict({tuple(int(j == k) for j in range(len(xs))): rng.randint(1, 9)
                                for k in range(len(xs))})
         index = {m: k for k, m in enumerate(std)}
-        images = _reduce_many([form * fctx.from_dict({m: 1}) for m in std], F,
+        images = reduce_many([form * fctx.from_dict({m: 1}) for m in std], F,
                               grevlex_of(fctx), fctx)
         M = flint.fmpq_mat(D, D)
         for col, img in enumerate(images):
@@ -242,14 +242,14 @@ def _minimal_polynomial_by_matrix(B, ctx, form, deadline=None):
         raise IdealError("the ideal meets Q[U]: U is not independent", G)
     order = grevlex_of(ctx)
     try:
-        std = _standard_monomials(leading_exponents(G, ctx), ctx.nvars(),
+        std = standard_monomials(leading_exponents(G, ctx), ctx.nvars(),
                                   limit=MATRIX_MINPOLY_LIMIT)
     except IdealError:
         return None
     check_deadline(deadline, "minimal polynomial")
-    cols = _multiplication_maps(G, order, ctx, std)
+    cols = multiplication_maps(G, order, ctx, std)
     coeffs = {form: 1} if isinstance(form, int) else form
-    mp = _form_matrix(cols, coeffs, len(std)).minpoly()
+    mp = form_matrix(cols, coeffs, len(std)).minpoly()
     if isinstance(form, int):
         zctx, zi = ctx, form
     else:

@@ -25,7 +25,7 @@ Maps
 
 import flint
 
-from trigfactor.groebner.engine_ops import (check_deadline, dimension_of, fresh_name, gb, is_unit,
+from trigfactor.groebner.ideal_ops import (check_deadline, dimension_of, fresh_name, gb, is_unit,
                                       saturate, working_context)
 
 __all__ = ["Chart", "charts"]
@@ -45,7 +45,7 @@ class Chart:
 
     Examples
     --------
-    >>> from trigfactor.groebner.engine_ops import working_context
+    >>> from trigfactor.groebner.ideal_ops import working_context
     >>> ctx = working_context(["c", "s", "x"]); c, s, x = ctx.gens()
     >>> ch = Chart(ctx, [(0, 1)], ())
     >>> ch.tctx.names()
@@ -116,7 +116,7 @@ class Chart:
     def inequations(self):
         """``1 + t_k**2`` for the free angles: nonzero on the chart.
 
-        >>> from trigfactor.groebner.engine_ops import working_context
+        >>> from trigfactor.groebner.ideal_ops import working_context
         >>> ctx = working_context(["c", "s"])
         >>> Chart(ctx, [(0, 1)]).inequations()
         [t_c^2 + 1]
@@ -207,7 +207,7 @@ class Chart:
 
         Examples
         --------
-        >>> from trigfactor.groebner.engine_ops import working_context
+        >>> from trigfactor.groebner.ideal_ops import working_context
         >>> ctx = working_context(["c1", "s1", "c2", "s2"])
         >>> ch = Chart(ctx, [(0, 1), (2, 3)])
         >>> t1, t2 = ch.tctx.gens()
@@ -342,7 +342,7 @@ def _cos_sin(u, q):
 def charts(ctx, circles):
     """All ``2**n`` charts, the main one (no angle at ``pi``) first, then by size of ``S``.
 
-    >>> from trigfactor.groebner.engine_ops import working_context
+    >>> from trigfactor.groebner.ideal_ops import working_context
     >>> ctx = working_context(["c1", "s1", "c2", "s2"])
     >>> [sorted(ch.at_pi) for ch in charts(ctx, [(0, 1), (2, 3)])]
     [[], [0], [1], [0, 1]]

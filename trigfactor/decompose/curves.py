@@ -30,11 +30,11 @@ import time
 import flint
 import numpy as np
 
-from trigfactor.groebner.engine_ops import (check_deadline, contains_all, dimension_of, gb, grevlex_of,
+from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb, grevlex_of,
                                       is_unit, leading_exponents, working_context)
 from trigfactor.decompose.certify import certify_prime, independent_sets  # noqa: F401 (doctests)
 from trigfactor.errors import IdealError
-from trigfactor.groebner.fglm import _is_zero_dimensional, _multiplication_maps, _standard_monomials
+from trigfactor.groebner.fglm import is_zero_dimensional, multiplication_maps, standard_monomials
 
 __all__ = ["curve_from_fibers", "degree", "hilbert_numerator"]
 
@@ -129,7 +129,7 @@ def _fiber(G, ctx, ui, u0):
     B = gb(F, fctx)
     if not B or is_unit(B):
         return None
-    if not _is_zero_dimensional([g.monoms()[0] for g in B], range(fctx.nvars())):
+    if not is_zero_dimensional([g.monoms()[0] for g in B], range(fctx.nvars())):
         return None
     return B, fctx
 
@@ -138,8 +138,8 @@ def _fiber_algebra(B, fctx):
     """Standard monomials and exact multiplication maps of ``Q[x]/<B>`` (zero-dimensional):
     ``(std, maps, one)`` with ``maps[j][k]`` the normal form of ``x_j * std[k]`` as a dict
     ``{row: fmpq}`` and ``std[one] = 1``."""
-    std = _standard_monomials([g.monoms()[0] for g in B], fctx.nvars())
-    return std, _multiplication_maps(B, grevlex_of(fctx), fctx, std), 0
+    std = standard_monomials([g.monoms()[0] for g in B], fctx.nvars())
+    return std, multiplication_maps(B, grevlex_of(fctx), fctx, std), 0
 
 
 def _mod(c, p):
@@ -299,7 +299,7 @@ def curve_from_fibers(G, ctx, deadline=None, max_fibers=150):
 
     Examples
     --------
-    >>> from trigfactor.groebner.engine_ops import intersect
+    >>> from trigfactor.groebner.ideal_ops import intersect
     >>> ctx = working_context(["x", "y", "z"]); x, y, z = ctx.gens()
     >>> P = gb([y**2 - x**3, z - x*y], ctx)
     >>> G = intersect(P, [x - 2, y - 5, z - 7], ctx)     # the curve and a point off it

@@ -53,7 +53,7 @@ from dataclasses import dataclass, field
 import flint
 
 from trigfactor.decompose.charts import charts
-from trigfactor.groebner.engine_ops import (check_deadline, contains_all, dimension_of, gb, intersect,
+from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb, intersect,
                                       is_unit, radical_contains, reduces_to_zero, small_power_in,
                                       to_context, working_context)
 from trigfactor.decompose.certify import certify_prime
@@ -263,7 +263,7 @@ def check_lift_certificate(cert, ctx, deadline=None):
     ...                         "tbasis": Pt}, ctx)
     False
     """
-    from trigfactor.groebner.engine_ops import saturate
+    from trigfactor.groebner.ideal_ops import saturate
     from trigfactor.decompose.certify import normalize
     chart, P, Pt, dim = cert["chart"], cert["basis"], cert["tbasis"], cert["dim"]
     tctx = chart.tctx

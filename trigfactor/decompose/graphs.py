@@ -26,7 +26,7 @@ the degrees, 256 candidate maps, the graphs from renamings of ``P``: :func:`_gra
 
 Examples
 --------
->>> from trigfactor.groebner.engine_ops import working_context, gb
+>>> from trigfactor.groebner.ideal_ops import working_context, gb
 >>> ctx = working_context(("c1", "s1", "c2", "s2", "v"))
 >>> def curve(names):                                  # cos = v on a circle
 ...     k = working_context(names); c, s, v = k.gens()
@@ -40,10 +40,10 @@ Examples
 
 from itertools import product
 
-from trigfactor.groebner.engine_ops import (block_order, check_deadline, contains_all, dimension_of, gb,
+from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of, gb,
                                       grevlex_of, integer_basis, is_unit, reduces_to_zero,
                                       same_ideal, to_context, working_context)
-from trigfactor.groebner.fglm import _is_zero_dimensional, _standard_monomials
+from trigfactor.groebner.fglm import is_zero_dimensional, standard_monomials
 from trigfactor.groebner.bases import integer_multiple, leading_monomial
 
 __all__ = ["graph_components", "check_graph", "check_family", "degree_over", "curve_degree",
@@ -63,10 +63,10 @@ def degree_over(P, ctx, v, deadline=None, memo=None):
     """``dim_K K[x]/P^e`` over ``K = Q(v)`` for a curve ``P`` (reduced grevlex basis in
     ``ctx``, ``v`` the name of one generator); ``None`` unless ``{v}`` is a maximal
     independent set (``P`` one-dimensional and meeting ``Q[v]`` in zero).  ``memo``
-    remembers the block basis (:func:`~trigfactor.groebner.engine_ops.gb`; the primality
+    remembers the block basis (:func:`~trigfactor.groebner.ideal_ops.gb`; the primality
     certificate of ``P`` computes the same one).
 
-    >>> from trigfactor.groebner.engine_ops import working_context, gb
+    >>> from trigfactor.groebner.ideal_ops import working_context, gb
     >>> ctx = working_context(("c", "s", "v")); c, s, v = ctx.gens()
     >>> degree_over(gb([c - v, c**2 + s**2 - 1], ctx), ctx, "v")
     2
@@ -92,9 +92,9 @@ def degree_over(P, ctx, v, deadline=None, memo=None):
         return None                    # P meets Q[v]: v is not independent
     # dimension one and v independent: K[x]/P^e is finite, of the staircase's size
     leads = [tuple(leading_monomial(g, order)[i] for i in xs) for g in B]
-    if not _is_zero_dimensional(leads, range(len(xs))):
+    if not is_zero_dimensional(leads, range(len(xs))):
         return None
-    return len(_standard_monomials(leads, len(xs)))
+    return len(standard_monomials(leads, len(xs)))
 
 
 def _signed_images(x_pairs):

@@ -24,7 +24,7 @@ algorithms and comparisons* (1999).
 
 import random
 
-from trigfactor.groebner.engine_ops import (check_deadline, contains_all, gb, independent_set,
+from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, gb, independent_set,
                                       intersect, is_unit, leading_exponents, quotient,
                                       radical_contains, reduces_to_zero, same_ideal, saturate)
 from trigfactor.decompose.certify import (irreducible_z_factors, minimal_polynomial,
@@ -38,7 +38,7 @@ def contract(polys, ctx, U, deadline=None):
     """``I^e ∩ Q[x]`` for the extension of ``I`` to ``Q(U)[x']``: saturation by the
     leading coefficients of the block basis.
 
-    >>> from trigfactor.groebner.engine_ops import working_context
+    >>> from trigfactor.groebner.ideal_ops import working_context
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
     >>> contract([x*y, x**2], ctx, (1,))
     [x]
@@ -248,7 +248,7 @@ def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separa
 
     Examples
     --------
-    >>> from trigfactor.groebner.engine_ops import working_context
+    >>> from trigfactor.groebner.ideal_ops import working_context
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
     >>> [(Q, P) for Q, P, d in gtz_primary([x**2, x*y], ctx)]
     [([x], [x]), ([y, x^2], [y, x])]
@@ -269,7 +269,7 @@ def is_primary_to(Q, P, ctx, deadline=None):
 
     Examples
     --------
-    >>> from trigfactor.groebner.engine_ops import working_context
+    >>> from trigfactor.groebner.ideal_ops import working_context
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
     >>> is_primary_to(gb([y, x**2], ctx), gb([x, y], ctx), ctx)
     True

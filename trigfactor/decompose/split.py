@@ -1,7 +1,7 @@
 """Minimal primes of polynomial ideals over Q: factor-first splitting finished by GTZ.
 
 This is the engine behind :mod:`trigfactor.decompose.dispatch`; it knows nothing about
-circles.  It works in one working context (see :mod:`trigfactor.groebner.engine_ops`)
+circles.  It works in one working context (see :mod:`trigfactor.groebner.ideal_ops`)
 and finds the minimal primes of ``I : (prod of inequations)^oo``:
 
 1. **Factor splitting.**  Every generator is factored with FLINT; inequation
@@ -32,7 +32,7 @@ of polynomial ideals* (1988); Becker, Weispfenning, *Gröbner Bases* ch. 8.
 
 import random
 
-from trigfactor.groebner.engine_ops import (check_deadline, contains_all, gb, is_unit, independent_set,
+from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, gb, is_unit, independent_set,
                                       leading_exponents, radical_contains, reduces_to_zero, saturate,
                                       to_context, working_context)  # noqa: F401 (doctests)
 from trigfactor.decompose.certify import (field_by_fiber, irreducible_z_factors, minimal_polynomial,

@@ -163,7 +163,7 @@ def buchberger(real, work_polys, sugars, deadline, homogeneous=False):
 
     Parameters
     ----------
-    real : trigfactor.groebner.bases._Realisation
+    real : trigfactor.groebner.orders._Realisation
         The order's realisation: working FLINT context, coordinates, sort key.
     work_polys : list of flint.fmpz_mpoly
         Primitive generators in ``real.ctx``.

@@ -2,7 +2,7 @@
 
 The walk over monomials in the target order decides linear dependencies modulo a
 prime, then the coefficients come from one exact rational solve, and the result is
-checked; see :func:`_fglm`.
+checked; see :func:`fglm`.
 """
 
 import heapq
@@ -11,12 +11,13 @@ import time
 import flint
 
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
-from trigfactor.groebner.bases import _divides, _reduce_many
+from trigfactor.groebner.reduction import _divides, reduce_many
 
-__all__ = []
+__all__ = ["fglm", "standard_monomials", "multiplication_maps", "form_matrix",
+           "is_zero_dimensional"]
 
 
-def _standard_monomials(lms, n, limit=None):
+def standard_monomials(lms, n, limit=None):
     """The monomials outside the monomial ideal of ``lms`` (a finite order ideal),
     breadth first from 1; ``[]`` for the unit ideal.  Past ``limit`` monomials the
     quotient is taken for infinite (:class:`~trigfactor.errors.IdealError`)."""
@@ -36,14 +37,14 @@ def _standard_monomials(lms, n, limit=None):
     return out
 
 
-def _multiplication_maps(basis, order, ctx, std):
+def multiplication_maps(basis, order, ctx, std):
     """Exact multiplication maps of ``Q[x]/<basis>`` (zero-dimensional) on the standard
     monomials ``std``: ``columns[j][k]`` is the normal form of ``x_j * std[k]`` as
     ``{row: fmpq}``, the border monomials reduced in one batch."""
     n = ctx.nvars()
     col = {m: k for k, m in enumerate(std)}
     border = sorted({m[:j] + (m[j] + 1,) + m[j + 1:] for m in std for j in range(n)} - set(col))
-    nf = dict(zip(border, _reduce_many([ctx.from_dict({e: 1}) for e in border], basis, order,
+    nf = dict(zip(border, reduce_many([ctx.from_dict({e: 1}) for e in border], basis, order,
                                        ctx)))
 
     def vector(e):
@@ -54,9 +55,9 @@ def _multiplication_maps(basis, order, ctx, std):
     return [[vector(m[:j] + (m[j] + 1,) + m[j + 1:]) for m in std] for j in range(n)]
 
 
-def _form_matrix(columns, coeffs, dim):
+def form_matrix(columns, coeffs, dim):
     """The matrix (``fmpq_mat``, ``dim x dim``) of multiplication by ``sum c_j x_j`` on the
-    standard monomials, from the columns of :func:`_multiplication_maps`;
+    standard monomials, from the columns of :func:`multiplication_maps`;
     ``coeffs`` is ``{j: c_j}``."""
     M = flint.fmpq_mat(dim, dim)
     for j, c in coeffs.items():
@@ -66,7 +67,13 @@ def _form_matrix(columns, coeffs, dim):
     return M
 
 
-def _is_zero_dimensional(lms, positions):
+def is_zero_dimensional(lms, positions):
+    """Whether a power of each variable at ``positions`` is among the leading monomials ``lms``
+    (for those of a Gröbner basis: the quotient is finite in these variables).
+
+    >>> is_zero_dimensional([(2, 0), (1, 1), (0, 3)], [0, 1]), is_zero_dimensional([(1, 1)], [0])
+    (True, False)
+    """
     return all(any(t[i] and sum(t) == t[i] for t in lms) for i in positions)
 
 
@@ -75,7 +82,7 @@ def _is_zero_dimensional(lms, positions):
 _FGLM_PRIMES = (1048573, 1048571, 1048559, 1048549, 1048517)
 
 
-def _fglm(basis, source, target, ctx, deadline):
+def fglm(basis, source, target, ctx, deadline):
     """Reduced basis for ``target`` from the reduced ``source`` basis of a
     zero-dimensional ideal (Faugère–Gianni–Lazard–Mora).
 
@@ -91,11 +98,11 @@ def _fglm(basis, source, target, ctx, deadline):
     n, names = ctx.nvars(), tuple(ctx.names())
     skey = source.sort_key(names)
     tkey = target.sort_key(names)
-    old = _standard_monomials([max(g.monoms(), key=skey) for g in basis], n)
+    old = standard_monomials([max(g.monoms(), key=skey) for g in basis], n)
     dim = len(old)
     col = {m: k for k, m in enumerate(old)}
     # Multiplication matrices of Q[x]/I on the source standard basis.
-    columns = _multiplication_maps(basis, source, ctx, old)
+    columns = multiplication_maps(basis, source, ctx, old)
 
     # Exact multiplication matrices, and their nonzero entries (the matrices
     # are often sparse) for the modular images.

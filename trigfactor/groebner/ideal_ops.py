@@ -1,180 +1,267 @@
-"""Operations on polynomial ideals over Q, built on :func:`trigfactor.groebner.bases.groebner`.
+"""Operations on polynomial ideals over Q: the one toolkit of the engine.
 
-An ideal is given by a list of generators, python-flint ``fmpq_mpoly`` of one
-context; results that are ideals are reduced Gröbner bases in that same context,
-for the graded reverse lexicographic order on the context's generators in
-context order (so two equal ideals give equal lists), unless stated otherwise.
+An ideal is given by generators, python-flint ``fmpq_mpoly`` of one context ``ctx``
+(passed explicitly, so that an empty list is still an ideal of a known ring); an
+operation that needs a Gröbner basis it is not given computes the reduced grevlex
+basis with :func:`gb`, and one whose argument is named ``basis`` takes that known
+basis as it is (no second Gröbner basis of a Gröbner basis).  Results that are ideals
+are reduced grevlex bases in ``ctx`` (grevlex on its generators in context order,
+sorted by leading monomial ascending), so two equal ideals give equal lists.
 
-Every function takes ``deadline=`` (a :func:`time.monotonic` value) and raises
-:class:`~trigfactor.errors.TimeoutExceeded` past it.
+Contents, by module (all re-exported here):
+
+- :mod:`~trigfactor.groebner.contexts`: working contexts, orders, deadlines
+  (:func:`working_context`, :func:`to_context`, :func:`fresh_name`,
+  :func:`grevlex_of`, :func:`block_order`, :func:`check_deadline`, :func:`is_unit`);
+- this module: :func:`gb` and the constructions with one auxiliary variable
+  (:func:`saturate`, :func:`quotient`, :func:`intersect`, :func:`eliminate`,
+  :func:`radical_contains`);
+- :mod:`~trigfactor.groebner.membership`: zero tests against a known basis
+  (:func:`reduces_to_zero`, :func:`contains_all`, :func:`same_ideal`,
+  :func:`small_power_in`, :class:`IntegerGrevlex`, :func:`integer_basis`);
+- :mod:`~trigfactor.groebner.dimension`: :func:`dimension_of`,
+  :func:`independent_set`, :func:`maximal_independent_set`,
+  :func:`vector_space_dimension`, :func:`leading_exponents`.
+
+Every function that computes a basis takes ``deadline=`` (a :func:`time.monotonic`
+value) and raises :class:`~trigfactor.errors.TimeoutExceeded` past it.
 
 Examples
 --------
->>> import flint
->>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
+>>> ctx = working_context(["x", "y"])
 >>> x, y = ctx.gens()
->>> I = [x**2 + y**2 - 1, x - y]
->>> contains(I, 2*y**2 - 1), dimension(I), vector_space_dimension(I)
+>>> I = gb([x**2 + y**2 - 1, x - y], ctx)
+>>> contains_all(I, [2*y**2 - 1], ctx), dimension_of(I, ctx), vector_space_dimension(I, ctx)
 (True, 0, 2)
->>> eliminate(I, ["x"])
+>>> eliminate([x**2 + y**2 - 1, x - y], ["x"], ctx)
 [y^2 - 1/2]
 """
 
 import flint
 
 from trigfactor.errors import IdealError
-from trigfactor.groebner.bases import MonomialOrder, _context_of, _reduce_many, groebner, integer_multiple
+from trigfactor.groebner.bases import _groebner_pair, groebner
+from trigfactor.groebner.contexts import (block_order, check_deadline, fresh_name, grevlex_of,
+                                          is_unit, to_context, working_context)
+from trigfactor.groebner.dimension import (dimension_of, independent_set, leading_exponents,
+                                           maximal_independent_set, vector_space_dimension)
+from trigfactor.groebner.membership import (IntegerGrevlex, _remember_integer_basis,
+                                            contains_all, integer_basis, reduces_to_zero,
+                                            same_ideal, small_power_in)
 
 __all__ = [
-    "contains",
-    "contains_all",
-    "ideal_equal",
-    "radical_contains",
-    "eliminate",
-    "saturate",
-    "quotient",
-    "intersect",
-    "dimension",
-    "maximal_independent_set",
-    "vector_space_dimension",
-    "basis_dimension",
+    "working_context", "to_context", "fresh_name", "grevlex_of", "block_order",
+    "check_deadline", "is_unit",
+    "gb", "saturate", "quotient", "intersect", "eliminate", "radical_contains",
+    "integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "small_power_in",
     "IntegerGrevlex",
-    "reflect",
-    "reflection_between",
+    "leading_exponents", "independent_set", "dimension_of", "maximal_independent_set",
+    "vector_space_dimension",
 ]
 
 
-def _ctx(*groups):
-    polys = [p for g in groups for p in g]
+def gb(polys, ctx, order=None, deadline=None, memo=None):
+    """Reduced Gröbner basis of ``polys`` (in ``ctx``), grevlex unless ``order`` is given.
+
+    ``memo``, a dict, remembers the answer by the identity of the polynomials (the
+    entry keeps them alive) and the order: one verification asks for the same block
+    basis of a curve for its degree and for its primality certificate.
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> gb([x**2 - y, x*y - 1], ctx)
+    [y^2 - x, x*y - 1, x^2 - y]
+    """
+    if memo is not None:
+        polys = list(polys)
+        key = ("gb", tuple(ctx.names()), order) + tuple(id(p) for p in polys)
+        hit = memo.get(key)
+        if hit is None or any(a is not b for a, b in zip(hit[0], polys)):
+            hit = memo[key] = (polys, gb(polys, ctx, order, deadline))
+        return list(hit[1])
+    check_deadline(deadline)
+    polys = [p for p in polys if not p.is_zero()]
     if not polys:
-        raise IdealError(
-            "no generators given, so no context: pass the zero polynomial of the "
-            "context for the zero ideal", groups)
-    ctx = _context_of(polys)
-    if not isinstance(polys[0], flint.fmpq_mpoly):
-        raise IdealError(f"expected fmpq_mpoly polynomials, got {type(polys[0]).__name__}",
-                         polys[0])
-    return ctx
+        return []
+    if ctx.nvars() == 1:
+        # univariate: the monic gcd.  (Also works around groebner() recursing
+        # forever on one-variable contexts, where grevlex is canonically lex.)
+        g = polys[0]
+        for p in polys[1:]:
+            g = g.gcd(p)
+        return [g / g.leading_coefficient()]
+    if order is not None:
+        return groebner(polys, order, deadline=deadline)
+    key = (ctx,) + tuple(id(p) for p in polys)
+    hit = _REDUCED.get(key)
+    if hit is not None and all(a is b for a, b in zip(hit, polys)):
+        # the input is an earlier answer, element for element: it is its own basis
+        # (callers hand reduced bases back, to saturations and certificates)
+        return list(hit)
+    basis, integer = _groebner_pair(polys, grevlex_of(ctx), ctx, deadline)
+    if integer is not None and integer[0].context().ordering() == flint.Ordering.degrevlex:
+        # the integer basis FLINT reduces by in reduces_to_zero, for free
+        _remember_integer_basis(basis, flint.fmpz_mpoly_vec(integer, integer[0].context()))
+    if len(_REDUCED) >= 2048:
+        _REDUCED.clear()
+    _REDUCED[(ctx,) + tuple(id(p) for p in basis)] = tuple(basis)
+    return basis
 
 
-def _grevlex(ctx):
-    return MonomialOrder.grevlex(ctx.names())
+#: Reduced grevlex bases :func:`gb` returned, by the identities of their elements (the
+#: entry keeps them alive, so an identity is not reused while it is there).
+_REDUCED = {}
 
 
-def _gb(polys, ctx, deadline):
-    return groebner(polys, _grevlex(ctx), deadline=deadline)
+def _extended(ctx, extra, first=True):
+    names = list(ctx.names())
+    new = []
+    for base in extra:
+        n = fresh_name(base, names + new)
+        new.append(n)
+    big = working_context(new + names if first else names + new)
+    return big, new
 
 
-def _fresh_name(ctx, stem="_t"):
-    name = stem
-    while name in ctx.names():
-        name = "_" + name
-    return name
+def saturate(polys, h, ctx, deadline=None):
+    """Reduced grevlex basis of ``I : h**oo`` (``I`` generated by ``polys``).
 
+    For ``h`` of degree one, Bayer's homogenisation trick (:func:`_saturate_linear`: one
+    homogeneous grevlex basis in the same number of variables); otherwise
+    ``I : h^oo = (I + <1 - y h>) ∩ Q[x]`` with an elimination order for ``y``.  The zero
+    polynomial saturates to the unit ideal.
 
-def _extended(ctx, name):
-    """The context ``ctx`` with one more generator ``name`` appended, and the
-    maps up (old generators to their namesakes) and down (new one to ``value``)."""
-    ext = flint.fmpq_mpoly_ctx.get(tuple(ctx.names()) + (name,), ctx.ordering())
-    up = [ext.gen(i) for i in range(ctx.nvars())]
-
-    def lift(p):
-        return p.compose(*up, ctx=ext)
-
-    def drop(p):
-        return p.compose(*ctx.gens(), ctx.constant(0), ctx=ctx)
-
-    return ext, lift, drop
-
-
-def _is_unit(basis):
-    return len(basis) == 1 and basis[0].is_constant() and not basis[0].is_zero()
-
-
-def contains(polys, p, *, deadline=None):
-    """Whether ``p`` lies in the ideal generated by ``polys``.
-
-    Examples
-    --------
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
-    >>> x, y = ctx.gens()
-    >>> contains([x*y - 1], x**2*y - x), contains([x*y - 1], x)
-    (True, False)
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> saturate([x*y, x**2], x, ctx)
+    [1]
+    >>> saturate([x*y - y, y**2], x - 1, ctx)
+    [y]
     """
-    return contains_all(polys, [p], deadline=deadline)
+    if h.is_zero():
+        return [ctx.constant(1)]
+    if h.is_constant():
+        return gb(polys, ctx, deadline=deadline)
+    if h.total_degree() == 1:
+        return _saturate_linear(polys, h, ctx, deadline)
+    big, (y,) = _extended(ctx, ["_y"])
+    yv = big.gens()[0]
+    lifted = [to_context(p, big) for p in polys] + [1 - yv * to_context(h, big)]
+    order = block_order([[y], list(ctx.names())])
+    G = groebner(lifted, order, deadline=deadline)
+    # the y-free part of a reduced block basis is the reduced grevlex basis of the
+    # elimination ideal
+    return [to_context(g, ctx) for g in G if g.degrees()[0] == 0]
 
 
-def contains_all(polys, ps, *, deadline=None):
-    """Whether every polynomial of ``ps`` lies in the ideal generated by ``polys``.
+def _saturate_linear(basis, h, ctx, deadline=None):
+    """``I : h^oo`` for a polynomial ``h`` of degree one, by Bayer's trick.
 
-    The Gröbner basis is computed once for all of ``ps``.
+    A linear change of coordinates makes ``h`` a variable ``v``; it keeps degrees, so the
+    image of a grevlex basis still has the standard representations that make its
+    homogenisation (by ``w``) generate the homogenised ideal ``J``.  For homogeneous ``J``
+    and grevlex with ``v`` last, ``J : v^oo`` is generated by the basis elements divided
+    by their largest power of ``v``; setting ``w = 1`` and going back gives ``I : h^oo``.
+    One homogeneous grevlex basis replaces an elimination order with one more variable
+    (on 50-element bases of curves in five variables: 4 s for ``L - 50`` that way).
 
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
-    >>> x, y = ctx.gens()
-    >>> contains_all([x - 1, y - 2], [x*y - 2, x + y - 3])
-    True
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> _saturate_linear(gb([x*y - y, y**2], ctx), x - 1, ctx)
+    [y]
+    >>> _saturate_linear(gb([(x + y - 1)*x, (x + y - 1)*y], ctx), x + y - 1, ctx)
+    [y, x]
     """
-    ps = list(ps)
-    ctx = _ctx(polys, ps)
-    ps = [p for p in ps if not p.is_zero()]
-    if not ps:
-        return True
-    basis = _gb(polys, ctx, deadline)
-    if not basis:
-        return False
-    return all(r.is_zero() for r in _reduce_many(ps, basis, _grevlex(ctx), ctx))
+    G = gb(basis, ctx, deadline=deadline)
+    if not G or is_unit(G):
+        return G
+    names = list(ctx.names())
+    lin = {e.index(1): c for e, c in zip(h.monoms(), h.coeffs()) if sum(e) == 1}
+    i = max(lin)                                   # the least significant variable of h
+    gens = ctx.gens()
+    # x_i = (v - (h - c x_i)) / c, with v in x_i's slot
+    rest = h - lin[i] * gens[i]
+    sub = list(gens)
+    sub[i] = (gens[i] - rest) / lin[i]
+    moved = [g.compose(*sub, ctx=ctx) for g in G]
+    w = fresh_name("_w", names)
+    hnames = [n for k, n in enumerate(names) if k != i] + [w, names[i]]
+    hctx = working_context(hnames)
+    wi, vi = len(hnames) - 2, len(hnames) - 1
+    homog = []
+    for g in (to_context(g, hctx) for g in moved):
+        d = g.total_degree()
+        homog.append(hctx.from_dict({e[:wi] + (d - sum(e),) + e[wi + 1:]: c
+                                     for e, c in zip(g.monoms(), g.coeffs())}))
+    H = gb(homog, hctx, deadline=deadline)        # hctx is grevlex with v last
+    if not any(p.degrees()[vi] and all(e[vi] for e in p.monoms()) for p in H):
+        return G                                   # J : v^oo = J, so I : h^oo = I
+    # divide out v, dehomogenise and undo the change of coordinates
+    out = []
+    back = [ctx.gens()[names.index(n)] if n != w else ctx.constant(1) for n in hnames]
+    back[vi] = h
+    for p in H:
+        k = min(e[vi] for e in p.monoms())
+        q = hctx.from_dict({tuple(c - (k if j == vi else 0) for j, c in enumerate(e)): a
+                            for e, a in zip(p.monoms(), p.coeffs())})
+        out.append(q.compose(*back, ctx=ctx))
+    return gb(out, ctx, deadline=deadline)
 
 
-def ideal_equal(A, B, *, deadline=None):
-    """Whether ``A`` and ``B`` generate the same ideal (compares reduced bases).
+def intersect(a, b, ctx, deadline=None):
+    """Reduced grevlex basis of the intersection of the ideals generated by ``a`` and ``b``.
 
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
-    >>> x, y = ctx.gens()
-    >>> ideal_equal([x + y, x - y], [x, 2*y]), ideal_equal([x], [x**2])
-    (True, False)
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> intersect([x], [y], ctx)
+    [x*y]
     """
-    ctx = _ctx(A, B)
-    return _gb(A, ctx, deadline) == _gb(B, ctx, deadline)
+    a = [p for p in a if not p.is_zero()]
+    b = [p for p in b if not p.is_zero()]
+    if not a or not b:
+        return []
+    big, (t,) = _extended(ctx, ["_t"])
+    tv = big.gens()[0]
+    polys = [tv * to_context(p, big) for p in a] + [(1 - tv) * to_context(p, big) for p in b]
+    order = block_order([[t], list(ctx.names())])
+    G = groebner(polys, order, deadline=deadline)
+    return [to_context(g, ctx) for g in G if g.degrees()[0] == 0]
 
 
-def radical_contains(polys, p, *, deadline=None):
-    """Whether ``p`` lies in the radical of the ideal (Rabinowitsch trick:
-    ``1`` in ``I + <1 - t p>``).
+def quotient(polys, h, ctx, deadline=None):
+    """Reduced grevlex basis of ``I : h`` for one polynomial ``h`` (``I`` generated by
+    ``polys``); the unit ideal for ``h = 0``.
 
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
-    >>> x, y = ctx.gens()
-    >>> radical_contains([x**3, y**2], x + y), contains([x**3, y**2], x + y)
-    (True, False)
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> quotient([x**2, x*y], x, ctx)
+    [y, x]
     """
-    ctx = _ctx(polys, [p])
-    if p.is_zero():
-        return True
-    ext, lift, _ = _extended(ctx, _fresh_name(ctx))
-    t = ext.gen(ctx.nvars())
-    gens = [lift(g) for g in polys] + [1 - t * lift(p)]
-    return _is_unit(groebner(gens, MonomialOrder.grevlex(ext.names()), deadline=deadline))
+    if h.is_zero():
+        return [ctx.constant(1)]
+    if h.is_constant():
+        return gb(polys, ctx, deadline=deadline)
+    inter = intersect(polys, [h], ctx, deadline=deadline)
+    out = []
+    for g in inter:
+        q, r = divmod(g, h)
+        assert r.is_zero()
+        out.append(q)
+    return gb(out, ctx, deadline=deadline)
 
 
-def eliminate(polys, names, *, deadline=None):
-    """Reduced Gröbner basis of the elimination ideal ``I ∩ Q[other generators]``.
+def eliminate(polys, names, ctx, deadline=None):
+    """Reduced grevlex basis of the elimination ideal ``I ∩ Q[other generators]``.
 
     Parameters
     ----------
     polys : sequence of flint.fmpq_mpoly
-        Generators of ``I``.
+        Generators of ``I``, in ``ctx``.
     names : sequence of str
-        The generators to eliminate.
+        The generators of ``ctx`` to eliminate.
+    ctx : flint.fmpq_mpoly_ctx
 
     Returns
     -------
     list of flint.fmpq_mpoly
-        In the same context, reduced for grevlex on the remaining generators
-        (context order), sorted by leading monomial ascending; ``[1]`` if
-        ``I`` is the unit ideal, ``[]`` if the elimination ideal is zero.
+        In ``ctx``, reduced for grevlex on the remaining generators (context order),
+        sorted by leading monomial ascending; ``[1]`` if ``I`` is the unit ideal, ``[]``
+        if the elimination ideal is zero.
 
     Raises
     ------
@@ -183,438 +270,45 @@ def eliminate(polys, names, *, deadline=None):
 
     Examples
     --------
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("t", "x", "y"), "degrevlex")
-    >>> t, x, y = ctx.gens()
-    >>> eliminate([x - t**2, y - t**3], ["t"])
+    >>> ctx = working_context(["t", "x", "y"]); t, x, y = ctx.gens()
+    >>> eliminate([x - t**2, y - t**3], ["t"], ctx)
     [x^3 - y^2]
     """
-    ctx = _ctx(polys)
     names = [str(n) for n in names]
     unknown = [n for n in names if n not in ctx.names()]
     if unknown:
         raise IdealError(f"cannot eliminate {unknown!r}: not generators of {ctx.names()!r}",
                          unknown)
-    return _eliminate(polys, ctx, names, deadline)
-
-
-def _eliminate(polys, ctx, names, deadline):
     drop = set(names)
     rest = [n for n in ctx.names() if n not in drop]
     elim = [n for n in ctx.names() if n in drop]
     if not elim:
-        return _gb(polys, ctx, deadline)
+        return gb(polys, ctx, deadline=deadline)
     if not rest:
-        basis = groebner(polys, MonomialOrder.grevlex(ctx.names()), deadline=deadline)
-        return basis if _is_unit(basis) else []
-    order = MonomialOrder.block([elim, rest])
-    basis = groebner(polys, order, deadline=deadline)
+        basis = gb(polys, ctx, deadline=deadline)
+        return basis if is_unit(basis) else []
+    polys = [p for p in polys if not p.is_zero()]
+    if not polys:
+        return []
+    basis = groebner(polys, block_order([elim, rest]), deadline=deadline)
     idx = [i for i, n in enumerate(ctx.names()) if n in drop]
     return [g for g in basis if not any(g.degrees()[i] for i in idx)]
 
 
-def saturate(polys, f, *, deadline=None):
-    """Reduced Gröbner basis of the saturation ``I : f^∞``.
+def radical_contains(basis, f, ctx, deadline=None):
+    """Whether ``f`` lies in the radical of the ideal generated by ``basis``.
 
-    Computed as ``(I + <1 - t f>) ∩ Q[x]``.
+    A small power of ``f`` reducing to zero (:func:`small_power_in`; a zero remainder
+    proves membership whatever ``basis`` is, a Gröbner basis makes it likely) answers
+    first; otherwise Rabinowitsch's test decides (one basis with one more variable).
 
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
-    >>> x, y = ctx.gens()
-    >>> saturate([x**2*y, x*y**2], x)
-    [y]
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> radical_contains([x**2, y], x, ctx), radical_contains([x**2], y, ctx)
+    (True, False)
     """
-    ctx = _ctx(polys, [f])
-    if f.is_zero():
-        return [ctx.constant(1)]
-    if f.is_constant():
-        return _gb(polys, ctx, deadline)
-    name = _fresh_name(ctx)
-    ext, lift, down = _extended(ctx, name)
-    t = ext.gen(ctx.nvars())
-    gens = [lift(g) for g in polys] + [1 - t * lift(f)]
-    return [down(g) for g in _eliminate(gens, ext, [name], deadline)]
-
-
-def quotient(polys, f, *, deadline=None):
-    """Reduced Gröbner basis of the ideal quotient ``I : f = {g : g f in I}``.
-
-    Computed as ``(I ∩ <f>) / f``.
-
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
-    >>> x, y = ctx.gens()
-    >>> quotient([x**2*y, x*y**2], x)
-    [y^2, x*y]
-    """
-    ctx = _ctx(polys, [f])
-    if f.is_zero():
-        return [ctx.constant(1)]
-    meet = intersect(polys, [f], deadline=deadline)
-    return _gb([g / f for g in meet], ctx, deadline)
-
-
-def intersect(A, B, *, deadline=None):
-    """Reduced Gröbner basis of the intersection of two ideals.
-
-    Computed as ``(t A + (1 - t) B) ∩ Q[x]``.
-
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
-    >>> x, y = ctx.gens()
-    >>> intersect([x], [y])
-    [x*y]
-    >>> intersect([x**2, y], [x, y**2])
-    [y^2, x*y, x^2]
-    """
-    ctx = _ctx(A, B)
-    A = [p for p in A if not p.is_zero()]
-    B = [p for p in B if not p.is_zero()]
-    if not A or not B:
-        return []
-    name = _fresh_name(ctx)
-    ext, lift, down = _extended(ctx, name)
-    t = ext.gen(ctx.nvars())
-    gens = [t * lift(g) for g in A] + [(1 - t) * lift(g) for g in B]
-    return [down(g) for g in _eliminate(gens, ext, [name], deadline)]
-
-
-# ---------------------------------------------------------------------------
-# Combinatorics of the leading-monomial ideal.
-# ---------------------------------------------------------------------------
-
-def _leading_supports(basis, ctx):
-    """Bitmasks of the supports of the grevlex leading monomials."""
-    key = _grevlex(ctx).sort_key(ctx.names())
-    out = set()
-    for g in basis:
-        lm = max(g.monoms(), key=key)
-        out.add(sum(1 << i for i, e in enumerate(lm) if e))
-    return out
-
-
-def _min_hitting_set(supports, n):
-    """A smallest set of variables (bitmask) meeting every support.
-
-    Branch on the smallest unmet support; prune by the best size found.  The
-    number of variables is small (the ring's), so this exact search is cheap.
-    """
-    supports = sorted(supports, key=lambda m: bin(m).count("1"))
-    best = [(1 << n) - 1, n]
-
-    def search(chosen, size):
-        if size >= best[1]:
-            return
-        for m in supports:
-            if not m & chosen:
-                break
-        else:
-            best[0], best[1] = chosen, size
-            return
-        bits = m
-        while bits:
-            b = bits & -bits
-            bits ^= b
-            search(chosen | b, size + 1)
-
-    search(0, 0)
-    return best[0]
-
-
-def dimension(polys, *, deadline=None):
-    """Krull dimension of ``Q[x] / I``; ``-1`` for the unit ideal.
-
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y", "z"), "degrevlex")
-    >>> x, y, z = ctx.gens()
-    >>> dimension([x*y, x*z]), dimension([x - 1, y, z]), dimension([x, 1 - x])
-    (2, 0, -1)
-    """
-    ctx = _ctx(polys)
-    basis = _gb(polys, ctx, deadline)
-    if _is_unit(basis):
-        return -1
-    hit = _min_hitting_set(_leading_supports(basis, ctx), ctx.nvars())
-    return ctx.nvars() - bin(hit).count("1")
-
-
-def maximal_independent_set(polys, *, deadline=None):
-    """Names of a largest set of generators independent modulo ``I``.
-
-    ``S`` is independent when ``I ∩ Q[S] = 0``; a largest one has ``dimension``
-    elements.  Read off the leading monomials of the grevlex basis.
-
-    Raises
-    ------
-    IdealError
-        For the unit ideal, which has no independent set.
-
-    Examples
-    --------
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y", "z"), "degrevlex")
-    >>> x, y, z = ctx.gens()
-    >>> maximal_independent_set([x*y, x*z])
-    ('y', 'z')
-    """
-    ctx = _ctx(polys)
-    basis = _gb(polys, ctx, deadline)
-    if _is_unit(basis):
-        raise IdealError("the unit ideal has no independent set of variables", polys)
-    hit = _min_hitting_set(_leading_supports(basis, ctx), ctx.nvars())
-    return tuple(n for i, n in enumerate(ctx.names()) if not hit >> i & 1)
-
-
-def vector_space_dimension(polys, *, deadline=None):
-    """Dimension of ``Q[x] / I`` as a Q-vector space, for zero-dimensional ``I``.
-
-    Counts the standard monomials of the grevlex basis; ``0`` for the unit ideal.
-
-    Raises
-    ------
-    IdealError
-        The ideal is not zero-dimensional (the quotient is infinite-dimensional).
-
-    Examples
-    --------
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
-    >>> x, y = ctx.gens()
-    >>> vector_space_dimension([x**2 - 1, y**3 - x])
-    6
-    """
-    ctx = _ctx(polys)
-    basis = _gb(polys, ctx, deadline)
-    if _is_unit(basis):
-        return 0
-    key = _grevlex(ctx).sort_key(ctx.names())
-    lms = [max(g.monoms(), key=key) for g in basis]
-    n = ctx.nvars()
-    for i in range(n):
-        if not any(m[i] and sum(m) == m[i] for m in lms):
-            raise IdealError(
-                f"the ideal is not zero-dimensional (no leading monomial is a power of "
-                f"{ctx.names()[i]!r})", polys)
-    return _count_standard(frozenset(lms), n, {})
-
-
-def _count_standard(lms, n, memo):
-    """Number of monomials in the first ``n`` variables outside the monomial
-    ideal generated by ``lms`` (which must contain a power of each of them)."""
-    if any(not any(m[:n]) for m in lms):
-        return 0          # 1 is in the ideal
-    if n == 0:
-        return 1
-    hit = memo.get((lms, n))
-    if hit is not None:
-        return hit
-    last = n - 1
-    bound = min(m[last] for m in lms if m[last] and not any(m[:last]))
-    total = 0
-    for k in range(bound):
-        # Monomials x' * x_last^k outside the ideal: x' outside {m / x_last^k}
-        # restricted to generators with exponent of x_last at most k.
-        sub = frozenset(m[:last] + (0,) * (len(m) - last) for m in lms if m[last] <= k)
-        total += _count_standard(sub, last, memo)
-    memo[(lms, n)] = total
-    return total
-
-
-# -- work on a known grevlex basis ------------------------------------------------------
-#
-# A TrigIdeal keeps its reduced grevlex basis; the functions below use it as it is (no
-# second Gröbner basis of a Gröbner basis) and do their zero tests in FLINT's integer
-# context, where ``reduction_primitive_part`` is one C call.
-
-
-def basis_dimension(basis, ctx):
-    """Krull dimension from a reduced grevlex basis (:func:`dimension` without its basis).
-
-    ``basis`` must be the reduced basis for grevlex on ``ctx``'s generators in context
-    order (as :func:`groebner` returns it); ``-1`` for the unit ideal.
-
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y", "z"), "degrevlex")
-    >>> x, y, z = ctx.gens()
-    >>> basis_dimension(groebner([x*y, x*z], _grevlex(ctx)), ctx)
-    2
-    """
-    if _is_unit(basis):
-        return -1
-    hit = _min_hitting_set(_leading_supports(basis, ctx), ctx.nvars())
-    return ctx.nvars() - bin(hit).count("1")
-
-
-class IntegerGrevlex:
-    """Ideal membership and growing bases in FLINT's integer grevlex context (internal).
-
-    ``names`` are the generators, most significant first; polynomials of any rational
-    context with these generators in this order are taken as integer multiples
-    (:meth:`integral`).  A zero test modulo a grevlex Gröbner basis is then
-    ``reduction_primitive_part`` (zero exactly when the polynomial is in the ideal), and
-    :meth:`extend` completes a reduced basis by one more polynomial with FLINT's
-    Buchberger, within ``limits`` (else ``None``, and the caller computes it otherwise).
-
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
-    >>> x, y = ctx.gens()
-    >>> work = IntegerGrevlex(("x", "y"))
-    >>> basis = work.extend([work.integral(x**2 + y**2 - 1)], work.integral(x/2 - y))
-    >>> [str(g) for g in basis], work.contains(basis, work.integral(5*y**2 - 1))
-    (['x - 2*y', '5*y^2 - 1'], True)
-    """
-
-    def __init__(self, names):
-        self.ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "degrevlex")
-
-    def integral(self, p):
-        """An integer multiple of the rational polynomial ``p``, in :attr:`ctx`."""
-        if p.is_zero():
-            return self.ctx.from_dict({})
-        return integer_multiple(p, self.ctx)
-
-    def contains(self, basis, w):
-        """True when ``w`` is in the ideal of the grevlex Gröbner basis ``basis``."""
-        if w.is_zero():
-            return True
-        if not basis:
-            return False
-        return w.reduction_primitive_part(flint.fmpz_mpoly_vec(basis, self.ctx)).is_zero()
-
-    def extend(self, basis, w, limits=None, *, reduced=True):
-        """A grevlex Gröbner basis of ``basis + [w]`` (``basis`` one), or ``None`` past ``limits``.
-
-        FLINT's naive Buchberger (``limits`` default
-        :data:`trigfactor.groebner.buchberger.NAIVE_LIMITS`): its pair loop runs in C, faster
-        here than a Buchberger with criteria written in Python that reduces only the
-        new pairs.  The result is the reduced basis, or with ``reduced=False`` a minimal
-        one (:meth:`minimal`): the same ideal, so the same membership answers, and the
-        same leading monomials, without FLINT's autoreduction, which takes most of the
-        time of a small completion (the trig generators of the 8-link's curves: 5.5 ms
-        -> 2.5 ms each).
-
-        >>> import flint
-        >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
-        >>> x, y = ctx.gens()
-        >>> work = IntegerGrevlex(("x", "y"))
-        >>> circle = work.integral(x**2 + y**2 - 1)
-        >>> basis = work.extend([circle], work.integral(x - 2*y), reduced=False)
-        >>> sorted(work.leading_monomials(basis)) == sorted(work.leading_monomials(
-        ...     work.extend([circle], work.integral(x - 2*y))))
-        True
-        """
-        from trigfactor.groebner.buchberger import NAIVE_LIMITS
-        vec = flint.fmpz_mpoly_vec(list(basis) + [w], self.ctx)
-        out, done = vec.buchberger_naive(limits=limits or NAIVE_LIMITS)
-        if not done:
-            return None
-        if not reduced:
-            return self.minimal(out)
-        return list(out.autoreduction(groebner=True))
-
-    @staticmethod
-    def minimal(basis):
-        """The elements of a Gröbner basis whose leading monomials generate its leading ideal.
-
-        One element per minimal leading monomial (the first of equal ones): a minimal
-        Gröbner basis of the same ideal.  Taken by increasing total degree of the
-        leading monomial, so every proper divisor of a leading monomial is met first
-        (and is kept, or has a kept divisor of its own).
-        """
-        basis = list(basis)
-        lms = [tuple(int(e) for e in w.monomial(0)) for w in basis]
-        order = sorted(range(len(lms)), key=lambda i: sum(lms[i]))
-        kept, heads = [], []
-        for i in order:
-            m = lms[i]
-            if any(all(a <= b for a, b in zip(h, m)) for h in heads):
-                continue
-            heads.append(m)
-            kept.append(basis[i])
-        return kept
-
-    @staticmethod
-    def leading_monomials(basis):
-        """The set of leading exponent vectors (grevlex) of integer polynomials.
-
-        For a reduced or a minimal Gröbner basis: the minimal generators of its leading
-        ideal, so two such bases of ideals ``J`` in ``I`` give equal sets exactly when
-        ``J = I``.
-        """
-        return {tuple(int(e) for e in w.monomial(0)) for w in basis}
-
-
-# -- reflections: negating some generators ----------------------------------------------
-#
-# Negating generators (``s_a -> -s_a``: the angle ``a -> -a``) keeps every monomial, so it
-# keeps every monomial order: it maps a reduced Gröbner basis to one of the image ideal,
-# each element up to the sign of its leading coefficient.
-
-
-def reflect(poly, flips):
-    """``poly`` with the generators at the indices ``flips`` negated.
-
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
-    >>> x, y = ctx.gens()
-    >>> reflect(x**2*y + x*y + 3, [0])
-    x^2*y - x*y + 3
-    """
-    if not flips:
-        return poly
-    ctx = poly.context()
-    images = list(ctx.gens())
-    for i in flips:
-        images[i] = -images[i]
-    return poly.compose(*images, ctx=ctx)      # one C call (a loop over the terms: 2x slower)
-
-
-def reflection_between(A, B, candidates):
-    """Indices among ``candidates`` whose negation maps ``A`` onto ``B``, or ``None``.
-
-    ``A`` and ``B`` are lists of polynomials of one context; the answer ``F`` (the one
-    with fewest indices, then the smallest bitmask) has ``B[i] = lam_i * reflect(A[i], F)``
-    for every ``i`` with nonzero rationals ``lam_i``.  Term by term that says
-    ``B_e / A_e = lam (-1)**<F, e>``: the same supports, ratios ``+-r`` of one element's
-    first ratio ``r``, and a parity equation ``<F, e + e0> = [ratio = -r]`` per term
-    (``e0`` the first term), solved by trying the subsets of ``candidates``.
-
-    >>> import flint
-    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
-    >>> x, y = ctx.gens()
-    >>> reflection_between([x + y, y**2 - 1], [x - y, y**2 - 1], [0, 1])
-    (0,)
-    >>> reflection_between([x + y], [x + 2*y], [0, 1]) is None
-    True
-    """
-    if len(A) != len(B):
-        return None
-    k = len(candidates)
-    eqs = {}
-    for g, h in zip(A, B):
-        dg = dict(zip(g.monoms(), g.coeffs()))
-        dh = dict(zip(h.monoms(), h.coeffs()))
-        if dg.keys() != dh.keys():
-            return None
-        if not dg:
-            continue
-        e0 = next(iter(dg))
-        r0 = dh[e0] / dg[e0]
-        for e, c in dg.items():
-            r = dh[e] / c
-            if r == r0:
-                bit = 0
-            elif r == -r0:
-                bit = 1
-            else:
-                return None
-            v = 0
-            for j, i in enumerate(candidates):
-                if (e[i] + e0[i]) & 1:
-                    v |= 1 << j
-            if eqs.setdefault(v, bit) != bit:
-                return None
-    for m in sorted(range(1 << k), key=lambda m: (m.bit_count(), m)):
-        if all((m & v).bit_count() & 1 == bit for v, bit in eqs.items()):
-            return tuple(candidates[j] for j in range(k) if m >> j & 1)
-    return None
+    if f.is_zero() or small_power_in(f, basis, ctx):
+        return True
+    big, (y,) = _extended(ctx, ["_r"])
+    yv = big.gens()[0]
+    lifted = [to_context(p, big) for p in basis] + [1 - yv * to_context(f, big)]
+    return is_unit(gb(lifted, big, deadline=deadline))

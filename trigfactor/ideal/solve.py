@@ -47,23 +47,23 @@ def _shape_position(ring, basis, rng, attempts=12):
     For a prime ``q`` is irreducible.  ``attempts`` linear forms are tried (the first
     fixed, the others drawn from ``rng``).
     """
-    from trigfactor.groebner.fglm import _form_matrix, _multiplication_maps, _standard_monomials
+    from trigfactor.groebner.fglm import form_matrix, multiplication_maps, standard_monomials
     from trigfactor.groebner.bases import MonomialOrder
     names = tuple(ring.generator_names)
     n = len(names)
     order = MonomialOrder.grevlex(list(names))
     key = order.sort_key(names)
-    std = _standard_monomials([max(g.monoms(), key=key) for g in basis], n)
+    std = standard_monomials([max(g.monoms(), key=key) for g in basis], n)
     dim = len(std)
     one = std.index((0,) * n)
     columns = _reduced_multiplication_maps(basis, key, std)
     if columns is None:
-        columns = _multiplication_maps(basis, order, ring.ctx, std)
+        columns = multiplication_maps(basis, order, ring.ctx, std)
     # x_i in the standard basis: the normal form of x_i * 1
     coords = [[columns[i][one].get(r, 0) for r in range(dim)] for i in range(n)]
     for attempt in range(attempts):
         lam = [rng.randint(-9, 9) or 1 for _ in names] if attempt else [1 + i for i in range(n)]
-        mz = _form_matrix(columns, dict(enumerate(lam)), dim)
+        mz = form_matrix(columns, dict(enumerate(lam)), dim)
         powers = [flint.fmpq_mat(dim, 1, [int(r == one) for r in range(dim)])]
         for _ in range(dim):
             powers.append(mz * powers[-1])
@@ -79,7 +79,7 @@ def _shape_position(ring, basis, rng, attempts=12):
 
 
 def _reduced_multiplication_maps(basis, key, std):
-    """The maps of :func:`trigfactor.groebner.fglm._multiplication_maps` from a reduced basis, or None.
+    """The maps of :func:`trigfactor.groebner.fglm.multiplication_maps` from a reduced basis, or None.
 
     ``basis`` is a reduced Gröbner basis (monic, every tail standard) for the order of
     the sort ``key``, ``std`` its standard monomials.  Normal forms are unique, so they

@@ -255,33 +255,31 @@ class TrigIdeal:
     def dimension(self):
         """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode."""
         if self._dimension is None:
-            from trigfactor.groebner.ideal_ops import basis_dimension, dimension
-            basis = self._basis()
-            # read off the reduced basis itself (idealops.dimension would recompute it)
-            self._dimension = (basis_dimension(basis, self._ring.ctx) if basis
-                               else dimension(basis))
+            from trigfactor.groebner.ideal_ops import dimension_of
+            # read off the reduced basis itself
+            self._dimension = dimension_of(self._basis(), self._ring.ctx)
         return self._dimension
 
     def intersect(self, other):
         """Intersection of two ideals of the same ring."""
         from trigfactor.groebner.ideal_ops import intersect
         self._ring.check_same(other._ring)
-        return self._new(intersect(self._basis(), other._basis()))
+        return self._new(intersect(self._basis(), other._basis(), self._ring.ctx))
 
     def saturate(self, p):
         """The saturation ``I : p**oo``."""
         from trigfactor.groebner.ideal_ops import saturate
-        return self._new(saturate(self._basis(), self._coerce(p)._poly))
+        return self._new(saturate(self._basis(), self._coerce(p)._poly, self._ring.ctx))
 
     def quotient(self, p):
         """The ideal quotient ``I : p``."""
         from trigfactor.groebner.ideal_ops import quotient
-        return self._new(quotient(self._basis(), self._coerce(p)._poly))
+        return self._new(quotient(self._basis(), self._coerce(p)._poly, self._ring.ctx))
 
     def radical_contains(self, p):
         """True when some power of ``p`` lies in the ideal."""
         from trigfactor.groebner.ideal_ops import radical_contains
-        return radical_contains(self._basis(), self._coerce(p)._poly)
+        return radical_contains(self._basis(), self._coerce(p)._poly, self._ring.ctx)
 
     def eliminate(self, names):
         """Elimination ideal: drop the given angles (their ``c``, ``s``) and variables.
@@ -333,7 +331,7 @@ class TrigIdeal:
             flips = self._mirror[1]
             kept = [_monic_image(ring, g, flips) for g in mirror[0]]
         else:
-            kept = eliminate(self.flint_generators(), drop) if drop else self._basis()
+            kept = eliminate(self.flint_generators(), drop, ring.ctx) if drop else self._basis()
         angles = [a for a in ring.angles if a in names]
         variables = [v for v in ring.variables if v in names]
         pairs = {a: p for a, p in zip(ring.angles, ring.cs_pairs) if a in names}
@@ -444,7 +442,7 @@ class TrigIdeal:
         made, with ``sigma`` found from the candidates.  None (and the greedy choice is
         made) when no such correspondence holds.
         """
-        from trigfactor.groebner.ideal_ops import reflect, reflection_between
+        from trigfactor.groebner.reflections import reflect, reflection_between
         if self._mirror is not None:
             other, flips = self._mirror
             other.trig_generators()
@@ -549,7 +547,7 @@ class TrigIdeal:
         >>> Q.reflection_of([P])[1]
         ('x',)
         """
-        from trigfactor.groebner.ideal_ops import reflection_between
+        from trigfactor.groebner.reflections import reflection_between
         ring = self._ring
         s_index = {ring.generator_names.index(s): a for a, (_, s) in zip(ring.angles, ring.cs_pairs)}
         # negating a variable keeps every monomial too (L -> -L)
@@ -714,7 +712,7 @@ def _monic_image(ring, g, flips):
     same leading monomial).
     """
     from trigfactor.groebner.bases import MonomialOrder
-    from trigfactor.groebner.ideal_ops import reflect
+    from trigfactor.groebner.reflections import reflect
     image = reflect(g, flips)
     if image.is_zero():
         return image

@@ -1,0 +1,102 @@
+"""Working contexts, orders on them and deadlines: the vocabulary of the ideal operations.
+
+The ideal operations (:mod:`trigfactor.groebner.ideal_ops`) work in *working
+contexts*: ``fmpq_mpoly`` contexts whose FLINT ordering is ``degrevlex`` on the
+working generator order, so that the first term FLINT stores is the grevlex leading
+term and a grevlex basis needs no realisation of the order.  Polynomials move between
+contexts by generator name (:func:`to_context`).
+"""
+
+import time
+from functools import lru_cache
+
+import flint
+
+from trigfactor.errors import TimeoutExceeded
+from trigfactor.groebner.orders import MonomialOrder
+
+__all__ = ["check_deadline", "working_context", "to_context", "fresh_name", "block_order",
+           "grevlex_of", "is_unit"]
+
+
+def check_deadline(deadline, what="decomposition"):
+    """Raise :class:`~trigfactor.errors.TimeoutExceeded` once ``deadline`` has passed.
+
+    >>> check_deadline(None)
+    >>> check_deadline(time.monotonic() + 60)
+    """
+    if deadline is not None and time.monotonic() > deadline:
+        raise TimeoutExceeded(f"{what} ran past its deadline")
+
+
+def working_context(names):
+    """The interned ``degrevlex`` ``fmpq_mpoly`` context on ``names``.
+
+    >>> working_context(["x", "y"]).ordering()
+    <Ordering.degrevlex: 'degrevlex'>
+    """
+    return flint.fmpq_mpoly_ctx.get(tuple(names), "degrevlex")
+
+
+def to_context(p, ctx):
+    """``p`` rewritten in ``ctx``, generators matched by name (absent ones must not occur).
+
+    >>> a = working_context(["x", "y"]); b = working_context(["z", "y", "x"])
+    >>> x, y = a.gens()
+    >>> to_context(x**2 + y, b)
+    x^2 + y
+    """
+    if p.context() is ctx:
+        return p
+    return p.project_to_context(ctx)
+
+
+def fresh_name(base, taken):
+    """A name starting with ``base`` that is not in ``taken``.
+
+    >>> fresh_name("z", ["z", "_z"])
+    '__z'
+    """
+    name = base
+    taken = set(taken)
+    while name in taken:
+        name = "_" + name
+    return name
+
+
+@lru_cache(maxsize=256)
+def _grevlex(names):
+    return MonomialOrder.grevlex(list(names))
+
+
+@lru_cache(maxsize=1024)
+def _block(blocks):
+    return MonomialOrder.block([list(b) for b in blocks])
+
+
+def block_order(blocks):
+    """The (cached) block order of name blocks, grevlex inside every block.
+
+    >>> block_order([["x"], ["y", "z"]]) is block_order((("x",), ("y", "z")))
+    True
+    """
+    return _block(tuple(tuple(b) for b in blocks))
+
+
+def grevlex_of(ctx):
+    """The grevlex :class:`~trigfactor.groebner.orders.MonomialOrder` on ``ctx``'s generator order.
+
+    >>> grevlex_of(working_context(["a", "b"]))
+    MonomialOrder.grevlex(['a', 'b'])
+    """
+    return _grevlex(tuple(ctx.names()))
+
+
+def is_unit(basis):
+    """Whether a reduced basis is that of the unit ideal.
+
+    >>> ctx = working_context(["x"]); x, = ctx.gens()
+    >>> is_unit([ctx.constant(1)]), is_unit([x])
+    (True, False)
+    """
+    return len(basis) == 1 and basis[0].is_constant() and not basis[0].is_zero()

@@ -1,0 +1,230 @@
+"""Ideal membership: zero tests modulo Gröbner bases in FLINT's integer contexts.
+
+FLINT reduces by integer polynomials only (``reduction_primitive_part``, one C call):
+a polynomial is in the ideal of a grevlex Gröbner basis exactly when the primitive
+remainder of an integer multiple is zero.  :func:`reduces_to_zero` and
+:func:`contains_all` test against a known basis (cached in integer form by identity);
+:class:`IntegerGrevlex` serves many tests, and growing bases, in one integer context.
+"""
+
+import flint
+
+from trigfactor.groebner.buchberger import NAIVE_LIMITS
+from trigfactor.groebner.contexts import grevlex_of, is_unit
+from trigfactor.groebner.reduction import integer_multiple
+from trigfactor.groebner.reduction import reduce as _gb_reduce
+
+__all__ = ["integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "small_power_in",
+           "IntegerGrevlex"]
+
+_ZCACHE = {}
+
+
+def integer_basis(basis, ctx):
+    """FLINT integer vector of a grevlex basis in the working context (cached by identity).
+
+    FLINT reduces by integer polynomials only (``reduction_primitive_part``, one C call):
+    membership tests modulo ``basis`` run there.
+
+    >>> from trigfactor.groebner.ideal_ops import gb, working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> [str(w) for w in integer_basis(gb([x - y/2, y**2 - 1], ctx), ctx)]
+    ['2*x - y', 'y^2 - 1']
+    """
+    hit = _ZCACHE.get(id(basis))
+    if hit is not None and hit[0] is basis:
+        return hit[1]
+    zctx = flint.fmpz_mpoly_ctx.get(tuple(ctx.names()), "degrevlex")
+    vec = flint.fmpz_mpoly_vec([integer_multiple(g, zctx) for g in basis], zctx)
+    _remember_integer_basis(basis, vec)
+    return vec
+
+
+def _remember_integer_basis(basis, vec):
+    if len(_ZCACHE) > 512:
+        _ZCACHE.clear()
+    _ZCACHE[id(basis)] = (basis, vec)
+
+
+def reduces_to_zero(p, basis, ctx, order=None):
+    """Whether ``p`` lies in the ideal of the Gröbner basis ``basis`` (for ``order``).
+
+    >>> from trigfactor.groebner.ideal_ops import gb, working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> G = gb([x - y, y**2 - 1], ctx)
+    >>> reduces_to_zero(x**2 - 1, G, ctx), reduces_to_zero(x - 1, G, ctx)
+    (True, False)
+    """
+    if p.is_zero():
+        return True
+    if not basis:
+        return False
+    if is_unit(basis):
+        return True
+    if order is None and ctx.ordering() == flint.Ordering.degrevlex and p.context() is ctx:
+        vec = integer_basis(basis, ctx)
+        return integer_multiple(p, vec[0].context() if len(vec) else None).reduction_primitive_part(vec).is_zero()
+    return _gb_reduce(p, basis, order if order is not None else grevlex_of(ctx)).is_zero()
+
+
+def contains_all(basis, polys, ctx, order=None):
+    """Whether every polynomial of ``polys`` lies in the ideal of ``basis``.
+
+    >>> from trigfactor.groebner.ideal_ops import gb, working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> contains_all(gb([x, y], ctx), [x*y, x + y], ctx)
+    True
+    """
+    return all(reduces_to_zero(p, basis, ctx, order) for p in polys)
+
+
+def same_ideal(a, b):
+    """Whether two reduced bases (same order, same context) are equal as ideals.
+
+    >>> from trigfactor.groebner.ideal_ops import gb, working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> same_ideal(gb([x + y, x - y], ctx), gb([x, y], ctx))
+    True
+    """
+    return len(a) == len(b) and all(p == q for p, q in zip(sorted(a, key=str), sorted(b, key=str)))
+
+
+def small_power_in(q, G, ctx, powers=3, max_terms=2000):
+    """Whether ``q**k`` reduces to zero modulo the Gröbner basis ``G`` for some ``k <= powers``
+    (a cheap sufficient test for ``q`` in the radical: no Gröbner basis).
+
+    A power of more than ``max_terms`` terms is not tried (``False``): cubes of products of
+    intersection generators reached 72,000 terms and 13 s of reductions where the
+    elimination they were to spare takes 0.3 s.
+
+    >>> from trigfactor.groebner.ideal_ops import gb, working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> small_power_in(x, gb([x**2, y], ctx), ctx), small_power_in(x, gb([x**4], ctx), ctx)
+    (True, False)
+    """
+    if q.is_zero() or is_unit(G):
+        return True
+    if not G:
+        return False
+    if ctx.ordering() == flint.Ordering.degrevlex and q.context() is ctx:
+        # In FLINT's integers, each power from the remainder of the one before:
+        # a remainder is c * q**k modulo the ideal for an integer c != 0, so a zero
+        # one proves membership whatever G is, and the products stay small.
+        vec = integer_basis(G, ctx)
+        z = integer_multiple(q, vec[0].context())
+        power = z
+        for k in range(powers):
+            if k and len(power) > max_terms:
+                return False
+            power = power.reduction_primitive_part(vec)
+            if power.is_zero():
+                return True
+            power = power * z
+        return False
+    power = q
+    for k in range(powers):
+        if k and len(power) > max_terms:
+            return False
+        if reduces_to_zero(power, G, ctx):
+            return True
+        power = power * q
+    return False
+
+
+
+class IntegerGrevlex:
+    """Ideal membership and growing bases in FLINT's integer grevlex context.
+
+    ``names`` are the generators, most significant first; polynomials of any rational
+    context with these generators in this order are taken as integer multiples
+    (:meth:`integral`).  A zero test modulo a grevlex Gröbner basis is then
+    ``reduction_primitive_part`` (zero exactly when the polynomial is in the ideal), and
+    :meth:`extend` completes a reduced basis by one more polynomial with FLINT's
+    Buchberger, within ``limits`` (else ``None``, and the caller computes it otherwise).
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> work = IntegerGrevlex(("x", "y"))
+    >>> basis = work.extend([work.integral(x**2 + y**2 - 1)], work.integral(x/2 - y))
+    >>> [str(g) for g in basis], work.contains(basis, work.integral(5*y**2 - 1))
+    (['x - 2*y', '5*y^2 - 1'], True)
+    """
+
+    def __init__(self, names):
+        self.ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "degrevlex")
+
+    def integral(self, p):
+        """An integer multiple of the rational polynomial ``p``, in :attr:`ctx`."""
+        if p.is_zero():
+            return self.ctx.from_dict({})
+        return integer_multiple(p, self.ctx)
+
+    def contains(self, basis, w):
+        """True when ``w`` is in the ideal of the grevlex Gröbner basis ``basis``."""
+        if w.is_zero():
+            return True
+        if not basis:
+            return False
+        return w.reduction_primitive_part(flint.fmpz_mpoly_vec(basis, self.ctx)).is_zero()
+
+    def extend(self, basis, w, limits=None, *, reduced=True):
+        """A grevlex Gröbner basis of ``basis + [w]`` (``basis`` one), or ``None`` past ``limits``.
+
+        FLINT's naive Buchberger (``limits`` default
+        :data:`trigfactor.groebner.buchberger.NAIVE_LIMITS`): its pair loop runs in C, faster
+        here than a Buchberger with criteria written in Python that reduces only the
+        new pairs.  The result is the reduced basis, or with ``reduced=False`` a minimal
+        one (:meth:`minimal`): the same ideal, so the same membership answers, and the
+        same leading monomials, without FLINT's autoreduction, which takes most of the
+        time of a small completion (the trig generators of the 8-link's curves: 5.5 ms
+        -> 2.5 ms each).
+
+        >>> import flint
+        >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+        >>> x, y = ctx.gens()
+        >>> work = IntegerGrevlex(("x", "y"))
+        >>> circle = work.integral(x**2 + y**2 - 1)
+        >>> basis = work.extend([circle], work.integral(x - 2*y), reduced=False)
+        >>> sorted(work.leading_monomials(basis)) == sorted(work.leading_monomials(
+        ...     work.extend([circle], work.integral(x - 2*y))))
+        True
+        """
+        vec = flint.fmpz_mpoly_vec(list(basis) + [w], self.ctx)
+        out, done = vec.buchberger_naive(limits=limits or NAIVE_LIMITS)
+        if not done:
+            return None
+        if not reduced:
+            return self.minimal(out)
+        return list(out.autoreduction(groebner=True))
+
+    @staticmethod
+    def minimal(basis):
+        """The elements of a Gröbner basis whose leading monomials generate its leading ideal.
+
+        One element per minimal leading monomial (the first of equal ones): a minimal
+        Gröbner basis of the same ideal.  Taken by increasing total degree of the
+        leading monomial, so every proper divisor of a leading monomial is met first
+        (and is kept, or has a kept divisor of its own).
+        """
+        basis = list(basis)
+        lms = [tuple(int(e) for e in w.monomial(0)) for w in basis]
+        order = sorted(range(len(lms)), key=lambda i: sum(lms[i]))
+        kept, heads = [], []
+        for i in order:
+            m = lms[i]
+            if any(all(a <= b for a, b in zip(h, m)) for h in heads):
+                continue
+            heads.append(m)
+            kept.append(basis[i])
+        return kept
+
+    @staticmethod
+    def leading_monomials(basis):
+        """The set of leading exponent vectors (grevlex) of integer polynomials.
+
+        For a reduced or a minimal Gröbner basis: the minimal generators of its leading
+        ideal, so two such bases of ideals ``J`` in ``I`` give equal sets exactly when
+        ``J = I``.
+        """
+        return {tuple(int(e) for e in w.monomial(0)) for w in basis}

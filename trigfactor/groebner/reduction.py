@@ -1,0 +1,190 @@
+"""Reduction modulo a Gröbner basis, leading terms, and integer forms of polynomials.
+
+Every zero test and normal form of the engine goes through FLINT's division of
+integer polynomials (``reduction_primitive_part``), in the working context of a
+:class:`~trigfactor.groebner.orders.MonomialOrder`.
+"""
+
+import operator
+
+import flint
+
+from trigfactor.errors import IdealError
+from trigfactor.groebner.orders import MonomialOrder, _Realisation, as_order, context_of  # noqa: F401 (doctests)
+
+__all__ = ["reduce", "reduce_many", "leading_monomial", "leading_term", "is_groebner",
+           "integer_multiple"]
+
+
+
+# map() over C operators: these run once per pair and dominate small inputs.
+def _divides(a, b):
+    return all(map(operator.le, a, b))
+
+
+def _lcm(a, b):
+    return tuple(map(max, a, b))
+
+
+def _disjoint(a, b):
+    return not any(map(min, a, b))
+
+
+_INTEGERS = {}   # id(p) -> (p, primitive integer multiple), for inputs met again
+
+
+def integer_multiple(p, zctx):
+    """The primitive ``fmpz_mpoly`` of ``zctx`` (``p``'s generators) that is a positive
+    rational multiple of the ``fmpq_mpoly`` ``p``; memoised by identity.
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "degrevlex")
+    >>> x, y = ctx.gens()
+    >>> integer_multiple(x / 2 - y / 3, flint.fmpz_mpoly_ctx.get(("x", "y"), "degrevlex"))
+    3*x - 2*y
+    """
+    hit = _INTEGERS.get(id(p))
+    if hit is not None and hit[0] is p and hit[1].context() is zctx:
+        return hit[1]
+    monoms, coeffs, _ = _Realisation._integer_terms(p)
+    w = zctx.from_dict(dict(zip(monoms, coeffs))).primitive()[1]
+    _remember_integer(p, w)
+    return w
+
+
+def _remember_integer(p, w):
+    if len(_INTEGERS) >= 4096:
+        _INTEGERS.clear()
+    _INTEGERS[id(p)] = (p, w)
+
+def reduce(p, basis, order):
+    """Normal form of ``p`` modulo the Gröbner basis ``basis``, exactly over Q.
+
+    If ``basis`` is not a Gröbner basis for ``order`` the result is a remainder
+    of multivariate division, which need not be unique.
+
+    Examples
+    --------
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> from trigfactor.groebner.bases import groebner
+    >>> G = groebner([x**2 + y**2 - 1, x - y], "lex")
+    >>> reduce(3*x**2 + x, G, "lex")
+    y + 3/2
+    """
+    ctx = context_of([p] + list(basis))
+    order = as_order(order, ctx)
+    return reduce_many([p], basis, order, ctx)[0]
+
+
+def reduce_many(ps, basis, order, ctx):
+    """Exact normal forms of several polynomials of ``ctx`` modulo one basis (one setup).
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> reduce_many([x**2, x*y], [x - y, y**2 - 1], MonomialOrder.lex(["x", "y"]), ctx)
+    [1, 1]
+    """
+    basis = [g for g in basis if not g.is_zero()]
+    if not basis:
+        return list(ps)
+    if any(g.is_constant() for g in basis):
+        return [ctx.from_dict({}) for _ in ps]
+    real = _Realisation.get(order, tuple(ctx.names()))
+    # FLINT's remainder is a primitive part, so known only up to a scalar.
+    # Reducing w - u for a fresh variable u fixes the scalar: the term u is
+    # irreducible (no leading monomial divides it) and keeps coefficient -1
+    # times the scale FLINT applied.
+    wctx = real.ctx
+    n = wctx.nvars()
+    u = "_u"
+    while u in wctx.names():
+        u = "_" + u
+    ectx = flint.fmpz_mpoly_ctx.get(tuple(wctx.names()) + (u,), wctx.ordering())
+    up = [ectx.gen(i) for i in range(n)]
+    # straight from the extended working context to the caller's (u is gone)
+    zctx, images = real.user_images(ctx)
+    down = list(images) + [zctx.constant(0)]
+    vec = flint.fmpz_mpoly_vec([real.to_work(g).compose(*up, ctx=ectx) for g in basis], ectx)
+    ugen = ectx.gen(n)
+    uexp = (0,) * n + (1,)
+    out = []
+    for p in ps:
+        if p.is_zero():
+            out.append(p)
+            continue
+        w, lam = real.to_work_scaled(p)          # w = lam * p
+        r = (w.compose(*up, ctx=ectx) - ugen).reduction_primitive_part(vec)
+        kappa = r[uexp]                          # r = (lam*NF(p) - u) * (-kappa)
+        nf = real.to_user(r - kappa * ugen, ctx, down)
+        out.append(nf / (-flint.fmpq(kappa) * lam))
+    return out
+
+
+def leading_monomial(p, order):
+    """Exponent tuple (in the context's generator order) of the leading monomial.
+
+    Examples
+    --------
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> leading_monomial(x + y**2, MonomialOrder.grevlex(["x", "y"]))
+    (0, 2)
+    >>> leading_monomial(x + y**2, MonomialOrder.lex(["x", "y"]))
+    (1, 0)
+    """
+    if p.is_zero():
+        raise IdealError("the zero polynomial has no leading monomial", p)
+    ctx = p.context()
+    order = as_order(order, ctx)
+    return max(p.monoms(), key=order.sort_key(tuple(ctx.names())))
+
+
+def leading_term(p, order):
+    """``(coefficient, exponent tuple)`` of the leading term of ``p``.
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> leading_term(3*x + y**2, "grevlex")
+    (1, (0, 2))
+    """
+    e = leading_monomial(p, order)
+    return p.coefficient(p.monoms().index(e)), e
+
+
+def is_groebner(polys, order):
+    """Whether ``polys`` is a Gröbner basis (not necessarily reduced) for ``order``.
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> is_groebner([x - y, y**2 - 1], "lex"), is_groebner([x**2 - y, x*y - 1], "lex")
+    (True, False)
+    """
+    polys = [p for p in polys if not p.is_zero()]
+    if not polys:
+        return True
+    ctx = context_of(polys)
+    order = as_order(order, ctx)
+    real = _Realisation.get(order, tuple(ctx.names()))
+    work = [real.to_work(p) for p in polys]
+    vec = flint.fmpz_mpoly_vec(work, real.ctx)
+    lms = [real.xpart(w.monomial(0)) for w in work]
+    for i in range(len(work)):
+        for j in range(i + 1, len(work)):
+            if _disjoint(lms[i], lms[j]):
+                continue
+            sp = work[i].spoly(work[j])
+            if not real.native:
+                l = _lcm(lms[i], lms[j])
+                big = _lcm(real.embed(lms[i]), real.embed(lms[j]))
+                corr = tuple(a - b for a, b in zip(real.embed(l), big))
+                if any(corr):
+                    sp = sp * real.ctx.term(exp_vec=corr)
+            if not sp.reduction_primitive_part(vec).is_zero():
+                return False
+    return True
