@@ -13,6 +13,7 @@ import flint
 import sympy
 from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
+from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import TrigParseError
 
 __all__ = ["to_cs", "to_cs_text", "from_cs", "flint_to_sympy", "sympy_to_flint", "parse_long_expr"]
@@ -120,11 +121,11 @@ def to_cs_text(p):
 
 def from_cs(ring, expr):
     """Element of ``ring`` from a polynomial in its ``c_*``/``s_*`` generators and variables."""
-    from trigfactor.core.element import TrigPoly, _as_fmpq
+    from trigfactor.core.element import TrigPoly
     if isinstance(expr, TrigPoly):
         ring.check_same(expr.ring)
         return expr
-    q = _as_fmpq(expr)
+    q = as_fmpq(expr)
     if q is not None:
         return ring._element(ring.ctx.constant(q))
     if isinstance(expr, str):

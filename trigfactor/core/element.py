@@ -13,30 +13,10 @@ from __future__ import annotations
 from fractions import Fraction
 from numbers import Integral
 
-import flint
-
+from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, TrigParseError
 
 __all__ = ["TrigPoly"]
-
-
-def _as_fmpq(x):
-    """Exact rational scalar as flint fmpq, or None when ``x`` is not one."""
-    if isinstance(x, bool):
-        return flint.fmpq(int(x))
-    if isinstance(x, Integral):
-        return flint.fmpq(int(x))
-    if isinstance(x, Fraction):
-        return flint.fmpq(x.numerator, x.denominator)
-    if isinstance(x, (flint.fmpq, flint.fmpz)):
-        return flint.fmpq(x)
-    try:
-        import sympy
-    except ImportError:  # pragma: no cover - sympy is a dependency
-        return None
-    if isinstance(x, sympy.Rational):
-        return flint.fmpq(int(x.p), int(x.q))
-    return None
 
 
 class TrigPoly:
@@ -65,12 +45,14 @@ class TrigPoly:
         raise TypeError("create TrigPoly elements through a TrigRing: R.parse(...) or R(...)")
 
     @classmethod
-    def _new(cls, ring, poly):
+    def _new(cls, ring, poly, fourier=None):
+        # ``fourier``: the multiple-angle terms of ``poly`` when the caller already has
+        # them (see fourier()); an element is complete once built, never written after
         self = object.__new__(cls)
         self._ring = ring
         self._poly = poly
         self._hash = None
-        self._fourier = None
+        self._fourier = fourier
         return self
 
     # -- attributes -----------------------------------------------------------
@@ -144,7 +126,7 @@ class TrigPoly:
             return other._poly
         if isinstance(other, float):
             raise TrigParseError(f"floating-point number {other!r} where an exact rational is needed", other)
-        q = _as_fmpq(other)
+        q = as_fmpq(other)
         if q is None:
             return None
         return self._ring.ctx.constant(q)
@@ -183,6 +165,33 @@ class TrigPoly:
 
     __rmul__ = __mul__
 
+    def scale(self, c):
+        """``c * self`` for a rational ``c``, keeping the multiple-angle form if it is known.
+
+        Parameters
+        ----------
+        c : int, Fraction, sympy.Rational or flint.fmpq
+
+        Returns
+        -------
+        TrigPoly
+
+        Examples
+        --------
+        >>> from trigfactor import TrigRing
+        >>> R = TrigRing(["x"])
+        >>> p = R("cos(2*x)/2")
+        >>> q = p.scale(4)
+        >>> str(q), q == 4 * p
+        ('2*cos(2*x)', True)
+        """
+        q = as_fmpq(c)
+        if q is None:
+            raise TrigParseError(f"not an exact rational: {c!r}", c)
+        fourier = (None if self._fourier is None or q == 0
+                   else {key: coef * q for key, coef in self._fourier.items()})
+        return TrigPoly._new(self._ring, self._poly * q, fourier)
+
     def __truediv__(self, other):
         if isinstance(other, TrigPoly):
             if not other.is_constant:
@@ -190,7 +199,7 @@ class TrigPoly:
             other = other.constant_value()
         if isinstance(other, float):
             raise TrigParseError(f"floating-point number {other!r} where an exact rational is needed", other)
-        q = _as_fmpq(other)
+        q = as_fmpq(other)
         if q is None:
             return NotImplemented
         if q == 0:
@@ -225,7 +234,7 @@ class TrigPoly:
             return other._ring is self._ring and self._poly == other._poly
         if isinstance(other, float):
             return False
-        q = _as_fmpq(other)
+        q = as_fmpq(other)
         if q is None:
             return NotImplemented
         return self._poly == self._ring.ctx.constant(q)
@@ -275,7 +284,7 @@ class TrigPoly:
             return value._poly
         if isinstance(value, float):
             raise TrigParseError(f"floating-point value {value!r} for {name!r}; give an exact rational", value)
-        q = _as_fmpq(value)
+        q = as_fmpq(value)
         if q is None:
             try:
                 return self._ring.parse(value)._poly

@@ -303,15 +303,17 @@ def numerator_to_half_angles(ring, N, e):
     return _half_element(ring, out)
 
 
-def _half_element(ring, P):
+def _half_element(ring, P, fourier=None):
     half = ring.half_angle_ring()
     if isinstance(P, dict):
         P = half.ctx.from_dict(P) if P else half.ctx.constant(0)
-    return half.from_flint(P)
+    if fourier is None:
+        return half.from_flint(P)
+    return half._element(half._reduce(P), fourier)
 
 
-def _full_element(ring, P):
-    return ring._element(P.compose(*_even_context(ring)[1], ctx=ring.ctx))
+def _full_element(ring, P, fourier=None):
+    return ring._element(P.compose(*_even_context(ring)[1], ctx=ring.ctx), fourier)
 
 
 def _even_context(ring):
@@ -463,8 +465,7 @@ def _normal_by_compose(ring, N, e):
     lam = flint.fmpq(lam.numerator, lam.denominator)
     if lam != 1:
         poly = poly * lam
-    element = _full_element(ring, poly) if full else _half_element(ring, poly)
-    element._fourier = terms
+    element = _full_element(ring, poly, terms) if full else _half_element(ring, poly, terms)
     return lam, element
 
 
@@ -698,8 +699,7 @@ def _finish(fmap, poly, g, terms, nonzero, vdeg):
     """``(lam, q, key)``; ``key`` is ``trigfactor.factoring.factorization._factor_key(q)`` without the text."""
     if g != 1:
         poly = poly / g
-    element = fmap.target._element(poly)
-    element._fourier = terms
+    element = fmap.target._element(poly, terms)
     degs = tuple(map(max, *[fmap.row_abs[r] for r in nonzero])) if len(nonzero) > 1 \
         else fmap.row_abs[nonzero[0]]
     rows = set(nonzero)

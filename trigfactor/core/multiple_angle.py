@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import flint
 
+from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import TrigParseError
 
 __all__ = ["fourier_terms", "to_sympy", "from_fourier", "coarsen", "refine", "variable_context"]
@@ -316,9 +317,8 @@ def cis(ring, m):
 
 def _embed_coefficient(ring, coef):
     """A coefficient (rational, flint poly in the variables, or sympy) as a flint poly of ``ring.ctx``."""
-    from trigfactor.core.element import _as_fmpq
     ctx = ring.ctx
-    q = _as_fmpq(coef)
+    q = as_fmpq(coef)
     if q is not None:
         return ctx.constant(q)
     if isinstance(coef, flint.fmpq_mpoly):

@@ -22,6 +22,7 @@ import sympy
 from sympy.parsing.sympy_parser import auto_number, standard_transformations
 
 from trigfactor.core.cs_form import parse_long_expr
+from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, TrigParseError
 
 __all__ = ["FloatLiteral", "parse", "parse_all", "to_expr"]
@@ -99,7 +100,7 @@ def parse_all(ring, xs, *, floats="error"):
 
 def parse(ring, x, *, floats="error", _memos=None):
     """Element of ``ring`` from ``x`` (see :meth:`TrigRing.parse`)."""
-    from trigfactor.core.element import TrigPoly, _as_fmpq
+    from trigfactor.core.element import TrigPoly
     from trigfactor.core.multiple_angle import coarsen
 
     if floats not in ("error", "exact", "decimal"):
@@ -113,7 +114,7 @@ def parse(ring, x, *, floats="error", _memos=None):
     if isinstance(x, float):
         x = sympy.Float(x)
     else:
-        q = _as_fmpq(x)
+        q = as_fmpq(x)
         if q is not None:
             return ring._element(ring.ctx.constant(q))
     expr = to_expr(ring, x)

@@ -21,6 +21,7 @@ from fractions import Fraction
 
 import flint
 
+from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, TrigParseError
 
 __all__ = ["TrigRing"]
@@ -241,9 +242,10 @@ class TrigRing:
             raise IncompatibleRingError(f"cannot combine elements of {self!r} and {other!r}", other)
 
     # -- element construction ----------------------------------------------
-    def _element(self, poly):
+    def _element(self, poly, fourier=None):
+        # ``fourier``: the element's multiple-angle terms when the caller has them already
         from trigfactor.core.element import TrigPoly
-        return TrigPoly._new(self, poly)
+        return TrigPoly._new(self, poly, fourier)
 
     def _reduce(self, poly):
         """Canonical form of a flint polynomial of this ring's context."""
@@ -273,8 +275,7 @@ class TrigRing:
 
     def constant(self, value):
         """The constant element ``value`` (int, Fraction or sympy Rational)."""
-        from trigfactor.core.element import _as_fmpq
-        q = _as_fmpq(value)
+        q = as_fmpq(value)
         if q is None:
             raise TrigParseError(f"not an exact rational: {value!r}", value)
         return self._element(self._ctx.constant(q))

@@ -203,10 +203,7 @@ def normalize(p):
     lam = _normaliser(terms)
     if lam == 1:
         return lam, p
-    q = p * lam
-    scale = flint.fmpq(lam.numerator, lam.denominator)
-    q._fourier = {key: coef * scale for key, coef in terms.items()}
-    return lam, q
+    return lam, p.scale(lam)
 
 
 def _factor_key(f):
