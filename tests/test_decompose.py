@@ -311,7 +311,8 @@ def test_primary_by_separators_and_by_forms_agree(names, polys, circles):
     gens += [from_text(f"{c}**2 + {s}**2 - 1", ctx) for c, s in circles]
     results = []
     for separators in (True, False):
-        found = gtz_primary(gens, ctx, circles=circles, separators=separators)
+        found = gtz_primary(gens, ctx, circles=circles, separators=separators,
+                            minimal_primes=minimal_primes)
         verify_primary(gens, [(Q, P) for Q, P, _ in found], ctx)
         results.append(sorted(str(P) for _, P, _ in found))
     assert results[0] == results[1]

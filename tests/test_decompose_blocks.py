@@ -14,6 +14,7 @@ from ideal_helpers import assert_match, from_text, text
 from trigfactor import TimeoutExceeded, TrigRing
 from trigfactor.backends import singular
 from trigfactor.decompose.dispatch import minimal_primes
+from trigfactor.factoring.circles import circle_factor_ideals
 from trigfactor.decompose.blocks import angle_blocks, blocks_minimal_primes, plan_blocks
 from trigfactor.groebner.ideal_ops import to_context, working_context
 
@@ -153,7 +154,8 @@ def test_fiber_split_by_resultant_gives_the_same_primes():
     G = [to_context(p, w) for p in gens]
     pairs = [(w.names().index(c), w.names().index(s)) for c, s in circles]
     stats = {}
-    found = blocks_minimal_primes(w, pairs, G, stats=stats, fiber_budget=0)
+    found = blocks_minimal_primes(w, pairs, G, stats=stats, fiber_budget=0,
+                                  decompose=minimal_primes, circle_factors=circle_factor_ideals)
     assert stats["fiber_splits"] == 1
     direct = minimal_primes(gens, circles, strategy="halftangent")
     assert len(direct) == 2

@@ -19,7 +19,9 @@ from hypothesis import given, settings, strategies as st
 from ideal_helpers import from_text, needs_singular, same, text
 from trigfactor import TrigRing
 from trigfactor.backends import singular
+from trigfactor.factoring.circles import circle_factor_ideals
 from trigfactor.decompose.blocks import blocks_minimal_primes
+from trigfactor.decompose.dispatch import minimal_primes
 from trigfactor.decompose.certify import certify_prime, field_by_fiber, zero_dim_data
 from trigfactor.decompose.curves import curve_from_fibers, degree
 from trigfactor.groebner.ideal_ops import (_extended, _saturate_linear, block_order, contains_all, gb,
@@ -169,6 +171,7 @@ def test_eq1_with_every_fiber_product_split_matches_singular(params):
     pairs = [(w.names().index(c), w.names().index(s)) for c, s in circles]
     stats = {}
     found = blocks_minimal_primes(w, pairs, [to_context(p, w) for p in gens], stats=stats,
+                                  decompose=minimal_primes, circle_factors=circle_factor_ideals,
                                   fiber_budget=0, graphs=False)
     assert stats["fiber_splits"] >= 1 and stats.get("fiber_curves", 0) >= 1
     names = list(ctx.names())

@@ -57,7 +57,10 @@ Examples
 >>> plan = plan_blocks(ctx, [(0, 1), (2, 3)], gens)
 >>> [b.equations for b in plan.blocks], [b.names for b in plan.blocks]
 ([(0, 2), (1, 2)], [('c1', 's1', 'L'), ('c2', 's2', 'L')])
->>> found = blocks_minimal_primes(ctx, [(0, 1), (2, 3)], gens)
+>>> from trigfactor.decompose.dispatch import minimal_primes
+>>> from trigfactor.factoring.circles import circle_factor_ideals
+>>> found = blocks_minimal_primes(ctx, [(0, 1), (2, 3)], gens, decompose=minimal_primes,
+...                               circle_factors=circle_factor_ideals)
 >>> [c["dim"] for c in found]          # L = +-1/2, s1 = +-s2 with s2**2 = 3/4: 2 x 2
 [0, 0, 0, 0]
 """
@@ -230,8 +233,9 @@ def plan_blocks(ctx, pairs, gens):
     return BlockPlan(tuple(eqs), tuple(blocks), tuple(sorted(free)))
 
 
-def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=None,
-                          fiber_budget=FIBER_BUDGET, graphs=True, progress=None, memo=None):
+def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, decompose,
+                          circle_factors, plan=None, fiber_budget=FIBER_BUDGET, graphs=True,
+                          progress=None, memo=None):
     """Minimal primes of a circle ideal that splits into blocks (see the module docstring).
 
     Parameters
@@ -244,6 +248,15 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
         Generators in ``ctx`` (circle relations may be among them).
     deadline : float, optional
         :func:`time.monotonic` deadline; past it :class:`TimeoutExceeded` is raised.
+    decompose : callable
+        The dispatcher that decomposes one block,
+        :func:`trigfactor.decompose.dispatch.minimal_primes` (passed in, not imported:
+        a strategy does not import the layer that calls it).
+    circle_factors : callable
+        ``circle_factors(r, ctx, two_pairs, names)``: the generator lists of the trig
+        factors of a polynomial ``r`` on two circles,
+        :func:`trigfactor.factoring.circles.circle_factor_ideals` (the trig
+        factorization stays out of the polynomial engine).
     stats : dict, optional
         Filled with counters and timings (``blocks``, ``same_blocks``, ``sums``,
         ``sums_skipped``, ``fiber_splits``, ``block_seconds``, ``sum_seconds`` and the
@@ -288,7 +301,7 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
     t0 = time.perf_counter()
     cache, parts = {}, []
     for blk in plan.blocks:
-        comps = _block_primes(ctx, pairs, plan, blk, cache, deadline, stats)
+        comps = _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose)
         parts.append(comps)
         say(f"  equations {[i + 1 for i in blk.equations]}: {len(comps)} components")
         if not comps:
@@ -313,7 +326,7 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
                 "q": (blk.names, list(blk.angles))}
         cur = _combine(uctx, upairs, cur, comps, cur_names, blk.names, shared, e, side,
                        pairs, names, deadline, stats, fiber_budget, say, graphs,
-                       {} if memo is None else memo)
+                       {} if memo is None else memo, circle_factors=circle_factors)
         cur_names = unames
         say(f"  combined with group {k}: {len(cur)} components")
     stats["sum_seconds"] = time.perf_counter() - t1
@@ -323,13 +336,13 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
 # --------------------------------------------------------------------------- blocks
 
 
-def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats):
-    """Minimal primes of one block, as ``(basis in the block's context, dim)``.
+def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose):
+    """Minimal primes of one block, as ``(basis in the block's context, dim)``, by the
+    dispatcher ``decompose`` (:func:`~trigfactor.decompose.dispatch.minimal_primes`).
 
     The block is rewritten with its angles renamed by position (``_c0, _s0, ...``), so
     that blocks equal up to renaming share one decomposition (``cache``).
     """
-    from trigfactor.decompose.dispatch import minimal_primes
     names = ctx.names()
     taken = set(names)
     generic = list(blk.names)
@@ -346,7 +359,7 @@ def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats):
     if key in cache:
         stats["same_blocks"] += 1
     else:
-        dec = minimal_primes(polys, gpairs, deadline=deadline, verify=False)
+        dec = decompose(polys, gpairs, deadline=deadline, verify=False)
         for name, value in dec.stats.items():
             if isinstance(value, (int, float)) and not name.endswith("seconds"):
                 stats[name] = stats.get(name, 0) + value
@@ -384,7 +397,8 @@ def _to_full(ctx, comps, certificates):
 
 
 def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, names,
-             deadline, stats, fiber_budget, say=None, graphs=True, images=None):
+             deadline, stats, fiber_budget, say=None, graphs=True, images=None, *,
+             circle_factors):
     """Minimal primes of ``I_cur + I_block`` from the components of both (in ``uctx``);
     ``say(message)`` after each sum decomposed; ``images`` is the run's memo."""
     say = say or (lambda msg: None)
@@ -433,7 +447,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # tried (both bases, short ones) the least sensitive to the variable order
         new = _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
                           pairs, names, deadline, stats, fiber_budget, images, graphs, memo,
-                          gens)
+                          gens, circle_factors=circle_factors)
         found += new
         how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
@@ -461,7 +475,7 @@ def _over_points(K, v, ctx):
 
 def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, pairs, names,
                 deadline, stats, fiber_budget, images=None, use_graphs=True, shorts=None,
-                gens=None):
+                gens=None, *, circle_factors):
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G`` (``None``:
     not computed yet, from ``gens`` when needed); ``shorts`` is the memo of
     :func:`_short_generators`."""
@@ -503,7 +517,7 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         # graphs: the rest is what the split by a resultant and the curves from fibres
         # are for (on the triangular 8-link the chart search used up its budget, 1 s)
         rest = _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
-                            pairs, names, deadline, stats, images)
+                            pairs, names, deadline, stats, images, circle_factors)
         return _minimal(graphs + rest, uctx)
     budget = time.monotonic() + fiber_budget
     try:
@@ -513,7 +527,7 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         if deadline is not None and time.monotonic() >= deadline:
             raise
     return _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
-                        pairs, names, deadline, stats, images)
+                        pairs, names, deadline, stats, images, circle_factors)
 
 
 def _on_variety(G, K, ctx, deadline):
@@ -675,8 +689,9 @@ def _minimal(items, ctx):
 
 
 def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs, names,
-                 deadline, stats, images=None):
-    """Minimal primes of the fiber product ``P + Q`` over ``v``, split by ``Res_v``."""
+                 deadline, stats, images, circle_factors):
+    """Minimal primes of the fiber product ``P + Q`` over ``v``, split by ``Res_v`` and its
+    trig factors (``circle_factors``, see :func:`blocks_minimal_primes`)."""
     a, b = side["p"][1][0], side["q"][1][0]           # the first angle of each side
     hp = _projection_element(P, pnames, [names[i] for i in pairs[a]] + [v], v, deadline)
     hq = _projection_element(Q, qnames, [names[i] for i in pairs[b]] + [v], v, deadline)
@@ -689,7 +704,7 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
         return []
     stats["fiber_splits"] += 1
     out = []
-    for extra in _trig_factor_ideals(r, uctx, [pairs[a], pairs[b]], names):
+    for extra in circle_factors(r, uctx, [pairs[a], pairs[b]], names):
         check_deadline(deadline)
         H = gb(list(G) + extra, uctx, deadline=deadline)
         if is_unit(H) or dimension_of(H, uctx) < e:
@@ -718,30 +733,3 @@ def _projection_element(P, pnames, keep, v, deadline):
     vi = pnames.index(v)
     cands = [p for p in E if all(p.degrees()[i] == 0 for i in idx) and p.degrees()[vi] > 0]
     return min(cands, key=len) if cands else None
-
-
-def _trig_factor_ideals(r, ctx, two_pairs, names):
-    """Generator lists ``F`` (in ``ctx``) with ``V(r) = U V(F)`` on the circles, from the
-    trig factorization of ``r`` in the two angles of ``two_pairs``.
-
-    A full-angle factor ``f`` gives ``[f]``; a half-angle factor gives ``[f cos w, f sin w]``
-    (both full-angle, with the zeros of ``f``), ``w`` the half-angle that makes them so.
-    """
-    from trigfactor.factoring.factorization import factor
-    from trigfactor.core.multiple_angle import coarsen
-    from trigfactor.core.ring import TrigRing
-    taken = set(names)
-    angles = [fresh_name(f"_u{j}", taken) for j in range(2)]
-    ring = TrigRing(angles, cs_names={a: (names[c], names[s]) for a, (c, s) in zip(angles, two_pairs)})
-    out = []
-    for f, _ in factor(ring.from_flint(to_context(r, ring.ctx))).factors:
-        if f.is_constant:
-            continue
-        if f.ring is ring:
-            polys = [f]
-        else:
-            (m, _), *_ = f.fourier()
-            w = " + ".join(f"{k % 2}*{x}/2" for k, x in zip(m, f.ring.angles))
-            polys = [coarsen(f * f.ring.parse(f"{fn}({w})"), ring) for fn in ("cos", "sin")]
-        out.append([to_context(p.poly, ctx) for p in polys])
-    return out

@@ -52,14 +52,18 @@ from dataclasses import dataclass, field
 
 import flint
 
+from trigfactor.decompose.blocks import blocks_minimal_primes, plan_blocks
+from trigfactor.decompose.certify import certify_prime, normalize
 from trigfactor.decompose.charts import charts
-from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb, intersect,
-                                      is_unit, radical_contains, reduces_to_zero, small_power_in,
-                                      to_context, working_context)
-from trigfactor.decompose.certify import certify_prime
 from trigfactor.decompose.graphs import check_family, check_graph
+from trigfactor.decompose.primary import gtz_primary, is_primary_to
 from trigfactor.decompose.split import SplitEngine
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
+from trigfactor.factoring.circles import circle_factor_ideals
+from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb,
+                                           intersect, is_unit, radical_contains,
+                                           reduces_to_zero, saturate, small_power_in, to_context,
+                                           working_context)
 
 __all__ = ["Component", "Decomposition", "minimal_primes", "primary_decomposition",
            "verify_minimal_primes", "verify_primary", "check_lift_certificate", "krull_bound",
@@ -263,8 +267,6 @@ def check_lift_certificate(cert, ctx, deadline=None):
     ...                         "tbasis": Pt}, ctx)
     False
     """
-    from trigfactor.groebner.ideal_ops import saturate
-    from trigfactor.decompose.certify import normalize
     chart, P, Pt, dim = cert["chart"], cert["basis"], cert["tbasis"], cert["dim"]
     tctx = chart.tctx
     if not Pt:
@@ -515,7 +517,6 @@ def verify_primary(gens, pairs, ctx, deadline=None):
     >>> X, Y = gb([x], ctx), gb([x**2, y], ctx)
     >>> verify_primary([x**2, x*y], [(X, X), (Y, gb([x, y], ctx))], ctx)
     """
-    from trigfactor.decompose.primary import is_primary_to
     G = gb(gens, ctx, deadline=deadline)
     if is_unit(G):
         if pairs:
@@ -619,15 +620,14 @@ def minimal_primes(polys, circles=(), *, strategy="auto", deadline=None, verify=
         return _with_free_circles(ctx, wctx, reduced, deadline, verify, strategy, progress)
     plan = None
     if strategy in ("auto", "blocks"):
-        from trigfactor.decompose.blocks import plan_blocks
         plan = plan_blocks(wctx, pairs, gens)
         strategy = "blocks" if plan is not None else "halftangent" if pairs else "gtz"
     stats, memo = {}, {}
     t0 = time.perf_counter()
     if strategy == "blocks":
-        from trigfactor.decompose.blocks import blocks_minimal_primes
         found = blocks_minimal_primes(wctx, pairs, gens, deadline, stats, plan=plan,
-                                      progress=progress, memo=memo)
+                                      progress=progress, memo=memo, decompose=minimal_primes,
+                                      circle_factors=circle_factor_ideals)
     elif strategy == "halftangent":
         found = _halftangent(wctx, pairs, gens, deadline, stats)
     else:
@@ -677,7 +677,6 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
     if strategy not in ("auto", "gtz"):
         raise IdealError(f"Argument 'strategy' must be 'auto' or 'gtz', not {strategy!r}.", strategy)
     _deadline_ok(deadline)
-    from trigfactor.decompose.primary import gtz_primary
     ctx, wctx, pairs, gens = _prepare(polys, circles)
     reduced = _without_free_circles(wctx, pairs, gens)
     if reduced is not None:
@@ -691,7 +690,8 @@ def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, 
     t0 = time.perf_counter()
     names = wctx.names()
     found = gtz_primary(gens, wctx, deadline, stats,
-                        circles=[(names[c], names[s]) for c, s in pairs], primes=primes)
+                        circles=[(names[c], names[s]) for c, s in pairs], primes=primes,
+                        minimal_primes=minimal_primes)
     stats["search_seconds"] = time.perf_counter() - t0
     if verify:
         t1 = time.perf_counter()

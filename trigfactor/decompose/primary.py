@@ -157,12 +157,13 @@ def _by_separators(G, ctx, U, primes, deadline):
     return out
 
 
-def _top_components(G, ctx, U, deadline, rng, circles, separators=True, primes=None):
+def _top_components(G, ctx, U, deadline, rng, circles, separators=True, primes=None,
+                    minimal_primes=None):
     """``(Q, P)`` for the primary components of ``I^e`` (``I = <G>``): by separators
     from the minimal primes (``primes``, ``(basis, dimension)`` pairs in ``ctx``, when the
-    caller has them) when the engine finds them, else by GTZ's forms."""
-    from trigfactor.decompose.dispatch import minimal_primes
-    if separators and primes is None:
+    caller has them, else from the dispatcher ``minimal_primes``) when they are found,
+    else by GTZ's forms."""
+    if separators and primes is None and minimal_primes is not None:
         try:
             primes = [(c.prime, c.dimension)
                       for c in minimal_primes(G, circles, deadline=deadline, verify=False)]
@@ -175,7 +176,7 @@ def _top_components(G, ctx, U, deadline, rng, circles, separators=True, primes=N
 
 
 def _decompose(gens, ctx, deadline, rng, stats, depth=0, circles=(), separators=True,
-               primes=None):
+               primes=None, minimal_primes=None):
     check_deadline(deadline)
     G = gb(gens, ctx, deadline=deadline)
     if is_unit(G):
@@ -185,7 +186,8 @@ def _decompose(gens, ctx, deadline, rng, stats, depth=0, circles=(), separators=
     U = independent_set(leading_exponents(G, ctx), n)
     _, _, _, hs = zero_dim_data(G, ctx, U, deadline)
     out = [(Q, P, len(U))
-           for Q, P in _top_components(G, ctx, U, deadline, rng, circles, separators, primes)]
+           for Q, P in _top_components(G, ctx, U, deadline, rng, circles, separators, primes,
+                                       minimal_primes)]
     if not hs:
         return out
     h = hs[0]
@@ -200,7 +202,7 @@ def _decompose(gens, ctx, deadline, rng, stats, depth=0, circles=(), separators=
         s += 1
         hp = hp * h
     rest = _decompose(list(G) + [hp], ctx, deadline, rng, stats, depth + 1, circles,
-                      separators)
+                      separators, minimal_primes=minimal_primes)
     return out + rest
 
 
@@ -235,7 +237,7 @@ def _clean(items, ctx, deadline):
 
 
 def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separators=True,
-                primes=None):
+                primes=None, *, minimal_primes=None):
     """Irredundant primary decomposition ``[(primary, prime, dim), ...]`` of ``<gens>``.
 
     Bases are reduced grevlex bases in the working context ``ctx``; ``circles`` are
@@ -244,19 +246,23 @@ def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separa
     polynomials over ``Q(U)`` rather than by separators from the minimal primes
     (:func:`_by_separators`), which is also the fallback when those cannot be found.
     ``primes`` are the minimal primes of ``<gens>`` as ``(basis, dimension)`` pairs in
-    ``ctx`` when the caller has computed them (the radical test has).
+    ``ctx`` when the caller has computed them (the radical test has); the minimal primes
+    of the later steps come from ``minimal_primes``, the dispatcher
+    :func:`trigfactor.decompose.dispatch.minimal_primes` passed in by its caller (a
+    strategy does not import the layer above it; without it, GTZ's forms are used).
 
     Examples
     --------
     >>> from trigfactor.groebner.ideal_ops import working_context
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
-    >>> [(Q, P) for Q, P, d in gtz_primary([x**2, x*y], ctx)]
+    >>> from trigfactor.decompose.dispatch import minimal_primes
+    >>> [(Q, P) for Q, P, d in gtz_primary([x**2, x*y], ctx, minimal_primes=minimal_primes)]
     [([x], [x]), ([y, x^2], [y, x])]
     """
     stats = {} if stats is None else stats
     rng = random.Random(seed)
     items = _decompose(list(gens), ctx, deadline, rng, stats, circles=tuple(circles),
-                       separators=separators, primes=primes)
+                       separators=separators, primes=primes, minimal_primes=minimal_primes)
     return _clean(items, ctx, deadline)
 
 
