@@ -64,14 +64,6 @@ def _contexts(ring):
     return ring.memo("fourier_hom_ctx", build)
 
 
-def _canonical(m):
-    """Sign that makes the first nonzero entry of ``m`` positive (0 for m = 0)."""
-    for x in m:
-        if x:
-            return 1 if x > 0 else -1
-    return 0
-
-
 def _exponents(poly):
     """Exponent vectors of a flint polynomial as tuples of Python ints (faster than ``to_dict``)."""
     return [tuple(map(int, e)) for e in poly.monoms()]
@@ -383,4 +375,3 @@ def refine(p, target):
         gens += [sin_r, cos_r]
     gens += list(ctx.gens()[2 * target.nangles:])
     return target.from_flint(p._poly.compose(*gens, ctx=ctx))
-

@@ -15,9 +15,7 @@ forms are.
 
 from __future__ import annotations
 
-import math
 import threading
-from fractions import Fraction
 
 import flint
 
@@ -399,15 +397,3 @@ class TrigRing:
 def _rebuild_ring(angles, variables, dens, pairs):
     return TrigRing(angles, variables, denominators=dens,
                     cs_names={a: p for a, p in zip(angles, pairs)})
-
-
-def lcm_all(values):
-    out = 1
-    for v in values:
-        out = out * v // math.gcd(out, v)
-    return out
-
-
-def as_fraction(q):
-    """flint fmpq -> Fraction."""
-    return Fraction(int(q.p), int(q.q))

@@ -75,6 +75,7 @@ from trigfactor.decompose.charts import charts
 from trigfactor.decompose.curves import curve_from_fibers
 from trigfactor.decompose.graphs import curve_degree, graph_components
 from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of,
+                                      keep_minimal,
                                       fresh_name, gb, is_unit, leading_exponents, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose.split import SplitEngine
@@ -452,7 +453,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
             f"component{'' if len(new) == 1 else 's'} in {time.perf_counter() - start:.1f} s{how}")
-    return _minimal(found, uctx)
+    return keep_minimal(found, uctx)
 
 
 def _dominant_curves(P, Q, pnames, qnames, shared, deadline, memo):
@@ -518,7 +519,7 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         # are for (on the triangular 8-link the chart search used up its budget, 1 s)
         rest = _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
                             pairs, names, deadline, stats, images, circle_factors)
-        return _minimal(graphs + rest, uctx)
+        return keep_minimal(graphs + rest, uctx)
     budget = time.monotonic() + fiber_budget
     try:
         return _chart_primes(uctx, upairs, G, e, known,
@@ -605,7 +606,7 @@ def _chart_primes(ctx, pairs, gens, e, known, deadline, stats, images=None):
                 found.append((B, d, {"chart": chart, "tbasis": Pt}))
         for k, v in eng.stats.items():
             stats[k] = stats.get(k, 0) + v
-    return _minimal(found, ctx)
+    return keep_minimal(found, ctx)
 
 
 def _chart_image(chart, K, images=None):
@@ -672,19 +673,6 @@ def _short_indices(basis, ctx):
     return kept
 
 
-def _minimal(items, ctx):
-    """The minimal ones among ``(basis, dim, certificate)`` (duplicates dropped)."""
-    uniq = {}
-    for item in items:
-        uniq.setdefault(str(sorted(str(p) for p in item[0])), item)
-    keep = []
-    for item in sorted(uniq.values(), key=lambda it: -it[1]):
-        P, d = item[0], item[1]
-        if not any(dq >= d and contains_all(P, Q, ctx) for Q, dq, _ in keep):
-            keep.append(item)
-    return keep
-
-
 # --------------------------------------------------------------------------- fiber split
 
 
@@ -720,7 +708,7 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
                 out.append((C, 1, None))
                 continue
         out += _chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats, images)
-    return _minimal(out, uctx)
+    return keep_minimal(out, uctx)
 
 
 def _projection_element(P, pnames, keep, v, deadline):

@@ -61,7 +61,7 @@ from trigfactor.decompose.split import SplitEngine
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
 from trigfactor.factoring.circles import circle_factor_ideals
 from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb,
-                                           intersect, is_unit, radical_contains,
+                                           intersect, is_unit, keep_minimal, radical_contains,
                                            reduces_to_zero, saturate, small_power_in, to_context,
                                            working_context)
 
@@ -240,7 +240,7 @@ def _halftangent(wctx, pairs, gens, deadline, stats):
             stats[k] = stats.get(k, 0) + v
         nodes += 1
     stats["charts"] = nodes
-    keep = _minimal_set([(c["basis"], c["dim"]) for c in found], wctx)
+    keep = keep_minimal([(c["basis"], c["dim"]) for c in found], wctx)
     kept = {id(P) for P, _ in keep}
     return [c for c in found if id(c["basis"]) in kept]
 
@@ -336,19 +336,6 @@ def _gtz(wctx, gens, deadline, stats):
     out = eng.run(gens)
     stats.update(eng.stats)
     return [{"basis": P, "dim": d} for P, d in out]
-
-
-def _minimal_set(items, ctx):
-    uniq = {}
-    for P, d in items:
-        uniq.setdefault(str(sorted(str(p) for p in P)), (P, d))
-    items = sorted(uniq.values(), key=lambda pd: -pd[1])
-    keep = []
-    for P, d in items:
-        if any(dq >= d and contains_all(P, Q, ctx) for Q, dq in keep):
-            continue
-        keep.append((P, d))
-    return keep
 
 
 # --------------------------------------------------------------------------- verification

@@ -33,6 +33,7 @@ of polynomial ideals* (1988); Becker, Weispfenning, *Gröbner Bases* ch. 8.
 import random
 
 from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, gb, is_unit, independent_set,
+                                      keep_minimal,
                                       leading_exponents, radical_contains, reduces_to_zero, saturate,
                                       to_context, working_context)  # noqa: F401 (doctests)
 from trigfactor.decompose.certify import (field_by_fiber, irreducible_z_factors, minimal_polynomial,
@@ -192,19 +193,7 @@ class SplitEngine:
             self.primes.append(([], self.ctx.nvars()))
         else:
             self._node(gens, {}, frozenset())
-        return self._minimal()
-
-    def _minimal(self):
-        uniq = {}
-        for P, d in self.primes:
-            uniq.setdefault(str(P), (P, d))
-        items = sorted(uniq.values(), key=lambda pd: -pd[1])
-        keep = []
-        for P, d in items:
-            if any(dq >= d and contains_all(P, Q, self.ctx) for Q, dq in keep):
-                continue
-            keep.append((P, d))
-        return keep
+        return keep_minimal(self.primes, self.ctx)
 
     def _split(self, base, factors, local, tried, raw=True):
         for i, f in enumerate(factors):

@@ -161,15 +161,6 @@ class Factorization:
                              "half_angle": f.ring is not self.ring} for f, m in self.factors]}
 
 
-def _rational_content(p):
-    """gcd of numerators over lcm of denominators of all coefficients, as Fraction."""
-    num, den = 0, 1
-    for c in p._poly.coeffs():
-        num = math.gcd(num, int(c.p))
-        den = den * int(c.q) // math.gcd(den, int(c.q))
-    return Fraction(num, den)
-
-
 def _normaliser(terms):
     """The rational ``lam`` that makes the multiple-angle terms ``terms`` normalised."""
     num, den = 0, 1

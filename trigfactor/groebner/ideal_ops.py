@@ -18,7 +18,8 @@ Contents, by module (all re-exported here):
   :func:`radical_contains`);
 - :mod:`~trigfactor.groebner.membership`: zero tests against a known basis
   (:func:`reduces_to_zero`, :func:`contains_all`, :func:`same_ideal`,
-  :func:`small_power_in`, :class:`IntegerGrevlex`, :func:`integer_basis`);
+  :func:`small_power_in`, :func:`keep_minimal`, :class:`IntegerGrevlex`,
+  :func:`integer_basis`);
 - :mod:`~trigfactor.groebner.dimension`: :func:`dimension_of`,
   :func:`independent_set`, :func:`maximal_independent_set`,
   :func:`vector_space_dimension`, :func:`leading_exponents`.
@@ -46,15 +47,15 @@ from trigfactor.groebner.contexts import (block_order, check_deadline, fresh_nam
 from trigfactor.groebner.dimension import (dimension_of, independent_set, leading_exponents,
                                            maximal_independent_set, vector_space_dimension)
 from trigfactor.groebner.membership import (IntegerGrevlex, _remember_integer_basis,
-                                            contains_all, integer_basis, reduces_to_zero,
-                                            same_ideal, small_power_in)
+                                            contains_all, integer_basis, keep_minimal,
+                                            reduces_to_zero, same_ideal, small_power_in)
 
 __all__ = [
     "working_context", "to_context", "fresh_name", "grevlex_of", "block_order",
     "check_deadline", "is_unit",
     "gb", "saturate", "quotient", "intersect", "eliminate", "radical_contains",
     "integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "small_power_in",
-    "IntegerGrevlex",
+    "keep_minimal", "IntegerGrevlex",
     "leading_exponents", "independent_set", "dimension_of", "maximal_independent_set",
     "vector_space_dimension",
 ]

@@ -15,7 +15,7 @@ from trigfactor.groebner.reduction import integer_multiple
 from trigfactor.groebner.reduction import reduce as _gb_reduce
 
 __all__ = ["integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "small_power_in",
-           "IntegerGrevlex"]
+           "keep_minimal", "IntegerGrevlex"]
 
 _ZCACHE = {}
 
@@ -87,6 +87,42 @@ def same_ideal(a, b):
     True
     """
     return len(a) == len(b) and all(p == q for p, q in zip(sorted(a, key=str), sorted(b, key=str)))
+
+
+def keep_minimal(items, ctx):
+    """The minimal ideals among ``items``, duplicates dropped: "keep the minimal primes".
+
+    Parameters
+    ----------
+    items : iterable of tuple
+        ``(basis, dim, ...)``: a reduced grevlex basis in ``ctx``, the dimension of its
+        ideal, and anything else the caller carries along (a certificate...).
+    ctx : flint.fmpq_mpoly_ctx
+
+    Returns
+    -------
+    list of tuple
+        The items whose ideal contains no other's, by decreasing dimension (ties in input
+        order); an ideal given twice is kept once (its first item).  An ideal of larger
+        dimension cannot contain one of smaller dimension, so only those are tested.
+
+    Examples
+    --------
+    >>> from trigfactor.groebner.ideal_ops import gb, working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> X, XY = gb([x], ctx), gb([x, y], ctx)
+    >>> keep_minimal([(XY, 0), (X, 1), (X, 1)], ctx)
+    [([x], 1)]
+    """
+    uniq = {}
+    for item in items:
+        uniq.setdefault(str(sorted(str(p) for p in item[0])), item)
+    keep = []
+    for item in sorted(uniq.values(), key=lambda it: -it[1]):
+        P, d = item[0], item[1]
+        if not any(kept[1] >= d and contains_all(P, kept[0], ctx) for kept in keep):
+            keep.append(item)
+    return keep
 
 
 def small_power_in(q, G, ctx, powers=3, max_terms=2000):
