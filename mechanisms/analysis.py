@@ -90,7 +90,7 @@ def angle_blocks(polys, angles):
     >>> angle_blocks([P("x", "y"), P("z"), P("y"), P()], ["x", "y", "z"])
     [[0, 2], [1], [3]]
     """
-    from trigfactor.decompose.blocks import angle_blocks as engine_blocks
+    from trigfactor.decompose.block_plan import angle_blocks as engine_blocks
     _engine()
     return engine_blocks([{a for a in angles if p.degree(a) > 0} for p in polys])
 

@@ -15,7 +15,8 @@ from trigfactor import TimeoutExceeded, TrigRing
 from trigfactor.backends import singular
 from trigfactor.decompose.dispatch import minimal_primes
 from trigfactor.factoring.circles import circle_factor_ideals
-from trigfactor.decompose.blocks import angle_blocks, blocks_minimal_primes, plan_blocks
+from trigfactor.decompose.block_plan import angle_blocks, plan_blocks
+from trigfactor.decompose.blocks import blocks_minimal_primes
 from trigfactor.groebner.ideal_ops import to_context, working_context
 
 

@@ -48,22 +48,21 @@ Examples
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
 
 import flint
 
-from trigfactor.decompose.blocks import blocks_minimal_primes, plan_blocks
-from trigfactor.decompose.certify import certify_prime, normalize
+from trigfactor.decompose.block_plan import plan_blocks
+from trigfactor.decompose.blocks import blocks_minimal_primes
 from trigfactor.decompose.charts import charts
-from trigfactor.decompose.graphs import check_family, check_graph
-from trigfactor.decompose.primary import gtz_primary, is_primary_to
+from trigfactor.decompose.primary import gtz_primary
+from trigfactor.decompose.results import Component, Decomposition
 from trigfactor.decompose.split import SplitEngine
-from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
+from trigfactor.decompose.verify import (check_lift_certificate, intersect_all,
+                                         verify_minimal_primes, verify_primary)
+from trigfactor.errors import IdealError, TimeoutExceeded
 from trigfactor.factoring.circles import circle_factor_ideals
-from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb,
-                                           intersect, is_unit, keep_minimal, radical_contains,
-                                           reduces_to_zero, saturate, small_power_in, to_context,
-                                           working_context)
+from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, gb, is_unit,
+                                           keep_minimal, to_context, working_context)
 
 __all__ = ["Component", "Decomposition", "minimal_primes", "primary_decomposition",
            "verify_minimal_primes", "verify_primary", "check_lift_certificate", "krull_bound",
@@ -71,76 +70,6 @@ __all__ = ["Component", "Decomposition", "minimal_primes", "primary_decompositio
 
 #: Strategies accepted by :func:`minimal_primes`.
 STRATEGIES = ("auto", "halftangent", "gtz", "blocks")
-
-
-@dataclass(frozen=True)
-class Component:
-    """One component of a decomposition.
-
-    Attributes
-    ----------
-    prime : list of flint.fmpq_mpoly
-        Reduced grevlex Gröbner basis (generator order of the input context) of
-        the prime, in the input context.
-    dimension : int
-        Krull dimension of ``Q[x]/prime``.
-    primary : list of flint.fmpq_mpoly or None
-        For a primary decomposition, the reduced grevlex basis of the primary
-        component (radical ``prime``); ``None`` for minimal primes.
-    """
-
-    prime: list
-    dimension: int
-    primary: list = None
-
-    @property
-    def basis(self):
-        """The primary basis for a primary component, else the prime basis."""
-        return self.primary if self.primary is not None else self.prime
-
-    def __iter__(self):
-        # (primary, prime) unpacking for primary components, the basis otherwise
-        if self.primary is not None:
-            return iter((self.primary, self.prime))
-        return iter(self.prime)
-
-
-@dataclass
-class Decomposition:
-    """The result of :func:`minimal_primes` or :func:`primary_decomposition`.
-
-    Attributes
-    ----------
-    components : list of Component
-        Sorted by decreasing dimension, then by text.
-    strategy : str
-        The strategy that produced the result (``"halftangent"``, ``"gtz"``).
-    verified : bool
-        Always ``True`` on a returned result (a failed check raises).
-    kind : str
-        ``"minimal_primes"`` or ``"primary"``.
-    stats : dict
-        Counters of the run (nodes, Gröbner bases, splits, timings in seconds).
-    """
-
-    components: list
-    strategy: str
-    verified: bool
-    kind: str = "minimal_primes"
-    stats: dict = field(default_factory=dict)
-
-    def __len__(self):
-        return len(self.components)
-
-    def __iter__(self):
-        return iter(self.components)
-
-    def __getitem__(self, i):
-        return self.components[i]
-
-    def dimensions(self):
-        """The component dimensions, in order."""
-        return [c.dimension for c in self.components]
 
 
 # --------------------------------------------------------------------------- input
@@ -245,293 +174,11 @@ def _halftangent(wctx, pairs, gens, deadline, stats):
     return [c for c in found if id(c["basis"]) in kept]
 
 
-def check_lift_certificate(cert, ctx, deadline=None):
-    """Whether a chart certificate proves its closure basis prime.
-
-    The certificate holds the chart, the chart prime ``tbasis`` (a principal
-    irreducible or a GTZ-certified prime of the chart ring, containing no
-    ``1 + t_k**2``) and the closure basis ``basis``.  With ``A`` the lift
-    generators: ``forward(basis) ⊆ tbasis`` gives ``P ⊆ C`` (``C`` the closure
-    prime), ``A ⊆ P``, and ``A`` saturated -- as a complete intersection with
-    ``dim(A + <1 + c_k>) < dim`` or by a saturation check -- gives ``C ⊆ P``.
-
-    Examples
-    --------
-    >>> from trigfactor.decompose.charts import Chart
-    >>> ctx = working_context(["c", "s"]); c, s = ctx.gens()
-    >>> ch = Chart(ctx, [(0, 1)])
-    >>> Pt = [ch.forward(c)]           # c = 0: t**2 = 1, two points over Q
-    >>> Pt
-    [-t_c^2 + 1]
-    >>> check_lift_certificate({"basis": gb([c, s**2 - 1], ctx), "dim": 0, "chart": ch,
-    ...                         "tbasis": Pt}, ctx)
-    False
-    """
-    chart, P, Pt, dim = cert["chart"], cert["basis"], cert["tbasis"], cert["dim"]
-    tctx = chart.tctx
-    if not Pt:
-        return False
-    # the chart prime
-    if len(Pt) == 1:
-        facs = Pt[0].factor()[1]
-        if len(facs) != 1 or facs[0][1] != 1 or Pt[0].is_constant():
-            return False
-        Ptb = [normalize(Pt[0])]
-        tdim = tctx.nvars() - 1
-    else:
-        Ptb = gb(Pt, tctx, deadline=deadline)
-        if not certify_prime(Ptb, tctx, deadline):
-            return False
-        tdim = dimension_of(Ptb, tctx)
-    if tdim != dim:
-        return False
-    for q in chart.inequations():
-        if reduces_to_zero(q, Ptb, tctx):
-            return False
-    # P ⊆ C
-    if not all(reduces_to_zero(chart.forward(p), Ptb, tctx) for p in P):
-        return False
-    # A ⊆ P
-    A = chart.lift_generators(Ptb)
-    if not contains_all(P, A, ctx):
-        return False
-    # C ⊆ P: A (or P) saturated by the 1 + c_k of the free angles
-    g = ctx.gens()
-    N = ctx.nvars()
-    if len(A) == N - dim:
-        ok = True
-        for k in chart.free:
-            sub = gb(chart.at_pi_substitution(A, k), ctx, deadline=deadline)
-            if not is_unit(sub) and dimension_of(sub, ctx) - 2 >= dim:
-                ok = False
-                break
-        if ok:
-            return True
-    # modulo the linear angle relations (which P must contain) the check runs in
-    # fewer variables: P is h-saturated iff its image P' is h'-saturated
-    rel = chart.angle_relations(Ptb)
-    subs = chart._substitution(rel) if rel else None
-    lin = []
-    for k, (ce, se) in rel.items():
-        lin += [g[chart.circles[k][0]] - ce, g[chart.circles[k][1]] - se]
-    if not contains_all(P, lin, ctx):
-        return False
-    Pr = gb([p.compose(*subs) for p in P], ctx, deadline=deadline) if rel else P
-    for k in chart.free:
-        check_deadline(deadline, "verification")
-        h = g[chart.circles[k][0]] + 1
-        if rel:
-            h = h.compose(*subs)
-        if h.is_constant():
-            continue
-        if is_unit(gb(list(Pr) + [h], ctx, deadline=deadline)):
-            continue                        # h is a unit modulo P
-        if not contains_all(Pr, saturate(Pr, h, ctx, deadline), ctx):
-            return False
-    return True
-
-
 def _gtz(wctx, gens, deadline, stats):
     eng = SplitEngine(wctx, (), (), deadline, min_dim=krull_bound(wctx.nvars(), len(gens)))
     out = eng.run(gens)
     stats.update(eng.stats)
     return [{"basis": P, "dim": d} for P, d in out]
-
-
-# --------------------------------------------------------------------------- verification
-
-
-def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None, memo=None):
-    """Check a list of minimal primes of the ideal generated by ``gens``.
-
-    Checks that every prime is prime (:func:`~trigfactor.decompose.certify.certify_prime`),
-    contains the input, that none contains another, and that their intersection lies
-    in the radical of the input (:func:`_outside_radical`).
-
-    Parameters
-    ----------
-    gens : list of fmpq_mpoly
-        Generators of the ideal, in the working context ``ctx``.
-    primes : list of list of fmpq_mpoly
-        Reduced grevlex bases in ``ctx``.
-    certificates : list of dict, optional
-        One per prime or ``None``: chart certificates (:func:`check_lift_certificate`)
-        or graph certificates (key ``"graph"``: :func:`~trigfactor.decompose.graphs.check_graph`);
-        a prime whose certificate fails is checked by
-        :func:`~trigfactor.decompose.certify.certify_prime`.
-    memo : dict, optional
-        The search's memo of values that depend only on their arguments (degrees and
-        block bases of curves): those are not computed twice.  It holds no claim of the
-        search's, only function values, so the proof is the same.
-
-    Raises
-    ------
-    VerificationError
-        Naming the failed check.
-
-    Examples
-    --------
-    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
-    >>> verify_minimal_primes([x*y], [gb([x], ctx), gb([y], ctx)], ctx)
-    >>> verify_minimal_primes([x*y], [gb([x], ctx)], ctx)
-    Traceback (most recent call last):
-    ...
-    trigfactor.errors.VerificationError: the intersection of the components is not in the radical of the input (x)
-    """
-    G = gb(gens, ctx, deadline=deadline)
-    if is_unit(G):
-        if primes:
-            raise VerificationError("the unit ideal has no component", primes)
-        return
-    if not primes:
-        raise VerificationError("a proper ideal has at least one minimal prime", gens)
-    certificates = certificates or [None] * len(primes)
-    proved = {} if memo is None else memo        # graph bases proved prime, by identity
-    families = {}                                # id -> (family, indices of proved graphs)
-    for index, (P, cert) in enumerate(zip(primes, certificates)):
-        check_deadline(deadline, "verification")
-        if not contains_all(P, gens, ctx):
-            raise VerificationError(f"component {P} does not contain the input", P)
-        if cert is not None and cert.get("chart") is not None and cert["basis"] is P \
-                and check_lift_certificate(cert, ctx, deadline):
-            continue
-        graph = cert.get("graph") if cert is not None else None
-        if graph is not None and check_graph(P, graph["base"], graph["names"], graph["maps"],
-                                             ctx, deadline, proved):
-            fam = graph.get("family")
-            if fam is not None and fam["P"] is graph["base"]:
-                families.setdefault(id(fam), (fam, []))[1].append(index)
-            continue
-        if not certify_prime(P, ctx, deadline):
-            raise VerificationError(f"component {P} could not be proved prime", P)
-    for i, P in enumerate(primes):
-        for j, Q in enumerate(primes):
-            if i != j and contains_all(P, Q, ctx):
-                raise VerificationError(f"component {P} is redundant: it contains {Q}", P)
-    # a complete family of graphs has the radical of its fiber product S: S stands for
-    # the intersection of its members (no elimination; decompose_graphs.check_family)
-    sums, covered = [], set()
-    for fam, members in families.values():
-        S = check_family([primes[i] for i in members], fam, ctx, deadline, proved)
-        if S is not None:
-            sums.append(S)
-            covered.update(members)
-    if sums:
-        rest = [P for i, P in enumerate(primes) if i not in covered]
-        q = _outside_radical(primes, G, ctx, deadline, split=(sums, rest))
-    else:
-        q = _outside_radical(primes, G, ctx, deadline)
-    if q is not None:
-        raise VerificationError(
-            f"the intersection of the components is not in the radical of the input ({q})", q)
-
-
-def _outside_radical(primes, G, ctx, deadline=None, max_products=1000, split=None):
-    """An element of the intersection of ``primes`` outside the radical of ``<G>``, or ``None``.
-
-    With ``A`` and ``B`` the intersections of the first ``m`` primes and of the others
-    (``m`` the largest power of two below their number, the last step of
-    :func:`_intersection`; or of the two lists of ideals ``split``, whose radicals
-    intersect to that of ``primes``), ``(A ∩ B)**2 ⊆ A B ⊆ A ∩ B``: the intersection lies in the
-    radical iff every product ``a*b`` of generators does.  When a small power of each
-    product reduces to zero modulo ``G`` (no Gröbner basis), the last and largest
-    intersection is never computed (on the paper's Eq. (1): 0.01 s for 119 products,
-    0.03 s for the intersection).  Otherwise it is, and each of its generators is
-    checked: a small power, Rabinowitsch when that fails.
-
-    Examples
-    --------
-    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
-    >>> G = gb([x**2*y], ctx)
-    >>> _outside_radical([gb([x], ctx), gb([y], ctx)], G, ctx) is None
-    True
-    >>> _outside_radical([gb([x], ctx), gb([y - 1], ctx)], G, ctx)
-    x*y - x
-    """
-    if split is not None and not split[1]:
-        primes, split = [_intersection(split[0], ctx, deadline)], None
-    if split is not None or len(primes) > 1:
-        if split is None:
-            m = 1 << ((len(primes) - 1).bit_length() - 1)
-            split = (primes[:m], primes[m:])
-        A = _intersection(split[0], ctx, deadline)
-        B = _intersection(split[1], ctx, deadline)
-        if len(A) * len(B) <= max_products:
-            check_deadline(deadline, "verification")
-            if all(small_power_in(a * b, G, ctx) for a in A for b in B):
-                return None
-        inter = intersect(A, B, ctx, deadline)
-    else:
-        inter = list(primes[0])
-    for q in inter:
-        if not radical_contains(G, q, ctx, deadline):
-            return q
-    return None
-
-
-def _intersection(ideals, ctx, deadline=None):
-    """Reduced grevlex basis of the intersection of the ideals (generator lists), pairwise.
-
-    A balanced tree of pairwise intersections: neighbours first, so that every
-    elimination meets two ideals of similar size rather than a growing one and a
-    small one (on the paper's Eq. (1), six primes: 0.075 s against 0.10 s in a chain).
-
-    >>> ctx = working_context(["x", "y", "z"]); x, y, z = ctx.gens()
-    >>> _intersection([[x], [y], [z]], ctx)
-    [x*y*z]
-    """
-    items = [list(I) for I in ideals]
-    while len(items) > 1:
-        check_deadline(deadline, "verification")
-        nxt = [intersect(items[k], items[k + 1], ctx, deadline) for k in range(0, len(items) - 1, 2)]
-        if len(items) % 2:
-            nxt.append(items[-1])
-        items = nxt
-    return items[0]
-
-
-def verify_primary(gens, pairs, ctx, deadline=None):
-    """Check a primary decomposition ``[(primary, prime), ...]`` of the ideal of ``gens``.
-
-    Checks each prime (:func:`~trigfactor.decompose.certify.certify_prime`), each
-    primary (radical equal to its prime, no embedded part:
-    :func:`~trigfactor.decompose.primary.is_primary_to`), distinct primes, no
-    redundant component, and that the intersection equals the input ideal.
-
-    Examples
-    --------
-    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
-    >>> X, Y = gb([x], ctx), gb([x**2, y], ctx)
-    >>> verify_primary([x**2, x*y], [(X, X), (Y, gb([x, y], ctx))], ctx)
-    """
-    G = gb(gens, ctx, deadline=deadline)
-    if is_unit(G):
-        if pairs:
-            raise VerificationError("the unit ideal has no component", pairs)
-        return
-    keys = set()
-    for Q, P in pairs:
-        check_deadline(deadline, "verification")
-        if not certify_prime(P, ctx, deadline):
-            raise VerificationError(f"associated prime {P} could not be proved prime", P)
-        if not is_primary_to(Q, P, ctx, deadline):
-            raise VerificationError(f"component {Q} is not primary to {P}", Q)
-        k = str(P)
-        if k in keys:
-            raise VerificationError(f"two components have the radical {P}", P)
-        keys.add(k)
-    full = _intersection([Q for Q, _ in pairs], ctx, deadline)
-    if not (contains_all(G, full, ctx) and contains_all(full, G, ctx)):
-        raise VerificationError("the intersection of the primary components is not the input", full)
-    # Only an embedded component can be redundant: if Q_i contained the intersection of
-    # the others, its prime would contain one of theirs (prime avoidance).  The others
-    # are not checked (24 isolated points of a circle ideal: 552 intersections before).
-    for i, (Q, P) in enumerate(pairs):
-        if not any(j != i and contains_all(P, P2, ctx) for j, (_, P2) in enumerate(pairs)):
-            continue
-        rest = _intersection([Q2 for j, (Q2, _) in enumerate(pairs) if j != i], ctx, deadline)
-        if contains_all(Q, rest, ctx):
-            raise VerificationError(f"component {Q} is redundant", Q)
 
 
 # --------------------------------------------------------------------------- public API
@@ -716,7 +363,7 @@ def _radical_primary(polys, circles, gens, wctx, deadline, verify):
         G = gb(gens, wctx, deadline=budget)
         if not primes:
             return (dec if is_unit(G) else None), primes
-        full = _intersection([P for P, _ in primes], wctx, budget)
+        full = intersect_all([P for P, _ in primes], wctx, budget)
     except TimeoutExceeded:
         return None, primes
     if not (contains_all(G, full, wctx) and contains_all(full, G, wctx)):

@@ -45,6 +45,7 @@ from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains
                                       same_ideal, to_context, working_context)
 from trigfactor.groebner.fglm import is_zero_dimensional, standard_monomials
 from trigfactor.groebner.bases import integer_multiple, leading_monomial
+from trigfactor.decompose.certify import certify_prime
 
 __all__ = ["graph_components", "check_graph", "check_family", "degree_over", "curve_degree",
            "CIRCLE_ISOMETRIES", "MAX_MAPS"]
@@ -295,7 +296,6 @@ def _proved_prime(base, names, deadline, proved):
     isomorphism: the second chain of a symmetric linkage is the first one renamed,
     and its curve needs no certificate of its own.
     """
-    from trigfactor.decompose.certify import certify_prime
     hit = proved.get(id(base))
     if hit is None or hit[0] is not base:
         shape = _shape(base, len(names))

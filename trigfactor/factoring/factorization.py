@@ -44,6 +44,7 @@ from trigfactor.core.half_tangent import (
     tangent_context,
 )
 from trigfactor.core.multiple_angle import coarsen, refine
+from trigfactor.core.element import TrigPoly
 
 __all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
 
@@ -93,8 +94,6 @@ class Factorization:
         per term of the product), refining is one ``compose`` whose cost grows
         with ``p``: a ``p`` small beside the half-angle product is refined.
         """
-        from trigfactor.core.element import TrigPoly
-        from trigfactor.errors import TrigFactorError
         ring = self.ring
         if not isinstance(p, TrigPoly):
             return self.expand() == p
@@ -404,7 +403,6 @@ def factor(p, *, half_angles=True, verify=True):
     >>> print(factor(R("cos(phi) - cos(psi)"), half_angles=False))
     cos(phi) - cos(psi)
     """
-    from trigfactor.core.element import TrigPoly
     if not isinstance(p, TrigPoly):
         raise TrigFactorError(f"factor expects a TrigPoly, not {type(p).__name__}; parse it with a TrigRing", p)
     ring = p.ring
@@ -427,7 +425,6 @@ def sqf_list(p, *, verify=True):
     >>> print(sqf_list(R("(1 - cos(x))**2*cos(x)")))
     4*cos(x)*sin(x/2)**4
     """
-    from trigfactor.core.element import TrigPoly
     if not isinstance(p, TrigPoly):
         raise TrigFactorError(f"sqf_list expects a TrigPoly, not {type(p).__name__}", p)
     ring = p.ring
@@ -472,7 +469,6 @@ def gcd(p, q):
     >>> print(gcd(R("cos(phi) - cos(psi)"), R("sin(phi) - sin(psi)")))
     sin(phi/2 - psi/2)
     """
-    from trigfactor.core.element import TrigPoly
     for x in (p, q):
         if not isinstance(x, TrigPoly):
             raise TrigFactorError(f"gcd expects TrigPoly arguments, not {type(x).__name__}", x)

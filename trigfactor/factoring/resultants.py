@@ -14,6 +14,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from trigfactor.errors import TrigFactorError, TrigParseError
+from trigfactor.core.element import TrigPoly
+from trigfactor.core.cs_form import coefficient_of
+from trigfactor.core.half_tangent import numerator, numerator_to_full_angles, tangent_context
+from trigfactor.core.ring import TrigRing
 
 __all__ = ["resultant", "Resultant"]
 
@@ -60,7 +64,6 @@ def resultant(p, q, name):
     >>> print(resultant(R2("cos(x) - cos(y)"), R2("sin(x)"), "x"))
     2*cos(2*y) - 2
     """
-    from trigfactor.core.element import TrigPoly
     for x in (p, q):
         if not isinstance(x, TrigPoly):
             raise TrigFactorError(f"resultant expects TrigPoly arguments, not {type(x).__name__}", x)
@@ -82,9 +85,6 @@ def angle_resultant(p, q, name):
 
 
 def _angle_resultant(p, q, name):
-    from trigfactor.core.cs_form import coefficient_of
-    from trigfactor.core.half_tangent import numerator, numerator_to_full_angles, tangent_context
-    from trigfactor.core.ring import TrigRing
     ring = p.ring
     k = ring.angle_index(name)
     Np, dp = numerator(p)
@@ -106,8 +106,7 @@ def _angle_resultant(p, q, name):
     others = [a for a in ring.angles if a != name]
     sub = TrigRing(others, ring.variables,
                    denominators=tuple(d for a, d in zip(ring.angles, ring.denominators) if a != name) or None)
-    from trigfactor.core.half_tangent import tangent_context as tc
-    sctx = tc(sub)
+    sctx = tangent_context(sub)
     data = {}
     for e, c in res.to_dict().items():
         e = tuple(int(x) for x in e)

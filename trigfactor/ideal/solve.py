@@ -23,6 +23,8 @@ import random
 import flint
 
 from trigfactor.errors import IdealError, VerificationError
+from trigfactor.groebner.fglm import form_matrix, multiplication_maps, standard_monomials
+from trigfactor.groebner.bases import MonomialOrder
 
 __all__ = ["real_solutions", "RealPoint"]
 
@@ -47,8 +49,6 @@ def _shape_position(ring, basis, rng, attempts=12):
     For a prime ``q`` is irreducible.  ``attempts`` linear forms are tried (the first
     fixed, the others drawn from ``rng``).
     """
-    from trigfactor.groebner.fglm import form_matrix, multiplication_maps, standard_monomials
-    from trigfactor.groebner.bases import MonomialOrder
     names = tuple(ring.generator_names)
     n = len(names)
     order = MonomialOrder.grevlex(list(names))

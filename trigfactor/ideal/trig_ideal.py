@@ -13,7 +13,17 @@ from __future__ import annotations
 
 import itertools
 
+from trigfactor.core.cs_form import flint_to_sympy
+from trigfactor.core.element import TrigPoly
+from trigfactor.core.ring import TrigRing
+from trigfactor.decompose.dispatch import minimal_primes, primary_decomposition
 from trigfactor.errors import IdealError, TrigParseError
+from trigfactor.factoring.factorization import factor, normalize
+from trigfactor.groebner.bases import MonomialOrder, groebner, reduce
+from trigfactor.groebner.ideal_ops import (IntegerGrevlex, dimension_of, eliminate, intersect,
+                                           quotient, radical_contains, saturate)
+from trigfactor.groebner.reflections import reflect, reflection_between
+from trigfactor.ideal.solve import real_solutions
 
 __all__ = ["TrigIdeal", "CSPolynomial"]
 
@@ -40,7 +50,6 @@ class CSPolynomial:
 
     def to_cs(self):
         """The polynomial as a sympy expression in ``c_*``, ``s_*`` and the variables."""
-        from trigfactor.core.cs_form import flint_to_sympy
         return flint_to_sympy(self.poly, self.ring.generator_names)
 
     def to_trig(self):
@@ -72,7 +81,6 @@ def _order(ring, order, variables):
     ``variables`` lists all generator names (``c_*``, ``s_*``, variables) most
     significant first; default: ring order ``s_1, c_1, ..., variables``.
     """
-    from trigfactor.groebner.bases import MonomialOrder
     if isinstance(order, MonomialOrder):
         return order
     names = list(variables) if variables is not None else list(ring.generator_names)
@@ -110,7 +118,6 @@ class TrigIdeal:
     """
 
     def __init__(self, ring, polys, *, _basis=None, _prime=None):
-        from trigfactor.core.element import TrigPoly
         if isinstance(polys, (str, TrigPoly)):
             polys = [polys]
         gens = []
@@ -172,7 +179,6 @@ class TrigIdeal:
 
     # -- Gröbner bases --------------------------------------------------------------
     def _basis(self, order="grevlex", variables=None, deadline=None):
-        from trigfactor.groebner.bases import groebner
         key = order if variables is None and isinstance(order, str) else None
         if key is not None and key in self._gb_cache:
             return self._gb_cache[key]
@@ -214,7 +220,6 @@ class TrigIdeal:
 
     def contains(self, p):
         """True when ``p`` lies in the ideal."""
-        from trigfactor.groebner.bases import reduce
         q = self._coerce(p)
         return reduce(q._poly, self._basis(), _order(self._ring, "grevlex", None)).is_zero()
 
@@ -223,7 +228,6 @@ class TrigIdeal:
 
     def reduce(self, p):
         """Normal form of ``p`` modulo the grevlex basis, as a ring element."""
-        from trigfactor.groebner.bases import reduce
         q = self._coerce(p)
         return self._ring.from_flint(reduce(q._poly, self._basis(), _order(self._ring, "grevlex", None)))
 
@@ -255,30 +259,25 @@ class TrigIdeal:
     def dimension(self):
         """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode."""
         if self._dimension is None:
-            from trigfactor.groebner.ideal_ops import dimension_of
             # read off the reduced basis itself
             self._dimension = dimension_of(self._basis(), self._ring.ctx)
         return self._dimension
 
     def intersect(self, other):
         """Intersection of two ideals of the same ring."""
-        from trigfactor.groebner.ideal_ops import intersect
         self._ring.check_same(other._ring)
         return self._new(intersect(self._basis(), other._basis(), self._ring.ctx))
 
     def saturate(self, p):
         """The saturation ``I : p**oo``."""
-        from trigfactor.groebner.ideal_ops import saturate
         return self._new(saturate(self._basis(), self._coerce(p)._poly, self._ring.ctx))
 
     def quotient(self, p):
         """The ideal quotient ``I : p``."""
-        from trigfactor.groebner.ideal_ops import quotient
         return self._new(quotient(self._basis(), self._coerce(p)._poly, self._ring.ctx))
 
     def radical_contains(self, p):
         """True when some power of ``p`` lies in the ideal."""
-        from trigfactor.groebner.ideal_ops import radical_contains
         return radical_contains(self._basis(), self._coerce(p)._poly, self._ring.ctx)
 
     def eliminate(self, names):
@@ -306,8 +305,6 @@ class TrigIdeal:
         >>> [str(g) for g in I.projection(["x", "y"]).trig_generators()]
         ['cos(x) + cos(y) - 2']
         """
-        from trigfactor.groebner.ideal_ops import eliminate
-        from trigfactor.core.ring import TrigRing
         if isinstance(names, str):
             names = [names]
         ring = self._ring
@@ -372,9 +369,6 @@ class TrigIdeal:
         return list(self._trig_gens)
 
     def _trig_generators(self):
-        from trigfactor.factoring.factorization import normalize
-        from trigfactor.groebner.bases import groebner
-        from trigfactor.groebner.ideal_ops import IntegerGrevlex
         ring = self._ring
         if self.is_unit():
             return [ring.one()]
@@ -442,7 +436,6 @@ class TrigIdeal:
         made, with ``sigma`` found from the candidates.  None (and the greedy choice is
         made) when no such correspondence holds.
         """
-        from trigfactor.groebner.reflections import reflect, reflection_between
         if self._mirror is not None:
             other, flips = self._mirror
             other.trig_generators()
@@ -505,7 +498,6 @@ class TrigIdeal:
         The tests run on the integer forms of the bases (those of ``other`` were made
         for its own trig generators) with ``sigma`` and its inverse as substitutions.
         """
-        from trigfactor.groebner.ideal_ops import IntegerGrevlex
         work = IntegerGrevlex(self._ring.generator_names)
         gens = work.ctx.gens()
         flipped = set(flips)
@@ -547,7 +539,6 @@ class TrigIdeal:
         >>> Q.reflection_of([P])[1]
         ('x',)
         """
-        from trigfactor.groebner.reflections import reflection_between
         ring = self._ring
         s_index = {ring.generator_names.index(s): a for a, (_, s) in zip(ring.angles, ring.cs_pairs)}
         # negating a variable keeps every monomial too (L -> -L)
@@ -594,7 +585,6 @@ class TrigIdeal:
         >>> primes.strategy, [P.dimension() for P in primes]
         ('blocks', [0, 0, 0, 0])
         """
-        from trigfactor.decompose.dispatch import minimal_primes
         if strategy in ("auto", "factor"):
             primes = self._principal_primes()
             if primes is not None:
@@ -622,7 +612,6 @@ class TrigIdeal:
         coefficient of ``F`` in ``t_k`` is not zero).  Half-angle factors (odd
         ``e_k``) are left to the decomposition engine: the method returns None.
         """
-        from trigfactor.factoring.factorization import factor
         if len(self._gens) != 1 or any(d != 1 for d in self._ring.denominators):
             return None
         (p,) = self._gens
@@ -650,7 +639,6 @@ class TrigIdeal:
 
     def primary_decomposition(self, *, strategy="auto", timeout=None):
         """Primary decomposition over Q, verified: a list of ``(primary, associated prime)``."""
-        from trigfactor.decompose.dispatch import primary_decomposition
         dec = primary_decomposition(self.flint_generators(), self.circles(), strategy=strategy,
                                     deadline=_deadline(timeout))
         out = []
@@ -693,7 +681,6 @@ class TrigIdeal:
             ``{name: float}`` with angles in (-pi, pi] and variable values, each
             correct to ``digits`` digits (see :mod:`trigfactor.ideal.solve`).
         """
-        from trigfactor.ideal.solve import real_solutions
         return real_solutions(self, [self._coerce(q) for q in inequalities], digits=digits, strict=strict)
 
 
@@ -711,8 +698,6 @@ def _monic_image(ring, g, flips):
     (an elimination basis restricted to the kept generators is grevlex on them: the
     same leading monomial).
     """
-    from trigfactor.groebner.bases import MonomialOrder
-    from trigfactor.groebner.reflections import reflect
     image = reflect(g, flips)
     if image.is_zero():
         return image
