@@ -669,15 +669,16 @@ def _same_factorization(F, G):
 def _general_paths(monkeypatch):
     """Force the composing conversions: no memoised images, no factor maps."""
     import trigfactor.core.half_tangent as ht
+    import trigfactor.core.normal_factors as nf
     monkeypatch.setattr(ht, "_IMAGE_TERMS", 0)
-    monkeypatch.setattr(ht, "_factor_map", lambda ring, e: None)
+    monkeypatch.setattr(nf, "_factor_map", lambda ring, e: None)
 
 
 @pytest.fixture
 def maps_at_once(monkeypatch):
     """Factor maps from the first factor on (normally built once degrees recur)."""
-    import trigfactor.core.half_tangent as ht
-    monkeypatch.setattr(ht, "_MAP_AFTER", 0)
+    import trigfactor.core.normal_factors as nf
+    monkeypatch.setattr(nf, "_MAP_AFTER", 0)
 
 
 @settings(max_examples=40)
@@ -691,9 +692,9 @@ def test_fast_paths_agree_with_composing_ones(data):
     p = R.one()
     for _ in range(data.draw(st.integers(1, 3))):
         p = p * data.draw(fourier_polys(R, max_terms=3, max_freq=2, nonzero=True))
-    import trigfactor.core.half_tangent as ht
+    import trigfactor.core.normal_factors as nf
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(ht, "_MAP_AFTER", 0)
+        mp.setattr(nf, "_MAP_AFTER", 0)
         fast = [factor(p), factor(p, half_angles=False), sqf_list(p)]
     Nz_fast = numerator(p)
     with pytest.MonkeyPatch.context() as mp:
@@ -724,13 +725,13 @@ def test_fast_paths_examples(maps_at_once, monkeypatch):
 
 def test_factor_maps_are_checked_when_built(maps_at_once, monkeypatch):
     """A map whose images disagree with the independent conversions is never used."""
-    import trigfactor.core.half_tangent as ht
-    real = ht.numerator_element_fourier
+    import trigfactor.core.normal_factors as nf
+    real = nf.numerator_element_fourier
 
     def wrong(ring, N, e):
         element, terms = real(ring, N, e)
         return element + ring.one(), terms          # an image off by a constant
-    monkeypatch.setattr(ht, "numerator_element_fourier", wrong)
+    monkeypatch.setattr(nf, "numerator_element_fourier", wrong)
     R = TrigRing(["phi", "psi"], ["_check_map_test"])
     with pytest.raises(VerificationError, match="factor map"):
         factor(R("(cos(phi) + 2)*(cos(psi) - 3*cos(phi))"))
@@ -739,12 +740,12 @@ def test_factor_maps_are_checked_when_built(maps_at_once, monkeypatch):
 
 def test_factor_maps_are_built_once_degrees_recur():
     """A single factorization converts by the composes; maps come once the degrees recur."""
-    import trigfactor.core.half_tangent as ht
+    import trigfactor.core.normal_factors as nf
     R = TrigRing(["phi", "psi"], ["_recur_test"])
     p = R("(cos(phi) + 2*cos(psi))*(cos(psi) - 3*cos(phi) + 1)")
     F = factor(p)
     assert ("factor_map", (2, 2)) not in R._memo
-    for _ in range(ht._MAP_AFTER):
+    for _ in range(nf._MAP_AFTER):
         assert factor(p) == F
     assert R._memo[("factor_map", (2, 2))] is not None and factor(p) == F
 

@@ -35,16 +35,12 @@ from fractions import Fraction
 import flint
 import sympy
 
-from trigfactor.errors import TrigFactorError, VerificationError
-from trigfactor.core.half_tangent import (
-    integer_numerator,
-    numerator,
-    numerator_normal_factors,
-    numerator_to_half_angles,
-    tangent_context,
-)
-from trigfactor.core.multiple_angle import coarsen, refine
 from trigfactor.core.element import TrigPoly
+from trigfactor.core.half_tangent import (integer_numerator, numerator, numerator_to_half_angles,
+                                          tangent_context)
+from trigfactor.core.multiple_angle import coarsen, refine
+from trigfactor.core.normal_factors import numerator_normal_factors
+from trigfactor.errors import TrigFactorError, VerificationError
 
 __all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
 
