@@ -18,6 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import trigfactor.backends as backends
+from trigfactor.backends import singular_scripts
 from trigfactor.backends import (BackendError, BackendUnavailableError, TimedResult,
                                  format_poly, macaulay2, multiply_terms, parse_poly,
                                  singular, to_sympy)
@@ -78,9 +79,9 @@ def test_format_is_sympy_parsable(terms):
 
 @given(term_dicts)
 def test_singular_text_round_trip(terms):
-    text = singular._singular_text(terms, len(NAMES))
+    text = singular_scripts._singular_text(terms, len(NAMES))
     assert "**" not in text
-    assert singular._parse_singular(text, len(NAMES)) == terms
+    assert singular_scripts._parse_singular(text, len(NAMES)) == terms
 
 
 @given(term_dicts, term_dicts)
@@ -156,7 +157,7 @@ def test_names_that_are_sympy_constants_stay_symbols():
 def test_singular_parse_rejects_garbage():
     for text in ["x(3)", "x(1)^", "2*y", "x(1)2", "x(1)+x(1)"]:
         with pytest.raises(BackendError):
-            singular._parse_singular(text, 2)
+            singular_scripts._parse_singular(text, 2)
 
 
 def test_macaulay2_list_form_parse():
@@ -176,14 +177,14 @@ def test_macaulay2_list_form_parse():
     ([("grevlex", 3), ("lp", 1)], "(dp(3),lp(1))"),
 ])
 def test_order_specs(order, ring):
-    assert singular._ring_order(order, 4) == ring
+    assert singular_scripts._ring_order(order, 4) == ring
 
 
 @pytest.mark.parametrize("order", ["xx", "dp(2),lp(3)", "(dp(2)lp(2))", "ds",
                                    [("dp", 0), ("lp", 4)], [("dp",)], 3])
 def test_bad_order_specs(order):
     with pytest.raises(IdealError, match="order"):
-        singular._ring_order(order, 4)
+        singular_scripts._ring_order(order, 4)
     with pytest.raises(IdealError, match="order"):
         macaulay2._ring_order(order, 4)
 
@@ -234,10 +235,10 @@ def test_timeout_kills_the_whole_process_group(monkeypatch):
         started.append(proc)
         return proc
 
-    monkeypatch.setattr(backends.subprocess, "Popen", recording_popen)
+    monkeypatch.setattr(backends.process.subprocess, "Popen", recording_popen)
     t0 = time.monotonic()
     with pytest.raises(TimeoutExceeded, match="within 0.5 s"):
-        backends._run_program(["sh", "-c", "sleep 30 & sleep 30"], "", 0.5, "sh")
+        backends.process.run_program(["sh", "-c", "sleep 30 & sleep 30"], "", 0.5, "sh")
     assert time.monotonic() - t0 < 10
     (proc,) = started
     assert proc.returncode is not None
@@ -327,13 +328,13 @@ def test_singular_factorize(need_singular):
 
 def test_singular_factorize_verification(need_singular, monkeypatch):
     # a back-end answer that does not multiply back is never returned
-    real = singular._parse_singular
+    real = singular_scripts._parse_singular
 
     def corrupt(text, n):
         terms = real(text, n)
         return {m: c + 1 for m, c in terms.items()} if len(terms) > 1 else terms
 
-    monkeypatch.setattr(singular, "_parse_singular", corrupt)
+    monkeypatch.setattr(singular_scripts, "_parse_singular", corrupt)
     with pytest.raises(VerificationError):
         singular.factorize("x**2 - 1", ["x"])
 
@@ -343,10 +344,10 @@ def test_singular_round_trip_through_the_program(need_singular):
     names = ["ca", "sb", "x"]
     terms = parse_poly(poly, names)
     out = singular.run("ring r = 0, (x(1..3)), dp; short = 0;\n"
-                       f"poly f = {singular._singular_text(terms, 3)};\n"
+                       f"poly f = {singular_scripts._singular_text(terms, 3)};\n"
                        'print("@@P " + string(f));')
     (line,) = [ln for ln in out.splitlines() if ln.startswith("@@P ")]
-    assert singular._parse_singular(line[4:], 3) == terms
+    assert singular_scripts._parse_singular(line[4:], 3) == terms
 
 
 def test_singular_errors(need_singular):

@@ -26,9 +26,10 @@ Examples
 
 from fractions import Fraction
 
-from trigfactor.backends import (DEFAULT_TIMEOUT, BackendError, ExternalProgram, TimedResult,
-                                 _check_factorization, _order_blocks, _polys, _read_records,
-                                 _run_program, check_variables, format_poly, parse_poly)
+from trigfactor.backends import DEFAULT_TIMEOUT, BackendError, TimedResult
+from trigfactor.backends.polytext import check_variables, format_poly, parse_poly, parse_polys
+from trigfactor.backends.process import (ExternalProgram, check_factorization, order_blocks,
+                                         read_records, run_program)
 from trigfactor.errors import IdealError, TrigParseError
 
 __all__ = [
@@ -122,7 +123,7 @@ def run(script, timeout=DEFAULT_TIMEOUT):
     'x^2+2*x*y+y^2\\n'
     """
     path = _PROGRAM.require()
-    code, out, err = _run_program([path, *FLAGS], script + "\n", timeout, "Macaulay2")
+    code, out, err = run_program([path, *FLAGS], script + "\n", timeout, "Macaulay2")
     if code != 0:
         lines = [ln for ln in err.splitlines() if "error" in ln] or err.strip().splitlines()
         detail = lines[0].strip() if lines else f"exit status {code}"
@@ -155,7 +156,7 @@ def _parse_list_form(payload, n):
 
 def _ring_order(order, n):
     """Macaulay2 ``MonomialOrder`` value for an order spec (see :func:`groebner`)."""
-    blocks = _order_blocks(order, n, ORDERS)
+    blocks = order_blocks(order, n, ORDERS)
     return "{" + ", ".join(f"{ORDERS[b]} => {k}" for b, k in blocks) + "}"
 
 
@@ -233,7 +234,7 @@ def _groebner_job(polys, variables, order="dp", reduced=True, repeat=1):
         (basis,) = _take_ideals(records, n)
         return [format_poly(t, names) for t in basis]
 
-    return _Job("gb tfMake()", output, read, n, order, _polys(polys, names), repeat)
+    return _Job("gb tfMake()", output, read, n, order, parse_polys(polys, names), repeat)
 
 
 def _minimal_primes_job(polys, variables, canonical=True, repeat=1):
@@ -249,7 +250,7 @@ def _minimal_primes_job(polys, variables, canonical=True, repeat=1):
             comps.sort(key=lambda c: (len(c), c))
         return comps
 
-    return _Job("minimalPrimes tfMake()", output, read, n, "dp", _polys(polys, names), repeat)
+    return _Job("minimalPrimes tfMake()", output, read, n, "dp", parse_polys(polys, names), repeat)
 
 
 def _dimension_job(polys, variables, repeat=1):
@@ -259,7 +260,7 @@ def _dimension_job(polys, variables, repeat=1):
     def read(records):
         return int(next(p for t, p in records if t == "INT"))
 
-    return _Job("tfMake()", output, read, len(names), "dp", _polys(polys, names), repeat)
+    return _Job("tfMake()", output, read, len(names), "dp", parse_polys(polys, names), repeat)
 
 
 def _factorize_job(poly, variables, verify=True, repeat=1):
@@ -285,7 +286,7 @@ def _factorize_job(poly, variables, verify=True, repeat=1):
             else:
                 factors.append((base, k))
         if verify:
-            _check_factorization(constant, factors, terms, n, poly, "Macaulay2")
+            check_factorization(constant, factors, terms, n, poly, "Macaulay2")
         return format_poly({zero: constant}, names), [(format_poly(b, names), k)
                                                       for b, k in factors]
 
@@ -303,7 +304,7 @@ _JOBS = {
 
 def _execute(job, timeout):
     out = run(job.text, timeout)
-    records = _read_records(out, "Macaulay2", job.text)
+    records = read_records(out, "Macaulay2", job.text)
     return TimedResult(job.read(records), *_timing(records))
 
 
