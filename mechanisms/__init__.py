@@ -42,8 +42,17 @@ __all__ = [
 
 
 def __getattr__(name):
-    """Lazy access to :func:`mechanisms.analysis.analyze` (it needs the engine)."""
+    """Lazy access to :func:`mechanisms.analysis.analyze` (it needs the engine) and to
+    ``__version__``, the distribution's one version, :data:`trigfactor.__version__`.
+
+    >>> import mechanisms, trigfactor
+    >>> mechanisms.__version__ == trigfactor.__version__
+    True
+    """
     if name == "analyze":
         from .analysis import analyze
         return analyze
+    if name == "__version__":
+        from trigfactor import __version__
+        return __version__
     raise AttributeError(f"module 'mechanisms' has no attribute {name!r}")

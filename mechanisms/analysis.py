@@ -43,7 +43,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from .conditions import Membership, RingConditions
+from .conditions import RingConditions
 from .errors import AnalysisError
 from .modes import assign_ids, joint_functions, mode_data
 from .relations import linear_relations
@@ -90,7 +90,7 @@ def angle_blocks(polys, angles):
     >>> angle_blocks([P("x", "y"), P("z"), P("y"), P()], ["x", "y", "z"])
     [[0, 2], [1], [3]]
     """
-    from trigfactor.decompose.block_plan import angle_blocks as engine_blocks
+    from trigfactor import angle_blocks as engine_blocks
     _engine()
     return engine_blocks([{a for a in angles if p.degree(a) > 0} for p in polys])
 
@@ -170,7 +170,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
         gens = P.trig_generators()
         if dof < 0:
             continue
-        member = Membership(P)      # P's basis converted once for all its membership tests
+        member = P.contains         # P's basis converted once for all its membership tests
         # linear angle relations: exact data of the mode, and fewer angles to solve in
         rels = linear_relations(R, P, system.angles, contains=member)
         pts = slice_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,

@@ -1,11 +1,8 @@
-"""Exact tests on a component: membership with one basis conversion, conditions in the ring.
+"""Exact conditions of characteristics, built in the engine's ring.
 
 The analysis asks each component ``P`` a few dozen membership questions (its linear angle
-relations, the exact conditions of its characteristics, its inactive joints).
-``TrigIdeal.contains`` converts ``P``'s Gröbner basis to FLINT's working form on every
-call; :class:`Membership` converts it once and reduces each candidate with FLINT's
-``reduction_primitive_part`` (zero exactly when the candidate lies in ``P``: the basis is a
-Gröbner basis for the order of the working context).
+relations, the exact conditions of its characteristics, its inactive joints); they go to
+``P.contains``, which converts ``P``'s Gröbner basis to FLINT's integers once per ideal.
 
 :class:`RingConditions` builds the exact conditions of :mod:`mechanisms.characteristics`
 directly as elements of the engine's ring, from the point coordinates parsed once per
@@ -19,8 +16,7 @@ Examples
 >>> from trigfactor import TrigRing
 >>> R = TrigRing(["x", "y"])
 >>> P = R.ideal(["cos(x) - cos(y)", "sin(x) + sin(y)"])
->>> member = Membership(P)
->>> member(R("sin(x + y)")), member(R("sin(x - y)")), member(R("0"))
+>>> P.contains(R("sin(x + y)")), P.contains(R("sin(x - y)")), P.contains(R("0"))
 (True, False, True)
 """
 
@@ -32,48 +28,7 @@ import sympy as sp
 
 from . import characteristics as ch
 
-__all__ = ["Membership", "RingConditions"]
-
-
-class Membership:
-    """``p in P`` for elements ``p`` of ``P``'s ring, ``P``'s basis converted to FLINT once.
-
-    Parameters
-    ----------
-    ideal : TrigIdeal
-        Its reduced grevlex basis (``ideal.groebner()``, circle relations included) is used.
-    """
-
-    def __init__(self, ideal):
-        import flint  # the engine's back end, imported when the analysis runs
-
-        ring = ideal.ring
-        # grevlex in the ring's generator order: the order of ideal.groebner()
-        self._ctx = flint.fmpz_mpoly_ctx.get(tuple(ring.generator_names), "degrevlex")
-        basis = [self._integral(g.poly) for g in ideal.groebner()]
-        basis = [g for g in basis if not g.is_zero()]
-        self._unit = any(g.is_constant() for g in basis)
-        self._basis = flint.fmpz_mpoly_vec(basis, self._ctx) if basis else None
-
-    def _integral(self, p):
-        """An integer multiple of the fmpq_mpoly ``p`` in the working context.
-
-        The engine's conversion, memoised by identity: the candidate relations and the
-        conditions of characteristics are the same objects for every component, so
-        they are converted once (a nonzero multiple answers the same zero test).
-        """
-        from trigfactor.groebner.bases import integer_multiple
-        if p.is_zero():
-            return self._ctx.from_dict({})
-        return integer_multiple(p, self._ctx)
-
-    def __call__(self, p):
-        """True when the element ``p`` lies in the ideal."""
-        if p.is_zero or self._unit:
-            return True
-        if self._basis is None:
-            return False
-        return self._integral(p.poly).reduction_primitive_part(self._basis).is_zero()
+__all__ = ["RingConditions"]
 
 
 class RingConditions:

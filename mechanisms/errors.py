@@ -1,20 +1,22 @@
 """Exceptions raised by :mod:`mechanisms`.
 
-Every exception derives from :class:`trigfactor.errors.TrigFactorError` (itself a
-:class:`ValueError`), so one ``except TrigFactorError`` catches engine and linkage
-errors alike.  Each carries the offending entry in ``.piece``.
+Every exception derives from :class:`MechanismError`, a :class:`ValueError` of its
+own hierarchy, *not* a :class:`trigfactor.errors.TrigFactorError`: an
+``except TrigFactorError`` around engine calls does not swallow a linkage error, and
+``except MechanismError`` catches exactly this package's errors (``except ValueError``
+catches both).  Each carries the offending entry in ``.piece``.
 
 Examples
 --------
->>> from mechanisms.errors import LinkageError
+>>> from mechanisms.errors import LinkageError, MechanismError
 >>> from trigfactor.errors import TrigFactorError
->>> issubclass(LinkageError, TrigFactorError) and issubclass(LinkageError, ValueError)
+>>> issubclass(LinkageError, MechanismError) and issubclass(LinkageError, ValueError)
 True
+>>> issubclass(LinkageError, TrigFactorError)
+False
 >>> str(LinkageError("link 'crank': no points", piece="crank"))
 "link 'crank': no points"
 """
-
-from trigfactor.errors import TrigFactorError
 
 __all__ = [
     "MechanismError",
@@ -26,8 +28,20 @@ __all__ = [
 ]
 
 
-class MechanismError(TrigFactorError):
-    """Base class of every error :mod:`mechanisms` raises on purpose."""
+class MechanismError(ValueError):
+    """Base class of every error :mod:`mechanisms` raises on purpose.
+
+    Parameters
+    ----------
+    message : str
+        What went wrong, naming the offending entry.
+    piece : object, optional
+        The offending entry (a link, a point, a parameter name), kept for callers.
+    """
+
+    def __init__(self, message, piece=None):
+        super().__init__(message)
+        self.piece = piece
 
 
 class LinkageError(MechanismError):

@@ -24,7 +24,7 @@ several links is a revolute joint.  With a floating frame the joint ``origin`` s
 become distance equations, as in the paper's Eq. (1).
 
 Every problem raises :class:`~mechanisms.errors.LinkageError` (a
-:class:`~trigfactor.errors.TrigFactorError` and a :class:`ValueError`) whose message is
+:class:`~mechanisms.errors.MechanismError` and a :class:`ValueError`) whose message is
 ``FILE: ENTRY: PROBLEM``, the entry written as a path into the file (``links[3]``,
 ``frame.ground``, ``parameters.b``).  ``--set`` overrides raise
 :class:`~mechanisms.errors.ParameterError`, as they do for plug-ins.

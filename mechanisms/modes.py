@@ -15,7 +15,7 @@ from fractions import Fraction
 import numpy as np
 
 from . import characteristics as ch
-from .conditions import Membership, RingConditions
+from .conditions import RingConditions
 from .numerics import TrigFunctions, tangent_space
 from .relations import relation_elements, relation_polys
 from .report import Mode
@@ -36,14 +36,13 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     (:func:`~mechanisms.relations.linear_relations`), ``sol`` its admissible real point;
     ``joints`` the joints' ``(cos, sin)`` as :class:`~mechanisms.numerics.TrigFunctions` of
     ``R`` (:func:`joint_functions`, built once per analysis; default: built here).
-    ``contains`` is ``P``'s membership test (default a
-    :class:`~mechanisms.conditions.Membership` of ``P``) and ``conditions`` the exact
+    ``contains`` is ``P``'s membership test (default ``P.contains``) and ``conditions`` the exact
     conditions of characteristics in ``R`` (a :class:`~mechanisms.conditions.RingConditions`,
     shared by the modes of one analysis; default: built here).
     """
     if joints is None:
         joints = joint_functions(system, R)
-    contains = contains or Membership(P)
+    contains = contains or P.contains
     conditions = conditions or RingConditions(system, R)
     gfun = TrigFunctions(R, gens)        # compiled from the ring: no sympy round trip
     gjac = gfun.jacobian

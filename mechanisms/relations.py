@@ -101,8 +101,8 @@ def linear_relations(R, P, angles, contains=None):
 
     Returns ``[(text, (angles, op, c)), ...]`` with ``text`` the expression that vanishes
     (``"phi_a + psi_a"``, ``"phi_a + phi_b - pi"``, ``"theta"``).  ``contains`` is the
-    membership test of ``P`` to use (default ``P.contains``; the analysis passes a
-    :class:`~mechanisms.conditions.Membership`, which converts ``P``'s basis once).
+    membership test of ``P`` to use (default ``P.contains``, which converts ``P``'s basis
+    to FLINT's integers once).
     """
     contains = contains or P.contains
     out = []
@@ -329,7 +329,7 @@ def _unit_power(R2, form):
     made for every slice and pair of modes.  The first factor is taken as it is (the
     product of ``1`` and a canonical form is that form).
     """
-    ctx, reduce = R2.ctx, R2._reduce
+    ctx, reduce = R2.ctx, R2.canonical
     z = None
     for b, e in form.items():
         cos_b, sin_b = R2.cos(b).poly, R2.sin(b).poly

@@ -248,7 +248,7 @@ def test_bad_files_name_file_entry_problem(tmp_path, capsys, what, edit, message
     path = _write(tmp_path, edit(BASE))
     with pytest.raises(LinkageError, match=message) as info:
         load_linkage_file(path)
-    assert isinstance(info.value, trigfactor.TrigFactorError) and isinstance(info.value, ValueError)
+    assert isinstance(info.value, ValueError) and not isinstance(info.value, trigfactor.TrigFactorError)
     assert main(["analyze", "--file", path]) == 1
     out, err = capsys.readouterr()
     lines = [ln for ln in err.strip().splitlines() if not ln.startswith("[")]

@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 from mechanisms.base import system_from_linkage
-from mechanisms.errors import LinkageError
+from mechanisms.errors import LinkageError, MechanismError
 from mechanisms.model import FloatingFrame, GroundFrame, Link, Linkage, exact_number
 from trigfactor.errors import TrigFactorError
 
@@ -31,8 +31,18 @@ def test_exact_numbers():
             exact_number(bad)
 
 
-def test_errors_are_trigfactor_errors():
-    assert issubclass(LinkageError, TrigFactorError) and issubclass(LinkageError, ValueError)
+def test_errors_are_their_own_hierarchy():
+    """Linkage errors are ValueErrors of mechanisms' own hierarchy: an ``except
+    TrigFactorError`` around engine calls does not swallow them."""
+    assert issubclass(LinkageError, MechanismError) and issubclass(LinkageError, ValueError)
+    assert not issubclass(MechanismError, TrigFactorError)
+    try:
+        try:
+            raise LinkageError("link 'x': no points", piece="x")
+        except TrigFactorError:  # pragma: no cover - must not be taken
+            raise AssertionError("a TrigFactorError handler caught a linkage error")
+    except LinkageError as exc:
+        assert exc.piece == "x"
 
 
 def test_unknown_link_in_frame():

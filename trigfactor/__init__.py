@@ -2,21 +2,49 @@
 
 The ring :class:`TrigRing` owns angle and variable names; its elements
 :class:`TrigPoly` are exact, immutable trig polynomials with conversions to the
-multiple-angle, ``(c, s)`` and half-tangent forms.  See ``docs/`` for the concepts.
+multiple-angle, ``(c, s)`` and half-tangent forms.  See ``docs/`` for the concepts and
+``docs/architecture.md`` for the layers (:mod:`trigfactor.core`,
+:mod:`trigfactor.factoring`, :mod:`trigfactor.groebner`, :mod:`trigfactor.decompose`,
+:mod:`trigfactor.ideal`).
+
+Everything a user receives is exported here: the ring and its elements, ideals and
+their component lists, factorizations, resultants, real points, decompositions of
+polynomial ideals, monomial orders, and the errors.
+
+>>> import trigfactor
+>>> R = trigfactor.TrigRing(["x"])
+>>> F = trigfactor.factor(R("sin(2*x)"))
+>>> type(F).__name__, type(R("cos(x)").to_half_tangent()).__name__
+('Factorization', 'HalfTangentForm')
 """
 
-from trigfactor.errors import (IdealError, IncompatibleRingError, SizeLimitError, TimeoutExceeded,
-                     TrigFactorError, TrigParseError, VerificationError)
+__version__ = "0.1.0"
+
+from trigfactor import _moved
 from trigfactor.core.element import TrigPoly
+from trigfactor.core.half_tangent import HalfTangentForm
 from trigfactor.core.ring import TrigRing
+from trigfactor.decompose.block_plan import angle_blocks
+from trigfactor.decompose.results import Component, Decomposition
+from trigfactor.errors import (IdealError, IncompatibleRingError, SizeLimitError, TimeoutExceeded,
+                               TrigFactorError, TrigParseError, VerificationError)
 from trigfactor.factoring.factorization import Factorization, factor, gcd, sqf_list
-from trigfactor.factoring.resultants import resultant
-from trigfactor.ideal.trig_ideal import TrigIdeal
+from trigfactor.factoring.resultants import Resultant, angle_resultant, resultant
+from trigfactor.groebner.orders import MonomialOrder
+from trigfactor.ideal.solve import RealPoint, real_solutions
+from trigfactor.ideal.trig_ideal import ComponentList, CSPolynomial, TrigIdeal
 
 __all__ = [
-    "TrigRing", "TrigPoly", "TrigIdeal", "Factorization", "factor", "gcd", "sqf_list", "resultant",
+    # the ring, its elements and their representations
+    "TrigRing", "TrigPoly", "HalfTangentForm",
+    # factoring
+    "Factorization", "factor", "gcd", "sqf_list", "Resultant", "resultant", "angle_resultant",
+    # ideals
+    "TrigIdeal", "CSPolynomial", "ComponentList", "RealPoint", "real_solutions",
+    "MonomialOrder", "Decomposition", "Component", "angle_blocks",
+    # errors
     "TrigFactorError", "TrigParseError", "IncompatibleRingError", "VerificationError",
     "IdealError", "SizeLimitError", "TimeoutExceeded",
 ]
 
-__version__ = "0.1.0"
+_moved.register()

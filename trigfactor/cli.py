@@ -11,6 +11,8 @@ import json
 import sys
 
 from trigfactor.errors import TrigFactorError
+from trigfactor.core.ring import TrigRing
+from trigfactor.factoring.factorization import factor
 
 __all__ = ["main", "APPENDIX_B_G"]
 
@@ -25,7 +27,6 @@ def _names(text):
 
 
 def _ring(args):
-    from trigfactor.core.ring import TrigRing
     angles = _names(args.angles)
     if not angles and not _names(args.vars):
         raise TrigFactorError("give the angles with --angles (comma-separated)")
@@ -52,7 +53,6 @@ def _cmd_convert(args):
 
 
 def _cmd_factor(args):
-    from trigfactor.factoring.factorization import factor
     ring = _ring(args)
     p = ring.parse(args.expr, floats=args.floats)
     f = factor(p, half_angles=not args.full_angles)
@@ -82,8 +82,6 @@ def _cmd_decompose(args):
 
 
 def _cmd_example(args):
-    from trigfactor.factoring.factorization import factor
-    from trigfactor.core.ring import TrigRing
     ring = TrigRing(["phi_a", "psi_a"])
     g = ring.parse(APPENDIX_B_G)
     f = factor(g)

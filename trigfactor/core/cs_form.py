@@ -15,6 +15,7 @@ from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
 from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import TrigParseError
+from trigfactor.core.element import TrigPoly
 
 __all__ = ["to_cs", "to_cs_text", "from_cs", "flint_to_sympy", "sympy_to_flint", "parse_long_expr"]
 
@@ -121,7 +122,6 @@ def to_cs_text(p):
 
 def from_cs(ring, expr):
     """Element of ``ring`` from a polynomial in its ``c_*``/``s_*`` generators and variables."""
-    from trigfactor.core.element import TrigPoly
     if isinstance(expr, TrigPoly):
         ring.check_same(expr.ring)
         return expr

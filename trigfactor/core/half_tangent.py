@@ -27,6 +27,8 @@ import flint
 import sympy
 
 from trigfactor.errors import TrigParseError
+from trigfactor.core.multiple_angle import collect_fourier, homogenised, series_context, trig_degrees
+from trigfactor.core.cs_form import flint_to_sympy, parse_long_expr, sympy_to_flint
 
 __all__ = ["HalfTangentForm", "to_half_tangent", "from_half_tangent", "tangent_context",
            "numerator", "integer_numerator", "numerator_to_half_angles", "numerator_to_full_angles", "numerator_fourier",
@@ -128,7 +130,6 @@ def integer_numerator(p, degrees=None):
     fmpz (the lcm of the denominators of the canonical form) and ``d`` the
     degrees, as for :func:`numerator`.
     """
-    from trigfactor.core.multiple_angle import homogenised, trig_degrees
     ring = p.ring
     n = ring.nangles
     zctx = integer_tangent_context(ring)
@@ -203,7 +204,6 @@ def numerator(p, degrees=None):
 
 def to_half_tangent(p, names=None):
     """The :class:`HalfTangentForm` of ``p``; ``names`` maps angles to other ``t`` names."""
-    from trigfactor.core.cs_form import flint_to_sympy
     ring = p.ring
     N, d = numerator(p)
     t_names = list(default_t_names(ring))
@@ -360,7 +360,6 @@ def _series_subs(ring, full):
     ``2^-sum(e)`` and the shift of the frequencies.
     """
     def build():
-        from trigfactor.core.multiple_angle import series_context
         zctx, _ = series_context(ring)
         zg = zctx.gens()
         unit = zg[-1]
@@ -378,7 +377,6 @@ def _series_subs(ring, full):
 
 
 def _series_terms(ring, full, poly, e, normalise=False):
-    from trigfactor.core.multiple_angle import collect_fourier
     zctx, subs = _series_subs(ring, full)
     series = poly.compose(*subs, ctx=zctx)
     if full:
@@ -429,7 +427,6 @@ def from_half_tangent(ring, numerator_expr, exponents):
     >>> print(R.from_half_tangent("2*t_phi", {"phi": 1}))
     sin(phi)
     """
-    from trigfactor.core.cs_form import sympy_to_flint
     tctx = tangent_context(ring)
     if isinstance(exponents, dict):
         unknown = set(exponents) - set(ring.angles)
@@ -443,7 +440,6 @@ def from_half_tangent(ring, numerator_expr, exponents):
     else:
         if isinstance(numerator_expr, str):
             from sympy.parsing.sympy_parser import convert_xor, standard_transformations
-            from trigfactor.core.cs_form import parse_long_expr
             local = {nm: sympy.Symbol(nm) for nm in tctx.names()}
             try:
                 numerator_expr = parse_long_expr(numerator_expr.strip() or "0", local,

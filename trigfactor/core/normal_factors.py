@@ -19,6 +19,9 @@ import flint
 from trigfactor.core.half_tangent import (_full_element, _half_element, _numerator_poly,
                                           _series_terms, numerator, numerator_element_fourier,
                                           tangent_context)
+from trigfactor.core.multiple_angle import fourier_terms, variable_context
+from trigfactor.core.ring import TrigRing
+from trigfactor.errors import VerificationError
 
 __all__ = ["numerator_normal_factor", "numerator_normal_factors"]
 
@@ -111,8 +114,6 @@ def _factor_map(ring, e):
     e = tuple(e)
 
     def build():
-        from trigfactor.core.multiple_angle import variable_context
-        from trigfactor.core.ring import TrigRing
         size = 1
         for x in e:
             size *= x + 1
@@ -183,8 +184,6 @@ def _check_map(aux, generic, e, element, terms):
     and ``cos(u/2) = (1 - w^2)/(1 + w^2)`` make the numerator
     ``sum_j f_j (2w)^j (1 - w^2)^(e - j)``.
     """
-    from trigfactor.errors import VerificationError
-    from trigfactor.core.multiple_angle import fourier_terms
     n = aux.nangles
     if all(x % 2 == 0 for x in e):
         want, got = generic, numerator(element, [x // 2 for x in e])[0]

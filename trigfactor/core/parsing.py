@@ -24,6 +24,8 @@ from sympy.parsing.sympy_parser import auto_number, standard_transformations
 from trigfactor.core.cs_form import parse_long_expr
 from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, TrigParseError
+from trigfactor.core.element import TrigPoly
+from trigfactor.core.multiple_angle import cis, coarsen
 
 __all__ = ["FloatLiteral", "parse", "parse_all", "to_expr"]
 
@@ -100,8 +102,6 @@ def parse_all(ring, xs, *, floats="error"):
 
 def parse(ring, x, *, floats="error", _memos=None):
     """Element of ``ring`` from ``x`` (see :meth:`TrigRing.parse`)."""
-    from trigfactor.core.element import TrigPoly
-    from trigfactor.core.multiple_angle import coarsen
 
     if floats not in ("error", "exact", "decimal"):
         raise TrigParseError(f"floats must be 'error', 'exact' or 'decimal', not {floats!r}", floats)
@@ -370,7 +370,6 @@ class _Walker:
         return result
 
     def _trig(self, e):
-        from trigfactor.core.multiple_angle import cis
         ring = self.ring
         form = self.forms.get(e)
         coeffs, quarter = form if form is not None else _linear_form(ring, e, self.floats)

@@ -16,11 +16,17 @@ forms are.
 from __future__ import annotations
 
 import threading
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
 
 import flint
 
 from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, TrigParseError
+
+if TYPE_CHECKING:  # annotations only: the element and the ideal import this module
+    from trigfactor.core.element import TrigPoly
+    from trigfactor.ideal.trig_ideal import TrigIdeal
 
 __all__ = ["TrigRing"]
 
@@ -151,12 +157,12 @@ class TrigRing:
 
     # -- basic attributes -------------------------------------------------
     @property
-    def angles(self):
+    def angles(self) -> tuple[str, ...]:
         """Names of the angles, in ring order."""
         return self._angles
 
     @property
-    def variables(self):
+    def variables(self) -> tuple[str, ...]:
         """Names of the ordinary polynomial variables."""
         return self._variables
 
@@ -176,7 +182,7 @@ class TrigRing:
         return self._pairs
 
     @property
-    def generator_names(self):
+    def generator_names(self) -> tuple[str, ...]:
         """Names of the flint generators, in flint order (``s_1, c_1, ..., variables``)."""
         return self._gen_names
 
@@ -186,7 +192,7 @@ class TrigRing:
         return self._ctx
 
     @property
-    def nangles(self):
+    def nangles(self) -> int:
         return len(self._angles)
 
     def __repr__(self):
@@ -201,14 +207,14 @@ class TrigRing:
         return (_rebuild_ring, (self._angles, self._variables, self._denominators, self._pairs))
 
     # -- index helpers ------------------------------------------------------
-    def angle_index(self, name):
+    def angle_index(self, name: str) -> int:
         """Position of angle ``name``; a :class:`TrigParseError` if it is not one."""
         try:
             return self._angles.index(name)
         except ValueError:
             raise TrigParseError(f"unknown angle {name!r}; the ring's angles are {list(self._angles)}", name) from None
 
-    def variable_index(self, name):
+    def variable_index(self, name: str) -> int:
         """Position of variable ``name`` among the flint generators."""
         try:
             return 2 * len(self._angles) + self._variables.index(name)
@@ -227,7 +233,7 @@ class TrigRing:
         return TrigRing(self._angles, self._variables,
                         denominators=tuple(a * b for a, b in zip(self._denominators, extra)))
 
-    def half_angle_ring(self):
+    def half_angle_ring(self) -> TrigRing:
         """The ring whose generators are cos and sin of half of this ring's angle units."""
         return self.memo("half_ring", lambda: self.with_denominators((2,) * len(self._angles)))
 
@@ -235,7 +241,7 @@ class TrigRing:
         """The ring with the same angles and variables and angle unit 1."""
         return TrigRing(self._angles, self._variables)
 
-    def check_same(self, other):
+    def check_same(self, other: TrigRing) -> None:
         if other is not self:
             raise IncompatibleRingError(f"cannot combine elements of {self!r} and {other!r}", other)
 
@@ -245,8 +251,27 @@ class TrigRing:
         from trigfactor.core.element import TrigPoly
         return TrigPoly._new(self, poly, fourier)
 
-    def _reduce(self, poly):
-        """Canonical form of a flint polynomial of this ring's context."""
+    def canonical(self, poly):
+        """The canonical form of a flint polynomial of :attr:`ctx`: reduced modulo the circle
+        relations (``s_k**2 -> 1 - c_k**2``), degree at most one in every ``s_k``.
+
+        Parameters
+        ----------
+        poly : flint.fmpq_mpoly
+            A polynomial of this ring's context (not checked: this is the fast path of
+            arithmetic; :meth:`from_flint` checks and builds an element).
+
+        Returns
+        -------
+        flint.fmpq_mpoly
+
+        Examples
+        --------
+        >>> R = TrigRing(["a"])
+        >>> s, c = R.ctx.gens()
+        >>> R.canonical(s**2 + c**2 + s**3)
+        -s_a*c_a^2 + s_a + 1
+        """
         # degrees read once: reducing by one circle does not raise the degree in
         # another s_k (and a remainder by a circle that no longer applies is a no-op)
         degs = poly.degrees()
@@ -254,6 +279,8 @@ class TrigRing:
             if degs[s_flint] >= 2:
                 poly = poly % circle
         return poly
+
+    _reduce = canonical     # the name the core modules use on their hot paths
 
     def _circle_data(self):
         if self._circles is None:
@@ -265,36 +292,36 @@ class TrigRing:
             self._circles = tuple(data)
         return self._circles
 
-    def from_flint(self, poly):
+    def from_flint(self, poly: flint.fmpq_mpoly) -> TrigPoly:
         """Element from a flint polynomial in :attr:`ctx` (reduced to canonical form)."""
         if poly.context() is not self._ctx:
             raise IncompatibleRingError(f"polynomial is not in the context of {self!r}", poly)
         return self._element(self._reduce(poly))
 
-    def constant(self, value):
+    def constant(self, value: object) -> TrigPoly:
         """The constant element ``value`` (int, Fraction or sympy Rational)."""
         q = as_fmpq(value)
         if q is None:
             raise TrigParseError(f"not an exact rational: {value!r}", value)
         return self._element(self._ctx.constant(q))
 
-    def zero(self):
+    def zero(self) -> TrigPoly:
         return self.constant(0)
 
-    def one(self):
+    def one(self) -> TrigPoly:
         return self.constant(1)
 
-    def cos(self, angle):
+    def cos(self, angle: str) -> TrigPoly:
         """``cos`` of the angle unit of ``angle`` (the generator ``c_<angle>``)."""
         k = self.angle_index(angle)
         return self._element(self._ctx.gens()[2 * k + 1])
 
-    def sin(self, angle):
+    def sin(self, angle: str) -> TrigPoly:
         """``sin`` of the angle unit of ``angle`` (the generator ``s_<angle>``)."""
         k = self.angle_index(angle)
         return self._element(self._ctx.gens()[2 * k])
 
-    def var(self, name):
+    def var(self, name: str) -> TrigPoly:
         """The ordinary variable ``name`` as an element."""
         return self._element(self._ctx.gens()[self.variable_index(name)])
 
@@ -375,7 +402,7 @@ class TrigRing:
         from trigfactor.core.multiple_angle import from_fourier
         return from_fourier(self, terms)
 
-    def ideal(self, polys):
+    def ideal(self, polys: Iterable[object]) -> TrigIdeal:
         """The ideal generated by ``polys`` and the circle relations (a :class:`~trigfactor.TrigIdeal`)."""
         from trigfactor.ideal.trig_ideal import TrigIdeal
         return TrigIdeal(self, polys)

@@ -5,6 +5,8 @@ representations) converts it here, so that ``int``, ``Fraction``, FLINT's and
 sympy's rationals are accepted alike and a float never slips through.
 """
 
+from __future__ import annotations
+
 from fractions import Fraction
 from numbers import Integral
 
@@ -13,7 +15,7 @@ import flint
 __all__ = ["as_fmpq"]
 
 
-def as_fmpq(x):
+def as_fmpq(x: object) -> flint.fmpq | None:
     """An exact rational scalar as ``flint.fmpq``, or ``None`` when ``x`` is not one.
 
     Parameters

@@ -10,6 +10,7 @@ group a linkage's loop equations with it.
 
 from __future__ import annotations
 
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
 from trigfactor.groebner.ideal_ops import working_context  # noqa: F401 (doctests)
@@ -58,7 +59,7 @@ class BlockPlan:
     free_angles: tuple = ()
 
 
-def angle_blocks(angle_sets):
+def angle_blocks(angle_sets: Sequence[Collection[str]]) -> list[list[int]]:
     """Group equations that share angles (ordinary variables may be shared between groups).
 
     Parameters
@@ -84,14 +85,14 @@ def angle_blocks(angle_sets):
             parent[i] = parent[parent[i]]
             i = parent[i]
         return i
-    owner = {}
+    owner: dict[str, int] = {}
     for i, angles in enumerate(angle_sets):
         for a in angles:
             if a in owner:
                 parent[find(i)] = find(owner[a])
             else:
                 owner[a] = i
-    groups = {}
+    groups: dict[int, list[int]] = {}
     for i in range(len(angle_sets)):
         groups.setdefault(find(i), []).append(i)
     return sorted(groups.values(), key=min)

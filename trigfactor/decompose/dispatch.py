@@ -64,9 +64,8 @@ from trigfactor.factoring.circles import circle_factor_ideals
 from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, gb, is_unit,
                                            keep_minimal, to_context, working_context)
 
-__all__ = ["Component", "Decomposition", "minimal_primes", "primary_decomposition",
-           "verify_minimal_primes", "verify_primary", "check_lift_certificate", "krull_bound",
-           "STRATEGIES", "RADICAL_SHARE", "RADICAL_SECONDS"]
+__all__ = ["minimal_primes", "primary_decomposition", "krull_bound", "STRATEGIES",
+           "RADICAL_SHARE", "RADICAL_SECONDS"]
 
 #: Strategies accepted by :func:`minimal_primes`.
 STRATEGIES = ("auto", "halftangent", "gtz", "blocks")

@@ -25,7 +25,7 @@ class Component:
 
     prime: list
     dimension: int
-    primary: list = None
+    primary: list | None = None
 
     @property
     def basis(self):
@@ -63,7 +63,7 @@ class Decomposition:
     kind: str = "minimal_primes"
     stats: dict = field(default_factory=dict)
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.components)
 
     def __iter__(self):
@@ -72,6 +72,6 @@ class Decomposition:
     def __getitem__(self, i):
         return self.components[i]
 
-    def dimensions(self):
+    def dimensions(self) -> list[int]:
         """The component dimensions, in order."""
         return [c.dimension for c in self.components]

@@ -3,6 +3,6 @@ decomposition and resultants of trig polynomials, on top of :mod:`trigfactor.cor
 """
 
 from trigfactor.factoring.factorization import Factorization, factor, gcd, sqf_list
-from trigfactor.factoring.resultants import Resultant, resultant
+from trigfactor.factoring.resultants import Resultant, angle_resultant, resultant
 
-__all__ = ["Factorization", "factor", "gcd", "sqf_list", "Resultant", "resultant"]
+__all__ = ["Factorization", "factor", "gcd", "sqf_list", "Resultant", "resultant", "angle_resultant"]

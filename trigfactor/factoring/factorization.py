@@ -171,7 +171,7 @@ def _normaliser(terms):
     return lam
 
 
-def normalize(p):
+def normalize(p: TrigPoly) -> tuple[Fraction, TrigPoly]:
     """``(lam, q)`` with ``q = lam * p`` normalised: integer multiple-angle coefficients
     with gcd 1 and a positive leading term.
 
@@ -367,7 +367,7 @@ def _group_full_angle(ring, items):
     return full
 
 
-def factor(p, *, half_angles=True, verify=True):
+def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True) -> Factorization:
     """Factor a trig polynomial over Q.
 
     Parameters
@@ -408,7 +408,7 @@ def factor(p, *, half_angles=True, verify=True):
     return _assemble(p, content, facs, pi_mult, half_angles, verify)
 
 
-def sqf_list(p, *, verify=True):
+def sqf_list(p: TrigPoly, *, verify: bool = True) -> Factorization:
     """Square-free decomposition: ``constant * prod g_i**i`` with the ``g_i`` square-free and coprime.
 
     Each ``g_i`` is the product of the irreducible factors of multiplicity ``i``
@@ -429,7 +429,7 @@ def sqf_list(p, *, verify=True):
     content, facs, pi_mult, _ = _numerator_factors(p, squarefree=True)
     # fold the cos(u/2) powers into the square-free part of their multiplicity
     result = _assemble(p, content, facs, pi_mult, True, False)
-    by_mult = {}
+    by_mult: dict = {}
     for f, m in result.factors:
         by_mult.setdefault(m, []).append(f)
     half = ring.half_angle_ring()
@@ -452,7 +452,7 @@ def sqf_list(p, *, verify=True):
     return out
 
 
-def gcd(p, q):
+def gcd(p: TrigPoly, q: TrigPoly) -> TrigPoly:
     """Greatest common divisor: the product of the common irreducible factors, minimal multiplicities.
 
     The result is normalised like a factor; it lies in the full-angle ring when

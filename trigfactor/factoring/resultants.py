@@ -19,7 +19,7 @@ from trigfactor.core.cs_form import coefficient_of
 from trigfactor.core.half_tangent import numerator, numerator_to_full_angles, tangent_context
 from trigfactor.core.ring import TrigRing
 
-__all__ = ["resultant", "Resultant"]
+__all__ = ["resultant", "angle_resultant", "Resultant"]
 
 
 @dataclass(frozen=True)
@@ -39,7 +39,7 @@ class Resultant:
     misses_pi: bool
 
 
-def resultant(p, q, name):
+def resultant(p: TrigPoly, q: TrigPoly, name: str) -> TrigPoly:
     """Resultant of ``p`` and ``q`` with respect to a variable or an angle.
 
     Parameters
@@ -79,8 +79,17 @@ def resultant(p, q, name):
                          f"and variables {list(ring.variables)}", name)
 
 
-def angle_resultant(p, q, name):
-    """Like :func:`resultant` for an angle, returning a :class:`Resultant` with the chart caveat."""
+def angle_resultant(p: TrigPoly, q: TrigPoly, name: str) -> Resultant:
+    """Like :func:`resultant` for an angle, returning a :class:`Resultant` with the chart caveat.
+
+    >>> from trigfactor import TrigRing
+    >>> R = TrigRing(["x"], ["L"])
+    >>> res = angle_resultant(R("cos(x) - L"), R("sin(x)"), "x")
+    >>> print(res.value)
+    4*L**2 - 4
+    >>> res.misses_pi
+    False
+    """
     return _angle_resultant(p, q, name)
 
 

@@ -19,6 +19,7 @@ Contents, by module (all re-exported here):
 - :mod:`~trigfactor.groebner.membership`: zero tests against a known basis
   (:func:`reduces_to_zero`, :func:`contains_all`, :func:`same_ideal`,
   :func:`small_power_in`, :func:`keep_minimal`, :class:`IntegerGrevlex`,
+  :class:`BasisMembership`,
   :func:`integer_basis`);
 - :mod:`~trigfactor.groebner.dimension`: :func:`dimension_of`,
   :func:`independent_set`, :func:`maximal_independent_set`,
@@ -46,7 +47,7 @@ from trigfactor.groebner.contexts import (block_order, check_deadline, fresh_nam
                                           is_unit, to_context, working_context)
 from trigfactor.groebner.dimension import (dimension_of, independent_set, leading_exponents,
                                            maximal_independent_set, vector_space_dimension)
-from trigfactor.groebner.membership import (IntegerGrevlex, _remember_integer_basis,
+from trigfactor.groebner.membership import (BasisMembership, IntegerGrevlex, _remember_integer_basis,
                                             contains_all, integer_basis, keep_minimal,
                                             reduces_to_zero, same_ideal, small_power_in)
 
@@ -55,7 +56,7 @@ __all__ = [
     "check_deadline", "is_unit",
     "gb", "saturate", "quotient", "intersect", "eliminate", "radical_contains",
     "integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "small_power_in",
-    "keep_minimal", "IntegerGrevlex",
+    "keep_minimal", "IntegerGrevlex", "BasisMembership",
     "leading_exponents", "independent_set", "dimension_of", "maximal_independent_set",
     "vector_space_dimension",
 ]

@@ -15,7 +15,7 @@ from trigfactor.groebner.reduction import integer_multiple
 from trigfactor.groebner.reduction import reduce as _gb_reduce
 
 __all__ = ["integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "small_power_in",
-           "keep_minimal", "IntegerGrevlex"]
+           "keep_minimal", "IntegerGrevlex", "BasisMembership"]
 
 _ZCACHE = {}
 
@@ -264,3 +264,50 @@ class IntegerGrevlex:
         ``J = I``.
         """
         return {tuple(int(e) for e in w.monomial(0)) for w in basis}
+
+
+class BasisMembership:
+    """A repeated membership test on one ideal: its basis converted to FLINT's integers once.
+
+    Parameters
+    ----------
+    basis : sequence of flint.fmpq_mpoly
+        A grevlex Gröbner basis (reduced or not) for the generators ``names`` in this
+        order.
+    names : sequence of str
+        The generators, most significant first; the polynomials tested are of a context
+        with these generators in this order (any FLINT ordering).
+
+    Notes
+    -----
+    Calling the object with a polynomial ``p`` tests ``p`` in the ideal: an integer
+    multiple of ``p`` (:func:`~trigfactor.groebner.reduction.integer_multiple`, memoised
+    by identity) reduced by ``reduction_primitive_part``, one call into FLINT, zero
+    exactly when ``p`` lies in the ideal.
+
+    Examples
+    --------
+    >>> import flint
+    >>> from trigfactor.groebner.bases import groebner
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> member = BasisMembership(groebner([x - y, y**2 - 1], "grevlex"), ("x", "y"))
+    >>> member(x**2 - 1), member(x - 1), member(ctx.from_dict({}))
+    (True, False, True)
+    """
+
+    __slots__ = ("_ctx", "_unit", "_vec")
+
+    def __init__(self, basis, names):
+        self._ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "degrevlex")
+        ints = [integer_multiple(g, self._ctx) for g in basis if not g.is_zero()]
+        self._unit = any(w.is_constant() for w in ints)
+        self._vec = flint.fmpz_mpoly_vec(ints, self._ctx) if ints else None
+
+    def __call__(self, p):
+        """True when the polynomial ``p`` lies in the ideal."""
+        if p.is_zero() or self._unit:
+            return True
+        if self._vec is None:
+            return False
+        return integer_multiple(p, self._ctx).reduction_primitive_part(self._vec).is_zero()

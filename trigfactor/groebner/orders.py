@@ -416,7 +416,7 @@ class _Realisation:
         return q / flint.fmpq(w.leading_coefficient()) if monic else q
 
 
-_REALISATIONS = {}   # (order, names) -> _Realisation, shared by equal orders
+_REALISATIONS: dict = {}   # (order, names) -> _Realisation, shared by equal orders
 
 
 def context_of(polys):

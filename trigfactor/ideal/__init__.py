@@ -3,6 +3,6 @@ the reuse of symmetries between components) and certified real solving.
 """
 
 from trigfactor.ideal.solve import RealPoint, real_solutions
-from trigfactor.ideal.trig_ideal import CSPolynomial, TrigIdeal
+from trigfactor.ideal.trig_ideal import ComponentList, CSPolynomial, TrigIdeal
 
-__all__ = ["TrigIdeal", "CSPolynomial", "real_solutions", "RealPoint"]
+__all__ = ["TrigIdeal", "CSPolynomial", "ComponentList", "real_solutions", "RealPoint"]

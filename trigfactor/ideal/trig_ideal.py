@@ -18,12 +18,12 @@ from trigfactor.decompose.dispatch import minimal_primes, primary_decomposition
 from trigfactor.errors import IdealError, TrigParseError
 from trigfactor.factoring.factorization import factor
 from trigfactor.groebner.bases import MonomialOrder, groebner, reduce
-from trigfactor.groebner.ideal_ops import (dimension_of, eliminate, intersect, quotient,
-                                           radical_contains, saturate)
+from trigfactor.groebner.ideal_ops import (BasisMembership, dimension_of, eliminate, intersect,
+                                           quotient, radical_contains, saturate)
 from trigfactor.ideal.generators import GeneratorChoice, _monic_image
 from trigfactor.ideal.solve import real_solutions
 
-__all__ = ["TrigIdeal", "CSPolynomial"]
+__all__ = ["TrigIdeal", "CSPolynomial", "ComponentList"]
 
 
 class CSPolynomial:
@@ -135,6 +135,7 @@ class TrigIdeal(GeneratorChoice):
         self._mirror = None         # (other, flips): this ideal is other reflected (see below)
         self._peers = ()            # ideals whose trig generators' choice may carry over
         self._projections = {}      # dropped names -> (kept basis, projection), per object
+        self._member = None         # the BasisMembership of contains(), built on first use
 
     # -- basic data --------------------------------------------------------------
     @property
@@ -211,20 +212,44 @@ class TrigIdeal(GeneratorChoice):
         """
         return [CSPolynomial(self._ring, p) for p in self._basis(order, variables, deadline)]
 
-    def is_unit(self):
+    def is_unit(self) -> bool:
         """True when the ideal is the whole ring (no complex points)."""
         basis = self._basis()
         return len(basis) == 1 and basis[0].is_constant() and not basis[0].is_zero()
 
-    def contains(self, p):
-        """True when ``p`` lies in the ideal."""
-        q = self._coerce(p)
-        return reduce(q._poly, self._basis(), _order(self._ring, "grevlex", None)).is_zero()
+    def contains(self, p: object) -> bool:
+        """True when ``p`` lies in the ideal.
+
+        The reduced basis is converted to FLINT's integer form once per ideal
+        (:class:`~trigfactor.groebner.membership.BasisMembership`); each test is then one
+        reduction in C, so many tests on one ideal are cheap.
+
+        Parameters
+        ----------
+        p : TrigPoly or anything ``ring.parse`` reads
+
+        Returns
+        -------
+        bool
+
+        Examples
+        --------
+        >>> from trigfactor import TrigRing
+        >>> R = TrigRing(["x", "y"])
+        >>> P = R.ideal(["cos(x) - cos(y)", "sin(x) + sin(y)"])
+        >>> P.contains(R("sin(x + y)")), P.contains("sin(x - y)"), "0" in P
+        (True, False, True)
+        """
+        q = p if isinstance(p, TrigPoly) and p._ring is self._ring else self._coerce(p)
+        member = self._member
+        if member is None:
+            member = self._member = BasisMembership(self._basis(), self._ring.generator_names)
+        return member(q._poly)
 
     def __contains__(self, p):
         return self.contains(p)
 
-    def reduce(self, p):
+    def reduce(self, p: object) -> TrigPoly:
         """Normal form of ``p`` modulo the grevlex basis, as a ring element."""
         q = self._coerce(p)
         return self._ring.from_flint(reduce(q._poly, self._basis(), _order(self._ring, "grevlex", None)))
@@ -248,33 +273,33 @@ class TrigIdeal(GeneratorChoice):
             return TrigIdeal(self._ring, self._gens + tuple(self._coerce(p) for p in other))
         return TrigIdeal(self._ring, self._gens + (self._coerce(other),))
 
-    def issubset(self, other):
+    def issubset(self, other: TrigIdeal) -> bool:
         """True when every generator of ``self`` lies in ``other``."""
         self._ring.check_same(other._ring)
         return all(other.contains(g) for g in self._gens)
 
     # -- dimension and structure ---------------------------------------------------
-    def dimension(self):
+    def dimension(self) -> int:
         """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode."""
         if self._dimension is None:
             # read off the reduced basis itself
             self._dimension = dimension_of(self._basis(), self._ring.ctx)
         return self._dimension
 
-    def intersect(self, other):
+    def intersect(self, other: TrigIdeal) -> TrigIdeal:
         """Intersection of two ideals of the same ring."""
         self._ring.check_same(other._ring)
         return self._new(intersect(self._basis(), other._basis(), self._ring.ctx))
 
-    def saturate(self, p):
+    def saturate(self, p: object) -> TrigIdeal:
         """The saturation ``I : p**oo``."""
         return self._new(saturate(self._basis(), self._coerce(p)._poly, self._ring.ctx))
 
-    def quotient(self, p):
+    def quotient(self, p: object) -> TrigIdeal:
         """The ideal quotient ``I : p``."""
         return self._new(quotient(self._basis(), self._coerce(p)._poly, self._ring.ctx))
 
-    def radical_contains(self, p):
+    def radical_contains(self, p: object) -> bool:
         """True when some power of ``p`` lies in the ideal."""
         return radical_contains(self._basis(), self._coerce(p)._poly, self._ring.ctx)
 
@@ -353,7 +378,7 @@ class TrigIdeal(GeneratorChoice):
         self._projections[key] = (kept, result)
         return result
 
-    def trig_generators(self):
+    def trig_generators(self) -> list[TrigPoly]:
         """A short list of multiple-angle generators of the same ideal (circle relations implied).
 
         The reduced grevlex basis is turned into canonical trig polynomials,
@@ -400,13 +425,13 @@ class TrigIdeal(GeneratorChoice):
         if strategy in ("auto", "factor"):
             primes = self._principal_primes()
             if primes is not None:
-                return _ComponentList(primes, "factor")
+                return ComponentList(primes, "factor")
             if strategy == "factor":
                 raise IdealError("strategy 'factor' needs a principal ideal whose factors are "
                                  "full-angle trig polynomials", self)
         dec = minimal_primes(self.flint_generators(), self.circles(), strategy=strategy,
                              deadline=_deadline(timeout), progress=progress)
-        return _ComponentList([self._component(c) for c in dec.components], dec.strategy,
+        return ComponentList([self._component(c) for c in dec.components], dec.strategy,
                               dec.stats)
 
     def _principal_primes(self):
@@ -457,9 +482,9 @@ class TrigIdeal(GeneratorChoice):
         for comp in dec.components:
             q_basis, p_basis = _component_bases(comp)
             out.append((self._from_basis(q_basis), self._from_basis(p_basis, prime=True)))
-        return _ComponentList(out, dec.strategy, dec.stats)
+        return ComponentList(out, dec.strategy, dec.stats)
 
-    def is_prime(self):
+    def is_prime(self) -> bool:
         """True when the ideal is prime (its only minimal prime is itself)."""
         if self._prime is not None:
             return self._prime
@@ -496,8 +521,27 @@ class TrigIdeal(GeneratorChoice):
         return real_solutions(self, [self._coerce(q) for q in inequalities], digits=digits, strict=strict)
 
 
-class _ComponentList(list):
-    """A list of components that also records which strategy produced it (and its stats)."""
+class ComponentList(list):
+    """The components of a decomposition: a list of :class:`TrigIdeal` that also records
+    which strategy produced it (and its statistics).
+
+    Returned by :meth:`TrigIdeal.minimal_primes` and :meth:`TrigIdeal.primary_decomposition`.
+
+    Attributes
+    ----------
+    strategy : str
+        The strategy that produced the list (``"blocks"``, ``"halftangent"``, ``"gtz"``,
+        ``"factor"``...).
+    stats : dict
+        Counters and timings of the computation.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing
+    >>> comps = TrigRing(["x"]).ideal(["sin(x)"]).minimal_primes()
+    >>> isinstance(comps, ComponentList), len(comps), comps.strategy
+    (True, 2, 'factor')
+    """
 
     def __init__(self, items, strategy, stats=None):
         super().__init__(items)
