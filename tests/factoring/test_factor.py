@@ -33,7 +33,7 @@ from trigfactor.factoring.factorization import _factor_key, normalize
 from trigfactor.core.half_tangent import numerator
 from trigfactor.core.multiple_angle import coarsen, refine
 
-DATA = Path(__file__).resolve().parent / "data" / "reference_factor.json"
+DATA = Path(__file__).resolve().parents[1] / "data" / "reference_factor.json"
 
 APPENDIX_B_G = ("72900*cos(phi_a)**4 - 5940*cos(phi_a)**3*cos(psi_a) - 215280*cos(phi_a)**2*cos(psi_a)**2"
                 " - 5940*cos(phi_a)*cos(psi_a)**3 + 72900*cos(psi_a)**4 + 63661*cos(phi_a)**2"

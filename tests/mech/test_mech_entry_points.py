@@ -17,7 +17,7 @@ import pytest
 from mechanisms.cli import main
 from mechanisms.registry import BUILTINS, ENTRY_POINT_GROUP, Registry
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 PLUGIN = textwrap.dedent('''\
     """A third-party linkage: a four-bar with its own defaults, built from the model."""

@@ -27,7 +27,7 @@ from test_mech_analysis import _svd_dof, plugin_report
 
 trigfactor = pytest.importorskip("trigfactor")
 
-EXAMPLES = os.path.join(os.path.dirname(__file__), os.pardir, "examples")
+EXAMPLES = os.path.join(os.path.dirname(__file__), os.pardir, os.pardir, "examples")
 FOUR_BAR = os.path.join(EXAMPLES, "four_bar.toml")
 BUDGET = float(os.environ.get("MECHANISMS_TEST_BUDGET", "25"))
 

@@ -28,7 +28,7 @@ from trigfactor.groebner.ideal_ops import (_extended, _saturate_linear, block_or
                                       intersect, to_context, working_context)
 from trigfactor.groebner.bases import groebner
 
-DATA = Path(__file__).parent / "data"
+DATA = Path(__file__).resolve().parents[1] / "data"
 
 
 # --------------------------------------------------------------------------- certificates

@@ -25,7 +25,7 @@ from trigfactor.backends import (BackendError, BackendUnavailableError, TimedRes
 from trigfactor.errors import (IdealError, TimeoutExceeded, TrigFactorError, TrigParseError,
                                VerificationError)
 
-DATA = Path(__file__).parent / "data"
+DATA = Path(__file__).resolve().parents[1] / "data"
 IN_CI = bool(os.environ.get("CI"))
 
 
