@@ -540,7 +540,7 @@ class ComponentList(list):
     >>> from trigfactor import TrigRing
     >>> comps = TrigRing(["x"]).ideal(["sin(x)"]).minimal_primes()
     >>> isinstance(comps, ComponentList), len(comps), comps.strategy
-    (True, 2, 'factor')
+    (True, 2, 'halftangent')
     """
 
     def __init__(self, items, strategy, stats=None):
