@@ -38,7 +38,7 @@ is an ordinary coordinate: the moving point is at ``A + s d``, ``A`` the first p
 point minus the first, or ``direction``), turned with the guide.
 
 Every problem raises :class:`~mechanisms.errors.LinkageError` (a
-:class:`~trigfactor.errors.TrigFactorError` and a :class:`ValueError`) whose message is
+:class:`~mechanisms.errors.MechanismError` and a :class:`ValueError`) whose message is
 ``FILE: ENTRY: PROBLEM``, the entry written as a path into the file (``links[3]``,
 ``frame.ground``, ``parameters.b``).  ``--set`` overrides raise
 :class:`~mechanisms.errors.ParameterError`, as they do for plug-ins.

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import flint
 
+from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import TrigParseError
 
 __all__ = ["fourier_terms", "to_sympy", "from_fourier", "coarsen", "refine", "variable_context"]
@@ -61,14 +62,6 @@ def _contexts(ring):
         subs += list(zg[n:-1])
         return hctx, subs
     return ring.memo("fourier_hom_ctx", build)
-
-
-def _canonical(m):
-    """Sign that makes the first nonzero entry of ``m`` positive (0 for m = 0)."""
-    for x in m:
-        if x:
-            return 1 if x > 0 else -1
-    return 0
 
 
 def _exponents(poly):
@@ -316,9 +309,8 @@ def cis(ring, m):
 
 def _embed_coefficient(ring, coef):
     """A coefficient (rational, flint poly in the variables, or sympy) as a flint poly of ``ring.ctx``."""
-    from trigfactor.core.element import _as_fmpq
     ctx = ring.ctx
-    q = _as_fmpq(coef)
+    q = as_fmpq(coef)
     if q is not None:
         return ctx.constant(q)
     if isinstance(coef, flint.fmpq_mpoly):
@@ -383,4 +375,3 @@ def refine(p, target):
         gens += [sin_r, cos_r]
     gens += list(ctx.gens()[2 * target.nangles:])
     return target.from_flint(p._poly.compose(*gens, ctx=ctx))
-
