@@ -12,13 +12,10 @@ from __future__ import annotations
 
 from fractions import Fraction
 from numbers import Integral
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, TrigParseError
-
-if TYPE_CHECKING:  # annotations only: the ring imports this module
-    from trigfactor.core.ring import TrigRing
 
 __all__ = ["TrigPoly"]
 
@@ -44,7 +41,7 @@ class TrigPoly:
     """
 
     __slots__ = ("_ring", "_poly", "_hash", "_fourier")
-    _ring: TrigRing
+    _ring: Any                  # the TrigRing (not imported here: the ring imports this module)
     _poly: Any                  # flint.fmpq_mpoly of _ring.ctx (FLINT ships no stubs)
     _hash: int | None
     _fourier: dict | None

@@ -20,16 +20,13 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Iterable
-from typing import TYPE_CHECKING
+from typing import Any
 
 import flint
 
 from trigfactor.errors import IdealError, VerificationError
 from trigfactor.groebner.fglm import form_matrix, multiplication_maps, standard_monomials
 from trigfactor.groebner.bases import MonomialOrder
-
-if TYPE_CHECKING:  # annotations only: trig_ideal imports this module
-    from trigfactor.ideal.trig_ideal import TrigIdeal
 
 __all__ = ["real_solutions", "RealPoint"]
 
@@ -166,7 +163,7 @@ def _real_roots(q):
     return [r.real for r, _ in qz.complex_roots() if r.imag.is_exact() and r.imag == 0]
 
 
-def real_solutions(ideal: TrigIdeal, inequalities: Iterable = (), *, digits: int = 10,
+def real_solutions(ideal: Any, inequalities: Iterable = (), *, digits: int = 10,
                    strict: bool = True) -> list[RealPoint]:
     """Real points of a zero-dimensional :class:`~trigfactor.TrigIdeal` (see the module doc).
 
