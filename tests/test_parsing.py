@@ -14,13 +14,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from conftest import fourier_polys, rings, trig_exprs
-from trigfactor import TrigFactorError, TrigParseError, TrigRing
+from trigfactor import SizeLimitError, TrigFactorError, TrigParseError, TrigRing
 
 R = TrigRing(["phi", "psi"], ["L"])
 
 
-def _refused(text, *pieces, ring=R, **kwargs):
-    with pytest.raises(TrigParseError) as info:
+def _refused(text, *pieces, ring=R, kind=TrigParseError, **kwargs):
+    with pytest.raises(kind) as info:
         ring.parse(text, **kwargs)
     err = info.value
     assert isinstance(err, TrigFactorError) and isinstance(err, ValueError)
@@ -81,8 +81,9 @@ def test_unknown_symbols_and_bare_angles(text, pieces):
     ("1/L", ["division by the non-constant L"]),
     ("cos(phi)**(-2)", ["division by the non-constant cos(phi)"]),
     ("L**(-1)*2", ["division by the non-constant L"]),
-    ("1/0", ["zoo"]),
-    ("0**(-1)", ["zoo"]),
+    ("1/0", ["division by zero"]),
+    ("0**(-1)", ["division by zero"]),
+    ("cos(phi)/(1 - 1)", ["division by zero"]),
 ])
 def test_division_by_non_constants_and_negative_powers(text, pieces):
     _refused(text, *pieces)
@@ -187,7 +188,8 @@ def test_float_multiples_of_angles():
     _refused("cos(0.1*phi)", "denominators={'phi': 10}", floats="decimal")
     T = TrigRing(["phi"], denominators={"phi": 10})
     assert T.parse("cos(0.1*phi)", floats="decimal") == T.cos("phi")
-    _refused("cos(0.1*phi)", "cos(0.1*phi)", "too large a multiple", "floats='decimal'", floats="exact")
+    _refused("cos(0.1*phi)", "cos(0.1*phi)", "too large a multiple", "floats='decimal'", floats="exact",
+             kind=SizeLimitError)
     # sympy Floats inside an argument are read the same way
     phi = sympy.Symbol("phi")
     assert H.parse(sympy.cos(sympy.Float(0.5) * phi), floats="exact") == H("cos(phi/2)")
@@ -197,7 +199,8 @@ def test_float_multiples_of_angles():
 def test_large_multiples_are_refused_not_crashed():
     # expanding cos(m*phi) is a polynomial of degree m; beyond MAX_MULTIPLE it is refused
     from trigfactor.core.parsing import MAX_MULTIPLE
-    _refused(f"cos({MAX_MULTIPLE + 1}*phi)", f"{MAX_MULTIPLE + 1} times the angle unit phi", "too large")
+    _refused(f"cos({MAX_MULTIPLE + 1}*phi)", f"{MAX_MULTIPLE + 1} times the angle unit phi", "too large",
+             f"max_multiple = {MAX_MULTIPLE}", kind=SizeLimitError)
     _refused("sin(phi/5000)", "denominators={'phi': 5000}", ring=TrigRing(["phi"]))    # a multiple of 1
     p = R.parse("cos(120*phi)")
     assert p.degree("phi") == 120 and p.fourier() == {((120, 0), "cos"): 1}

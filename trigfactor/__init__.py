@@ -8,6 +8,7 @@ multiple-angle, ``(c, s)`` and half-tangent forms.  See ``docs/`` for the concep
 from trigfactor.errors import (IdealError, IncompatibleRingError, SizeLimitError, TimeoutExceeded,
                      TrigFactorError, TrigParseError, VerificationError)
 from trigfactor.core.element import TrigPoly
+from trigfactor.core.limits import SizeLimits
 from trigfactor.core.ring import TrigRing
 from trigfactor.factoring.factorization import Factorization, factor, gcd, sqf_list
 from trigfactor.factoring.resultants import resultant
@@ -16,7 +17,7 @@ from trigfactor.ideal.trig_ideal import TrigIdeal
 __all__ = [
     "TrigRing", "TrigPoly", "TrigIdeal", "Factorization", "factor", "gcd", "sqf_list", "resultant",
     "TrigFactorError", "TrigParseError", "IncompatibleRingError", "VerificationError",
-    "IdealError", "SizeLimitError", "TimeoutExceeded",
+    "IdealError", "SizeLimitError", "TimeoutExceeded", "SizeLimits",
 ]
 
 __version__ = "0.1.0"

@@ -14,15 +14,14 @@ or refuses it (``floats="error"``).
 
 from __future__ import annotations
 
-import tokenize
 from fractions import Fraction
 
 import flint
 import sympy
-from sympy.parsing.sympy_parser import auto_number, standard_transformations
 
-from trigfactor.core.cs_form import parse_long_expr
-from trigfactor.errors import IncompatibleRingError, TrigParseError
+from trigfactor.core.grammar import TRIG_FUNCTIONS, _short, decimal_value, parse_text
+from trigfactor.core.limits import DEFAULT_LIMITS, check_product
+from trigfactor.errors import IncompatibleRingError, SizeLimitError, TrigParseError
 
 __all__ = ["FloatLiteral", "parse", "parse_all", "to_expr"]
 
@@ -31,7 +30,8 @@ _TRIG = (sympy.cos, sympy.sin)
 # cos(m*u) is expanded by the addition theorem into a polynomial of degree m:
 # about 0.3 s at m = 1000, and quadratic beyond.  Larger multiples (such as the
 # 2**55 of the exact binary value of 0.1) are refused rather than attempted.
-MAX_MULTIPLE = 1000
+# The default of SizeLimits.max_multiple; a ring's own limit is ring.limits.
+MAX_MULTIPLE = DEFAULT_LIMITS.max_multiple
 
 
 class FloatLiteral(sympy.Symbol):
@@ -45,46 +45,38 @@ class FloatLiteral(sympy.Symbol):
     3*cos(phi)/10
     """
 
-    def value(self, floats):
+    def value(self, floats, limits=DEFAULT_LIMITS):
         """The exact rational the literal stands for in mode ``floats`` ("exact" or "decimal")."""
-        return Fraction(float(self.name)) if floats == "exact" else Fraction(self.name)
-
-
-def _float_literals(tokens, local_dict, global_dict):
-    """sympy parser transformation: float literals become :class:`FloatLiteral` symbols."""
-    out = []
-    for toknum, tokval in tokens:
-        if toknum == tokenize.NUMBER and not tokval.endswith(("j", "J")) \
-                and not tokval.startswith(("0x", "0X")) and ("." in tokval or "e" in tokval or "E" in tokval):
-            out += [(tokenize.NAME, "_FloatLiteral_"), (tokenize.OP, "("),
-                    (tokenize.STRING, repr(tokval)), (tokenize.OP, ")")]
-        else:
-            out.append((toknum, tokval))
-    return out
-
-
-_AT = standard_transformations.index(auto_number)
-_TRANSFORMATIONS = standard_transformations[:_AT] + (_float_literals,) + standard_transformations[_AT:]
+        if floats == "exact":
+            return Fraction(float(self.name))
+        q = decimal_value(self.name, limits)
+        return Fraction(int(q.p), int(q.q))
 
 
 def to_expr(ring, x):
     """sympy expression of a string (ring names become Symbols); other inputs pass through.
 
-    Float literals become :class:`FloatLiteral` symbols (see the module docstring).
+    Text is read by :func:`trigfactor.core.grammar.parse_text`, never evaluated;
+    float literals become :class:`FloatLiteral` symbols (see the module docstring).
     """
     if not isinstance(x, str):
         return x
     text = x.strip()
     if not text:
         raise TrigParseError("empty input: expected a trigonometric polynomial", x)
+    names = ring.memo("parse_names", lambda: _names(ring))
+    return parse_text(text, names=names, functions=TRIG_FUNCTIONS, floats=_literal,
+                      limits=ring.limits)
+
+
+def _names(ring):
     names = {n: sympy.Symbol(n) for n in ring.angles + ring.variables}
-    names.update(cos=sympy.cos, sin=sympy.sin, _FloatLiteral_=FloatLiteral)
-    try:
-        return parse_long_expr(text, names, _TRANSFORMATIONS)
-    except (SyntaxError, TypeError, ValueError, AttributeError, sympy.SympifyError) as exc:
-        raise TrigParseError(f"cannot read {text!r}: {type(exc).__name__}: {exc}", x) from None
-    except Exception as exc:  # tokenizer errors and the like
-        raise TrigParseError(f"cannot read {text!r}: {exc}", x) from None
+    names.setdefault("pi", sympy.pi)
+    return names
+
+
+def _literal(text, pos):
+    return FloatLiteral(text)
 
 
 def parse_all(ring, xs, *, floats="error"):
@@ -120,7 +112,7 @@ def parse(ring, x, *, floats="error", _memos=None):
     if not isinstance(expr, sympy.Basic):
         raise TrigParseError(f"cannot read an object of type {type(expr).__name__} as a trig polynomial", x)
     if not isinstance(expr, sympy.Expr):
-        raise TrigParseError(f"{expr} is not an expression (an equation or a boolean?)", expr)
+        raise TrigParseError(f"{_short(expr)} is not an expression (an equation or a boolean?)", expr)
     forms = {}
     memos = _memos if _memos is not None else {}
     extra = _extra_denominators(ring, expr, floats, forms)
@@ -133,17 +125,19 @@ def parse(ring, x, *, floats="error", _memos=None):
     except TrigParseError:
         need = {a: d * e for a, d, e in zip(ring.angles, ring.denominators, extra) if e != 1}
         raise TrigParseError(
-            f"{expr} is not a trigonometric polynomial in the angle units of {ring!r}; "
+            f"{_short(expr)} is not a trigonometric polynomial in the angle units of {ring!r}; "
             f"use a ring with finer angle units, e.g. TrigRing({list(ring.angles)!r}, "
             f"{list(ring.variables)!r}, denominators={need!r})", expr) from None
 
 
-def _float_value(e, floats):
+def _float_value(e, floats, limits=DEFAULT_LIMITS):
     """Exact value of a float (a :class:`FloatLiteral` or a sympy Float) in mode ``floats``, a Fraction."""
     try:
         if isinstance(e, FloatLiteral):
-            return e.value(floats)
+            return e.value(floats, limits)
         return Fraction(float(e)) if floats == "exact" else Fraction(repr(float(e)))
+    except SizeLimitError:
+        raise
     except (OverflowError, ValueError):          # inf or nan as a double
         raise TrigParseError(f"floating-point number {e} is not finite as a double", e) from None
 
@@ -154,14 +148,14 @@ def _float_refused(e, where=""):
         "(write it as a fraction, or pass floats='exact' or floats='decimal')", e)
 
 
-def _rationalize(expr, floats):
+def _rationalize(expr, floats, limits=DEFAULT_LIMITS):
     """``expr`` with its floats replaced by their exact values, or the error naming the first one."""
     found = expr.atoms(FloatLiteral, sympy.Float)
     if not found:
         return expr
     if floats == "error":
         raise _float_refused(min(found, key=str))
-    return expr.xreplace({f: sympy.Rational(_float_value(f, floats)) for f in found})
+    return expr.xreplace({f: sympy.Rational(_float_value(f, floats, limits)) for f in found})
 
 
 def _linear_form(ring, func, floats="error"):
@@ -175,12 +169,14 @@ def _linear_form(ring, func, floats="error"):
     if plain is not None:
         return plain, 0
     try:
-        arg = _rationalize(arg, floats)
+        arg = _rationalize(arg, floats, ring.limits)
+    except SizeLimitError:
+        raise
     except TrigParseError as exc:
         raise _float_refused(exc.piece, f"{func}: ") from None
     coeffs = {}
     quarter = 0
-    for term in sympy.Add.make_args(sympy.expand(arg)):
+    for term in _linear_terms(func, arg):
         if term.is_Rational:
             if term != 0:
                 raise TrigParseError(
@@ -206,6 +202,29 @@ def _linear_form(ring, func, floats="error"):
                 f"(angles: {list(ring.angles)})", func)
         coeffs[name] = coeffs.get(name, 0) + coeff
     return coeffs, quarter % 4
+
+
+def _linear_terms(func, arg):
+    """The terms of ``arg`` distributed as far as a linear form needs, without ``expand``.
+
+    Constant factors are multiplied into the terms of the one non-constant factor of
+    a product; a product of two non-constant factors, or a power of a non-constant,
+    is returned whole (it is the offending term).  ``expand`` would multiply out
+    ``cos((x + y)**1000)`` or a product of many sums before refusing it.
+    """
+    if isinstance(arg, sympy.Add):
+        out = []
+        for a in arg.args:
+            out += _linear_terms(func, a)
+        return out
+    if isinstance(arg, sympy.Mul):
+        const, rest = [], []
+        for f in arg.args:
+            (rest if f.free_symbols else const).append(f)
+        if len(rest) == 1:
+            c = sympy.Mul(*const)
+            return [c * t for t in _linear_terms(func, rest[0])]
+    return [arg]
 
 
 def _plain_linear_form(ring, arg):
@@ -252,17 +271,29 @@ def _extra_denominators(ring, expr, floats="error", memo=None):
             d = ring.denominators[ring.angle_index(name)]
             q = Fraction(int((r * d).p), int((r * d).q))
             extra[name] = extra[name] * q.denominator // _gcd(extra[name], q.denominator)
+    limits = ring.limits
     for func, coeffs in forms:
+        terms = 1
         for name, r in coeffs.items():
             unit = ring.denominators[ring.angle_index(name)] * extra[name]
             m = abs(r * unit)
-            if m > MAX_MULTIPLE:
+            if m > limits.max_multiple:
                 hint = ""
                 if floats == "exact" and func.has(FloatLiteral, sympy.Float):
                     hint = "; floats='exact' takes a float's binary value, floats='decimal' its decimal"
-                raise TrigParseError(
-                    f"{func}: {m} times the angle unit {name if unit == 1 else f'{name}/{unit}'} is "
-                    f"too large a multiple to expand (at most {MAX_MULTIPLE}){hint}", func)
+                raise SizeLimitError(
+                    f"{_short(func)}: {_short(m)} times the angle unit "
+                    f"{name if unit == 1 else f'{name}/{_short(unit)}'} is too large a multiple to "
+                    f"expand (at most max_multiple = {limits.max_multiple}, see SizeLimits){hint}",
+                    _short(func))
+            terms *= int(m) + 1
+        if terms > limits.max_terms:
+            # each angle's multiple is within its limit, but cos of the combination
+            # expands into the product of their expansions
+            raise SizeLimitError(
+                f"{_short(func)}: the expansion has up to {terms} terms (the product of |multiple| + 1 "
+                f"over the angles), above the limit max_terms = {limits.max_terms} (see SizeLimits)",
+                _short(func))
     return tuple(extra[a] for a in ring.angles)
 
 
@@ -317,8 +348,11 @@ class _Walker:
             return acc
         if isinstance(e, sympy.Mul):
             acc = ctx.constant(1)
+            limits = ring.limits
             for a in e.args:
-                acc = ring._reduce(acc * self.walk(a))
+                x = self.walk(a)
+                check_product(limits, acc, x, _short(e))
+                acc = ring._reduce(acc * x)
             return acc
         if isinstance(e, sympy.Pow):
             return self._power(e)
@@ -327,44 +361,62 @@ class _Walker:
         if isinstance(e, sympy.Function) or isinstance(e, sympy.core.function.Application):
             name = getattr(e.func, "__name__", str(e.func))
             raise TrigParseError(
-                f"{e} is not a polynomial in cos/sin: the function {name} is not supported", e)
+                f"{_short(e)} is not a polynomial in cos/sin: the function {name} is not supported", e)
+        if e.has(sympy.zoo):
+            raise TrigParseError(f"{_short(e)}: division by zero (sympy's zoo)", e)
         if e.is_number:
-            raise TrigParseError(f"{e} is not an exact rational number", e)
-        raise TrigParseError(f"{e} ({type(e).__name__}) is not part of a trigonometric polynomial", e)
+            raise TrigParseError(f"{_short(e)} is not an exact rational number", e)
+        raise TrigParseError(
+            f"{_short(e)} ({type(e).__name__}) is not part of a trigonometric polynomial", e)
 
     def _float(self, e):
         if self.floats == "error":
             raise _float_refused(e)
-        f = _float_value(e, self.floats)
+        f = _float_value(e, self.floats, self.ring.limits)
         return flint.fmpq(f.numerator, f.denominator)
 
     def _power(self, e):
         base, exp = e.args
         if not exp.is_Integer:
-            raise TrigParseError(f"{e}: the exponent {exp} is not an integer", e)
+            raise TrigParseError(f"{_short(e)}: the exponent {_short(exp)} is not an integer", e)
         n = int(exp)
+        limits = self.ring.limits
+        if base.is_Rational:
+            from trigfactor.core.limits import number_digits
+            if abs(n) * number_digits(base) > limits.max_digits:
+                raise SizeLimitError(
+                    f"{_short(e)}: a number of about {abs(n) * number_digits(base)} digits, above "
+                    f"the limit max_digits = {limits.max_digits} (see SizeLimits)", _short(e))
+        elif abs(n) > limits.max_exponent:
+            raise SizeLimitError(
+                f"{_short(e)}: the exponent {abs(n)} is above the limit max_exponent = "
+                f"{limits.max_exponent} (see SizeLimits)", _short(e))
         if n < 0:
             if base.is_Rational and base != 0:
                 b = flint.fmpq(int(base.p), int(base.q))
                 return self.ctx.constant(b ** n)
             if base == 0:
-                raise TrigParseError(f"{e}: division by zero", e)
+                raise TrigParseError(f"{_short(e)}: division by zero", e)
             if base.has(FloatLiteral):
                 # a float literal sympy could not evaluate, as in 1/0.5
                 b = self.walk(base)
                 if b.is_constant() and not b.is_zero():
                     return self.ctx.constant(b.leading_coefficient() ** n)
                 if b.is_zero():
-                    raise TrigParseError(f"{e}: division by zero", e)
-            raise TrigParseError(f"{e}: division by the non-constant {base} is not a trig polynomial", e)
+                    raise TrigParseError(f"{_short(e)}: division by zero", e)
+            raise TrigParseError(
+                f"{_short(e)}: division by the non-constant {_short(base)} is not a trig polynomial", e)
         b = self.walk(base)
         result = self.ctx.constant(1)
         reduce = self.ring._reduce
+        what = _short(e)
         while n:
             if n & 1:
+                check_product(limits, result, b, what)
                 result = reduce(result * b)
             n >>= 1
             if n:
+                check_product(limits, b, b, what)
                 b = reduce(b * b)
         return result
 

@@ -21,6 +21,7 @@ from fractions import Fraction
 
 import flint
 
+from trigfactor.core.limits import DEFAULT_LIMITS, SizeLimits
 from trigfactor.errors import IncompatibleRingError, TrigParseError
 
 __all__ = ["TrigRing"]
@@ -32,9 +33,17 @@ def _check_name(name, what):
     if not isinstance(name, str) or not name or not set(name) <= _NAME_OK or name[0].isdigit():
         raise TrigParseError(
             f"{what} name must be an identifier (letters, digits, '_'), not {name!r}", name)
-    if name in ("cos", "sin", "pi", "I", "E", "oo", "S", "N", "O", "Q"):
-        raise TrigParseError(f"{what} name {name!r} clashes with a sympy name; pick another", name)
+    # Text is read by our own grammar (trigfactor.core.grammar), where only these three
+    # words mean something; Python's and sympy's names (lambda, None, Integer, E, I, S,
+    # N...) are plain names there.
+    if name in _RESERVED:
+        raise TrigParseError(
+            f"{what} name {name!r} clashes with a word of the input grammar ({', '.join(_RESERVED)}); "
+            "pick another", name)
     return name
+
+
+_RESERVED = ("cos", "sin", "pi")
 
 
 class TrigRing:
@@ -54,6 +63,10 @@ class TrigRing:
         ``{angle: (c_name, s_name)}`` to rename the algebraic generators
         (default ``c_<angle>``, ``s_<angle>``, with ``_d<k>`` appended when the
         angle unit is ``angle/k``).
+    limits : SizeLimits, optional
+        Size limits of the input the ring reads (default
+        :data:`~trigfactor.core.limits.DEFAULT_LIMITS`); rings derived by a change
+        of angle units keep them.  Past one, :class:`~trigfactor.errors.SizeLimitError`.
 
     Examples
     --------
@@ -72,9 +85,18 @@ class TrigRing:
     _cache: dict = {}
     _lock = threading.Lock()
 
-    def __new__(cls, angles, variables=(), *, denominators=None, cs_names=None):
+    def __new__(cls, angles, variables=(), *, denominators=None, cs_names=None, limits=None):
         angles = tuple(angles) if not isinstance(angles, str) else (angles,)
         variables = tuple(variables) if not isinstance(variables, str) else (variables,)
+        if limits is None or limits == DEFAULT_LIMITS:
+            limits = DEFAULT_LIMITS
+        elif not isinstance(limits, SizeLimits):
+            raise TrigParseError(f"limits must be a SizeLimits, not {type(limits).__name__}", limits)
+        if len(angles) > limits.max_angles:
+            raise limits.exceeded("max_angles", len(angles), f"a ring of {len(angles)} angles")
+        if len(variables) > limits.max_variables:
+            raise limits.exceeded("max_variables", len(variables),
+                                  f"a ring of {len(variables)} variables")
         for a in angles:
             _check_name(a, "angle")
         for v in variables:
@@ -88,12 +110,14 @@ class TrigRing:
         clash = set(sum(names, ())) & set(angles + variables)
         if clash or len(set(sum(names, ()))) != 2 * len(angles):
             raise TrigParseError(f"generator names {names} clash with each other or with {sorted(clash)}")
-        key = (angles, variables, dens, names)
+        key = (angles, variables, dens, names) if limits is DEFAULT_LIMITS else \
+            (angles, variables, dens, names, limits)
         with cls._lock:
             ring = cls._cache.get(key)
             if ring is None:
                 ring = object.__new__(cls)
                 ring._init(angles, variables, dens, names)
+                ring._limits = limits
                 cls._cache[key] = ring
         return ring
 
@@ -190,16 +214,24 @@ class TrigRing:
     def nangles(self):
         return len(self._angles)
 
+    @property
+    def limits(self):
+        """The :class:`~trigfactor.core.limits.SizeLimits` of the input this ring reads."""
+        return self._limits
+
     def __repr__(self):
         parts = [repr(list(self._angles))]
         if self._variables:
             parts.append(f"variables={list(self._variables)!r}")
         if any(d != 1 for d in self._denominators):
             parts.append(f"denominators={dict(zip(self._angles, self._denominators))!r}")
+        if self._limits is not DEFAULT_LIMITS:
+            parts.append(f"limits={self._limits!r}")
         return f"TrigRing({', '.join(parts)})"
 
     def __reduce__(self):
-        return (_rebuild_ring, (self._angles, self._variables, self._denominators, self._pairs))
+        return (_rebuild_ring, (self._angles, self._variables, self._denominators, self._pairs,
+                                self._limits))
 
     # -- index helpers ------------------------------------------------------
     def angle_index(self, name):
@@ -226,7 +258,8 @@ class TrigRing:
         """
         extra = self._normalise_denominators(self._angles, denominators)
         return TrigRing(self._angles, self._variables,
-                        denominators=tuple(a * b for a, b in zip(self._denominators, extra)))
+                        denominators=tuple(a * b for a, b in zip(self._denominators, extra)),
+                        limits=self._limits)
 
     def half_angle_ring(self):
         """The ring whose generators are cos and sin of half of this ring's angle units."""
@@ -234,7 +267,7 @@ class TrigRing:
 
     def unit_ring(self):
         """The ring with the same angles and variables and angle unit 1."""
-        return TrigRing(self._angles, self._variables)
+        return TrigRing(self._angles, self._variables, limits=self._limits)
 
     def check_same(self, other):
         if other is not self:
@@ -395,9 +428,9 @@ class TrigRing:
             return value
 
 
-def _rebuild_ring(angles, variables, dens, pairs):
+def _rebuild_ring(angles, variables, dens, pairs, limits=None):
     return TrigRing(angles, variables, denominators=dens,
-                    cs_names={a: p for a, p in zip(angles, pairs)})
+                    cs_names={a: p for a, p in zip(angles, pairs)}, limits=limits)
 
 
 def lcm_all(values):
