@@ -307,6 +307,9 @@ def system_from_linkage(linkage: Linkage, *, distances=True, angle_map=None, ang
                           if frame.link in ks and len(ks) > 1)[:2])
     if plane is None and len(con.angles) >= 2:
         plane = tuple(con.angles[:2])
+    elif plane is not None and len(set(plane)) != len(tuple(plane)):
+        raise LinkageError(f"plane {list(plane)} names the same angle twice; a plot plane needs two "
+                           "different angles", piece=tuple(plane))
     return MechanismSystem(
         name=linkage.name, parameters=linkage.parameters, angles=con.angles,
         variables=con.variables, equations=con.equations, inequalities=con.inequalities,

@@ -7,18 +7,19 @@ errors alike.  Each carries the offending entry in ``.piece``.
 Examples
 --------
 >>> from mechanisms.errors import LinkageError
->>> from trigfactor.errors import TrigFactorError
+>>> from trigfactor.errors import SizeLimitError, TrigFactorError
 >>> issubclass(LinkageError, TrigFactorError) and issubclass(LinkageError, ValueError)
 True
 >>> str(LinkageError("link 'crank': no points", piece="crank"))
 "link 'crank': no points"
 """
 
-from trigfactor.errors import TrigFactorError
+from trigfactor.errors import SizeLimitError, TrigFactorError
 
 __all__ = [
     "MechanismError",
     "LinkageError",
+    "LinkageSizeError",
     "ParameterError",
     "PluginError",
     "NumericsError",
@@ -35,6 +36,12 @@ class LinkageError(MechanismError):
 
     The message names the entry (link, point, coordinate) that is wrong.
     """
+
+
+class LinkageSizeError(LinkageError, SizeLimitError):
+    """A description's number or expression is past a documented size limit
+    (:class:`trigfactor.SizeLimits`): a :class:`LinkageError` and a
+    :class:`~trigfactor.errors.SizeLimitError`."""
 
 
 class ParameterError(MechanismError):

@@ -73,7 +73,9 @@ import sys
 from typing import Mapping
 
 from .base import LinkagePlugin, system_from_linkage
-from .errors import LinkageError, ParameterError
+from trigfactor.errors import SizeLimitError
+
+from .errors import LinkageError, LinkageSizeError, ParameterError
 from .model import Link, Linkage, exact_number
 
 if sys.version_info >= (3, 11):
@@ -94,9 +96,19 @@ LINK_KEYS = ("name", "points")
 FRAME_KEYS = ("ground", "origin", "x_axis", "variable")
 
 
-def _err(source, entry, problem, piece=None):
-    return LinkageError(f"{source}: {entry}: {problem}" if entry else f"{source}: {problem}",
-                        piece=piece)
+def _err(source, entry, problem, piece=None, cls=LinkageError):
+    return cls(f"{source}: {entry}: {problem}" if entry else f"{source}: {problem}", piece=piece)
+
+
+def _cls(exc):
+    """The class a re-raised error keeps: a size error stays one."""
+    return LinkageSizeError if isinstance(exc, SizeLimitError) else LinkageError
+
+
+def _number_error(source, exc):
+    return _err(source, "", f"a number in the file is too large to read ({str(exc).split(';')[0]}); "
+                            "write large values as exact strings such as \"7/2\"",
+                cls=LinkageSizeError)
 
 
 def _kind(value):
@@ -130,17 +142,23 @@ def loads(text, format="toml", source="<string>"):
     ...
     mechanisms.errors.LinkageError: bad.toml: invalid TOML: Invalid value (at end of document)
     """
+    if text.startswith("\ufeff"):
+        text = text[1:]                      # a byte-order mark, as some editors write it
     if format == "toml":
         try:
             data = _toml.loads(text)
         except _toml.TOMLDecodeError as exc:
             raise _err(source, "", f"invalid TOML: {exc}") from None
+        except ValueError as exc:             # an integer past Python's 4300 digits
+            raise _number_error(source, exc) from None
     elif format == "json":
         try:
             data = json.loads(text)
         except json.JSONDecodeError as exc:
             raise _err(source, "", f"invalid JSON: {exc.msg} (at line {exc.lineno}, column "
                                    f"{exc.colno})") from None
+        except ValueError as exc:
+            raise _number_error(source, exc) from None
     else:
         raise _err(source, "", f"format must be 'toml' or 'json', not {format!r}")
     return LinkageFile(data, source)
@@ -170,10 +188,16 @@ def load_linkage_file(path):
         raise _err(path, "", f"unknown file type {ext or '(none)'!r}; a linkage description is "
                              "a .toml or a .json file")
     try:
-        with open(path, encoding="utf-8") as fh:
-            text = fh.read()
+        with open(path, "rb") as fh:
+            data = fh.read()
     except OSError as exc:
         raise _err(path, "", f"cannot read the file: {exc.strerror or exc}") from None
+    try:
+        text = data.decode("utf-8-sig")      # a byte-order mark is accepted
+    except UnicodeDecodeError as exc:
+        line = data[:exc.start].count(b"\n") + 1
+        raise _err(path, "", f"not UTF-8 text: byte 0x{data[exc.start]:02x} at offset {exc.start} "
+                             f"(line {line}); save the file as UTF-8") from None
     return loads(text, ext[1:], source=path)
 
 
@@ -252,6 +276,9 @@ class LinkageFile(LinkagePlugin):
                                                              "identifier", key)
             try:
                 out[key] = exact_number(value, "value")
+            except LinkageSizeError as exc:
+                raise _err(self.source, f"parameters.{key}", str(exc), key,
+                           cls=LinkageSizeError) from None
             except LinkageError:
                 raise _err(self.source, f"parameters.{key}", "expected an exact number such as 3 "
                                                              f"or \"7/2\", not {value!r}",
@@ -298,7 +325,7 @@ class LinkageFile(LinkagePlugin):
             try:
                 out.append(Link(name, {p: tuple(xy) for p, xy in points.items()}))
             except LinkageError as exc:
-                raise _err(self.source, where, str(exc), exc.piece) from None
+                raise _err(self.source, where, str(exc), exc.piece, cls=_cls(exc)) from None
         return out
 
     def _link_names(self):
@@ -346,6 +373,9 @@ class LinkageFile(LinkagePlugin):
             if not isinstance(expr, str):
                 raise _err(self.source, f"angles.{link}", f"expected an expression such as "
                                                           f"\"pi - phi\", not {expr!r}", expr)
+            if len(expr) > 1000:
+                raise _err(self.source, f"angles.{link}", f"an angle expression of {len(expr)} "
+                           "characters is above the limit of 1000", expr[:40], cls=LinkageSizeError)
         return dict(table)
 
     def _read_plane(self, plane):
@@ -354,6 +384,9 @@ class LinkageFile(LinkagePlugin):
         if (not isinstance(plane, list) or len(plane) != 2
                 or not all(isinstance(a, str) for a in plane)):
             raise _err(self.source, "plane", f"expected two angle names, not {plane!r}", plane)
+        if plane[0] == plane[1]:
+            raise _err(self.source, "plane", f"names the angle '{plane[0]}' twice; a plot plane "
+                                             "needs two different angles", plane)
         return tuple(plane)
 
     # -- building ------------------------------------------------------------------------
@@ -372,6 +405,8 @@ class LinkageFile(LinkagePlugin):
                                      f"{', '.join(values) or 'none'})", piece=key)
             try:
                 values[key] = exact_number(val, "value")
+            except LinkageSizeError as exc:
+                raise _err(self.source, f"--set {key}", str(exc), key, cls=LinkageSizeError) from None
             except LinkageError:
                 raise ParameterError(f"{self.source}: --set {key}: expected an exact number such "
                                      f"as 3 or 7/2, not {val!r}", piece=val) from None
@@ -441,7 +476,7 @@ class LinkageFile(LinkagePlugin):
                                          plane=self._plane, description=self.description)
         except LinkageError as exc:
             entry = "angles" if "angle" in str(exc) else "links"
-            raise _err(self.source, entry, str(exc), exc.piece) from None
+            raise _err(self.source, entry, str(exc), exc.piece, cls=_cls(exc)) from None
         if self._plane is not None and not set(self._plane) <= set(system.angles):
             raise _err(self.source, "plane", f"{list(self._plane)} are not two of the angles "
                                              f"{', '.join(system.angles)}", self._plane)

@@ -50,9 +50,12 @@ from math import isfinite
 from typing import Mapping
 
 import sympy as sp
-from sympy.parsing.sympy_parser import (auto_number, auto_symbol, parse_expr, rationalize)
 
-from .errors import LinkageError
+from trigfactor.core.grammar import decimal_value, parse_text
+from trigfactor.core.limits import DEFAULT_LIMITS
+from trigfactor.errors import SizeLimitError, TrigFactorError
+
+from .errors import LinkageError, LinkageSizeError
 
 __all__ = [
     "Link",
@@ -108,20 +111,50 @@ def exact_number(value, where="value"):
         if not isfinite(value):
             raise LinkageError(f"{where}: expected a finite number, not {value!r}", piece=value)
         return sp.Rational(repr(value))
+    if isinstance(value, str) and len(value) > DEFAULT_LIMITS.max_digits:
+        raise LinkageSizeError(f"{where}: a number of {len(value)} characters is above the limit "
+                               f"max_digits = {DEFAULT_LIMITS.max_digits} (see "
+                               "trigfactor.SizeLimits)", piece=value[:40])
     if isinstance(value, str) and _RATIONAL.match(value):
         num, _, den = value.replace(" ", "").partition("/")
         if den and int(den) == 0:
             raise LinkageError(f"{where}: division by zero in {value!r}", piece=value)
-        return sp.Rational(int(num), int(den or 1))
+        return sp.Rational(_int(num), _int(den or "1"))
     if isinstance(value, str) and _DECIMAL.match(value):
-        return sp.Rational(value.strip())          # exact decimal: "2.5" is 5/2
+        try:                                       # exact decimal: "2.5" is 5/2
+            return decimal_value(value.strip().lstrip("+"))
+        except SizeLimitError as exc:
+            raise LinkageSizeError(f"{where}: {exc}", piece=value[:40]) from None
     if isinstance(value, sp.Basic) and value.is_Rational:
         return sp.Rational(value)
     return _fail(value, where)
 
 
+def _int(digits):
+    """``int`` of a decimal string, also past Python's 4300-digit conversion limit."""
+    from trigfactor.core.grammar import _big_int
+    sign = -1 if digits.startswith("-") else 1
+    return sign * _big_int(digits.lstrip("+-"))
+
+
+def _read(text, where, what, names=None):
+    """sympy expression of ``text`` by trigfactor's grammar (never evaluated as Python)."""
+    try:
+        return parse_text(text, names=names or {})
+    except SizeLimitError as exc:
+        raise LinkageSizeError(f"{where}: {exc}", piece=text[:40]) from None
+    except TrigFactorError as exc:
+        raise LinkageError(f"{where}: cannot read {what} {text[:80]!r}: {exc}", piece=text[:80]) from None
+
+
+def _shown(value):
+    """``repr`` of a value for a message, cut when long (a message never repeats a huge input)."""
+    text = repr(value)
+    return text if len(text) <= 100 else f"{text[:60]}...({len(text)} characters)"
+
+
 def _fail(value, where):
-    raise LinkageError(f"{where}: expected an exact number such as 3 or 7/2, not {value!r}",
+    raise LinkageError(f"{where}: expected an exact number such as 3 or 7/2, not {_shown(value)}",
                        piece=value)
 
 
@@ -134,22 +167,19 @@ def _coordinate(value, where):
         return value
     if isinstance(value, str) and not _RATIONAL.match(value):
         if not _SAFE_EXPR.match(value):
-            raise LinkageError(f"{where}: non-numeric coordinate {value!r} (use numbers, "
-                               "rationals like 7/2, or expressions in parameter names)", piece=value)
-        try:
-            expr = parse_expr(value, global_dict={"Integer": sp.Integer, "Rational": sp.Rational,
-                                                  "Float": sp.Float, "Symbol": sp.Symbol},
-                              transformations=(auto_symbol, auto_number, rationalize))
-        except Exception as exc:  # sympy raises many types on syntax errors
-            raise LinkageError(f"{where}: cannot read coordinate {value!r}: {exc}",
-                               piece=value) from None
+            raise LinkageError(f"{where}: non-numeric coordinate {_shown(value)} (use numbers, "
+                               "rationals like 7/2, or expressions in parameter names)",
+                               piece=value)
+        expr = _read(value, where, "coordinate")
         if not isinstance(expr, sp.Expr) or not expr.is_rational_function():
-            raise LinkageError(f"{where}: non-numeric coordinate {value!r}", piece=value)
+            raise LinkageError(f"{where}: non-numeric coordinate {_shown(value)}", piece=value)
         return expr
     try:
         return exact_number(value, where)
+    except LinkageSizeError:
+        raise
     except LinkageError:
-        raise LinkageError(f"{where}: non-numeric coordinate {value!r} (use numbers, rationals "
+        raise LinkageError(f"{where}: non-numeric coordinate {_shown(value)} (use numbers, rationals "
                            "like 7/2, or expressions in parameter names)", piece=value) from None
 
 
@@ -396,11 +426,29 @@ class Linkage:
                     "link only: a joint needs the same point name on every link it connects",
                     piece=link.name)
         self._check_connected(owners)
+        self._check_lengths()
         dof = self.generic_dof()
         if dof <= 0 and not self.overconstrained:
             raise LinkageError(
                 f"linkage '{self.name}': rigid or over-determined structure (generic DOF count "
                 f"{dof}); set overconstrained if it is mobile by special geometry", piece=dof)
+
+    def _check_lengths(self):
+        """A link whose points all coincide (at the parameter values) has zero length."""
+        subs = self.parameter_values()
+
+        def same(a, b):
+            d = _substituted(a, subs) - _substituted(b, subs)
+            return d == 0 or (d.free_symbols and sp.cancel(d) == 0)
+
+        for link in self.links:
+            fx, fy = first = link.points[0][1]
+            if all(same(x, fx) and same(y, fy) for _, (x, y) in link.points[1:]):
+                first = [_substituted(c, subs) for c in first]
+                raise LinkageError(
+                    f"link '{link.name}' has zero length: its points "
+                    f"{', '.join(link.point_names)} are all at ({first[0]}, {first[1]})",
+                    piece=link.name)
 
     def _is_frame_point(self, p):
         return isinstance(self.frame, FloatingFrame) and p in (self.frame.origin, self.frame.x_axis)
@@ -490,8 +538,8 @@ def _link_angle(link, angle_map):
         return sp.Symbol("theta_" + re.sub(r"\W", "_", link.name))
     if isinstance(expr, str):
         if not _SAFE_EXPR.match(expr):
-            raise LinkageError(f"angle_map['{link.name}']: cannot read {expr!r}", piece=expr)
-        expr = parse_expr(expr, local_dict={"pi": sp.pi})
+            raise LinkageError(f"angle_map['{link.name}']: cannot read {expr[:80]!r}", piece=expr[:80])
+        expr = _read(expr, f"angle_map['{link.name}']", "angle", names={"pi": sp.pi})
     poly = sp.Poly(sp.expand(expr), *sorted(expr.free_symbols, key=str)) if expr.free_symbols else None
     ok = poly is not None and poly.total_degree() <= 1 and all(
         c.is_integer for m, c in poly.terms() if sum(m) == 1)
@@ -500,6 +548,19 @@ def _link_angle(link, angle_map):
         raise LinkageError(f"angle_map['{link.name}']: {expr} must be an integer combination of "
                            "angles plus a multiple of pi/2", piece=expr)
     return expr
+
+
+def _check_own_angles(thetas):
+    """Refuse one angle given to two links: it would tie their orientations silently."""
+    owner = {}
+    for name, t in thetas.items():
+        for sym in sorted(t.free_symbols, key=str):
+            if sym in owner:
+                raise LinkageError(
+                    f"angle '{sym}' is given to links '{owner[sym]}' and '{name}'; each link needs "
+                    "its own angle (two links are parallel only by the geometry, not by a name)",
+                    piece=str(sym))
+            owner[sym] = name
 
 
 def _dir(theta):
@@ -548,6 +609,7 @@ def _build_constraints(lk, distances, angle_map, angle_order, substitute):
         restore = next(name for name in converted if unplaced[0] in by_name[name].point_names)
         converted.remove(restore)
     thetas = {name: _link_angle(by_name[name], angle_map) for name in tree}
+    _check_own_angles(thetas)
     dirs = {name: _dir(t) for name, t in thetas.items()}
     pos = dict(fixed)
     equations = []

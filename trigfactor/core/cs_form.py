@@ -7,47 +7,34 @@ reduces it modulo the circle relations.
 
 from __future__ import annotations
 
-import re
-
 import flint
 import sympy
-from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
+from trigfactor.core.grammar import _short, parse_text
+from trigfactor.core.limits import DEFAULT_LIMITS
 from trigfactor.errors import TrigParseError
 
-__all__ = ["to_cs", "to_cs_text", "from_cs", "flint_to_sympy", "sympy_to_flint", "parse_long_expr"]
+__all__ = ["to_cs", "to_cs_text", "from_cs", "flint_to_sympy", "sympy_to_flint",
+           "read_polynomial_text"]
 
-_FLOAT_MANTISSA = re.compile(r"(?:\d+\.?\d*|\.\d+)[eE]\Z")
 
+def read_polynomial_text(text, names, *, what="polynomial", caret=False, limits=DEFAULT_LIMITS):
+    """A sympy expression of polynomial text in ``names`` (by :mod:`trigfactor.core.grammar`).
 
-def parse_long_expr(text, local_dict, transformations=standard_transformations):
-    """``parse_expr`` that also reads sums of thousands of terms.
+    No function calls; a float literal is refused (these forms are exact), ``^``
+    is a power when ``caret`` is set.  Sums of any length are read flat (the
+    grammar does not recurse per ``+``).
 
-    Python's compiler recurses once per ``+`` of a flat sum, so ``parse_expr``
-    (and ``sympify``) fail with ``RecursionError`` beyond about 3000 terms --
-    the size of the ``(c, s)`` or half-tangent text of a modest trig polynomial
-    in four angles.  Long texts are split at their top-level ``+``/``-`` signs
-    and read in chunks; short ones go to ``parse_expr`` unchanged.
+    Examples
+    --------
+    >>> read_polynomial_text("c_x**2 + 2*s_x/3", ["s_x", "c_x"])
+    c_x**2 + 2*s_x/3
     """
-    if text.count("+") + text.count("-") < 400:
-        return parse_expr(text, local_dict=local_dict, transformations=transformations)
-    parts, depth, start, prev = [], 0, 0, ""
-    for i, ch in enumerate(text):
-        if ch in "([":
-            depth += 1
-        elif ch in ")]":
-            depth -= 1
-        elif ch in "+-" and depth == 0 and i > start and (prev.isalnum() or prev in "_)]."):
-            word = re.search(r"[\w.]*\Z", text[start:i]).group(0)
-            if not _FLOAT_MANTISSA.match(word):          # not the exponent of 1e-3
-                parts.append(text[start:i])
-                start = i
-        if not ch.isspace():
-            prev = ch
-    parts.append(text[start:])
-    chunks = ["".join(parts[k:k + 200]) for k in range(0, len(parts), 200)]
-    return sympy.Add(*[parse_expr(chunk, local_dict=local_dict, transformations=transformations)
-                       for chunk in chunks])
+    def refuse(val, pos):
+        raise TrigParseError(f"floating-point coefficient {val} in {_short(text)}; give exact "
+                             "rationals", val)
+    return parse_text(text, names={n: sympy.Symbol(n) for n in names}, floats=refuse,
+                      caret=caret, limits=limits)
 
 
 def flint_to_sympy(poly, names):
@@ -90,7 +77,8 @@ def sympy_to_flint(expr, ctx, what="polynomial"):
     try:
         poly = sympy.Poly(expr, *syms, domain="QQ")
     except (sympy.PolynomialError, sympy.GeneratorsNeeded, sympy.CoercionFailed) as exc:
-        raise TrigParseError(f"{expr} is not a {what} in {list(names)} over Q: {exc}", expr) from None
+        raise TrigParseError(f"{_short(expr)} is not a {what} in {list(names)} over Q: {_short(exc)}",
+                             expr) from None
     data = {}
     for monom, coeff in poly.terms():
         q = sympy.Rational(coeff)
@@ -131,17 +119,14 @@ def from_cs(ring, expr):
         text = expr.strip()
         if not text:
             raise TrigParseError("empty input: expected a polynomial in the c/s generators", expr)
-        local = {n: sympy.Symbol(n) for n in ring.generator_names}
-        try:
-            expr = parse_long_expr(text, local)
-        except Exception as exc:
-            raise TrigParseError(f"cannot read {text!r}: {exc}", text) from None
+        expr = read_polynomial_text(text, ring.generator_names, limits=ring.limits)
     if not isinstance(expr, sympy.Expr):
-        raise TrigParseError(f"cannot read {expr!r} as a polynomial", expr)
+        raise TrigParseError(f"cannot read {_short(expr)!r} as a polynomial", expr)
     if expr.has(sympy.Float):
-        raise TrigParseError(f"floating-point coefficient in {expr}; give exact rationals", expr)
+        raise TrigParseError(f"floating-point coefficient in {_short(expr)}; give exact rationals", expr)
     unknown = {s.name for s in expr.free_symbols} - set(ring.generator_names)
     if unknown:
         raise TrigParseError(
-            f"unknown symbols {sorted(unknown)} in {expr}; expected {list(ring.generator_names)}", expr)
+            f"unknown symbols {sorted(unknown)} in {_short(expr)}; expected {list(ring.generator_names)}",
+            expr)
     return ring.from_flint(sympy_to_flint(expr, ring.ctx, "polynomial"))

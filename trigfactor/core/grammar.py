@@ -31,13 +31,13 @@ Examples
 --------
 >>> import sympy
 >>> x = sympy.Symbol("x")
->>> parse_text("cos(x)**2 + 1/2", names={"x": x})
+>>> parse_text("cos(x)**2 + 1/2", names={"x": x}, functions=TRIG_FUNCTIONS)
 cos(x)**2 + 1/2
 >>> parse_text("__import__('os')", names={"x": x})
 Traceback (most recent call last):
 ...
 trigfactor.errors.TrigParseError: cannot read "__import__('os')": unexpected character "'" at position 11
->>> parse_text("cos(x) + 7//2", names={"x": x})
+>>> parse_text("cos(x) + 7//2", names={"x": x}, functions=TRIG_FUNCTIONS)
 Traceback (most recent call last):
 ...
 trigfactor.errors.TrigParseError: cannot read 'cos(x) + 7//2': '//' is not an operator of the grammar (+ - * / ** and parentheses) at position 10
@@ -75,8 +75,10 @@ def excerpt(text, pos=None, width=_SHOW):
 
     Examples
     --------
-    >>> excerpt("x" * 1000, 500, width=20)
-    "'xxxxxxxxxx'...(1000 characters)...'xxxxxxxxxx'"
+    >>> excerpt("ab" * 500, 500, width=20)
+    "...'abababababababababab'...(1000 characters)"
+    >>> excerpt("ab" * 500, width=20)
+    "'ababababab'...(1000 characters)...'ababababab'"
     """
     if len(text) <= width:
         return repr(text)

@@ -730,14 +730,9 @@ def from_half_tangent(ring, numerator_expr, exponents):
         N = numerator_expr
     else:
         if isinstance(numerator_expr, str):
-            from sympy.parsing.sympy_parser import convert_xor, standard_transformations
-            from trigfactor.core.cs_form import parse_long_expr
-            local = {nm: sympy.Symbol(nm) for nm in tctx.names()}
-            try:
-                numerator_expr = parse_long_expr(numerator_expr.strip() or "0", local,
-                                                 standard_transformations + (convert_xor,))
-            except Exception as exc:
-                raise TrigParseError(f"cannot read {numerator_expr!r}: {exc}", numerator_expr) from None
+            from trigfactor.core.cs_form import read_polynomial_text
+            numerator_expr = read_polynomial_text(numerator_expr.strip() or "0", tctx.names(),
+                                                  caret=True, limits=ring.limits)
         N = sympy_to_flint(numerator_expr, tctx, "half-tangent numerator")
     degs = N.degrees()
     for k, a in enumerate(ring.angles):
