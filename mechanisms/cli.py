@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import tempfile
 import time
 
 from .errors import ParameterError
@@ -79,6 +80,19 @@ def _parser():
     return p
 
 
+def _check_out(out):
+    """Refuse an ``--out`` directory that cannot be written, before the analysis runs."""
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise ParameterError(f"--out {out}: exists and is not a directory", piece=out)
+    try:
+        os.makedirs(out, exist_ok=True)
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as exc:
+        raise ParameterError(f"--out {out}: cannot write there ({exc.strerror or exc})",
+                             piece=out) from None
+
+
 def _progress(start):
     def say(msg):
         print(f"[{time.perf_counter() - start:6.1f}s] {msg}", file=sys.stderr, flush=True)
@@ -113,6 +127,8 @@ def _analyze(args, registry):
     else:
         plugin = registry.get(args.name)
     settings = parse_settings(args.set)
+    if args.out:
+        _check_out(args.out)
     say(f"building {args.name or args.file}")
     system = plugin.build(**settings)
     report = analyze(system, progress=say)
@@ -151,6 +167,8 @@ def main(argv=None, registry=None):
             raise
         kind = "" if isinstance(exc, ValueError) else f"internal error ({type(exc).__name__}): "
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        if len(msg) > 1000:                    # never repeat a huge input
+            msg = f"{msg[:600]} ...({len(msg)} characters)... {msg[-300:]}"
         print(f"mechanisms: error: {kind}{msg}", file=sys.stderr)
         return 1
 

@@ -10,14 +10,19 @@ import argparse
 import json
 import sys
 
+from trigfactor.core.printing import expr_str
 from trigfactor.errors import TrigFactorError
 
-__all__ = ["main", "APPENDIX_B_G"]
+__all__ = ["main", "APPENDIX_B_G", "NO_SOLUTIONS"]
 
 #: Eq. (8) of the paper: g(phi_a, psi_a) whose factorization is Appendix B's result.
 APPENDIX_B_G = ("72900*cos(phi_a)**4 - 5940*cos(phi_a)**3*cos(psi_a) - 215280*cos(phi_a)**2*cos(psi_a)**2"
                 " - 5940*cos(phi_a)*cos(psi_a)**3 + 72900*cos(psi_a)**4 + 63661*cos(phi_a)**2"
                 " + 12122*cos(phi_a)*cos(psi_a) + 63661*cos(psi_a)**2 - 57600")
+
+
+#: What ``decompose`` prints for an inconsistent system (exit status 0: it is an answer).
+NO_SOLUTIONS = "no solutions: the equations are inconsistent (1 is in the ideal), even over C"
 
 
 def _names(text):
@@ -38,10 +43,10 @@ def _cmd_convert(args):
     if args.to == "multiple-angle":
         result = {"form": "multiple-angle", "expr": str(p)}
     elif args.to == "cs":
-        result = {"form": "cs", "expr": str(p.to_cs()), "generators": list(ring.cs_names)}
+        result = {"form": "cs", "expr": expr_str(p.to_cs()), "generators": list(ring.cs_names)}
     else:
         h = p.to_half_tangent()
-        result = {"form": "half-tangent", "numerator": str(h.numerator),
+        result = {"form": "half-tangent", "numerator": expr_str(h.numerator),
                   "exponents": h.exponents, "t": list(h.t_names)}
     if args.json:
         return result
@@ -67,13 +72,18 @@ def _cmd_decompose(args):
     for comp in comps:
         prime = comp[1] if args.primary else comp
         entry = {"dimension": prime.dimension(),
-                 "groebner_basis": [str(g.to_cs()) for g in prime.groebner()],
+                 "groebner_basis": [expr_str(g.to_cs()) for g in prime.groebner()],
                  "trig_generators": [str(g) for g in prime.trig_generators()]}
         if args.primary:
-            entry["primary_groebner_basis"] = [str(g.to_cs()) for g in comp[0].groebner()]
+            entry["primary_groebner_basis"] = [expr_str(g.to_cs()) for g in comp[0].groebner()]
         out.append(entry)
     if args.json:
-        return {"components": out, "strategy": getattr(comps, "strategy", None)}
+        doc = {"components": out, "strategy": getattr(comps, "strategy", None)}
+        if not out:
+            doc["message"] = NO_SOLUTIONS
+        return doc
+    if not out:
+        return NO_SOLUTIONS
     lines = []
     for i, entry in enumerate(out, 1):
         lines.append(f"component {i}: dimension {entry['dimension']}")
@@ -135,7 +145,10 @@ def main(argv=None):
     try:
         result = handler(args)
     except TrigFactorError as exc:
-        print(f"trigfactor {args.command}: error: {exc}", file=sys.stderr)
+        msg = " ".join(str(exc).split("\n"))
+        if len(msg) > 1000:                    # never repeat a huge input
+            msg = f"{msg[:600]} ...({len(msg)} characters)... {msg[-300:]}"
+        print(f"trigfactor {args.command}: error: {msg}", file=sys.stderr)
         return 2
     if getattr(args, "json", False):
         print(json.dumps(result, indent=2))

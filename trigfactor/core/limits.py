@@ -99,7 +99,8 @@ def check_product(limits, a, b, what):
 
     The bound is ``min(len(a) * len(b), box)``, ``box`` the number of monomials
     whose degree in each generator is at most the sum of the factors' degrees;
-    it is computed from the factors alone, before the product.
+    it is computed from the factors alone, before the product.  ``what`` (any
+    object; its text is cut) names the product in the message.
     """
     na, nb = len(a), len(b)
     if na * nb <= limits.max_terms:
@@ -111,6 +112,8 @@ def check_product(limits, a, b, what):
             break
     bound = min(na * nb, box)
     if bound > limits.max_terms:
+        from trigfactor.core.grammar import _short
+        what = _short(what)
         raise SizeLimitError(
             f"{what}: a product of {na} and {nb} terms may have up to {bound} terms, above the "
             f"limit max_terms = {limits.max_terms} (see SizeLimits)", what)

@@ -351,7 +351,7 @@ class _Walker:
             limits = ring.limits
             for a in e.args:
                 x = self.walk(a)
-                check_product(limits, acc, x, _short(e))
+                check_product(limits, acc, x, e)
                 acc = ring._reduce(acc * x)
             return acc
         if isinstance(e, sympy.Pow):
@@ -409,7 +409,7 @@ class _Walker:
         b = self.walk(base)
         result = self.ctx.constant(1)
         reduce = self.ring._reduce
-        what = _short(e)
+        what = e
         while n:
             if n & 1:
                 check_product(limits, result, b, what)

@@ -43,12 +43,53 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-__all__ = ["trig_str", "sympy_str"]
+import sympy
+
+import flint
+from sympy.printing.str import StrPrinter
+
+__all__ = ["trig_str", "sympy_str", "expr_str"]
+
+
+class _Printer(StrPrinter):
+    """sympy's ``str`` printer, with integers past Python's 4300-digit ``str`` limit
+    printed by flint (the limit guards ``int(text)``, not our output)."""
+
+    def _print_Integer(self, expr):
+        return _int_text(expr.p)
+
+    def _print_Rational(self, expr):
+        if expr.q == 1:
+            return _int_text(expr.p)
+        return f"{_int_text(expr.p)}/{_int_text(expr.q)}"
+
+
+_PRINTER = _Printer()
+
+
+def _int_text(n):
+    n = int(n)
+    return str(n) if n.bit_length() < 10000 else str(flint.fmpz(n))
+
+
+def expr_str(expr):
+    """``str(expr)`` of a sympy expression, also with integers of more than 4300 digits.
+
+    Examples
+    --------
+    >>> import sympy
+    >>> len(expr_str(sympy.Integer(10)**5000 * sympy.Symbol("x")))
+    5003
+    """
+    if not any(abs(int(a.p)).bit_length() >= 10000 or int(a.q).bit_length() >= 10000
+               for a in expr.atoms(sympy.Rational)):
+        return str(expr)
+    return _PRINTER.doprint(expr)
 
 
 def sympy_str(p):
     """sympy's ``str`` of ``p.to_sympy()``: the definition :func:`trig_str` reproduces."""
-    return str(p.to_sympy())
+    return expr_str(p.to_sympy())
 
 
 def trig_str(p):
@@ -164,16 +205,17 @@ def _ordered(terms):
 
 
 def _rational_text(r):
-    return str(r.numerator) if r.denominator == 1 else f"{r.numerator}/{r.denominator}"
+    return _int_text(r.numerator) if r.denominator == 1 else \
+        f"{_int_text(r.numerator)}/{_int_text(r.denominator)}"
 
 
 def _product_text(coeff, factors):
     """sympy's text of ``coeff * factors`` (factor texts in sympy's order, at least one)."""
     sign = "-" if coeff < 0 else ""
     coeff = abs(coeff)
-    head = [str(coeff.numerator)] if coeff.numerator != 1 else []
+    head = [_int_text(coeff.numerator)] if coeff.numerator != 1 else []
     text = sign + "*".join(head + factors)
-    return text if coeff.denominator == 1 else f"{text}/{coeff.denominator}"
+    return text if coeff.denominator == 1 else f"{text}/{_int_text(coeff.denominator)}"
 
 
 def _argument_text(arg):

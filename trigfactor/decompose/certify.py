@@ -40,6 +40,7 @@ from trigfactor.groebner.engine_ops import (block_order, check_deadline, contain
 from trigfactor.errors import IdealError, TimeoutExceeded
 from trigfactor.groebner.fglm import _form_matrix, _multiplication_maps, _standard_monomials
 from trigfactor.groebner.bases import _reduce_many, leading_monomial
+from trigfactor.factoring.flint_factor import factor as flint_factor
 
 __all__ = ["certify_prime", "is_graph_over_circles", "zero_dim_data", "field_by_fiber",
            "minimal_polynomial", "irreducible_z_factors", "independent_sets", "normalize",
@@ -121,7 +122,7 @@ def zero_dim_data(G, ctx, U, deadline=None, memo=None):
         xpart, lc = _lc_in(g, order, xs)
         leads.append(xpart)
         if not lc.is_constant():
-            for f, _ in lc.factor()[1]:
+            for f, _ in flint_factor(lc)[1]:
                 f = normalize(f)
                 hfac.setdefault(poly_key(f), f)
     D = len(_standard_monomials(leads, len(xs), limit=100000))
@@ -176,7 +177,7 @@ def field_by_fiber(B, ctx, U, D, hs, rng=None, tries=12, deadline=None):
             for e, c in zip(img.monoms(), img.coeffs()):
                 M[index[tuple(e)], col] = c
         chi = M.charpoly()
-        _, facs = chi.factor()
+        _, facs = flint_factor(chi)
         if len(facs) == 1 and facs[0][1] == 1:
             return True
     return None
@@ -265,7 +266,7 @@ def irreducible_z_factors(mu, zi):
     """Distinct irreducible factors of ``mu`` of positive degree in generator ``zi``,
     with multiplicities."""
     out = []
-    for f, e in mu.factor()[1]:
+    for f, e in flint_factor(mu)[1]:
         if f.degrees()[zi] > 0:
             out.append((normalize(f), int(e)))
     return out

@@ -60,6 +60,7 @@ from trigfactor.decompose.certify import certify_prime
 from trigfactor.decompose.graphs import check_family, check_graph
 from trigfactor.decompose.split import SplitEngine
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
+from trigfactor.factoring.flint_factor import factor as flint_factor
 
 __all__ = ["Component", "Decomposition", "minimal_primes", "primary_decomposition",
            "verify_minimal_primes", "verify_primary", "check_lift_certificate", "krull_bound",
@@ -271,7 +272,7 @@ def check_lift_certificate(cert, ctx, deadline=None):
         return False
     # the chart prime
     if len(Pt) == 1:
-        facs = Pt[0].factor()[1]
+        facs = flint_factor(Pt[0])[1]
         if len(facs) != 1 or facs[0][1] != 1 or Pt[0].is_constant():
             return False
         Ptb = [normalize(Pt[0])]

@@ -38,6 +38,7 @@ from trigfactor.groebner.engine_ops import (check_deadline, contains_all, gb, is
 from trigfactor.decompose.certify import (field_by_fiber, irreducible_z_factors, minimal_polynomial,
                                           normalize, poly_key, zero_dim_data)
 from trigfactor.errors import IdealError
+from trigfactor.factoring.flint_factor import factor as flint_factor
 
 __all__ = ["RESULTANT_MIN_VARS", "SplitEngine", "variables_of"]
 
@@ -101,7 +102,7 @@ class SplitEngine:
         self.min_dim = min_dim
         self.ineqs = {}
         for q in inequations:
-            for f, _ in q.factor()[1]:
+            for f, _ in flint_factor(q)[1]:
                 f = normalize(f)
                 self.ineqs[poly_key(f)] = f
         self.filters = [list(F) for F in filters]
@@ -150,7 +151,7 @@ class SplitEngine:
         k = hit[1] if hit is not None and hit[0] is p else poly_key(p)
         got = self._fcache.get(k)
         if got is None:
-            got = [(f, self._key(f)) for f in (normalize(f) for f, _ in p.factor()[1])
+            got = [(f, self._key(f)) for f in (normalize(f) for f, _ in flint_factor(p)[1])
                    if not f.is_constant()]
             self._fcache[k] = got
             for f, kf in got:

@@ -44,6 +44,9 @@ from trigfactor.core.half_tangent import (
     tangent_context,
 )
 from trigfactor.core.multiple_angle import coarsen, refine
+from trigfactor.core.printing import expr_str
+from trigfactor.factoring.flint_factor import factor as flint_factor
+from trigfactor.factoring.flint_factor import factor_squarefree as flint_factor_squarefree
 
 __all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
 
@@ -138,12 +141,12 @@ class Factorization:
                 text = f"({text})"
             parts.append(text if m == 1 else f"{text}**{m}")
         if not parts:
-            return str(c)
+            return expr_str(c)
         if c == 1:
             return "*".join(parts)
         if c == -1:
             return "-" + "*".join(parts)
-        return f"{c}*" + "*".join(parts)
+        return f"{expr_str(c)}*" + "*".join(parts)
 
     def __repr__(self):
         return f"Factorization({str(self)!r})"
@@ -156,7 +159,7 @@ class Factorization:
 
     def to_json(self):
         """``{"constant": "-2", "factors": [{"expr": ..., "multiplicity": 1}, ...]}``."""
-        return {"constant": str(self.constant),
+        return {"constant": expr_str(self.constant),
                 "factors": [{"expr": str(f), "multiplicity": m,
                              "half_angle": f.ring is not self.ring} for f, m in self.factors]}
 
@@ -254,7 +257,7 @@ def _numerator_factors(p, squarefree=False):
     side by :func:`_assemble`.
     """
     Nz, den, d = integer_numerator(p)
-    cz, facs = Nz.factor_squarefree() if squarefree else Nz.factor()
+    cz, facs = flint_factor_squarefree(Nz) if squarefree else flint_factor(Nz)
     n = p.ring.nangles
     used = [0] * n
     out = []

@@ -23,6 +23,7 @@ import random
 import flint
 
 from trigfactor.errors import IdealError, VerificationError
+from trigfactor.factoring.flint_factor import factor as flint_factor
 
 __all__ = ["real_solutions", "RealPoint"]
 
@@ -219,7 +220,7 @@ def _prime_shapes(ideal, rng):
         return [_shape_position(ring, prime._basis(), rng) for prime in ideal.minimal_primes()]
     out = []
     # factors in flint's order; the points are sorted at the end anyway
-    for f, _ in q.factor()[1]:
+    for f, _ in flint_factor(q)[1]:
         f = f / f.coeffs()[-1]              # monic, as a reduced lex basis gives it
         out.append((f, [g % f for g in sols]))
     return out
