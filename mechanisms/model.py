@@ -144,7 +144,7 @@ def _read(text, where, what, names=None):
     except SizeLimitError as exc:
         raise LinkageSizeError(f"{where}: {exc}", piece=text[:40]) from None
     except TrigFactorError as exc:
-        raise LinkageError(f"{where}: cannot read {what} {text[:80]!r}: {exc}", piece=text[:80]) from None
+        raise LinkageError(f"{where}: {what}: {exc}", piece=text[:80]) from None
 
 
 def _shown(value):
@@ -540,6 +540,7 @@ def _link_angle(link, angle_map):
         if not _SAFE_EXPR.match(expr):
             raise LinkageError(f"angle_map['{link.name}']: cannot read {expr[:80]!r}", piece=expr[:80])
         expr = _read(expr, f"angle_map['{link.name}']", "angle", names={"pi": sp.pi})
+    _check_linear(link, expr)
     poly = sp.Poly(sp.expand(expr), *sorted(expr.free_symbols, key=str)) if expr.free_symbols else None
     ok = poly is not None and poly.total_degree() <= 1 and all(
         c.is_integer for m, c in poly.terms() if sum(m) == 1)
@@ -548,6 +549,22 @@ def _link_angle(link, angle_map):
         raise LinkageError(f"angle_map['{link.name}']: {expr} must be an integer combination of "
                            "angles plus a multiple of pi/2", piece=expr)
     return expr
+
+
+def _check_linear(link, expr):
+    """Refuse a non-linear angle expression, or a multiple past the limit, before ``expand``
+    (which would multiply out ``(a + b)**1000``) and ``expand_trig`` (``cos(10**9*phi)``)."""
+    from trigfactor.core.parsing import _linear_terms
+    limit = DEFAULT_LIMITS.max_multiple
+    for term in _linear_terms(None, expr):
+        coeff, rest = term.as_coeff_Mul()
+        if isinstance(rest, sp.Symbol) and coeff.is_Rational and abs(coeff) > limit:
+            raise LinkageSizeError(
+                f"angle_map['{link.name}']: the multiple {coeff} of {rest} is above the limit "
+                f"max_multiple = {limit} (see trigfactor.SizeLimits)", piece=str(term))
+        if not (isinstance(rest, sp.Symbol) or not rest.free_symbols):
+            raise LinkageError(f"angle_map['{link.name}']: {str(expr)[:80]} must be an integer "
+                               "combination of angles plus a multiple of pi/2", piece=expr)
 
 
 def _check_own_angles(thetas):
