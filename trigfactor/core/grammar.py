@@ -62,6 +62,8 @@ _TOKEN = re.compile(r"""
 """, re.X)
 
 _COMPARISONS = ("<", ">", "<=", ">=", "==", "!=")
+_ALLOWED = frozenset(("+", "-", "*", "/", "**", "(", ")", ","))
+_ALLOWED_CARET = _ALLOWED | {"^"}
 
 #: Functions of the trig grammar: cos and sin build elements; sqrt and abs are
 #: read only to be refused with the walker's message ("exponent 1/2", "Abs").
@@ -104,7 +106,10 @@ class _Parser:
         self.unknown_names = unknown_names
         self.depth = 0
         self.tokens = self._tokenize(text)
+        self._check_operators()
         self.i = 0
+        # cos(x) met again is not built again (sympy's function construction is slow)
+        self.calls = {}
 
     # -- errors -----------------------------------------------------------------------------
     def fail(self, problem, pos):
@@ -126,6 +131,18 @@ class _Parser:
             pos = m.end()
         out.append(("end", "", n))
         return out
+
+    def _check_operators(self):
+        """Refuse an operator outside the grammar before building anything (a long text
+        with a stray ``@`` at its end fails at once)."""
+        allowed = _ALLOWED_CARET if self.caret else _ALLOWED
+        for kind, val, pos in self.tokens:
+            if kind == "op" and val not in allowed:
+                if val in _COMPARISONS:
+                    self.fail(f"{val!r}: a comparison is not an expression", pos)
+                if val == "=":
+                    self.fail("'=': an equation is not an expression (write lhs - rhs)", pos)
+                self._bad_operator(val, pos)
 
     def peek(self):
         return self.tokens[self.i]
@@ -282,6 +299,10 @@ class _Parser:
             args.append(self.expr())
         self.expect(")")
         self.depth -= 1
+        key = (name, tuple(args))
+        hit = self.calls.get(key)
+        if hit is not None:
+            return hit
         func = self.functions.get(name)
         if func is None:
             if not self.functions:
@@ -292,7 +313,8 @@ class _Parser:
                 "supported", _short(call))
         if len(args) != 1:
             self.fail(f"{name} takes one argument, not {len(args)}", pos)
-        return func(args[0])
+        hit = self.calls[key] = func(args[0])
+        return hit
 
     def _number(self, val, pos):
         nxt = self.peek()
