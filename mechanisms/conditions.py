@@ -173,7 +173,7 @@ class RingConditions:
         """
         pts = self._exprs
         o, x = (pts[n] for n in self.system.frame_points[:2])
-        d = (sp.sympify(x[0] - o[0]), sp.sympify(x[1] - o[1]))
+        d = (sp.sympify(x[0] - o[0], strict=True), sp.sympify(x[1] - o[1], strict=True))
         if all(c.is_Rational for c in d) and any(c != 0 for c in d):
             d0, d1 = (Fraction(int(sp.numer(c)), int(sp.denom(c))) for c in d)
             n2 = d0 * d0 + d1 * d1

@@ -682,7 +682,7 @@ def _build_constraints(lk, distances, angle_map, angle_order, substitute):
 
 
 def _substituted(c, subs):
-    c = sp.sympify(c)
+    c = sp.sympify(c, strict=True)      # numbers and sympy objects only: never text
     return c.subs(subs) if subs and c.free_symbols else c
 
 

@@ -109,6 +109,17 @@ def test_size_limits(capsys, text, floats, piece):
     _one_line_error(capsys, "factor", text, "--angles", "x", "--floats", floats, contains=[piece])
 
 
+def test_powers_of_elements_are_bounded():
+    c = X.cos("x")
+    assert c ** 3 == X("cos(x)**3")
+    with pytest.raises(SizeLimitError, match="max_exponent = 1000"):
+        c ** 1_000_000_000
+    with pytest.raises(SizeLimitError, match="max_digits = 100000"):
+        X.constant(3) ** 1_000_000_000
+    with pytest.raises(SizeLimitError, match="max_exponent"):
+        X.parse(sympy.cos(sympy.Symbol("x")) ** 1_000_000_000)      # a sympy caller's input
+
+
 def test_exact_float_mode_and_overflowing_literals():
     with pytest.raises(TrigParseError, match="not finite as a double"):
         X.parse("1e999999999", floats="exact")

@@ -209,14 +209,26 @@ class TrigPoly:
                 raise TrigParseError(f"exponent must be a non-negative integer, not {n!r}", n) from None
         if n < 0:
             raise TrigParseError(f"exponent must be a non-negative integer, not {n!r}", n)
-        result = self._ring.ctx.constant(1)
+        from trigfactor.core.limits import check_product, number_digits
+        limits = self._ring.limits
         base = self._poly
+        if not base.is_constant() and n > limits.max_exponent:
+            raise limits.exceeded("max_exponent", n, f"({self})**{n}"[:200])
+        if base.is_constant() and base != 0:
+            import sympy
+            c = base.leading_coefficient()
+            digits = n * number_digits(sympy.Rational(int(c.p), int(c.q)))
+            if digits > limits.max_digits:
+                raise limits.exceeded("max_digits", f"about {digits} digits", f"({self})**{n}"[:200])
+        result = self._ring.ctx.constant(1)
         reduce = self._ring._reduce
         while n:
             if n & 1:
+                check_product(limits, result, base, self)
                 result = reduce(result * base)
             n >>= 1
             if n:
+                check_product(limits, base, base, self)
                 base = reduce(base * base)
         return TrigPoly._new(self._ring, result)
 
