@@ -21,7 +21,10 @@ import sympy
 
 from trigfactor.core.grammar import TRIG_FUNCTIONS, _short, decimal_value, parse_text
 from trigfactor.core.limits import DEFAULT_LIMITS, check_product
+from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, SizeLimitError, TrigParseError
+from trigfactor.core.element import TrigPoly
+from trigfactor.core.multiple_angle import cis, coarsen
 
 __all__ = ["FloatLiteral", "parse", "parse_all", "to_expr"]
 
@@ -91,8 +94,6 @@ def parse_all(ring, xs, *, floats="error"):
 
 def parse(ring, x, *, floats="error", _memos=None):
     """Element of ``ring`` from ``x`` (see :meth:`TrigRing.parse`)."""
-    from trigfactor.core.element import TrigPoly, _as_fmpq
-    from trigfactor.core.multiple_angle import coarsen
 
     if floats not in ("error", "exact", "decimal"):
         raise TrigParseError(f"floats must be 'error', 'exact' or 'decimal', not {floats!r}", floats)
@@ -105,7 +106,7 @@ def parse(ring, x, *, floats="error", _memos=None):
     if isinstance(x, float):
         x = sympy.Float(x)
     else:
-        q = _as_fmpq(x)
+        q = as_fmpq(x)
         if q is not None:
             return ring._element(ring.ctx.constant(q))
     expr = to_expr(ring, x)
@@ -421,7 +422,6 @@ class _Walker:
         return result
 
     def _trig(self, e):
-        from trigfactor.core.multiple_angle import cis
         ring = self.ring
         form = self.forms.get(e)
         coeffs, quarter = form if form is not None else _linear_form(ring, e, self.floats)

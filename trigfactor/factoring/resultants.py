@@ -14,8 +14,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from trigfactor.errors import TrigFactorError, TrigParseError
+from trigfactor.core.element import TrigPoly
+from trigfactor.core.cs_form import coefficient_of
+from trigfactor.core.half_tangent import numerator, numerator_to_full_angles, tangent_context
+from trigfactor.core.ring import TrigRing
 
-__all__ = ["resultant", "Resultant"]
+__all__ = ["resultant", "angle_resultant", "Resultant"]
 
 
 @dataclass(frozen=True)
@@ -35,7 +39,7 @@ class Resultant:
     misses_pi: bool
 
 
-def resultant(p, q, name):
+def resultant(p: TrigPoly, q: TrigPoly, name: str) -> TrigPoly:
     """Resultant of ``p`` and ``q`` with respect to a variable or an angle.
 
     Parameters
@@ -60,7 +64,6 @@ def resultant(p, q, name):
     >>> print(resultant(R2("cos(x) - cos(y)"), R2("sin(x)"), "x"))
     2*cos(2*y) - 2
     """
-    from trigfactor.core.element import TrigPoly
     for x in (p, q):
         if not isinstance(x, TrigPoly):
             raise TrigFactorError(f"resultant expects TrigPoly arguments, not {type(x).__name__}", x)
@@ -76,15 +79,21 @@ def resultant(p, q, name):
                          f"and variables {list(ring.variables)}", name)
 
 
-def angle_resultant(p, q, name):
-    """Like :func:`resultant` for an angle, returning a :class:`Resultant` with the chart caveat."""
+def angle_resultant(p: TrigPoly, q: TrigPoly, name: str) -> Resultant:
+    """Like :func:`resultant` for an angle, returning a :class:`Resultant` with the chart caveat.
+
+    >>> from trigfactor import TrigRing
+    >>> R = TrigRing(["x"], ["L"])
+    >>> res = angle_resultant(R("cos(x) - L"), R("sin(x)"), "x")
+    >>> print(res.value)
+    4*L**2 - 4
+    >>> res.misses_pi
+    False
+    """
     return _angle_resultant(p, q, name)
 
 
 def _angle_resultant(p, q, name):
-    from trigfactor.core.cs_form import coefficient_of
-    from trigfactor.core.half_tangent import numerator, numerator_to_full_angles, tangent_context
-    from trigfactor.core.ring import TrigRing
     ring = p.ring
     k = ring.angle_index(name)
     Np, dp = numerator(p)
@@ -106,8 +115,7 @@ def _angle_resultant(p, q, name):
     others = [a for a in ring.angles if a != name]
     sub = TrigRing(others, ring.variables,
                    denominators=tuple(d for a, d in zip(ring.angles, ring.denominators) if a != name) or None)
-    from trigfactor.core.half_tangent import tangent_context as tc
-    sctx = tc(sub)
+    sctx = tangent_context(sub)
     data = {}
     for e, c in res.to_dict().items():
         e = tuple(int(x) for x in e)
