@@ -51,8 +51,7 @@ from typing import Mapping
 
 import sympy as sp
 
-from trigfactor.core.grammar import decimal_value, parse_text
-from trigfactor.core.limits import DEFAULT_LIMITS
+from trigfactor import DEFAULT_LIMITS, decimal_value, parse_text
 from trigfactor.errors import SizeLimitError, TrigFactorError
 
 from .errors import LinkageError, LinkageSizeError
@@ -119,7 +118,7 @@ def exact_number(value, where="value"):
         num, _, den = value.replace(" ", "").partition("/")
         if den and int(den) == 0:
             raise LinkageError(f"{where}: division by zero in {value!r}", piece=value)
-        return sp.Rational(_int(num), _int(den or "1"))
+        return sp.Rational(decimal_value(num), decimal_value(den or "1"))
     if isinstance(value, str) and _DECIMAL.match(value):
         try:                                       # exact decimal: "2.5" is 5/2
             return decimal_value(value.strip().lstrip("+"))
@@ -128,13 +127,6 @@ def exact_number(value, where="value"):
     if isinstance(value, sp.Basic) and value.is_Rational:
         return sp.Rational(value)
     return _fail(value, where)
-
-
-def _int(digits):
-    """``int`` of a decimal string, also past Python's 4300-digit conversion limit."""
-    from trigfactor.core.grammar import _big_int
-    sign = -1 if digits.startswith("-") else 1
-    return sign * _big_int(digits.lstrip("+-"))
 
 
 def _read(text, where, what, names=None):
@@ -551,12 +543,24 @@ def _link_angle(link, angle_map):
     return expr
 
 
+def _linear_terms(expr):
+    """The terms of ``expr`` with constant factors distributed, never ``expand``ed: a product
+    of two non-constant factors, or a power of one, stays whole (it is not linear)."""
+    if isinstance(expr, sp.Add):
+        return [t for a in expr.args for t in _linear_terms(a)]
+    if isinstance(expr, sp.Mul):
+        rest = [f for f in expr.args if f.free_symbols]
+        if len(rest) == 1:
+            const = sp.Mul(*[f for f in expr.args if not f.free_symbols])
+            return [const * t for t in _linear_terms(rest[0])]
+    return [expr]
+
+
 def _check_linear(link, expr):
     """Refuse a non-linear angle expression, or a multiple past the limit, before ``expand``
     (which would multiply out ``(a + b)**1000``) and ``expand_trig`` (``cos(10**9*phi)``)."""
-    from trigfactor.core.parsing import _linear_terms
     limit = DEFAULT_LIMITS.max_multiple
-    for term in _linear_terms(None, expr):
+    for term in _linear_terms(expr):
         coeff, rest = term.as_coeff_Mul()
         if isinstance(rest, sp.Symbol) and coeff.is_Rational and abs(coeff) > limit:
             raise LinkageSizeError(

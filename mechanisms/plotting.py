@@ -66,7 +66,7 @@ def point_label(name):
 
 def _sym(system, text):
     # by trigfactor's grammar, never sympify: the names come from a description file
-    from trigfactor.core.grammar import TRIG_FUNCTIONS, parse_text
+    from trigfactor import TRIG_FUNCTIONS, parse_text
     names = {n: sp.Symbol(n) for n in system.coordinates}
     names.setdefault("pi", sp.pi)
     return parse_text(text, names=names, functions=TRIG_FUNCTIONS)

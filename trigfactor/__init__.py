@@ -22,7 +22,8 @@ __version__ = "0.1.0"
 
 from trigfactor import _moved
 from trigfactor.core.element import TrigPoly
-from trigfactor.core.limits import SizeLimits
+from trigfactor.core.grammar import TRIG_FUNCTIONS, decimal_value, parse_text
+from trigfactor.core.limits import DEFAULT_LIMITS, SizeLimits
 from trigfactor.core.half_tangent import HalfTangentForm
 from trigfactor.core.ring import TrigRing
 from trigfactor.decompose.block_plan import angle_blocks
@@ -45,7 +46,9 @@ __all__ = [
     "MonomialOrder", "Decomposition", "Component", "angle_blocks",
     # errors
     "TrigFactorError", "TrigParseError", "IncompatibleRingError", "VerificationError",
-    "IdealError", "SizeLimitError", "TimeoutExceeded", "SizeLimits",
+    "IdealError", "SizeLimitError", "TimeoutExceeded",
+    # reading text (never as Python) and its size limits
+    "SizeLimits", "DEFAULT_LIMITS", "parse_text", "decimal_value", "TRIG_FUNCTIONS",
 ]
 
 _moved.register()

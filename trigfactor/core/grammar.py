@@ -49,10 +49,10 @@ import re
 
 import sympy
 
-from trigfactor.core.limits import DEFAULT_LIMITS, number_digits
+from trigfactor.core.limits import DEFAULT_LIMITS, number_digits, short_text
 from trigfactor.errors import SizeLimitError, TrigParseError
 
-__all__ = ["parse_text", "excerpt", "TRIG_FUNCTIONS"]
+__all__ = ["parse_text", "decimal_value", "excerpt", "TRIG_FUNCTIONS"]
 
 _TOKEN = re.compile(r"""
     (?P<ws>\s+)
@@ -338,8 +338,7 @@ def _big_int(digits):
 
 
 def _short(e, width=_SHOW):
-    text = str(e)
-    return text if len(text) <= width else f"{text[:width // 2]}...({len(text)} characters)...{text[-(width // 2):]}"
+    return short_text(e, width)
 
 
 def decimal_value(text, limits=DEFAULT_LIMITS):

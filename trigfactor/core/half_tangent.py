@@ -28,7 +28,7 @@ import sympy
 
 from trigfactor.errors import TrigParseError
 from trigfactor.core.multiple_angle import collect_fourier, homogenised, series_context, trig_degrees
-from trigfactor.core.cs_form import flint_to_sympy, parse_long_expr, sympy_to_flint
+from trigfactor.core.cs_form import flint_to_sympy, read_polynomial_text, sympy_to_flint
 
 __all__ = ["HalfTangentForm", "to_half_tangent", "from_half_tangent", "tangent_context",
            "numerator", "integer_numerator", "numerator_to_half_angles", "numerator_to_full_angles", "numerator_fourier",
@@ -439,7 +439,6 @@ def from_half_tangent(ring, numerator_expr, exponents):
         N = numerator_expr
     else:
         if isinstance(numerator_expr, str):
-            from trigfactor.core.cs_form import read_polynomial_text
             numerator_expr = read_polynomial_text(numerator_expr.strip() or "0", tctx.names(),
                                                   caret=True, limits=ring.limits)
         N = sympy_to_flint(numerator_expr, tctx, "half-tangent numerator")

@@ -32,7 +32,7 @@ from dataclasses import dataclass, fields
 
 from trigfactor.errors import SizeLimitError
 
-__all__ = ["SizeLimits", "DEFAULT_LIMITS", "check_product", "number_digits"]
+__all__ = ["SizeLimits", "DEFAULT_LIMITS", "check_product", "number_digits", "short_text"]
 
 
 @dataclass(frozen=True)
@@ -88,6 +88,19 @@ class SizeLimits:
 DEFAULT_LIMITS = SizeLimits()
 
 
+def short_text(e, width=120):
+    """``str(e)``, cut in the middle when longer than ``width`` (a message never repeats a huge input).
+
+    Examples
+    --------
+    >>> short_text("ab" * 100, width=10)
+    'ababa...(200 characters)...babab'
+    """
+    text = str(e)
+    return text if len(text) <= width else \
+        f"{text[:width // 2]}...({len(text)} characters)...{text[-(width // 2):]}"
+
+
 def number_digits(q):
     """Upper bound of the decimal digits of a rational (numerator or denominator) without printing it."""
     bits = max(abs(int(q.p)).bit_length(), int(q.q).bit_length())
@@ -112,8 +125,7 @@ def check_product(limits, a, b, what):
             break
     bound = min(na * nb, box)
     if bound > limits.max_terms:
-        from trigfactor.core.grammar import _short
-        what = _short(what)
+        what = short_text(what)
         raise SizeLimitError(
             f"{what}: a product of {na} and {nb} terms may have up to {bound} terms, above the "
             f"limit max_terms = {limits.max_terms} (see SizeLimits)", what)

@@ -13,8 +13,8 @@ from trigfactor.decompose.certify import certify_prime, normalize
 from trigfactor.decompose.graphs import check_family, check_graph
 from trigfactor.decompose.primary import is_primary_to
 from trigfactor.errors import VerificationError
-from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb,
 from trigfactor.factoring.flint_factor import factor as flint_factor
+from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb,
                                            intersect, is_unit, radical_contains,
                                            reduces_to_zero, saturate, small_power_in,
                                            working_context)  # noqa: F401 (doctests)

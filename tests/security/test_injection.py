@@ -21,7 +21,7 @@ from mechanisms.errors import LinkageError, ParameterError
 from mechanisms.files import loads
 from trigfactor import TrigFactorError, TrigParseError, TrigRing
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]          # the checkout (tests/security/../..)
 
 
 def _chr_chain(text):
