@@ -18,9 +18,12 @@ False
 "link 'crank': no points"
 """
 
+from trigfactor.errors import SizeLimitError
+
 __all__ = [
     "MechanismError",
     "LinkageError",
+    "LinkageSizeError",
     "ParameterError",
     "PluginError",
     "NumericsError",
@@ -49,6 +52,12 @@ class LinkageError(MechanismError):
 
     The message names the entry (link, point, coordinate) that is wrong.
     """
+
+
+class LinkageSizeError(LinkageError, SizeLimitError):
+    """A description's number or expression is past a documented size limit
+    (:class:`trigfactor.SizeLimits`): a :class:`LinkageError` and a
+    :class:`~trigfactor.errors.SizeLimitError`."""
 
 
 class ParameterError(MechanismError):

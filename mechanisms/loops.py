@@ -40,10 +40,10 @@ import re
 from dataclasses import dataclass
 
 import sympy as sp
-from sympy.parsing.sympy_parser import parse_expr
+from trigfactor import DEFAULT_LIMITS
 
-from .errors import LinkageError
-from .parts import _SAFE_EXPR, GroundFrame
+from .errors import LinkageError, LinkageSizeError
+from .parts import _SAFE_EXPR, GroundFrame, _read
 
 __all__ = ["JointSpec", "LoopConstraints", "build_constraints", "locked_groups"]
 
@@ -155,6 +155,7 @@ def build_constraints(lk, distances, angle_map, angle_order, substitute):
         restore = next(name for name in converted if unplaced[0] in by_name[name].point_names)
         converted.remove(restore)
     thetas = _angles(tree, by_name, angle_map, sliders, fixed_links)
+    _check_own_angles(thetas, locked_groups(sliders))
     dirs = {name: _dir(t) for name, t in thetas.items()}
     for name in fixed_links:
         dirs[name] = (sp.Integer(1), sp.Integer(0))
@@ -343,8 +344,9 @@ def _link_angle(link, angle_map):
         return sp.Symbol("theta_" + re.sub(r"\W", "_", link.name))
     if isinstance(expr, str):
         if not _SAFE_EXPR.match(expr):
-            raise LinkageError(f"angle_map['{link.name}']: cannot read {expr!r}", piece=expr)
-        expr = parse_expr(expr, local_dict={"pi": sp.pi})
+            raise LinkageError(f"angle_map['{link.name}']: cannot read {expr[:80]!r}", piece=expr[:80])
+        expr = _read(expr, f"angle_map['{link.name}']", "angle", names={"pi": sp.pi})
+    _check_linear(link, expr)
     poly = sp.Poly(sp.expand(expr), *sorted(expr.free_symbols, key=str)) if expr.free_symbols else None
     ok = poly is not None and poly.total_degree() <= 1 and all(
         c.is_integer for m, c in poly.terms() if sum(m) == 1)
@@ -355,13 +357,56 @@ def _link_angle(link, angle_map):
     return expr
 
 
+def _linear_terms(expr):
+    """The terms of ``expr`` with constant factors distributed, never ``expand``ed: a product
+    of two non-constant factors, or a power of one, stays whole (it is not linear)."""
+    if isinstance(expr, sp.Add):
+        return [t for a in expr.args for t in _linear_terms(a)]
+    if isinstance(expr, sp.Mul):
+        rest = [f for f in expr.args if f.free_symbols]
+        if len(rest) == 1:
+            const = sp.Mul(*[f for f in expr.args if not f.free_symbols])
+            return [const * t for t in _linear_terms(rest[0])]
+    return [expr]
+
+
+def _check_linear(link, expr):
+    """Refuse a non-linear angle expression, or a multiple past the limit, before ``expand``
+    (which would multiply out ``(a + b)**1000``) and ``expand_trig`` (``cos(10**9*phi)``)."""
+    limit = DEFAULT_LIMITS.max_multiple
+    for term in _linear_terms(expr):
+        coeff, rest = term.as_coeff_Mul()
+        if isinstance(rest, sp.Symbol) and coeff.is_Rational and abs(coeff) > limit:
+            raise LinkageSizeError(
+                f"angle_map['{link.name}']: the multiple {coeff} of {rest} is above the limit "
+                f"max_multiple = {limit} (see trigfactor.SizeLimits)", piece=str(term))
+        if not (isinstance(rest, sp.Symbol) or not rest.free_symbols):
+            raise LinkageError(f"angle_map['{link.name}']: {str(expr)[:80]} must be an integer "
+                               "combination of angles plus a multiple of pi/2", piece=expr)
+
+
+def _check_own_angles(thetas, groups):
+    """Refuse one angle given to two links: it would tie their orientations silently.  Links
+    of one locked slider group share their angle by design (``groups``: link -> group)."""
+    owner = {}
+    for name, t in thetas.items():
+        for sym in sorted(t.free_symbols, key=str):
+            if sym in owner and (groups.get(owner[sym]) is None
+                                 or groups.get(owner[sym]) != groups.get(name)):
+                raise LinkageError(
+                    f"angle '{sym}' is given to links '{owner[sym]}' and '{name}'; each link needs "
+                    "its own angle (two links are parallel only by the geometry, not by a name)",
+                    piece=str(sym))
+            owner[sym] = name
+
+
 def _dir(theta):
     c, s = sp.expand_trig(sp.cos(theta)), sp.expand_trig(sp.sin(theta))
     return sp.expand(c), sp.expand(s)
 
 
 def _substituted(c, subs):
-    c = sp.sympify(c)
+    c = sp.sympify(c, strict=True)      # numbers and sympy objects only: never text
     return c.subs(subs) if subs and c.free_symbols else c
 
 

@@ -25,9 +25,11 @@ from math import isfinite
 from typing import Mapping
 
 import sympy as sp
-from sympy.parsing.sympy_parser import (auto_number, auto_symbol, parse_expr, rationalize)
 
-from .errors import LinkageError
+from trigfactor import DEFAULT_LIMITS, decimal_value, parse_text
+from trigfactor.errors import SizeLimitError, TrigFactorError
+
+from .errors import LinkageError, LinkageSizeError
 
 __all__ = ["Link", "GroundFrame", "FloatingFrame", "Slider", "exact_number"]
 
@@ -75,20 +77,43 @@ def exact_number(value, where="value"):
         if not isfinite(value):
             raise LinkageError(f"{where}: expected a finite number, not {value!r}", piece=value)
         return sp.Rational(repr(value))
+    if isinstance(value, str) and len(value) > DEFAULT_LIMITS.max_digits:
+        raise LinkageSizeError(f"{where}: a number of {len(value)} characters is above the limit "
+                               f"max_digits = {DEFAULT_LIMITS.max_digits} (see "
+                               "trigfactor.SizeLimits)", piece=value[:40])
     if isinstance(value, str) and _RATIONAL.match(value):
         num, _, den = value.replace(" ", "").partition("/")
         if den and int(den) == 0:
             raise LinkageError(f"{where}: division by zero in {value!r}", piece=value)
-        return sp.Rational(int(num), int(den or 1))
+        return sp.Rational(decimal_value(num), decimal_value(den or "1"))
     if isinstance(value, str) and _DECIMAL.match(value):
-        return sp.Rational(value.strip())          # exact decimal: "2.5" is 5/2
+        try:                                       # exact decimal: "2.5" is 5/2
+            return decimal_value(value.strip().lstrip("+"))
+        except SizeLimitError as exc:
+            raise LinkageSizeError(f"{where}: {exc}", piece=value[:40]) from None
     if isinstance(value, sp.Basic) and value.is_Rational:
         return sp.Rational(value)
     return _fail(value, where)
 
 
+def _read(text, where, what, names=None):
+    """sympy expression of ``text`` by trigfactor's grammar (never evaluated as Python)."""
+    try:
+        return parse_text(text, names=names or {})
+    except SizeLimitError as exc:
+        raise LinkageSizeError(f"{where}: {exc}", piece=text[:40]) from None
+    except TrigFactorError as exc:
+        raise LinkageError(f"{where}: {what}: {exc}", piece=text[:80]) from None
+
+
+def _shown(value):
+    """``repr`` of a value for a message, cut when long (a message never repeats a huge input)."""
+    text = repr(value)
+    return text if len(text) <= 100 else f"{text[:60]}...({len(text)} characters)"
+
+
 def _fail(value, where):
-    raise LinkageError(f"{where}: expected an exact number such as 3 or 7/2, not {value!r}",
+    raise LinkageError(f"{where}: expected an exact number such as 3 or 7/2, not {_shown(value)}",
                        piece=value)
 
 
@@ -101,22 +126,19 @@ def _coordinate(value, where):
         return value
     if isinstance(value, str) and not _RATIONAL.match(value):
         if not _SAFE_EXPR.match(value):
-            raise LinkageError(f"{where}: non-numeric coordinate {value!r} (use numbers, "
-                               "rationals like 7/2, or expressions in parameter names)", piece=value)
-        try:
-            expr = parse_expr(value, global_dict={"Integer": sp.Integer, "Rational": sp.Rational,
-                                                  "Float": sp.Float, "Symbol": sp.Symbol},
-                              transformations=(auto_symbol, auto_number, rationalize))
-        except Exception as exc:  # sympy raises many types on syntax errors
-            raise LinkageError(f"{where}: cannot read coordinate {value!r}: {exc}",
-                               piece=value) from None
+            raise LinkageError(f"{where}: non-numeric coordinate {_shown(value)} (use numbers, "
+                               "rationals like 7/2, or expressions in parameter names)",
+                               piece=value)
+        expr = _read(value, where, "coordinate")
         if not isinstance(expr, sp.Expr) or not expr.is_rational_function():
-            raise LinkageError(f"{where}: non-numeric coordinate {value!r}", piece=value)
+            raise LinkageError(f"{where}: non-numeric coordinate {_shown(value)}", piece=value)
         return expr
     try:
         return exact_number(value, where)
+    except LinkageSizeError:
+        raise
     except LinkageError:
-        raise LinkageError(f"{where}: non-numeric coordinate {value!r} (use numbers, rationals "
+        raise LinkageError(f"{where}: non-numeric coordinate {_shown(value)} (use numbers, rationals "
                            "like 7/2, or expressions in parameter names)", piece=value) from None
 
 

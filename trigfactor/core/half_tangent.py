@@ -28,7 +28,7 @@ import sympy
 
 from trigfactor.errors import TrigParseError
 from trigfactor.core.multiple_angle import collect_fourier, homogenised, series_context, trig_degrees
-from trigfactor.core.cs_form import flint_to_sympy, parse_long_expr, sympy_to_flint
+from trigfactor.core.cs_form import flint_to_sympy, read_polynomial_text, sympy_to_flint
 
 __all__ = ["HalfTangentForm", "to_half_tangent", "from_half_tangent", "tangent_context",
            "numerator", "integer_numerator", "numerator_to_half_angles", "numerator_to_full_angles", "numerator_fourier",
@@ -439,13 +439,8 @@ def from_half_tangent(ring, numerator_expr, exponents):
         N = numerator_expr
     else:
         if isinstance(numerator_expr, str):
-            from sympy.parsing.sympy_parser import convert_xor, standard_transformations
-            local = {nm: sympy.Symbol(nm) for nm in tctx.names()}
-            try:
-                numerator_expr = parse_long_expr(numerator_expr.strip() or "0", local,
-                                                 standard_transformations + (convert_xor,))
-            except Exception as exc:
-                raise TrigParseError(f"cannot read {numerator_expr!r}: {exc}", numerator_expr) from None
+            numerator_expr = read_polynomial_text(numerator_expr.strip() or "0", tctx.names(),
+                                                  caret=True, limits=ring.limits)
         N = sympy_to_flint(numerator_expr, tctx, "half-tangent numerator")
     degs = N.degrees()
     for k, a in enumerate(ring.angles):

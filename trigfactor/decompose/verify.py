@@ -13,6 +13,7 @@ from trigfactor.decompose.certify import certify_prime, normalize
 from trigfactor.decompose.graphs import check_family, check_graph
 from trigfactor.decompose.primary import is_primary_to
 from trigfactor.errors import VerificationError
+from trigfactor.factoring.flint_factor import factor as flint_factor
 from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb,
                                            intersect, is_unit, radical_contains,
                                            reduces_to_zero, saturate, small_power_in,
@@ -49,7 +50,7 @@ def check_lift_certificate(cert, ctx, deadline=None):
         return False
     # the chart prime
     if len(Pt) == 1:
-        facs = Pt[0].factor()[1]
+        facs = flint_factor(Pt[0])[1]
         if len(facs) != 1 or facs[0][1] != 1 or Pt[0].is_constant():
             return False
         Ptb = [normalize(Pt[0])]

@@ -39,6 +39,9 @@ from trigfactor.core.element import TrigPoly
 from trigfactor.core.half_tangent import (integer_numerator, numerator, numerator_to_half_angles,
                                           tangent_context)
 from trigfactor.core.multiple_angle import coarsen, refine
+from trigfactor.core.printing import expr_str
+from trigfactor.factoring.flint_factor import factor as flint_factor
+from trigfactor.factoring.flint_factor import factor_squarefree as flint_factor_squarefree
 from trigfactor.core.normal_factors import numerator_normal_factors
 from trigfactor.errors import TrigFactorError, VerificationError
 
@@ -133,12 +136,12 @@ class Factorization:
                 text = f"({text})"
             parts.append(text if m == 1 else f"{text}**{m}")
         if not parts:
-            return str(c)
+            return expr_str(c)
         if c == 1:
             return "*".join(parts)
         if c == -1:
             return "-" + "*".join(parts)
-        return f"{c}*" + "*".join(parts)
+        return f"{expr_str(c)}*" + "*".join(parts)
 
     def __repr__(self):
         return f"Factorization({str(self)!r})"
@@ -151,7 +154,7 @@ class Factorization:
 
     def to_json(self):
         """``{"constant": "-2", "factors": [{"expr": ..., "multiplicity": 1}, ...]}``."""
-        return {"constant": str(self.constant),
+        return {"constant": expr_str(self.constant),
                 "factors": [{"expr": str(f), "multiplicity": m,
                              "half_angle": f.ring is not self.ring} for f, m in self.factors]}
 
@@ -237,7 +240,7 @@ def _numerator_factors(p, squarefree=False):
     side by :func:`_assemble`.
     """
     Nz, den, d = integer_numerator(p)
-    cz, facs = Nz.factor_squarefree() if squarefree else Nz.factor()
+    cz, facs = flint_factor_squarefree(Nz) if squarefree else flint_factor(Nz)
     n = p.ring.nangles
     used = [0] * n
     out = []
