@@ -30,6 +30,7 @@ Fixtures
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import subprocess
@@ -45,7 +46,14 @@ from trigfactor import TrigRing
 settings.register_profile(
     "trigfactor", deadline=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
-settings.load_profile("trigfactor")
+# CI: the same examples on every run (derandomized, a fixed number, no example
+# database), so that a red or green CI run means the same thing on a fast and on a
+# slow machine; there is no deadline, since a timing says nothing about correctness.
+settings.register_profile(
+    "ci", parent=settings.get_profile("trigfactor"), derandomize=True, max_examples=100,
+    database=None, print_blob=True)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE")
+                      or ("ci" if os.environ.get("CI", "").lower() in ("1", "true", "yes") else "trigfactor"))
 
 ANGLES = ("phi", "psi", "theta", "chi")
 VARIABLES = ("L", "a")

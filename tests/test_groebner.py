@@ -284,9 +284,11 @@ def test_method_choice_and_flint_limits():
 
 
 def test_deadline():
+    """A deadline already passed must stop the first pass of the pair loop: independent of
+    the machine's speed (katsura(6) in lex takes far longer than one pass anywhere)."""
     ctx, polys = katsura(6)
-    with pytest.raises(TimeoutExceeded):
-        groebner(polys, MonomialOrder.lex(ctx.names()), deadline=time.monotonic() + 0.05)
+    with pytest.raises(TimeoutExceeded, match="Gröbner"):
+        groebner(polys, MonomialOrder.lex(ctx.names()), deadline=time.monotonic() - 1)
 
 
 def test_rational_coefficients_and_fmpz_input():

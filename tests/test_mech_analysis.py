@@ -40,8 +40,9 @@ def _check_schema(doc, coordinates):
             assert isinstance(t["configuration"][name], float)
 
 
-#: The decomposition budget of the 8-link end-to-end tests (the file must stay fast).
-BUDGET = float(os.environ.get("MECHANISMS_TEST_BUDGET", "25"))
+#: The decomposition budget of the 8-link end-to-end tests: generous (a loaded machine
+#: is slow), and running out of it fails the tests that need the report, never skips them.
+BUDGET = float(os.environ.get("MECHANISMS_TEST_BUDGET", "240"))
 
 
 @functools.lru_cache(maxsize=None)
@@ -53,11 +54,13 @@ def plugin_report():
 
 @pytest.fixture(scope="module")
 def eight_link_report():
+    # A slow run fails loudly: a skip here would let the suite go green without
+    # checking the paper's Table 1.
     try:
         return plugin_report()
-    except trigfactor.TimeoutExceeded:
-        pytest.skip(f"the engine's decomposition of Eq. (1) takes more than {BUDGET:g} s "
-                    "(set MECHANISMS_TEST_BUDGET to wait longer)")
+    except trigfactor.TimeoutExceeded as exc:
+        pytest.fail(f"the engine's decomposition of Eq. (1) took more than {BUDGET:g} s ({exc}); "
+                    "set MECHANISMS_TEST_BUDGET to wait longer", pytrace=False)
 
 
 def test_eight_link_table1(eight_link_report):

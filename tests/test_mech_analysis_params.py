@@ -18,7 +18,7 @@ from mechanisms.analysis import analyze
 from mechanisms.linkages.eight_link import EightLink
 
 trigfactor = pytest.importorskip("trigfactor")
-BUDGET = float(os.environ.get("MECHANISMS_TEST_BUDGET", "25"))
+BUDGET = float(os.environ.get("MECHANISMS_TEST_BUDGET", "240"))   # fails, never skips, past it
 A1, A2, L1 = 40, 70, 20
 
 
@@ -26,8 +26,9 @@ A1, A2, L1 = 40, 70, 20
 def report():
     try:
         return analyze(EightLink().build(a1=A1, a2=A2, L1=L1), timeout=BUDGET)
-    except trigfactor.TimeoutExceeded:
-        pytest.skip(f"the engine's decomposition takes more than {BUDGET:g} s")
+    except trigfactor.TimeoutExceeded as exc:   # never a skip: it would hide the result
+        pytest.fail(f"the engine's decomposition took more than {BUDGET:g} s ({exc}); "
+                    "set MECHANISMS_TEST_BUDGET to wait longer", pytrace=False)
 
 
 def test_modes(report):

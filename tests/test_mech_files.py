@@ -29,7 +29,7 @@ trigfactor = pytest.importorskip("trigfactor")
 
 EXAMPLES = os.path.join(os.path.dirname(__file__), os.pardir, "examples")
 FOUR_BAR = os.path.join(EXAMPLES, "four_bar.toml")
-BUDGET = float(os.environ.get("MECHANISMS_TEST_BUDGET", "25"))
+BUDGET = float(os.environ.get("MECHANISMS_TEST_BUDGET", "240"))   # fails, never skips, past it
 
 BASE = textwrap.dedent('''\
     name = "four-bar"
@@ -123,8 +123,9 @@ def eight_link_reports():
     lf = load_linkage_file(os.path.join(EXAMPLES, "eight_link.toml"))
     try:
         return analyze(lf.build(), timeout=BUDGET), plugin_report()   # the plug-in's: shared
-    except trigfactor.TimeoutExceeded:
-        pytest.skip(f"the 8-link decomposition takes more than {BUDGET:g} s")
+    except trigfactor.TimeoutExceeded as exc:   # never a skip: it would hide the paper's results
+        pytest.fail(f"the 8-link decomposition took more than {BUDGET:g} s ({exc}); "
+                    "set MECHANISMS_TEST_BUDGET to wait longer", pytrace=False)
 
 
 def test_eight_link_file_matches_plugin(eight_link_reports):

@@ -85,8 +85,9 @@ def eight_link():
     from test_mech_analysis import BUDGET, plugin_report
     try:
         return plugin_report()
-    except trigfactor.TimeoutExceeded:
-        pytest.skip(f"the 8-link decomposition takes more than {BUDGET:g} s")
+    except trigfactor.TimeoutExceeded as exc:   # never a skip: it would hide the paper's results
+        pytest.fail(f"the 8-link decomposition took more than {BUDGET:g} s ({exc}); "
+                    "set MECHANISMS_TEST_BUDGET to wait longer", pytrace=False)
 
 
 @pytest.mark.parametrize("pair", [(1, 2), (2, 4), (4, 5)])

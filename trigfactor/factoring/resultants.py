@@ -4,9 +4,13 @@
 computed by flint on the canonical forms.  ``resultant(p, q, "phi")``
 eliminates an angle through the half-tangent chart: it is the resultant in
 ``t = tan(phi/2)`` of the two numerators, turned back into a trig polynomial
-in the remaining angles.  Where the chart misses ``phi = pi`` (both leading
-coefficients vanish there) the resultant says nothing about that point; the
-result records it in :attr:`Resultant.misses_pi`.
+in the remaining angles.  The numerators are taken with their formal degrees
+``2 d`` (``d`` the trig degree in ``phi``), so the point ``phi = pi`` (``t``
+infinite) is not missed: the resultant vanishes at a value of the other
+names exactly when ``p`` and ``q`` have a common zero in ``phi`` there,
+``phi = pi`` included.  When both vanish identically at ``phi = pi`` that is
+every value, and the resultant is 0; :func:`angle_resultant` then also gives
+the resultant of the chart ``phi != pi`` in :attr:`Resultant.chart`.
 """
 
 from __future__ import annotations
@@ -25,14 +29,21 @@ class Resultant:
     Attributes
     ----------
     value : TrigPoly
-        The resultant as a trig polynomial of the remaining angles.
+        The resultant with the formal degrees: it vanishes exactly where the
+        inputs have a common zero in the angle, ``angle = pi`` included (so it
+        is 0 when both vanish identically at ``angle = pi``).
     misses_pi : bool
-        True when both inputs keep their degree drop at ``angle = pi``, so a
-        common zero there is not detected by ``value``.
+        True when both inputs vanish identically at ``angle = pi``: then
+        ``value`` is 0 and only ``chart`` carries information.
+    chart : TrigPoly
+        The resultant on the half-tangent chart ``angle != pi`` (the numerators
+        with their actual degrees): it vanishes where the inputs have a common
+        zero with ``angle != pi``.  Equal to ``value`` unless ``misses_pi``.
     """
 
     value: object
     misses_pi: bool
+    chart: object = None
 
 
 def resultant(p, q, name):
@@ -59,6 +70,11 @@ def resultant(p, q, name):
     >>> R2 = TrigRing(["x", "y"])
     >>> print(resultant(R2("cos(x) - cos(y)"), R2("sin(x)"), "x"))
     2*cos(2*y) - 2
+
+    Both vanish at ``x = pi`` whatever ``y`` is, so the resultant is 0:
+
+    >>> print(resultant(R2("1 + cos(x)"), R2("sin(x)*cos(y)"), "x"))
+    0
     """
     from trigfactor.core.element import TrigPoly
     for x in (p, q):
@@ -77,7 +93,16 @@ def resultant(p, q, name):
 
 
 def angle_resultant(p, q, name):
-    """Like :func:`resultant` for an angle, returning a :class:`Resultant` with the chart caveat."""
+    """Like :func:`resultant` for an angle, returning a :class:`Resultant` with the chart's resultant too.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing
+    >>> R = TrigRing(["x", "y"])
+    >>> r = angle_resultant(R("1 + cos(x)"), R("sin(x)*cos(y)"), "x")
+    >>> r.misses_pi, str(r.value), str(r.chart)
+    (True, '0', '2')
+    """
     return _angle_resultant(p, q, name)
 
 
@@ -123,5 +148,8 @@ def _angle_resultant(p, q, name):
         if j == k:
             continue
         e.append(2 * (dp[j] * ek_q + dq[j] * ek_p))
-    value = numerator_to_full_angles(sub, N, tuple(e))
-    return Resultant(value, misses)
+    chart = numerator_to_full_angles(sub, N, tuple(e))
+    # Both vanish identically at name = pi: a common zero there for every value
+    # of the others, so the resultant with the formal degrees is 0.
+    value = sub.zero() if misses else chart
+    return Resultant(value, misses, chart)
