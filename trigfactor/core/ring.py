@@ -391,8 +391,9 @@ class TrigRing:
         try:
             return self._memo[key]
         except KeyError:
-            value = self._memo[key] = build()
-            return value
+            # threads may build the same table at once: setdefault (atomic) makes every
+            # one of them return the one stored
+            return self._memo.setdefault(key, build())
 
 
 def _rebuild_ring(angles, variables, dens, pairs):

@@ -26,6 +26,7 @@ contexts are FLINT compositions, not loops over terms.
 
 import itertools
 import operator
+import threading
 import time
 
 import flint
@@ -562,7 +563,12 @@ def _groebner_pair(polys, order, ctx, deadline, method="auto"):
     return basis, None
 
 
-_INTEGERS = {}   # id(p) -> (p, primitive integer multiple), for inputs met again
+#: id(p) -> (p, primitive integer multiple), for inputs met again.  Safe across threads:
+#: an entry keeps ``p`` alive (its id is not reused while it is there) and a hit is taken
+#: only when the stored object *is* ``p``; the lock makes "clear when full, then insert"
+#: one step, so a concurrent computation never sees a half-updated cache.
+_INTEGERS = {}
+_INTEGERS_LOCK = threading.Lock()
 
 
 def integer_multiple(p, zctx):
@@ -585,9 +591,10 @@ def integer_multiple(p, zctx):
 
 
 def _remember_integer(p, w):
-    if len(_INTEGERS) >= 4096:
-        _INTEGERS.clear()
-    _INTEGERS[id(p)] = (p, w)
+    with _INTEGERS_LOCK:
+        if len(_INTEGERS) >= 4096:
+            _INTEGERS.clear()
+        _INTEGERS[id(p)] = (p, w)
 
 
 def _groebner_work(polys, order, ctx, deadline, method="auto"):

@@ -22,12 +22,13 @@ inputs are already in one working context) but documented and tested like the
 rest.
 """
 
+import threading
 import time
 from functools import lru_cache
 
 import flint
 
-from trigfactor.errors import TimeoutExceeded
+from trigfactor.errors import TimeoutExceeded, VerificationError
 from trigfactor.groebner.bases import (MonomialOrder, _groebner_pair, groebner, integer_multiple,
                                   leading_monomial)
 from trigfactor.groebner.bases import reduce as _gb_reduce
@@ -154,15 +155,19 @@ def gb(polys, ctx, order=None, deadline=None, memo=None):
     if integer is not None and integer[0].context().ordering() == flint.Ordering.degrevlex:
         # the integer basis FLINT reduces by in reduces_to_zero, for free
         _remember_integer_basis(basis, flint.fmpz_mpoly_vec(integer, integer[0].context()))
-    if len(_REDUCED) >= 2048:
-        _REDUCED.clear()
-    _REDUCED[(ctx,) + tuple(id(p) for p in basis)] = tuple(basis)
+    with _CACHE_LOCK:
+        if len(_REDUCED) >= 2048:
+            _REDUCED.clear()
+        _REDUCED[(ctx,) + tuple(id(p) for p in basis)] = tuple(basis)
     return basis
 
 
 #: Reduced grevlex bases :func:`gb` returned, by the identities of their elements (the
-#: entry keeps them alive, so an identity is not reused while it is there).
+#: entry keeps them alive, so an identity is not reused while it is there; a hit is
+#: taken only when the stored objects *are* the inputs).  Shared by threads: lookups
+#: are single dict reads, and ``_CACHE_LOCK`` makes "clear when full, then insert" one step.
 _REDUCED = {}
+_CACHE_LOCK = threading.Lock()
 
 
 def is_unit(basis):
@@ -198,9 +203,10 @@ def integer_basis(basis, ctx):
 
 
 def _remember_integer_basis(basis, vec):
-    if len(_ZCACHE) > 512:
-        _ZCACHE.clear()
-    _ZCACHE[id(basis)] = (basis, vec)
+    with _CACHE_LOCK:
+        if len(_ZCACHE) > 512:
+            _ZCACHE.clear()
+        _ZCACHE[id(basis)] = (basis, vec)
 
 
 def reduces_to_zero(p, basis, ctx, order=None):
@@ -425,7 +431,8 @@ def quotient(basis, h, ctx, deadline=None):
     out = []
     for g in inter:
         q, r = divmod(g, h)
-        assert r.is_zero()
+        if not r.is_zero():   # a real check (an assert would vanish under python -O)
+            raise VerificationError("ideal quotient: an element of I ∩ (h) is not divisible by h")
         out.append(q)
     return gb(out, ctx, deadline=deadline)
 

@@ -228,14 +228,24 @@ class TrigIdeal:
         return self._ring.from_flint(reduce(q._poly, self._basis(), _order(self._ring, "grevlex", None)))
 
     def __eq__(self, other):
+        """Mathematical equality: the same ideal of the same ring (compares reduced bases).
+
+        >>> from trigfactor import TrigRing
+        >>> R = TrigRing(["x"])
+        >>> R.ideal(["cos(x) - 1"]) == R.ideal(["sin(x)**2", "cos(x) - 1"])
+        True
+        """
         if not isinstance(other, TrigIdeal):
             return NotImplemented
         if other._ring is not self._ring:
             return False
         return self._basis() == other._basis()
 
-    def __hash__(self):
-        return hash((self._ring, tuple(str(p) for p in self._basis())))
+    #: Ideals are unhashable.  ``==`` is equality of ideals, so a hash consistent with it
+    #: must come from the reduced basis, a Gröbner computation of unbounded cost; a hash
+    #: of the generators would make equal ideals hash differently.  Key dicts by
+    #: ``tuple(I.generators)`` (structural) or by a basis you computed on purpose.
+    __hash__ = None
 
     def __add__(self, other):
         """Sum of ideals (or the ideal with more generators)."""
