@@ -5,6 +5,9 @@ so ``except ValueError`` keeps working for callers that do not know this package
 Each carries the offending object in ``.piece`` where there is one.
 """
 
+import functools
+import time
+
 __all__ = [
     "TrigFactorError",
     "TrigParseError",
@@ -13,6 +16,8 @@ __all__ = [
     "IdealError",
     "SizeLimitError",
     "TimeoutExceeded",
+    "timeout_step",
+    "deadline_for",
     "BackendError",
     "BackendUnavailableError",
 ]
@@ -55,7 +60,91 @@ class SizeLimitError(TrigFactorError):
 
 
 class TimeoutExceeded(TrigFactorError):
-    """A computation ran past the time it was allowed."""
+    """A computation ran past the time it was allowed.
+
+    Attributes
+    ----------
+    steps : list of str
+        The named steps the computation was in when the time ran out, outermost
+        first (``["minimal_primes", "certify_prime", "saturate"]``); ``str()``
+        names them, so a user sees which step ran out.
+    limit : float or None
+        The limit in seconds, when the entry point that set it recorded it.
+
+    Examples
+    --------
+    >>> exc = TimeoutExceeded("Gröbner basis computation ran past its deadline")
+    >>> exc.steps = ["minimal_primes", "saturate"]; exc.limit = 2
+    >>> str(exc)
+    'time limit of 2 s exceeded in minimal_primes > saturate: Gröbner basis computation ran past its deadline'
+    """
+
+    def __init__(self, message, piece=None):
+        super().__init__(message, piece)
+        self.steps = []
+        self.limit = None
+
+    def __str__(self):
+        base = super().__str__()
+        if not self.steps and self.limit is None:
+            return base
+        head = "time limit" if self.limit is None else f"time limit of {self.limit:g} s"
+        where = f" in {' > '.join(self.steps)}" if self.steps else ""
+        return f"{head} exceeded{where}: {base}"
+
+
+def deadline_for(timeout, deadline=None):
+    """The :func:`time.monotonic` deadline of a ``timeout`` in seconds (the earlier of the two
+    when an internal ``deadline`` is given too); None when neither is.
+
+    >>> deadline_for(None) is None
+    True
+    >>> deadline_for(-1)
+    Traceback (most recent call last):
+    ...
+    trigfactor.errors.IdealError: Argument 'timeout' must be a number of seconds >= 0 or None, not -1.
+    """
+    if timeout is None:
+        return deadline
+    if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not timeout >= 0:
+        raise IdealError(f"Argument 'timeout' must be a number of seconds >= 0 or None, not "
+                         f"{timeout!r}.", timeout)
+    mine = time.monotonic() + timeout
+    return mine if deadline is None else min(mine, deadline)
+
+
+def timeout_step(name, limit=None):
+    """Decorator: a :class:`TimeoutExceeded` leaving the function records ``name`` as a step.
+
+    The steps read outermost first; a recursive step is named once.  ``limit`` names
+    the keyword argument holding the time limit in seconds of a public entry point
+    (``"timeout"``): the exception then records it in :attr:`TimeoutExceeded.limit`.
+
+    >>> @timeout_step("inner")
+    ... def inner():
+    ...     raise TimeoutExceeded("ran past its deadline")
+    >>> @timeout_step("outer")
+    ... def outer():
+    ...     inner()
+    >>> try:
+    ...     outer()
+    ... except TimeoutExceeded as exc:
+    ...     exc.steps
+    ['outer', 'inner']
+    """
+    def wrap(fn):
+        @functools.wraps(fn)
+        def run(*args, **kwargs):
+            try:
+                return fn(*args, **kwargs)
+            except TimeoutExceeded as exc:
+                if not exc.steps or exc.steps[0] != name:
+                    exc.steps.insert(0, name)
+                if limit is not None and kwargs.get(limit) is not None:
+                    exc.limit = kwargs[limit]
+                raise
+        return run
+    return wrap
 
 
 class BackendError(TrigFactorError):

@@ -75,7 +75,7 @@ from trigfactor.groebner.engine_ops import (block_order, check_deadline, contain
                                       fresh_name, gb, is_unit, leading_exponents, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose.split import SplitEngine
-from trigfactor.errors import TimeoutExceeded
+from trigfactor.errors import TimeoutExceeded, timeout_step
 
 __all__ = ["FIBER_BUDGET", "Block", "BlockPlan", "angle_blocks", "plan_blocks",
            "blocks_minimal_primes"]
@@ -230,6 +230,7 @@ def plan_blocks(ctx, pairs, gens):
     return BlockPlan(tuple(eqs), tuple(blocks), tuple(sorted(free)))
 
 
+@timeout_step("blocks")
 def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=None,
                           fiber_budget=FIBER_BUDGET, graphs=True, progress=None, memo=None):
     """Minimal primes of a circle ideal that splits into blocks (see the module docstring).
@@ -383,6 +384,7 @@ def _to_full(ctx, comps, certificates):
 # --------------------------------------------------------------------------- sums
 
 
+@timeout_step("combining blocks")
 def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, names,
              deadline, stats, fiber_budget, say=None, graphs=True, images=None):
     """Minimal primes of ``I_cur + I_block`` from the components of both (in ``uctx``);

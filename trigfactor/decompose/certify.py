@@ -37,7 +37,7 @@ import flint
 from trigfactor.groebner.engine_ops import (block_order, check_deadline, contains_all, fresh_name, gb,
                                       grevlex_of, independent_set, is_unit, leading_exponents,
                                       saturate, to_context, working_context)
-from trigfactor.errors import IdealError, TimeoutExceeded
+from trigfactor.errors import IdealError, TimeoutExceeded, timeout_step
 from trigfactor.groebner.fglm import _form_matrix, _multiplication_maps, _standard_monomials
 from trigfactor.groebner.bases import _reduce_many, leading_monomial
 
@@ -378,6 +378,7 @@ def is_graph_over_circles(P, ctx):
     return True
 
 
+@timeout_step("certify_prime")
 def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tries=12,
                   minimal_polynomials=True, memo=None):
     """Prove that the ideal of the reduced grevlex basis ``P`` is prime; ``False`` if no proof found.

@@ -33,7 +33,7 @@ import numpy as np
 from trigfactor.groebner.engine_ops import (check_deadline, contains_all, dimension_of, gb, grevlex_of,
                                       is_unit, leading_exponents, working_context)
 from trigfactor.decompose.certify import certify_prime, independent_sets  # noqa: F401 (doctests)
-from trigfactor.errors import IdealError
+from trigfactor.errors import IdealError, timeout_step
 from trigfactor.groebner.fglm import _is_zero_dimensional, _multiplication_maps, _standard_monomials
 
 __all__ = ["curve_from_fibers", "degree", "hilbert_numerator"]
@@ -277,6 +277,7 @@ def _bm_candidates(fibers, ui, ctx, kmax, deadline):
     return None
 
 
+@timeout_step("curve from fibres")
 def curve_from_fibers(G, ctx, deadline=None, max_fibers=150):
     """The prime of the one-dimensional part of ``G``, when that part is one prime of
     multiplicity one; ``None`` otherwise (or when the fibres do not show it).

@@ -29,7 +29,7 @@ from trigfactor.groebner.engine_ops import (check_deadline, contains_all, gb, in
                                       radical_contains, reduces_to_zero, same_ideal, saturate)
 from trigfactor.decompose.certify import (irreducible_z_factors, minimal_polynomial,
                                           normalize, zero_dim_data)
-from trigfactor.errors import IdealError
+from trigfactor.errors import IdealError, timeout_step
 
 __all__ = ["gtz_primary", "is_primary_to", "contract"]
 
@@ -234,6 +234,7 @@ def _clean(items, ctx, deadline):
     return comps
 
 
+@timeout_step("GTZ primary decomposition")
 def gtz_primary(gens, ctx, deadline=None, stats=None, seed=1, circles=(), separators=True,
                 primes=None):
     """Irredundant primary decomposition ``[(primary, prime, dim), ...]`` of ``<gens>``.

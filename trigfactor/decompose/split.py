@@ -37,7 +37,7 @@ from trigfactor.groebner.engine_ops import (check_deadline, contains_all, gb, is
                                       to_context, working_context)  # noqa: F401 (doctests)
 from trigfactor.decompose.certify import (field_by_fiber, irreducible_z_factors, minimal_polynomial,
                                           normalize, poly_key, zero_dim_data)
-from trigfactor.errors import IdealError
+from trigfactor.errors import IdealError, timeout_step
 
 __all__ = ["RESULTANT_MIN_VARS", "SplitEngine", "variables_of"]
 
@@ -183,6 +183,7 @@ class SplitEngine:
         return False
 
     # -- driver ----------------------------------------------------------------------
+    @timeout_step("decompose_split")
     def run(self, gens):
         """All minimal primes as ``[(reduced grevlex basis, dimension), ...]``."""
         gens = [to_context(g, self.ctx) for g in gens]

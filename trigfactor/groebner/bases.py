@@ -31,7 +31,7 @@ import time
 
 import flint
 
-from trigfactor.errors import IdealError, TimeoutExceeded
+from trigfactor.errors import IdealError, TimeoutExceeded, deadline_for
 from trigfactor.groebner.buchberger import buchberger as _buchberger
 from trigfactor.groebner.buchberger import interreduce as _interreduce
 from trigfactor.groebner.buchberger import naive_reduced_basis as _naive_reduced_basis
@@ -484,7 +484,7 @@ def _disjoint(a, b):
 _METHODS = ("auto", "buchberger")
 
 
-def groebner(polys, order, *, deadline=None, method="auto"):
+def groebner(polys, order, *, deadline=None, method="auto", timeout=None):
     """Reduced Gröbner basis over Q.
 
     Parameters
@@ -495,7 +495,7 @@ def groebner(polys, order, *, deadline=None, method="auto"):
         The monomial order; a string ``"lex"``, ``"deglex"`` or ``"grevlex"``
         means that order on the context's generators in context order.
     deadline : float, optional
-        A :func:`time.monotonic` value; past it the computation stops.
+        Internal: a :func:`time.monotonic` value; past it the computation stops.
     method : {"auto", "buchberger"}
         ``"auto"`` first lets FLINT's naive Buchberger (``buchberger_naive``)
         try a graded or native order, within the size limits
@@ -503,6 +503,9 @@ def groebner(polys, order, *, deadline=None, method="auto"):
         faster from it.  Past the limits, and for block orders, the
         Gebauer–Möller engine of :mod:`trigfactor.groebner.buchberger` computes the
         basis, which ``"buchberger"`` asks for from the start.
+    timeout : float, optional
+        Seconds (the public spelling of the time limit); the earlier of it and
+        ``deadline`` counts.
 
     Returns
     -------
@@ -534,6 +537,8 @@ def groebner(polys, order, *, deadline=None, method="auto"):
     """
     if method not in _METHODS:
         raise IdealError(f"method must be one of {_METHODS!r}, not {method!r}", method)
+    if timeout is not None:
+        deadline = deadline_for(timeout, deadline)
     polys = [p for p in polys]
     ctx = _context_of(polys)
     polys = [p for p in polys if not p.is_zero()]

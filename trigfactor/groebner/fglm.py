@@ -10,7 +10,7 @@ import time
 
 import flint
 
-from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
+from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError, timeout_step
 from trigfactor.groebner.bases import _divides, _reduce_many
 
 __all__ = []
@@ -75,6 +75,7 @@ def _is_zero_dimensional(lms, positions):
 _FGLM_PRIMES = (1048573, 1048571, 1048559, 1048549, 1048517)
 
 
+@timeout_step("FGLM")
 def _fglm(basis, source, target, ctx, deadline):
     """Reduced basis for ``target`` from the reduced ``source`` basis of a
     zero-dimensional ideal (Faugère–Gianni–Lazard–Mora).

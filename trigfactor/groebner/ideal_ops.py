@@ -22,7 +22,7 @@ Examples
 
 import flint
 
-from trigfactor.errors import IdealError
+from trigfactor.errors import IdealError, timeout_step
 from trigfactor.groebner.bases import MonomialOrder, _context_of, _reduce_many, groebner, integer_multiple
 
 __all__ = [
@@ -140,6 +140,7 @@ def ideal_equal(A, B, *, deadline=None):
     return _gb(A, ctx, deadline) == _gb(B, ctx, deadline)
 
 
+@timeout_step("radical_contains")
 def radical_contains(polys, p, *, deadline=None):
     """Whether ``p`` lies in the radical of the ideal (Rabinowitsch trick:
     ``1`` in ``I + <1 - t p>``).
@@ -159,6 +160,7 @@ def radical_contains(polys, p, *, deadline=None):
     return _is_unit(groebner(gens, MonomialOrder.grevlex(ext.names()), deadline=deadline))
 
 
+@timeout_step("eliminate")
 def eliminate(polys, names, *, deadline=None):
     """Reduced Gröbner basis of the elimination ideal ``I ∩ Q[other generators]``.
 
@@ -213,6 +215,7 @@ def _eliminate(polys, ctx, names, deadline):
     return [g for g in basis if not any(g.degrees()[i] for i in idx)]
 
 
+@timeout_step("saturate")
 def saturate(polys, f, *, deadline=None):
     """Reduced Gröbner basis of the saturation ``I : f^∞``.
 
@@ -236,6 +239,7 @@ def saturate(polys, f, *, deadline=None):
     return [down(g) for g in _eliminate(gens, ext, [name], deadline)]
 
 
+@timeout_step("quotient")
 def quotient(polys, f, *, deadline=None):
     """Reduced Gröbner basis of the ideal quotient ``I : f = {g : g f in I}``.
 
@@ -254,6 +258,7 @@ def quotient(polys, f, *, deadline=None):
     return _gb([g / f for g in meet], ctx, deadline)
 
 
+@timeout_step("intersect")
 def intersect(A, B, *, deadline=None):
     """Reduced Gröbner basis of the intersection of two ideals.
 

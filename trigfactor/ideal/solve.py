@@ -19,10 +19,12 @@ from __future__ import annotations
 
 import math
 import random
+import time
 
 import flint
 
-from trigfactor.errors import IdealError, VerificationError
+from trigfactor.errors import IdealError, VerificationError, timeout_step
+from trigfactor.groebner.engine_ops import check_deadline
 
 __all__ = ["real_solutions", "RealPoint"]
 
@@ -35,7 +37,7 @@ class RealPoint(dict):
         self.balls = balls
 
 
-def _shape_position(ring, basis, rng, attempts=12):
+def _shape_position(ring, basis, rng, attempts=12, deadline=None, progress=None):
     """``(q, [g_i])``: ``x_i = g_i(z)`` on ``V(ideal)``, ``q`` the minimal polynomial of ``z``.
 
     ``basis`` is the reduced grevlex basis of a zero-dimensional ideal ``I``.  The
@@ -62,10 +64,14 @@ def _shape_position(ring, basis, rng, attempts=12):
     # x_i in the standard basis: the normal form of x_i * 1
     coords = [[columns[i][one].get(r, 0) for r in range(dim)] for i in range(n)]
     for attempt in range(attempts):
+        check_deadline(deadline, "shape position")
+        if progress is not None and dim > 50:
+            progress(f"shape position of {dim} points (linear form {attempt + 1})")
         lam = [rng.randint(-9, 9) or 1 for _ in names] if attempt else [1 + i for i in range(n)]
         mz = _form_matrix(columns, dict(enumerate(lam)), dim)
         powers = [flint.fmpq_mat(dim, 1, [int(r == one) for r in range(dim)])]
         for _ in range(dim):
+            check_deadline(deadline, "shape position")
             powers.append(mz * powers[-1])
         krylov = flint.fmpq_mat([p.entries() for p in powers[:dim]]).transpose()
         if krylov.rank() < dim:
@@ -161,8 +167,14 @@ def _real_roots(q):
     return [r.real for r, _ in qz.complex_roots() if r.imag.is_exact() and r.imag == 0]
 
 
-def real_solutions(ideal, inequalities=(), *, digits=10, strict=True):
+@timeout_step("real_solutions")
+def real_solutions(ideal, inequalities=(), *, digits=10, strict=True, deadline=None,
+                   progress=None):
     """Real points of a zero-dimensional :class:`~trigfactor.TrigIdeal` (see the module doc).
+
+    ``deadline`` (a :func:`time.monotonic` value; ``TrigIdeal.real_solutions`` takes
+    ``timeout=`` in seconds) raises :class:`~trigfactor.errors.TimeoutExceeded` past it;
+    ``progress(message)`` is called at each long step.
 
     Examples
     --------
@@ -174,6 +186,9 @@ def real_solutions(ideal, inequalities=(), *, digits=10, strict=True):
     [-0.785398163397, 0.785398163397]
     """
     ring = ideal.ring
+    say = progress or (lambda message: None)
+    say("Gröbner basis for real solving")
+    ideal._basis(deadline=deadline)
     if ideal.is_unit():
         return []
     dim = ideal.dimension()
@@ -184,14 +199,19 @@ def real_solutions(ideal, inequalities=(), *, digits=10, strict=True):
     rng = random.Random(20230415)
     names = list(ring.generator_names)
     out = []
-    for q, sols in _prime_shapes(ideal, rng):
+    for q, sols in _prime_shapes(ideal, rng, deadline, progress):
+        check_deadline(deadline, "real_solutions")
         ineq_polys = [_compose_univariate(h._poly, sols, q) for h in inequalities]
         # the roots at the first precision of _refine_point, isolated once for all of
         # them: the same balls it would compute (the root finder is deterministic), and
         # the same count as at any precision (real roots are certified, in ascending order)
+        say(f"isolating the real roots of a polynomial of degree {q.degree()}")
         with flint.ctx.workprec(_start_precision(digits)):
             roots = _real_roots(q)
+        if len(roots) > 50:
+            say(f"refining {len(roots)} real points to {digits} digits")
         for k in range(len(roots)):
+            check_deadline(deadline, "refining real points")
             point = _refine_point(q, k, sols, ineq_polys, digits, strict, names, ring.nangles,
                                   roots=roots)
             if point is None:
@@ -201,7 +221,7 @@ def real_solutions(ideal, inequalities=(), *, digits=10, strict=True):
     return out
 
 
-def _prime_shapes(ideal, rng):
+def _prime_shapes(ideal, rng, deadline=None, progress=None):
     """``[(q_j, [g_i mod q_j]), ...]``: the shape position of each minimal prime of ``ideal``.
 
     One shape position of the whole ideal usually gives them all: with ``I + <z - form>``
@@ -214,9 +234,14 @@ def _prime_shapes(ideal, rng):
     """
     ring = ideal.ring
     try:
-        q, sols = _shape_position(ring, ideal._basis(), rng, attempts=3)
+        q, sols = _shape_position(ring, ideal._basis(), rng, attempts=3, deadline=deadline,
+                                  progress=progress)
     except VerificationError:
-        return [_shape_position(ring, prime._basis(), rng) for prime in ideal.minimal_primes()]
+        primes = ideal.minimal_primes(timeout=None if deadline is None
+                                      else max(0.0, deadline - time.monotonic()),
+                                      progress=progress)
+        return [_shape_position(ring, prime._basis(deadline=deadline), rng, deadline=deadline,
+                                progress=progress) for prime in primes]
     out = []
     # factors in flint's order; the points are sorted at the end anyway
     for f, _ in q.factor()[1]:

@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import itertools
 
-from trigfactor.errors import IdealError, TrigParseError
+from trigfactor.errors import IdealError, TrigParseError, deadline_for, timeout_step
+from trigfactor.groebner.engine_ops import check_deadline
 
 __all__ = ["TrigIdeal", "CSPolynomial"]
 
@@ -188,7 +189,8 @@ class TrigIdeal:
             self._gb_cache[key] = basis
         return basis
 
-    def groebner(self, order="grevlex", variables=None, *, deadline=None):
+    @timeout_step("groebner", limit="timeout")
+    def groebner(self, order="grevlex", variables=None, *, timeout=None, deadline=None):
         """Reduced Gröbner basis in ``Q[c, s, variables]``.
 
         Parameters
@@ -200,11 +202,16 @@ class TrigIdeal:
         variables : sequence of str, optional
             All generator names, most significant first (Appendix B uses
             ``["s_phi_a", "c_phi_a", "s_psi_a", "c_psi_a"]``).
+        timeout : float, optional
+            Seconds; past them :class:`~trigfactor.errors.TimeoutExceeded` is raised.
+        deadline : float, optional
+            Deprecated, internal: a :func:`time.monotonic` value (use ``timeout``).
 
         Returns
         -------
         list of CSPolynomial
         """
+        deadline = deadline_for(timeout, deadline)
         return [CSPolynomial(self._ring, p) for p in self._basis(order, variables, deadline)]
 
     def is_unit(self):
@@ -262,38 +269,51 @@ class TrigIdeal:
         return all(other.contains(g) for g in self._gens)
 
     # -- dimension and structure ---------------------------------------------------
-    def dimension(self):
-        """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode."""
+    @timeout_step("dimension", limit="timeout")
+    def dimension(self, *, timeout=None):
+        """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode.
+
+        ``timeout`` (seconds) bounds the Gröbner basis it needs, as for every operation below.
+        """
         if self._dimension is None:
             from trigfactor.groebner.ideal_ops import basis_dimension, dimension
-            basis = self._basis()
+            basis = self._basis(deadline=deadline_for(timeout))
             # read off the reduced basis itself (idealops.dimension would recompute it)
             self._dimension = (basis_dimension(basis, self._ring.ctx) if basis
                                else dimension(basis))
         return self._dimension
 
-    def intersect(self, other):
+    @timeout_step("intersect", limit="timeout")
+    def intersect(self, other, *, timeout=None):
         """Intersection of two ideals of the same ring."""
         from trigfactor.groebner.ideal_ops import intersect
         self._ring.check_same(other._ring)
-        return self._new(intersect(self._basis(), other._basis()))
+        d = deadline_for(timeout)
+        return self._new(intersect(self._basis(deadline=d), other._basis(deadline=d), deadline=d))
 
-    def saturate(self, p):
+    @timeout_step("saturate", limit="timeout")
+    def saturate(self, p, *, timeout=None):
         """The saturation ``I : p**oo``."""
         from trigfactor.groebner.ideal_ops import saturate
-        return self._new(saturate(self._basis(), self._coerce(p)._poly))
+        d = deadline_for(timeout)
+        return self._new(saturate(self._basis(deadline=d), self._coerce(p)._poly, deadline=d))
 
-    def quotient(self, p):
+    @timeout_step("quotient", limit="timeout")
+    def quotient(self, p, *, timeout=None):
         """The ideal quotient ``I : p``."""
         from trigfactor.groebner.ideal_ops import quotient
-        return self._new(quotient(self._basis(), self._coerce(p)._poly))
+        d = deadline_for(timeout)
+        return self._new(quotient(self._basis(deadline=d), self._coerce(p)._poly, deadline=d))
 
-    def radical_contains(self, p):
+    @timeout_step("radical_contains", limit="timeout")
+    def radical_contains(self, p, *, timeout=None):
         """True when some power of ``p`` lies in the ideal."""
         from trigfactor.groebner.ideal_ops import radical_contains
-        return radical_contains(self._basis(), self._coerce(p)._poly)
+        d = deadline_for(timeout)
+        return radical_contains(self._basis(deadline=d), self._coerce(p)._poly, deadline=d)
 
-    def eliminate(self, names):
+    @timeout_step("eliminate", limit="timeout")
+    def eliminate(self, names, *, timeout=None):
         """Elimination ideal: drop the given angles (their ``c``, ``s``) and variables.
 
         Returns an ideal of the smaller ring on the remaining angles and variables.
@@ -305,9 +325,10 @@ class TrigIdeal:
         unknown = set(names) - set(self._ring.angles) - set(self._ring.variables)
         if unknown:
             raise TrigParseError(f"unknown names {sorted(unknown)} to eliminate", unknown)
-        return self.projection(keep_angles + keep_vars)
+        return self.projection(keep_angles + keep_vars, timeout=timeout)
 
-    def projection(self, names):
+    @timeout_step("projection", limit="timeout")
+    def projection(self, names, *, timeout=None):
         """The elimination ideal onto the given angles and variables, in the ring of those names.
 
         Examples
@@ -343,7 +364,8 @@ class TrigIdeal:
             flips = self._mirror[1]
             kept = [_monic_image(ring, g, flips) for g in mirror[0]]
         else:
-            kept = eliminate(self.flint_generators(), drop) if drop else self._basis()
+            d = deadline_for(timeout)
+            kept = eliminate(self.flint_generators(), drop, deadline=d) if drop else self._basis(deadline=d)
         angles = [a for a in ring.angles if a in names]
         variables = [v for v in ring.variables if v in names]
         pairs = {a: p for a, p in zip(ring.angles, ring.cs_pairs) if a in names}
@@ -576,6 +598,7 @@ class TrigIdeal:
         return None
 
     # -- decomposition ------------------------------------------------------------------
+    @timeout_step("minimal_primes", limit="timeout")
     def minimal_primes(self, *, strategy="auto", timeout=None, progress=None):
         """The minimal primes over Q, verified (see :mod:`trigfactor.decompose.dispatch`).
 
@@ -587,9 +610,11 @@ class TrigIdeal:
             sharing no angle (only ordinary variables,
             :mod:`trigfactor.decompose.blocks`), else ``"halftangent"``.
         timeout : float, optional
-            Seconds; past them :class:`~trigfactor.errors.TimeoutExceeded` is raised.
+            Seconds; past them :class:`~trigfactor.errors.TimeoutExceeded` is raised
+            (whatever the strategy), naming the step that ran out.
         progress : callable, optional
-            ``progress(message)`` after each step of the ``"blocks"`` strategy.
+            ``progress(message)`` at the start of each long step (factoring, charts,
+            splitting, certificates, verification; each block of ``"blocks"``).
 
         Returns
         -------
@@ -607,19 +632,21 @@ class TrigIdeal:
         ('blocks', [0, 0, 0, 0])
         """
         from trigfactor.decompose.dispatch import minimal_primes
+        deadline = deadline_for(timeout)
         if strategy in ("auto", "factor"):
-            primes = self._principal_primes()
+            primes = self._principal_primes(deadline, progress)
             if primes is not None:
                 return _ComponentList(primes, "factor")
             if strategy == "factor":
                 raise IdealError("strategy 'factor' needs a principal ideal whose factors are "
                                  "full-angle trig polynomials", self)
         dec = minimal_primes(self.flint_generators(), self.circles(), strategy=strategy,
-                             deadline=_deadline(timeout), progress=progress)
+                             deadline=deadline, progress=progress)
         return _ComponentList([self._component(c) for c in dec.components], dec.strategy,
                               dec.stats)
 
-    def _principal_primes(self):
+    @timeout_step("factor strategy")
+    def _principal_primes(self, deadline=None, progress=None):
         """Minimal primes of ``<p> + circles`` read off the factorization of ``p``, or None.
 
         ``A = Q[c, s, variables]/circles`` is a regular complete intersection, and
@@ -640,7 +667,11 @@ class TrigIdeal:
         (p,) = self._gens
         if p.is_constant:
             return []
-        fz = factor(p)
+        if progress is not None:
+            progress(f"factoring the generator ({len(p.fourier())} terms)")
+        check_deadline(deadline, "factoring")
+        fz = factor(p)      # one FLINT call: the deadline is checked before and after it
+        check_deadline(deadline, "factoring")
         ring = self._ring
         half = ring.half_angle_ring()
         primes = []
@@ -657,14 +688,21 @@ class TrigIdeal:
                     primes.append(TrigIdeal(ring, [ring.cos(a) + 1, ring.sin(a)], _prime=True))
                     continue
             return None
+        for P in primes:
+            # the Gröbner bases the sort key reads, each under the deadline
+            P._basis(deadline=deadline)
         primes.sort(key=lambda P: (-P.dimension(), [str(g) for g in P._basis()]))
         return primes
 
-    def primary_decomposition(self, *, strategy="auto", timeout=None):
-        """Primary decomposition over Q, verified: a list of ``(primary, associated prime)``."""
+    @timeout_step("primary_decomposition", limit="timeout")
+    def primary_decomposition(self, *, strategy="auto", timeout=None, progress=None):
+        """Primary decomposition over Q, verified: a list of ``(primary, associated prime)``.
+
+        ``timeout`` (seconds) and ``progress`` as for :meth:`minimal_primes`.
+        """
         from trigfactor.decompose.dispatch import primary_decomposition
         dec = primary_decomposition(self.flint_generators(), self.circles(), strategy=strategy,
-                                    deadline=_deadline(timeout))
+                                    deadline=deadline_for(timeout), progress=progress)
         out = []
         for comp in dec.components:
             q_basis, p_basis = _component_bases(comp)
@@ -688,7 +726,9 @@ class TrigIdeal:
         return self._from_basis(basis, prime=True)
 
     # -- real points ----------------------------------------------------------------------
-    def real_solutions(self, inequalities=(), *, digits=10, strict=True):
+    @timeout_step("real_solutions", limit="timeout")
+    def real_solutions(self, inequalities=(), *, digits=10, strict=True, timeout=None,
+                       progress=None):
         """All real points of a zero-dimensional ideal, certified.
 
         Parameters
@@ -699,6 +739,11 @@ class TrigIdeal:
         digits : int
             Correct decimal digits guaranteed for every reported value.
 
+        timeout : float, optional
+            Seconds; past them :class:`~trigfactor.errors.TimeoutExceeded` is raised.
+        progress : callable, optional
+            ``progress(message)`` at each long step (decomposition, each prime, refinement).
+
         Returns
         -------
         list of dict
@@ -706,7 +751,8 @@ class TrigIdeal:
             correct to ``digits`` digits (see :mod:`trigfactor.ideal.solve`).
         """
         from trigfactor.ideal.solve import real_solutions
-        return real_solutions(self, [self._coerce(q) for q in inequalities], digits=digits, strict=strict)
+        return real_solutions(self, [self._coerce(q) for q in inequalities], digits=digits,
+                              strict=strict, deadline=deadline_for(timeout), progress=progress)
 
 
 def _permuted(poly, image):
@@ -759,6 +805,3 @@ def _component_bases(comp):
     return list(q), list(p)
 
 
-def _deadline(timeout):
-    import time
-    return None if timeout is None else time.monotonic() + timeout
