@@ -133,7 +133,9 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     samples : int
         Extra numerical sample points per mode for the characteristics.
     timeout : float, optional
-        Passed to ``minimal_primes``.
+        Seconds for the whole analysis: the decomposition gets them, and every later
+        step (real points per component, characteristics, transitions) checks them;
+        past them ``trigfactor.TimeoutExceeded`` is raised, naming the step.
     seed : int
         Seed of the random tangent steps (results do not depend on it; samples do).
 
@@ -148,6 +150,14 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     """
     tf = _engine()
     say = progress or (lambda msg: None)
+    # one clock for the whole analysis (time.monotonic, as the engine's deadlines)
+    deadline = None if timeout is None else time.monotonic() + timeout
+
+    def check(step):
+        if deadline is not None and time.monotonic() > deadline:
+            exc = tf.TimeoutExceeded("the analysis ran past its deadline")
+            exc.steps, exc.limit = ["analyze", step], timeout
+            raise exc
     rng = np.random.default_rng(seed)
     timings = {}
     t0 = time.perf_counter()
@@ -163,6 +173,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     raw, discarded = [], []
     t1 = time.perf_counter()
     for k, P in enumerate(primes):
+        check(f"real points (component {k + 1} of {len(primes)})")
         # a component that is an earlier one reflected (a -> -a in some angles, checked on
         # the bases) reuses its trig generators' tests and its projections
         P.reflection_of(primes[:k])
@@ -182,6 +193,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
             continue
         raw.append((P, dof, gens, rels, pts[0], member))
     timings["real points"] = time.perf_counter() - t1
+    check("real points")
     say(f"{len(raw)} motion modes; computing characteristics")
     t2 = time.perf_counter()
     joints = joint_functions(system, R)       # compiled once for every mode
@@ -191,6 +203,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
              for P, dof, gens, rels, sol, member in raw]
     modes = assign_ids(modes)
     timings["characteristics"] = time.perf_counter() - t2
+    check("characteristics")
     say("intersecting pairs of modes for transition configurations")
     t3 = time.perf_counter()
     by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _, _ in raw}
@@ -198,6 +211,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
                                                  {m.id: by_ideal[id(m.ideal)] for m in modes},
                                                  equations=eqs)
     timings["transitions"] = time.perf_counter() - t3
+    check("transitions")
     report = Report(mechanism=system.name, parameters=dict(system.parameters),
                     coordinates=system.coordinates, modes=tuple(modes),
                     transitions=tuple(transitions), no_transitions=tuple(none),

@@ -76,6 +76,8 @@ def _parser():
     a.add_argument("--json", action="store_true", help="print one JSON document on stdout")
     a.add_argument("--out", metavar="DIR", help="write report.json, tables.txt and figures here")
     a.add_argument("--no-gif", action="store_true", help="with --out: skip the animation")
+    a.add_argument("--timeout", type=float, default=None, metavar="S",
+                   help="stop after S seconds with a message naming the step that ran out")
     return p
 
 
@@ -115,7 +117,10 @@ def _analyze(args, registry):
     settings = parse_settings(args.set)
     say(f"building {args.name or args.file}")
     system = plugin.build(**settings)
-    report = analyze(system, progress=say)
+    if args.timeout is not None and not args.timeout >= 0:
+        raise ParameterError(f"--timeout must be a number of seconds >= 0, not {args.timeout:g}",
+                             piece=args.timeout)
+    report = analyze(system, progress=say, timeout=args.timeout)
     if args.out:
         from .plotting import write_figures
         os.makedirs(args.out, exist_ok=True)

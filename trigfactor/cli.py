@@ -1,7 +1,10 @@
 """Command line: ``trigfactor convert|factor|decompose|example``.
 
 Errors of the package become one line on stderr and exit status 2, never a
-traceback; ``--json`` prints exactly one JSON document on stdout.
+traceback; ``--json`` prints exactly one JSON document on stdout.  ``factor`` and
+``decompose`` take ``--timeout S`` (seconds: past it, one line naming the step that ran
+out, exit status 3) and print progress lines on stderr once a run has taken more than
+:data:`PROGRESS_AFTER` seconds (``--progress``: from the start).
 """
 
 from __future__ import annotations
@@ -9,10 +12,15 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 
-from trigfactor.errors import TrigFactorError
+from trigfactor.errors import TimeoutExceeded, TrigFactorError
 
-__all__ = ["main", "APPENDIX_B_G"]
+__all__ = ["main", "APPENDIX_B_G", "PROGRESS_AFTER"]
+
+#: Seconds after which ``factor`` and ``decompose`` print their progress lines on stderr
+#: (a short run stays quiet; a long one is never silent).
+PROGRESS_AFTER = 2.0
 
 #: Eq. (8) of the paper: g(phi_a, psi_a) whose factorization is Appendix B's result.
 APPENDIX_B_G = ("72900*cos(phi_a)**4 - 5940*cos(phi_a)**3*cos(psi_a) - 215280*cos(phi_a)**2*cos(psi_a)**2"
@@ -51,18 +59,32 @@ def _cmd_convert(args):
     return result["expr"]
 
 
+def _progress(args):
+    """``progress(message)`` printing ``[  12.3s] message`` on stderr past PROGRESS_AFTER seconds."""
+    start = time.perf_counter()
+
+    def say(message):
+        elapsed = time.perf_counter() - start
+        if args.progress or elapsed >= PROGRESS_AFTER:
+            print(f"[{elapsed:6.1f}s] {message}", file=sys.stderr, flush=True)
+    return say
+
+
 def _cmd_factor(args):
     from trigfactor.factoring.factorization import factor
     ring = _ring(args)
     p = ring.parse(args.expr, floats=args.floats)
-    f = factor(p, half_angles=not args.full_angles)
+    f = factor(p, half_angles=not args.full_angles, timeout=args.timeout)
     return f.to_json() if args.json else str(f)
 
 
 def _cmd_decompose(args):
     ring = _ring(args)
     ideal = ring.ideal([ring.parse(e, floats=args.floats) for e in args.exprs])
-    comps = ideal.primary_decomposition() if args.primary else ideal.minimal_primes()
+    say = _progress(args)
+    kw = {"timeout": args.timeout, "progress": say}
+    comps = ideal.primary_decomposition(**kw) if args.primary else ideal.minimal_primes(**kw)
+    say(f"{len(comps)} components; writing their generators")
     out = []
     for comp in comps:
         prime = comp[1] if args.primary else comp
@@ -111,14 +133,23 @@ def build_parser():
     p.add_argument("expr")
     p.add_argument("--to", choices=["multiple-angle", "cs", "half-tangent"], default="multiple-angle")
     common(p)
+    def limits(p):
+        p.add_argument("--timeout", type=float, default=None, metavar="S",
+                       help="stop after S seconds with a message naming the step that ran out")
+        p.add_argument("--progress", action="store_true",
+                       help=f"progress lines on stderr from the start (default: after "
+                            f"{PROGRESS_AFTER:g} s)")
+
     p = sub.add_parser("factor", help="factor a trig polynomial exactly over Q")
     p.add_argument("expr")
     p.add_argument("--full-angles", action="store_true", help="group half-angle factors into full-angle ones")
     common(p)
+    limits(p)
     p = sub.add_parser("decompose", help="minimal primes (or primary decomposition) of a trig ideal")
     p.add_argument("exprs", nargs="+")
     p.add_argument("--primary", action="store_true", help="primary decomposition instead of minimal primes")
     common(p)
+    limits(p)
     p = sub.add_parser("example", help="factor the paper's Appendix B example (the default command)")
     p.add_argument("--json", action="store_true")
     return parser
@@ -134,6 +165,9 @@ def main(argv=None):
                "decompose": _cmd_decompose, "example": _cmd_example}[args.command]
     try:
         result = handler(args)
+    except TimeoutExceeded as exc:
+        print(f"trigfactor {args.command}: timeout: {exc}", file=sys.stderr)
+        return 3
     except TrigFactorError as exc:
         print(f"trigfactor {args.command}: error: {exc}", file=sys.stderr)
         return 2

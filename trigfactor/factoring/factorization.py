@@ -29,13 +29,15 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 from dataclasses import dataclass
 from fractions import Fraction
 
 import flint
 import sympy
 
-from trigfactor.errors import TrigFactorError, VerificationError
+from trigfactor.errors import (TimeoutExceeded, TrigFactorError, VerificationError, deadline_for,
+                               timeout_step)
 from trigfactor.core.half_tangent import (
     integer_numerator,
     numerator,
@@ -384,7 +386,8 @@ def _group_full_angle(ring, items):
     return full
 
 
-def factor(p, *, half_angles=True, verify=True):
+@timeout_step("factor", limit="timeout")
+def factor(p, *, half_angles=True, verify=True, timeout=None):
     """Factor a trig polynomial over Q.
 
     Parameters
@@ -398,6 +401,10 @@ def factor(p, *, half_angles=True, verify=True):
     verify : bool
         Check ``constant * prod f**m == p`` exactly before returning (default;
         a failure raises :class:`VerificationError`).
+    timeout : float, optional
+        Seconds; :class:`~trigfactor.errors.TimeoutExceeded` is raised when they have
+        passed after the half-tangent factorization (one FLINT call, which cannot be
+        interrupted) or the rewriting of the factors.
 
     Returns
     -------
@@ -420,10 +427,16 @@ def factor(p, *, half_angles=True, verify=True):
     if not isinstance(p, TrigPoly):
         raise TrigFactorError(f"factor expects a TrigPoly, not {type(p).__name__}; parse it with a TrigRing", p)
     ring = p.ring
+    deadline = deadline_for(timeout)
     if p.is_zero:
         return Factorization(ring, sympy.Integer(0), ())
     content, facs, pi_mult, _ = _numerator_factors(p)
-    return _assemble(p, content, facs, pi_mult, half_angles, verify)
+    if deadline is not None and time.monotonic() > deadline:
+        raise TimeoutExceeded("the half-tangent factorization ran past the time limit")
+    out = _assemble(p, content, facs, pi_mult, half_angles, verify)
+    if deadline is not None and time.monotonic() > deadline:
+        raise TimeoutExceeded("rewriting the factors ran past the time limit")
+    return out
 
 
 def sqf_list(p, *, verify=True):
