@@ -539,6 +539,9 @@ def groebner(polys, order, *, deadline=None, method="auto", timeout=None):
         raise IdealError(f"method must be one of {_METHODS!r}, not {method!r}", method)
     if timeout is not None:
         deadline = deadline_for(timeout, deadline)
+    if deadline is not None and time.monotonic() > deadline:
+        # before FLINT's naive run too, which cannot be stopped once started
+        raise TimeoutExceeded("Gröbner basis computation ran past its deadline")
     polys = [p for p in polys]
     ctx = _context_of(polys)
     polys = [p for p in polys if not p.is_zero()]
