@@ -40,6 +40,7 @@ from trigfactor.groebner.engine_ops import (block_order, check_deadline, contain
 from trigfactor.errors import IdealError, TimeoutExceeded, timeout_step
 from trigfactor.groebner.fglm import _form_matrix, _multiplication_maps, _standard_monomials
 from trigfactor.groebner.bases import _reduce_many, leading_monomial
+from trigfactor.groebner.hilbert import is_nonzerodivisor
 
 __all__ = ["certify_prime", "is_graph_over_circles", "zero_dim_data", "field_by_fiber",
            "minimal_polynomial", "irreducible_z_factors", "independent_sets", "normalize",
@@ -329,9 +330,12 @@ def _zero_dim_candidates(G, ctx, max_sets, deadline, memo=None):
             except TimeoutExceeded:
                 check_deadline(deadline)
                 continue
-        cost = (len(hs), sum(h.total_degree() for h in hs))
+        # total degree first: the saturations (or non-zero-divisor tests) grow with the
+        # degree far faster than with the number (issue 15's first hanging ideal: degrees
+        # 1, 1, 3, 3, 6, 6 over U = {L} take 3 s, degrees 2, 2, 6, 12, 14 over an angle 50 s)
+        cost = (sum(h.total_degree() for h in hs), len(hs))
         candidates.append((cost, len(candidates), U, B, D, hs))
-        if cost <= (1, 2):
+        if cost <= (2, 1):
             break                      # at most one cheap saturation: not worth a search
     candidates.sort(key=lambda c: c[:2])
     return candidates
@@ -421,7 +425,12 @@ def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tr
         field = _field_by_minimal_polynomials(B, ctx, U, D, rng, tries, deadline)
     if not field:
         return False
+    nzd_memo = {}
     for h in hs:
+        # P : h^oo = P, proved by a Hilbert series comparison when h is a non-zero-divisor
+        # modulo P (trigfactor.groebner.hilbert), else by the saturation itself
+        if is_nonzerodivisor(P, h, ctx, deadline, nzd_memo):
+            continue
         if not contains_all(P, saturate(P, h, ctx, deadline), ctx):
             return False
     return True

@@ -35,54 +35,9 @@ from trigfactor.groebner.engine_ops import (check_deadline, contains_all, dimens
 from trigfactor.decompose.certify import certify_prime, independent_sets  # noqa: F401 (doctests)
 from trigfactor.errors import IdealError, timeout_step
 from trigfactor.groebner.fglm import _is_zero_dimensional, _multiplication_maps, _standard_monomials
+from trigfactor.groebner.hilbert import hilbert_numerator
 
 __all__ = ["curve_from_fibers", "degree", "hilbert_numerator"]
-
-
-def _minimal_monomials(ms):
-    out = []
-    for m in sorted(set(ms), key=sum):
-        if not any(all(a <= b for a, b in zip(o, m)) for o in out):
-            out.append(m)
-    return frozenset(out)
-
-
-def hilbert_numerator(lead_exps, nvars):
-    """``K(t)`` with Hilbert series ``K(t) / (1 - t)**nvars`` of ``Q[x]/M``, ``M`` the
-    monomial ideal of the exponent tuples ``lead_exps``.
-
-    Pivots on a variable ``x``: ``K(M) = K(M + <x>) + t K(M : x)`` (the exact sequence
-    of multiplication by ``x``).
-
-    Examples
-    --------
-    >>> print(hilbert_numerator([(2, 0), (1, 1)], 2))     # Q[x, y]/(x^2, x y): 1 + 2t + t^2 + ...
-    x^3 + (-2)*x^2 + 1
-    """
-    t, one = flint.fmpz_poly([0, 1]), flint.fmpz_poly([1])
-    memo = {}
-
-    def K(M):
-        got = memo.get(M)
-        if got is not None:
-            return got
-        if not M:
-            out = one
-        elif any(sum(m) == 0 for m in M):
-            out = flint.fmpz_poly([])
-        elif all(sum(m) == 1 for m in M):
-            out = (one - t) ** len(M)
-        else:
-            # the variable in the most nonlinear generators: both branches shrink fastest
-            counts = [sum(1 for m in M if m[i] and sum(m) > 1) for i in range(nvars)]
-            i = max(range(nvars), key=lambda j: counts[j])
-            xi = tuple(int(j == i) for j in range(nvars))
-            quot = _minimal_monomials(m[:i] + (max(m[i] - 1, 0),) + m[i + 1:] for m in M)
-            out = K(_minimal_monomials(list(M) + [xi])) + t * K(quot)
-        memo[M] = out
-        return out
-
-    return K(_minimal_monomials(tuple(int(v) for v in m) for m in lead_exps))
 
 
 def degree(basis, ctx):

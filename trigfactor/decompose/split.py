@@ -38,6 +38,7 @@ from trigfactor.groebner.engine_ops import (check_deadline, contains_all, gb, is
 from trigfactor.decompose.certify import (field_by_fiber, irreducible_z_factors, minimal_polynomial,
                                           normalize, poly_key, zero_dim_data)
 from trigfactor.errors import IdealError, timeout_step
+from trigfactor.groebner.hilbert import is_nonzerodivisor
 
 __all__ = ["RESULTANT_MIN_VARS", "SplitEngine", "variables_of"]
 
@@ -455,9 +456,12 @@ class SplitEngine:
                 raise IdealError("GTZ: no separating linear form found", G)
         start = len(self.primes)
         if prime_ext:
-            P = G
+            P, memo = G, {}
             for h in hs:
-                P = saturate(P, h, ctx, self.deadline)
+                # a leading coefficient that is a non-zero-divisor modulo P leaves it
+                # saturated: a Hilbert series comparison instead of an elimination
+                if not is_nonzerodivisor(P, h, ctx, self.deadline, memo):
+                    P = saturate(P, h, ctx, self.deadline)
             self._record(P, len(U), local)
         else:
             self.stats["gtz_splits"] = self.stats.get("gtz_splits", 0) + 1
