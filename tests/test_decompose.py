@@ -253,7 +253,7 @@ PRIMARY = [
      ["(s_z - s_x)*(-2*c_z + s_z - 2)*(s_z + c_z + 1)"],
      [("c_x", "s_x"), ("c_y", "s_y"), ("c_z", "s_z")]),
     # radical, so its minimal primes are its decomposition (found by fuzzing: GTZ's
-    # minimal polynomials over Q(L) ran past 60 s; Singular 0.05 s)
+    # saturations over Q(L) ran past 60 s once; Singular 0.05 s)
     (("s_x", "c_x", "s_y", "c_y", "s_z", "c_z", "L"),
      ["9*c_x**2 - 1", "2*c_y + 1", "s_z + L**2 - 2"],
      [("c_x", "s_x"), ("c_y", "s_y"), ("c_z", "s_z")]),
@@ -272,8 +272,8 @@ PRIMARY = [
 @pytest.mark.parametrize("names,polys,circles", PRIMARY)
 @pytest.mark.parametrize("strategy", ["auto", "gtz"])
 def test_primary_decomposition_matches_singular(names, polys, circles, strategy):
-    if strategy == "gtz" and "9*c_x**2 - 1" in polys:
-        pytest.skip("GTZ runs past 60 s here: the case the radical test is for")
+    # (GTZ ran past 60 s on the first case, saturating by leading coefficients; they are
+    # now proved non-zero-divisors by Hilbert series, and it runs like the others)
     ctx = flint.fmpq_mpoly_ctx.get(names, "degrevlex")
     P = [from_text(p, ctx) for p in polys]
     dec = primary_decomposition(P, circles, strategy=strategy)
