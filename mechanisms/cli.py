@@ -82,8 +82,11 @@ def _parser():
 
 
 def _progress(start):
-    def say(msg):
-        print(f"[{time.perf_counter() - start:6.1f}s] {msg}", file=sys.stderr, flush=True)
+    """Progress lines on stderr from ``start``, and a ``still working`` line when a step
+    runs more than 5 s without one (trigfactor's printer: one format for both commands)."""
+    from trigfactor.cli import ProgressPrinter
+    say = ProgressPrinter(sys.stderr, quiet_for=0.0)
+    say.start = start
     return say
 
 
@@ -120,7 +123,8 @@ def _analyze(args, registry):
     if args.timeout is not None and not args.timeout >= 0:
         raise ParameterError(f"--timeout must be a number of seconds >= 0, not {args.timeout:g}",
                              piece=args.timeout)
-    report = analyze(system, progress=say, timeout=args.timeout)
+    with say:
+        report = analyze(system, progress=say, timeout=args.timeout)
     if args.out:
         from .plotting import write_figures
         os.makedirs(args.out, exist_ok=True)

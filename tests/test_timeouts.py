@@ -117,7 +117,7 @@ def test_progress_reports_charts_and_verification():
     R.ideal(["cos(x) + cos(y) - L", "sin(x) - sin(y)", "L**2 - 1"]).minimal_primes(
         strategy="halftangent", progress=messages.append)
     assert any("half-tangent chart 1 of" in m for m in messages)
-    assert any(m.startswith("verifying") for m in messages)
+    assert any(m.strip().startswith("verifying") for m in messages)
 
 
 def _cli(module, *args):

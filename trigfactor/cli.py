@@ -12,11 +12,12 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import threading
 import time
 
 from trigfactor.errors import TimeoutExceeded, TrigFactorError
 
-__all__ = ["main", "APPENDIX_B_G", "PROGRESS_AFTER"]
+__all__ = ["main", "APPENDIX_B_G", "PROGRESS_AFTER", "ProgressPrinter"]
 
 #: Seconds after which ``factor`` and ``decompose`` print their progress lines on stderr
 #: (a short run stays quiet; a long one is never silent).
@@ -59,32 +60,83 @@ def _cmd_convert(args):
     return result["expr"]
 
 
-def _progress(args):
-    """``progress(message)`` printing ``[  12.3s] message`` on stderr past PROGRESS_AFTER seconds."""
-    start = time.perf_counter()
+class ProgressPrinter:
+    """A ``progress(message)`` callable printing ``[  12.3s] message`` lines on a stream.
 
-    def say(message):
-        elapsed = time.perf_counter() - start
-        if args.progress or elapsed >= PROGRESS_AFTER:
-            print(f"[{elapsed:6.1f}s] {message}", file=sys.stderr, flush=True)
-    return say
+    Lines come once ``quiet_for`` seconds have passed (0: from the start), so a short run
+    stays quiet; and while a step runs longer than ``heartbeat`` seconds without a new
+    message, a ``still working`` line repeats the last one (a daemon thread; it cannot
+    speak during a single long FLINT call, but does right after it).  Use it as a
+    context manager, which stops the thread.
+
+    >>> import io
+    >>> out = io.StringIO()
+    >>> with ProgressPrinter(out, quiet_for=0) as say:
+    ...     say("factoring")
+    >>> out.getvalue().split("] ")[1].strip()
+    'factoring'
+    """
+
+    def __init__(self, stream=None, *, quiet_for=0.0, heartbeat=5.0):
+        self.stream = stream if stream is not None else sys.stderr
+        self.quiet_for, self.heartbeat = quiet_for, heartbeat
+        self.start = self._last = time.perf_counter()
+        self._message = "starting"
+        self._done = threading.Event()
+        self._lock = threading.Lock()
+        self._thread = None
+
+    def __call__(self, message):
+        with self._lock:
+            self._message, self._last = message, time.perf_counter()
+            self._print(message)
+
+    def _print(self, message):
+        elapsed = time.perf_counter() - self.start
+        if elapsed >= self.quiet_for:
+            print(f"[{elapsed:6.1f}s] {message}", file=self.stream, flush=True)
+
+    def _beat(self):
+        while not self._done.wait(self.heartbeat / 5):
+            with self._lock:
+                if time.perf_counter() - self._last >= self.heartbeat:
+                    self._last = time.perf_counter()
+                    self._print(f"still working: {self._message}")
+
+    def __enter__(self):
+        if self.heartbeat:
+            self._thread = threading.Thread(target=self._beat, daemon=True)
+            self._thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._done.set()
+        if self._thread is not None:
+            self._thread.join()
+        return False
+
+
+def _progress(args):
+    return ProgressPrinter(quiet_for=0.0 if args.progress else PROGRESS_AFTER)
 
 
 def _cmd_factor(args):
     from trigfactor.factoring.factorization import factor
     ring = _ring(args)
     p = ring.parse(args.expr, floats=args.floats)
-    f = factor(p, half_angles=not args.full_angles, timeout=args.timeout)
+    with _progress(args) as say:
+        say("factoring")
+        f = factor(p, half_angles=not args.full_angles, timeout=args.timeout)
     return f.to_json() if args.json else str(f)
 
 
 def _cmd_decompose(args):
     ring = _ring(args)
     ideal = ring.ideal([ring.parse(e, floats=args.floats) for e in args.exprs])
-    say = _progress(args)
-    kw = {"timeout": args.timeout, "progress": say}
-    comps = ideal.primary_decomposition(**kw) if args.primary else ideal.minimal_primes(**kw)
-    say(f"{len(comps)} components; writing their generators")
+    with _progress(args) as say:
+        kw = {"timeout": args.timeout, "progress": say}
+        comps = ideal.primary_decomposition(**kw) if args.primary else ideal.minimal_primes(**kw)
+        say(f"{len(comps)} components; writing their generators")
     out = []
     for comp in comps:
         prime = comp[1] if args.primary else comp

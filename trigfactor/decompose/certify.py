@@ -151,14 +151,14 @@ def field_by_fiber(B, ctx, U, D, hs, rng=None, tries=12, deadline=None):
     names = ctx.names()
     xs = [i for i in range(ctx.nvars()) if i not in U]
     fctx = working_context([names[i] for i in xs])
-    H = ctx.constant(1)
-    for h in hs:
-        H = H * h
     for attempt in range(tries):
         check_deadline(deadline, "prime certificate")
         spread = 3 + 4 * attempt
         u0 = {names[i]: flint.fmpq(rng.randint(-spread, spread)) for i in U}
-        if U and H.subs(u0).is_zero():
+        # H(u0) = 0 for H the product of the hs, tested factor by factor: the product
+        # itself can be too large to form (one uninterruptible FLINT product ran for
+        # minutes on a 5-angle loop)
+        if U and any(h.subs(u0).is_zero() for h in hs):
             continue
         fiber = [g.subs(u0).project_to_context(fctx) if U else to_context(g, fctx) for g in B]
         F = gb(fiber, fctx, deadline=deadline)

@@ -217,10 +217,10 @@ def _halftangent(wctx, pairs, gens, deadline, stats, progress=None):
     nodes = 0
     all_charts = charts(wctx, pairs)
     for number, chart in enumerate(all_charts, 1):
-        check_deadline(deadline, "half-tangent charts")
         if progress is not None:
-            progress(f"half-tangent chart {number} of {len(all_charts)}: "
+            progress(f"  half-tangent chart {number} of {len(all_charts)}: "
                      f"{len(found)} components so far")
+        check_deadline(deadline, "half-tangent charts")
         if chart.tctx.nvars() < e:
             continue
         T = [chart.forward(p) for p in gens]
@@ -233,7 +233,8 @@ def _halftangent(wctx, pairs, gens, deadline, stats, progress=None):
             img = [q for q in img if not q.is_zero()]
             if img and not any(q.is_constant() for q in img):
                 filters.append(img)
-        eng = SplitEngine(chart.tctx, chart.inequations(), filters, deadline, min_dim=e)
+        eng = SplitEngine(chart.tctx, chart.inequations(), filters, deadline, min_dim=e,
+                          progress=progress)
         for Pt, d in eng.run(T) if T else [([], chart.tctx.nvars())]:
             P, ci = chart.lift(Pt, d, deadline)
             if not is_unit(P):
@@ -336,8 +337,9 @@ def check_lift_certificate(cert, ctx, deadline=None):
 
 
 @timeout_step("GTZ")
-def _gtz(wctx, gens, deadline, stats):
-    eng = SplitEngine(wctx, (), (), deadline, min_dim=krull_bound(wctx.nvars(), len(gens)))
+def _gtz(wctx, gens, deadline, stats, progress=None):
+    eng = SplitEngine(wctx, (), (), deadline, min_dim=krull_bound(wctx.nvars(), len(gens)),
+                      progress=progress)
     out = eng.run(gens)
     stats.update(eng.stats)
     return [{"basis": P, "dim": d} for P, d in out]
@@ -646,12 +648,12 @@ def minimal_primes(polys, circles=(), *, strategy="auto", deadline=None, verify=
     elif strategy == "halftangent":
         found = _halftangent(wctx, pairs, gens, deadline, stats, progress)
     else:
-        found = _gtz(wctx, gens, deadline, stats)
+        found = _gtz(wctx, gens, deadline, stats, progress)
     stats["search_seconds"] = time.perf_counter() - t0
     if verify:
         t1 = time.perf_counter()
         if progress is not None and strategy != "blocks":
-            progress(f"verifying {len(found)} minimal primes")
+            progress(f"  verifying {len(found)} minimal primes")
         verify_minimal_primes(gens, [c["basis"] for c in found], wctx, deadline, found, memo)
         stats["verify_seconds"] = time.perf_counter() - t1
     comps = [Component(_to_input(c["basis"], ctx), c["dim"]) for c in found]

@@ -31,6 +31,7 @@ of polynomial ideals* (1988); Becker, Weispfenning, *Gröbner Bases* ch. 8.
 """
 
 import random
+import time
 
 from trigfactor.groebner.engine_ops import (check_deadline, contains_all, gb, is_unit, independent_set,
                                       leading_exponents, radical_contains, reduces_to_zero, saturate,
@@ -96,9 +97,14 @@ class SplitEngine:
     #: Entries of the polynomial memos (objects they keep alive) before they are reset.
     _MEMO_SIZE = 200000
 
+    #: Seconds between two progress lines of the search (when a ``progress`` is given).
+    PROGRESS_EVERY = 2.0
+
     def __init__(self, ctx, inequations=(), filters=(), deadline=None, resultants="auto",
-                 seed=1, min_dim=0):
+                 seed=1, min_dim=0, progress=None):
         self.ctx = ctx
+        self.progress = progress
+        self._last_report = time.monotonic()
         self.min_dim = min_dim
         self.ineqs = {}
         for q in inequations:
@@ -220,6 +226,10 @@ class SplitEngine:
         path: the generators are a basis plus one new polynomial, so go to step 4."""
         check_deadline(self.deadline)
         self.stats["nodes"] += 1
+        if self.progress is not None and time.monotonic() - self._last_report > self.PROGRESS_EVERY:
+            self._last_report = time.monotonic()
+            self.progress(f"  splitting: {self.stats['nodes']} nodes, {self.stats['gb']} Gröbner "
+                          f"bases, {self.stats['gtz_leaves']} GTZ leaves, {len(self.primes)} primes")
         if not raw:
             self._after_gb(gens, local, tried)
             return

@@ -668,7 +668,7 @@ class TrigIdeal:
         if p.is_constant:
             return []
         if progress is not None:
-            progress(f"factoring the generator ({len(p.fourier())} terms)")
+            progress(f"  factoring the generator ({len(p.fourier())} terms)")
         check_deadline(deadline, "factoring")
         fz = factor(p)      # one FLINT call: the deadline is checked before and after it
         check_deadline(deadline, "factoring")
