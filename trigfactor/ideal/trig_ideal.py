@@ -12,6 +12,7 @@ multiple-angle generators of the same ideal.
 from __future__ import annotations
 
 import itertools
+import warnings
 
 from trigfactor.errors import IdealError, TrigParseError, deadline_for, timeout_step
 from trigfactor.groebner.engine_ops import check_deadline
@@ -211,6 +212,9 @@ class TrigIdeal:
         -------
         list of CSPolynomial
         """
+        if deadline is not None:
+            warnings.warn("TrigIdeal.groebner(deadline=...) is deprecated: pass timeout= in "
+                          "seconds", DeprecationWarning, stacklevel=3)
         deadline = deadline_for(timeout, deadline)
         return [CSPolynomial(self._ring, p) for p in self._basis(order, variables, deadline)]
 
