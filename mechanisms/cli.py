@@ -84,7 +84,7 @@ def _parser():
 def _progress(start):
     """Progress lines on stderr from ``start``, and a ``still working`` line when a step
     runs more than 5 s without one (trigfactor's printer: one format for both commands)."""
-    from trigfactor.cli import ProgressPrinter
+    from trigfactor import ProgressPrinter
     say = ProgressPrinter(sys.stderr, quiet_for=0.0)
     say.start = start
     return say

@@ -12,12 +12,13 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import threading
-import time
 
 from trigfactor.errors import TimeoutExceeded, TrigFactorError
+from trigfactor.progress import ProgressPrinter
+from trigfactor.core.ring import TrigRing
+from trigfactor.factoring.factorization import factor
 
-__all__ = ["main", "APPENDIX_B_G", "PROGRESS_AFTER", "ProgressPrinter"]
+__all__ = ["main", "APPENDIX_B_G", "PROGRESS_AFTER"]
 
 #: Seconds after which ``factor`` and ``decompose`` print their progress lines on stderr
 #: (a short run stays quiet; a long one is never silent).
@@ -34,7 +35,6 @@ def _names(text):
 
 
 def _ring(args):
-    from trigfactor.core.ring import TrigRing
     angles = _names(args.angles)
     if not angles and not _names(args.vars):
         raise TrigFactorError("give the angles with --angles (comma-separated)")
@@ -60,68 +60,11 @@ def _cmd_convert(args):
     return result["expr"]
 
 
-class ProgressPrinter:
-    """A ``progress(message)`` callable printing ``[  12.3s] message`` lines on a stream.
-
-    Lines come once ``quiet_for`` seconds have passed (0: from the start), so a short run
-    stays quiet; and while a step runs longer than ``heartbeat`` seconds without a new
-    message, a ``still working`` line repeats the last one (a daemon thread; it cannot
-    speak during a single long FLINT call, but does right after it).  Use it as a
-    context manager, which stops the thread.
-
-    >>> import io
-    >>> out = io.StringIO()
-    >>> with ProgressPrinter(out, quiet_for=0) as say:
-    ...     say("factoring")
-    >>> out.getvalue().split("] ")[1].strip()
-    'factoring'
-    """
-
-    def __init__(self, stream=None, *, quiet_for=0.0, heartbeat=5.0):
-        self.stream = stream if stream is not None else sys.stderr
-        self.quiet_for, self.heartbeat = quiet_for, heartbeat
-        self.start = self._last = time.perf_counter()
-        self._message = "starting"
-        self._done = threading.Event()
-        self._lock = threading.Lock()
-        self._thread = None
-
-    def __call__(self, message):
-        with self._lock:
-            self._message, self._last = message, time.perf_counter()
-            self._print(message)
-
-    def _print(self, message):
-        elapsed = time.perf_counter() - self.start
-        if elapsed >= self.quiet_for:
-            print(f"[{elapsed:6.1f}s] {message}", file=self.stream, flush=True)
-
-    def _beat(self):
-        while not self._done.wait(self.heartbeat / 5):
-            with self._lock:
-                if time.perf_counter() - self._last >= self.heartbeat:
-                    self._last = time.perf_counter()
-                    self._print(f"still working: {self._message}")
-
-    def __enter__(self):
-        if self.heartbeat:
-            self._thread = threading.Thread(target=self._beat, daemon=True)
-            self._thread.start()
-        return self
-
-    def __exit__(self, *exc):
-        self._done.set()
-        if self._thread is not None:
-            self._thread.join()
-        return False
-
-
 def _progress(args):
     return ProgressPrinter(quiet_for=0.0 if args.progress else PROGRESS_AFTER)
 
 
 def _cmd_factor(args):
-    from trigfactor.factoring.factorization import factor
     ring = _ring(args)
     p = ring.parse(args.expr, floats=args.floats)
     with _progress(args) as say:
@@ -156,8 +99,6 @@ def _cmd_decompose(args):
 
 
 def _cmd_example(args):
-    from trigfactor.factoring.factorization import factor
-    from trigfactor.core.ring import TrigRing
     ring = TrigRing(["phi_a", "psi_a"])
     g = ring.parse(APPENDIX_B_G)
     f = factor(g)

@@ -7,8 +7,8 @@ and variables, and the results are combined.
 
 Algorithm
 ---------
-1. **Blocks** (:func:`plan_blocks`): generators are grouped by shared angles
-   (:func:`angle_blocks`); a generator in the ordinary variables alone (``L - 25``)
+1. **Blocks** (:func:`~trigfactor.decompose.block_plan.plan_blocks`): generators are
+   grouped by shared angles (:func:`~trigfactor.decompose.block_plan.angle_blocks`); a generator in the ordinary variables alone (``L - 25``)
    joins every group.  Fewer than two groups: the strategy does not apply.
 2. **Each block in its own ring** ``Q[c, s of its angles, its variables]``, by the
    default engine (half-tangent charts).  Blocks that are equal up to a renaming of
@@ -50,14 +50,17 @@ The caller (:func:`trigfactor.decompose.dispatch.minimal_primes`) verifies the f
 
 Examples
 --------
->>> from trigfactor.groebner.engine_ops import working_context
+>>> from trigfactor.groebner.ideal_ops import working_context
 >>> ctx = working_context(["c1", "s1", "c2", "s2", "L"])
 >>> c1, s1, c2, s2, L = ctx.gens()
 >>> gens = [c1 - L, c2 - L, 4*L**2 - 1, c1**2 + s1**2 - 1, c2**2 + s2**2 - 1]
 >>> plan = plan_blocks(ctx, [(0, 1), (2, 3)], gens)
 >>> [b.equations for b in plan.blocks], [b.names for b in plan.blocks]
 ([(0, 2), (1, 2)], [('c1', 's1', 'L'), ('c2', 's2', 'L')])
->>> found = blocks_minimal_primes(ctx, [(0, 1), (2, 3)], gens)
+>>> from trigfactor.decompose.dispatch import minimal_primes
+>>> from trigfactor.factoring.circles import circle_factor_ideals
+>>> found = blocks_minimal_primes(ctx, [(0, 1), (2, 3)], gens, decompose=minimal_primes,
+...                               circle_factors=circle_factor_ideals)
 >>> [c["dim"] for c in found]          # L = +-1/2, s1 = +-s2 with s2**2 = 3/4: 2 x 2
 [0, 0, 0, 0]
 """
@@ -65,20 +68,20 @@ Examples
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 
+from trigfactor.decompose.block_plan import plan_blocks
 from trigfactor.decompose.certify import certify_prime
 from trigfactor.decompose.charts import charts
 from trigfactor.decompose.curves import curve_from_fibers
 from trigfactor.decompose.graphs import curve_degree, graph_components
-from trigfactor.groebner.engine_ops import (block_order, check_deadline, contains_all, dimension_of,
+from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of,
+                                      keep_minimal,
                                       fresh_name, gb, is_unit, leading_exponents, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose.split import SplitEngine
 from trigfactor.errors import TimeoutExceeded, timeout_step
 
-__all__ = ["FIBER_BUDGET", "Block", "BlockPlan", "angle_blocks", "plan_blocks",
-           "blocks_minimal_primes"]
+__all__ = ["FIBER_BUDGET", "blocks_minimal_primes"]
 
 #: Seconds the direct decomposition of a fiber product ``P + Q`` (one shared variable)
 #: gets before it is split by a resultant (see the module docstring), unless graphs were
@@ -89,150 +92,10 @@ __all__ = ["FIBER_BUDGET", "Block", "BlockPlan", "angle_blocks", "plan_blocks",
 FIBER_BUDGET = 1.0
 
 
-@dataclass(frozen=True)
-class Block:
-    """One group of generators sharing angles.
-
-    Attributes
-    ----------
-    equations : tuple of int
-        Positions (in :attr:`BlockPlan.equations`) of its generators, the generators in
-        the ordinary variables alone included.
-    angles : tuple of int
-        Positions of its angles in the circle list.
-    names : tuple of str
-        Generator names of its ring (its ``c``, ``s`` and the variables its generators
-        use; the last block also has the angles and variables no generator uses), in
-        the order of the working context.
-    """
-
-    equations: tuple
-    angles: tuple
-    names: tuple
-
-
-@dataclass(frozen=True)
-class BlockPlan:
-    """The split of a circle ideal into blocks (:func:`plan_blocks`).
-
-    Attributes
-    ----------
-    equations : tuple of fmpq_mpoly
-        The generators other than the circle relations, in input order.
-    blocks : tuple of Block
-        At least two.
-    free_angles : tuple of int
-        Angles that no generator uses (they are in the last block).
-    """
-
-    equations: tuple
-    blocks: tuple
-    free_angles: tuple = ()
-
-
-def angle_blocks(angle_sets):
-    """Group equations that share angles (ordinary variables may be shared between groups).
-
-    Parameters
-    ----------
-    angle_sets : sequence of sets
-        The angles (any hashable labels) occurring in each equation.
-
-    Returns
-    -------
-    list of list of int
-        Indices of the equations of each group, in order of first appearance; an
-        equation with no angle is a group of its own.
-
-    Examples
-    --------
-    >>> angle_blocks([{"x", "y"}, {"z"}, {"y"}, set()])
-    [[0, 2], [1], [3]]
-    """
-    parent = list(range(len(angle_sets)))
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-    owner = {}
-    for i, angles in enumerate(angle_sets):
-        for a in angles:
-            if a in owner:
-                parent[find(i)] = find(owner[a])
-            else:
-                owner[a] = i
-    groups = {}
-    for i in range(len(angle_sets)):
-        groups.setdefault(find(i), []).append(i)
-    return sorted(groups.values(), key=min)
-
-
-def plan_blocks(ctx, pairs, gens):
-    """The blocks of a circle ideal, or ``None`` when its generators form fewer than two.
-
-    Parameters
-    ----------
-    ctx : flint.fmpq_mpoly_ctx
-        The working context.
-    pairs : sequence of (int, int)
-        Generator indices ``(c_k, s_k)`` of the circles.
-    gens : sequence of fmpq_mpoly
-        Generators in ``ctx``; the circle relations among them are recognised and left
-        out (every block ring has its own).
-
-    Returns
-    -------
-    BlockPlan or None
-
-    Examples
-    --------
-    >>> from trigfactor.groebner.engine_ops import working_context
-    >>> ctx = working_context(["c1", "s1", "c2", "s2"]); c1, s1, c2, s2 = ctx.gens()
-    >>> plan_blocks(ctx, [(0, 1), (2, 3)], [c1 - c2]) is None
-    True
-    >>> [b.names for b in plan_blocks(ctx, [(0, 1), (2, 3)], [c1, s2]).blocks]
-    [('c1', 's1'), ('c2', 's2')]
-    """
-    if len(pairs) < 2:
-        return None
-    g = ctx.gens()
-    circles = [g[c] ** 2 + g[s] ** 2 - 1 for c, s in pairs]
-    eqs = [p for p in gens if not p.is_zero() and not any(p == q for q in circles)]
-    sets = []
-    for p in eqs:
-        d = p.degrees()
-        sets.append({k for k, (c, s) in enumerate(pairs) if d[c] or d[s]})
-    shared = [i for i, s in enumerate(sets) if not s]
-    groups = [grp for grp in angle_blocks(sets) if sets[grp[0]]]
-    if len(groups) < 2:
-        return None
-    names = ctx.names()
-    angle_gens = {i for pair in pairs for i in pair}
-    blocks, seen, free = [], set(), set()
-    for n, grp in enumerate(groups):
-        members = tuple(sorted(set(grp) | set(shared)))
-        angles = set().union(*(sets[i] for i in grp))
-        used = {i for k in angles for i in pairs[k]}
-        for i in members:
-            used |= {j for j, e in enumerate(eqs[i].degrees()) if e and j not in angle_gens}
-        seen |= used
-        if n == len(groups) - 1:
-            # angles and variables that no generator uses go with the last block, so that
-            # the last sums are decomposed in the whole working ring
-            free = {k for k, pair in enumerate(pairs) if not set(pair) & seen}
-            angles |= free
-            used |= {i for k in free for i in pairs[k]}
-            used |= {j for j in range(len(names)) if j not in angle_gens and j not in seen}
-        blocks.append(Block(members, tuple(sorted(angles)),
-                            tuple(n for j, n in enumerate(names) if j in used)))
-    return BlockPlan(tuple(eqs), tuple(blocks), tuple(sorted(free)))
-
-
 @timeout_step("blocks")
-def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=None,
-                          fiber_budget=FIBER_BUDGET, graphs=True, progress=None, memo=None):
+def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, decompose,
+                          circle_factors, plan=None, fiber_budget=FIBER_BUDGET, graphs=True,
+                          progress=None, memo=None):
     """Minimal primes of a circle ideal that splits into blocks (see the module docstring).
 
     Parameters
@@ -245,6 +108,15 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
         Generators in ``ctx`` (circle relations may be among them).
     deadline : float, optional
         :func:`time.monotonic` deadline; past it :class:`TimeoutExceeded` is raised.
+    decompose : callable
+        The dispatcher that decomposes one block,
+        :func:`trigfactor.decompose.dispatch.minimal_primes` (passed in, not imported:
+        a strategy does not import the layer that calls it).
+    circle_factors : callable
+        ``circle_factors(r, ctx, two_pairs, names)``: the generator lists of the trig
+        factors of a polynomial ``r`` on two circles,
+        :func:`trigfactor.factoring.circles.circle_factor_ideals` (the trig
+        factorization stays out of the polynomial engine).
     stats : dict, optional
         Filled with counters and timings (``blocks``, ``same_blocks``, ``sums``,
         ``sums_skipped``, ``fiber_splits``, ``block_seconds``, ``sum_seconds`` and the
@@ -289,7 +161,7 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
     t0 = time.perf_counter()
     cache, parts = {}, []
     for blk in plan.blocks:
-        comps = _block_primes(ctx, pairs, plan, blk, cache, deadline, stats)
+        comps = _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose)
         parts.append(comps)
         say(f"  equations {[i + 1 for i in blk.equations]}: {len(comps)} components")
         if not comps:
@@ -314,7 +186,7 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
                 "q": (blk.names, list(blk.angles))}
         cur = _combine(uctx, upairs, cur, comps, cur_names, blk.names, shared, e, side,
                        pairs, names, deadline, stats, fiber_budget, say, graphs,
-                       {} if memo is None else memo)
+                       {} if memo is None else memo, circle_factors=circle_factors)
         cur_names = unames
         say(f"  combined with group {k}: {len(cur)} components")
     stats["sum_seconds"] = time.perf_counter() - t1
@@ -324,13 +196,13 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, plan=N
 # --------------------------------------------------------------------------- blocks
 
 
-def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats):
-    """Minimal primes of one block, as ``(basis in the block's context, dim)``.
+def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose):
+    """Minimal primes of one block, as ``(basis in the block's context, dim)``, by the
+    dispatcher ``decompose`` (:func:`~trigfactor.decompose.dispatch.minimal_primes`).
 
     The block is rewritten with its angles renamed by position (``_c0, _s0, ...``), so
     that blocks equal up to renaming share one decomposition (``cache``).
     """
-    from trigfactor.decompose.dispatch import minimal_primes
     names = ctx.names()
     taken = set(names)
     generic = list(blk.names)
@@ -347,7 +219,7 @@ def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats):
     if key in cache:
         stats["same_blocks"] += 1
     else:
-        dec = minimal_primes(polys, gpairs, deadline=deadline, verify=False)
+        dec = decompose(polys, gpairs, deadline=deadline, verify=False)
         for name, value in dec.stats.items():
             if isinstance(value, (int, float)) and not name.endswith("seconds"):
                 stats[name] = stats.get(name, 0) + value
@@ -386,7 +258,8 @@ def _to_full(ctx, comps, certificates):
 
 @timeout_step("combining blocks")
 def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, names,
-             deadline, stats, fiber_budget, say=None, graphs=True, images=None):
+             deadline, stats, fiber_budget, say=None, graphs=True, images=None, *,
+             circle_factors):
     """Minimal primes of ``I_cur + I_block`` from the components of both (in ``uctx``);
     ``say(message)`` after each sum decomposed; ``images`` is the run's memo."""
     say = say or (lambda msg: None)
@@ -435,12 +308,12 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # tried (both bases, short ones) the least sensitive to the variable order
         new = _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
                           pairs, names, deadline, stats, fiber_budget, images, graphs, memo,
-                          gens)
+                          gens, circle_factors=circle_factors)
         found += new
         how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
             f"component{'' if len(new) == 1 else 's'} in {time.perf_counter() - start:.1f} s{how}")
-    return _minimal(found, uctx)
+    return keep_minimal(found, uctx)
 
 
 def _dominant_curves(P, Q, pnames, qnames, shared, deadline, memo):
@@ -463,7 +336,7 @@ def _over_points(K, v, ctx):
 
 def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, pairs, names,
                 deadline, stats, fiber_budget, images=None, use_graphs=True, shorts=None,
-                gens=None):
+                gens=None, *, circle_factors):
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G`` (``None``:
     not computed yet, from ``gens`` when needed); ``shorts`` is the memo of
     :func:`_short_generators`."""
@@ -505,8 +378,8 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         # graphs: the rest is what the split by a resultant and the curves from fibres
         # are for (on the triangular 8-link the chart search used up its budget, 1 s)
         rest = _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
-                            pairs, names, deadline, stats, images)
-        return _minimal(graphs + rest, uctx)
+                            pairs, names, deadline, stats, images, circle_factors)
+        return keep_minimal(graphs + rest, uctx)
     budget = time.monotonic() + fiber_budget
     try:
         return _chart_primes(uctx, upairs, G, e, known,
@@ -515,7 +388,7 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         if deadline is not None and time.monotonic() >= deadline:
             raise
     return _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
-                        pairs, names, deadline, stats, images)
+                        pairs, names, deadline, stats, images, circle_factors)
 
 
 def _on_variety(G, K, ctx, deadline):
@@ -593,7 +466,7 @@ def _chart_primes(ctx, pairs, gens, e, known, deadline, stats, images=None):
                 found.append((B, d, {"chart": chart, "tbasis": Pt}))
         for k, v in eng.stats.items():
             stats[k] = stats.get(k, 0) + v
-    return _minimal(found, ctx)
+    return keep_minimal(found, ctx)
 
 
 def _chart_image(chart, K, images=None):
@@ -660,25 +533,13 @@ def _short_indices(basis, ctx):
     return kept
 
 
-def _minimal(items, ctx):
-    """The minimal ones among ``(basis, dim, certificate)`` (duplicates dropped)."""
-    uniq = {}
-    for item in items:
-        uniq.setdefault(str(sorted(str(p) for p in item[0])), item)
-    keep = []
-    for item in sorted(uniq.values(), key=lambda it: -it[1]):
-        P, d = item[0], item[1]
-        if not any(dq >= d and contains_all(P, Q, ctx) for Q, dq, _ in keep):
-            keep.append(item)
-    return keep
-
-
 # --------------------------------------------------------------------------- fiber split
 
 
 def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs, names,
-                 deadline, stats, images=None):
-    """Minimal primes of the fiber product ``P + Q`` over ``v``, split by ``Res_v``."""
+                 deadline, stats, images, circle_factors):
+    """Minimal primes of the fiber product ``P + Q`` over ``v``, split by ``Res_v`` and its
+    trig factors (``circle_factors``, see :func:`blocks_minimal_primes`)."""
     a, b = side["p"][1][0], side["q"][1][0]           # the first angle of each side
     hp = _projection_element(P, pnames, [names[i] for i in pairs[a]] + [v], v, deadline)
     hq = _projection_element(Q, qnames, [names[i] for i in pairs[b]] + [v], v, deadline)
@@ -691,7 +552,7 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
         return []
     stats["fiber_splits"] += 1
     out = []
-    for extra in _trig_factor_ideals(r, uctx, [pairs[a], pairs[b]], names):
+    for extra in circle_factors(r, uctx, [pairs[a], pairs[b]], names):
         check_deadline(deadline)
         H = gb(list(G) + extra, uctx, deadline=deadline)
         if is_unit(H) or dimension_of(H, uctx) < e:
@@ -707,7 +568,7 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
                 out.append((C, 1, None))
                 continue
         out += _chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats, images)
-    return _minimal(out, uctx)
+    return keep_minimal(out, uctx)
 
 
 def _projection_element(P, pnames, keep, v, deadline):
@@ -720,30 +581,3 @@ def _projection_element(P, pnames, keep, v, deadline):
     vi = pnames.index(v)
     cands = [p for p in E if all(p.degrees()[i] == 0 for i in idx) and p.degrees()[vi] > 0]
     return min(cands, key=len) if cands else None
-
-
-def _trig_factor_ideals(r, ctx, two_pairs, names):
-    """Generator lists ``F`` (in ``ctx``) with ``V(r) = U V(F)`` on the circles, from the
-    trig factorization of ``r`` in the two angles of ``two_pairs``.
-
-    A full-angle factor ``f`` gives ``[f]``; a half-angle factor gives ``[f cos w, f sin w]``
-    (both full-angle, with the zeros of ``f``), ``w`` the half-angle that makes them so.
-    """
-    from trigfactor.factoring.factorization import factor
-    from trigfactor.core.multiple_angle import coarsen
-    from trigfactor.core.ring import TrigRing
-    taken = set(names)
-    angles = [fresh_name(f"_u{j}", taken) for j in range(2)]
-    ring = TrigRing(angles, cs_names={a: (names[c], names[s]) for a, (c, s) in zip(angles, two_pairs)})
-    out = []
-    for f, _ in factor(ring.from_flint(to_context(r, ring.ctx))).factors:
-        if f.is_constant:
-            continue
-        if f.ring is ring:
-            polys = [f]
-        else:
-            (m, _), *_ = f.fourier()
-            w = " + ".join(f"{k % 2}*{x}/2" for k, x in zip(m, f.ring.angles))
-            polys = [coarsen(f * f.ring.parse(f"{fn}({w})"), ring) for fn in ("cos", "sin")]
-        out.append([to_context(p.poly, ctx) for p in polys])
-    return out

@@ -36,16 +36,13 @@ from fractions import Fraction
 import flint
 import sympy
 
+from trigfactor.core.element import TrigPoly
+from trigfactor.core.half_tangent import (integer_numerator, numerator, numerator_to_half_angles,
+                                          tangent_context)
+from trigfactor.core.multiple_angle import coarsen, refine
+from trigfactor.core.normal_factors import numerator_normal_factors
 from trigfactor.errors import (TimeoutExceeded, TrigFactorError, VerificationError, deadline_for,
                                timeout_step)
-from trigfactor.core.half_tangent import (
-    integer_numerator,
-    numerator,
-    numerator_normal_factors,
-    numerator_to_half_angles,
-    tangent_context,
-)
-from trigfactor.core.multiple_angle import coarsen, refine
 
 __all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
 
@@ -95,8 +92,6 @@ class Factorization:
         per term of the product), refining is one ``compose`` whose cost grows
         with ``p``: a ``p`` small beside the half-angle product is refined.
         """
-        from trigfactor.core.element import TrigPoly
-        from trigfactor.errors import TrigFactorError
         ring = self.ring
         if not isinstance(p, TrigPoly):
             return self.expand() == p
@@ -163,15 +158,6 @@ class Factorization:
                              "half_angle": f.ring is not self.ring} for f, m in self.factors]}
 
 
-def _rational_content(p):
-    """gcd of numerators over lcm of denominators of all coefficients, as Fraction."""
-    num, den = 0, 1
-    for c in p._poly.coeffs():
-        num = math.gcd(num, int(c.p))
-        den = den * int(c.q) // math.gcd(den, int(c.q))
-    return Fraction(num, den)
-
-
 def _normaliser(terms):
     """The rational ``lam`` that makes the multiple-angle terms ``terms`` normalised."""
     num, den = 0, 1
@@ -187,7 +173,7 @@ def _normaliser(terms):
     return lam
 
 
-def normalize(p):
+def normalize(p: TrigPoly) -> tuple[Fraction, TrigPoly]:
     """``(lam, q)`` with ``q = lam * p`` normalised: integer multiple-angle coefficients
     with gcd 1 and a positive leading term.
 
@@ -205,10 +191,7 @@ def normalize(p):
     lam = _normaliser(terms)
     if lam == 1:
         return lam, p
-    q = p * lam
-    scale = flint.fmpq(lam.numerator, lam.denominator)
-    q._fourier = {key: coef * scale for key, coef in terms.items()}
-    return lam, q
+    return lam, p.scale(lam)
 
 
 def _factor_key(f):
@@ -387,7 +370,8 @@ def _group_full_angle(ring, items):
 
 
 @timeout_step("factor", limit="timeout")
-def factor(p, *, half_angles=True, verify=True, timeout=None):
+def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True,
+           timeout: float | None = None) -> Factorization:
     """Factor a trig polynomial over Q.
 
     Parameters
@@ -423,7 +407,6 @@ def factor(p, *, half_angles=True, verify=True, timeout=None):
     >>> print(factor(R("cos(phi) - cos(psi)"), half_angles=False))
     cos(phi) - cos(psi)
     """
-    from trigfactor.core.element import TrigPoly
     if not isinstance(p, TrigPoly):
         raise TrigFactorError(f"factor expects a TrigPoly, not {type(p).__name__}; parse it with a TrigRing", p)
     ring = p.ring
@@ -439,7 +422,7 @@ def factor(p, *, half_angles=True, verify=True, timeout=None):
     return out
 
 
-def sqf_list(p, *, verify=True):
+def sqf_list(p: TrigPoly, *, verify: bool = True) -> Factorization:
     """Square-free decomposition: ``constant * prod g_i**i`` with the ``g_i`` square-free and coprime.
 
     Each ``g_i`` is the product of the irreducible factors of multiplicity ``i``
@@ -452,7 +435,6 @@ def sqf_list(p, *, verify=True):
     >>> print(sqf_list(R("(1 - cos(x))**2*cos(x)")))
     4*cos(x)*sin(x/2)**4
     """
-    from trigfactor.core.element import TrigPoly
     if not isinstance(p, TrigPoly):
         raise TrigFactorError(f"sqf_list expects a TrigPoly, not {type(p).__name__}", p)
     ring = p.ring
@@ -461,7 +443,7 @@ def sqf_list(p, *, verify=True):
     content, facs, pi_mult, _ = _numerator_factors(p, squarefree=True)
     # fold the cos(u/2) powers into the square-free part of their multiplicity
     result = _assemble(p, content, facs, pi_mult, True, False)
-    by_mult = {}
+    by_mult: dict = {}
     for f, m in result.factors:
         by_mult.setdefault(m, []).append(f)
     half = ring.half_angle_ring()
@@ -484,7 +466,7 @@ def sqf_list(p, *, verify=True):
     return out
 
 
-def gcd(p, q):
+def gcd(p: TrigPoly, q: TrigPoly) -> TrigPoly:
     """Greatest common divisor: the product of the common irreducible factors, minimal multiplicities.
 
     The result is normalised like a factor; it lies in the full-angle ring when
@@ -497,7 +479,6 @@ def gcd(p, q):
     >>> print(gcd(R("cos(phi) - cos(psi)"), R("sin(phi) - sin(psi)")))
     sin(phi/2 - psi/2)
     """
-    from trigfactor.core.element import TrigPoly
     for x in (p, q):
         if not isinstance(x, TrigPoly):
             raise TrigFactorError(f"gcd expects TrigPoly arguments, not {type(x).__name__}", x)

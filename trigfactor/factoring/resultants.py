@@ -18,8 +18,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from trigfactor.errors import TrigFactorError, TrigParseError
+from trigfactor.core.element import TrigPoly
+from trigfactor.core.cs_form import coefficient_of
+from trigfactor.core.half_tangent import numerator, numerator_to_full_angles, tangent_context
+from trigfactor.core.ring import TrigRing
 
-__all__ = ["resultant", "Resultant"]
+__all__ = ["resultant", "angle_resultant", "Resultant"]
 
 
 @dataclass(frozen=True)
@@ -46,7 +50,7 @@ class Resultant:
     chart: object = None
 
 
-def resultant(p, q, name):
+def resultant(p: TrigPoly, q: TrigPoly, name: str) -> TrigPoly:
     """Resultant of ``p`` and ``q`` with respect to a variable or an angle.
 
     Parameters
@@ -76,7 +80,6 @@ def resultant(p, q, name):
     >>> print(resultant(R2("1 + cos(x)"), R2("sin(x)*cos(y)"), "x"))
     0
     """
-    from trigfactor.core.element import TrigPoly
     for x in (p, q):
         if not isinstance(x, TrigPoly):
             raise TrigFactorError(f"resultant expects TrigPoly arguments, not {type(x).__name__}", x)
@@ -92,14 +95,20 @@ def resultant(p, q, name):
                          f"and variables {list(ring.variables)}", name)
 
 
-def angle_resultant(p, q, name):
+def angle_resultant(p: TrigPoly, q: TrigPoly, name: str) -> Resultant:
     """Like :func:`resultant` for an angle, returning a :class:`Resultant` with the chart's resultant too.
 
     Examples
     --------
     >>> from trigfactor import TrigRing
-    >>> R = TrigRing(["x", "y"])
-    >>> r = angle_resultant(R("1 + cos(x)"), R("sin(x)*cos(y)"), "x")
+    >>> R = TrigRing(["x"], ["L"])
+    >>> res = angle_resultant(R("cos(x) - L"), R("sin(x)"), "x")
+    >>> print(res.value)
+    4*L**2 - 4
+    >>> res.misses_pi
+    False
+    >>> R2 = TrigRing(["x", "y"])
+    >>> r = angle_resultant(R2("1 + cos(x)"), R2("sin(x)*cos(y)"), "x")
     >>> r.misses_pi, str(r.value), str(r.chart)
     (True, '0', '2')
     """
@@ -107,9 +116,6 @@ def angle_resultant(p, q, name):
 
 
 def _angle_resultant(p, q, name):
-    from trigfactor.core.cs_form import coefficient_of
-    from trigfactor.core.half_tangent import numerator, numerator_to_full_angles, tangent_context
-    from trigfactor.core.ring import TrigRing
     ring = p.ring
     k = ring.angle_index(name)
     Np, dp = numerator(p)
@@ -131,8 +137,7 @@ def _angle_resultant(p, q, name):
     others = [a for a in ring.angles if a != name]
     sub = TrigRing(others, ring.variables,
                    denominators=tuple(d for a, d in zip(ring.angles, ring.denominators) if a != name) or None)
-    from trigfactor.core.half_tangent import tangent_context as tc
-    sctx = tc(sub)
+    sctx = tangent_context(sub)
     data = {}
     for e, c in res.to_dict().items():
         e = tuple(int(x) for x in e)

@@ -15,8 +15,9 @@ coefficients of degree up to 6 took 20 s; the six tests take 1 s.
 
 import flint
 
-from trigfactor.groebner.engine_ops import (check_deadline, fresh_name, gb, leading_exponents,
-                                            working_context)
+from trigfactor.groebner.contexts import check_deadline, fresh_name, working_context
+from trigfactor.groebner.dimension import leading_exponents
+from trigfactor.groebner.ideal_ops import gb
 
 __all__ = ["hilbert_numerator", "minimal_monomials", "is_nonzerodivisor"]
 

@@ -20,5 +20,5 @@ def test_ci_environment_selects_the_ci_profile():
     env = dict(os.environ, CI="true")
     env.pop("HYPOTHESIS_PROFILE", None)
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                         cwd=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+                         cwd=os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
     assert out.stdout.strip() == "True", out.stderr[-500:]

@@ -10,7 +10,7 @@ import pytest
 
 from trigfactor import TrigRing
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 @pytest.mark.parametrize("package", ["trigfactor", "mechanisms"])
