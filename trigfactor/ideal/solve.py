@@ -21,7 +21,7 @@ import math
 import random
 import time
 from collections.abc import Iterable
-from typing import TYPE_CHECKING
+from typing import Any
 
 import flint
 
@@ -29,9 +29,6 @@ from trigfactor.errors import IdealError, VerificationError, timeout_step
 from trigfactor.groebner.contexts import check_deadline
 from trigfactor.groebner.fglm import form_matrix, multiplication_maps, standard_monomials
 from trigfactor.groebner.bases import MonomialOrder
-
-if TYPE_CHECKING:  # annotations only: trig_ideal imports this module
-    from trigfactor.ideal.trig_ideal import TrigIdeal
 
 __all__ = ["real_solutions", "RealPoint"]
 
@@ -173,7 +170,7 @@ def _real_roots(q):
 
 
 @timeout_step("real_solutions")
-def real_solutions(ideal: TrigIdeal, inequalities: Iterable = (), *, digits: int = 10,
+def real_solutions(ideal: Any, inequalities: Iterable = (), *, digits: int = 10,
                    strict: bool = True, deadline: float | None = None,
                    progress=None) -> list[RealPoint]:
     """Real points of a zero-dimensional :class:`~trigfactor.TrigIdeal` (see the module doc).
