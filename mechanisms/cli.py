@@ -77,6 +77,8 @@ def _parser():
     a.add_argument("--json", action="store_true", help="print one JSON document on stdout")
     a.add_argument("--out", metavar="DIR", help="write report.json, tables.txt and figures here")
     a.add_argument("--no-gif", action="store_true", help="with --out: skip the animation")
+    a.add_argument("--timeout", type=float, default=None, metavar="S",
+                   help="stop after S seconds with a message naming the step that ran out")
     return p
 
 
@@ -94,8 +96,11 @@ def _check_out(out):
 
 
 def _progress(start):
-    def say(msg):
-        print(f"[{time.perf_counter() - start:6.1f}s] {msg}", file=sys.stderr, flush=True)
+    """Progress lines on stderr from ``start``, and a ``still working`` line when a step
+    runs more than 5 s without one (trigfactor's printer: one format for both commands)."""
+    from trigfactor import ProgressPrinter
+    say = ProgressPrinter(sys.stderr, quiet_for=0.0)
+    say.start = start
     return say
 
 
@@ -131,7 +136,11 @@ def _analyze(args, registry):
         _check_out(args.out)
     say(f"building {args.name or args.file}")
     system = plugin.build(**settings)
-    report = analyze(system, progress=say)
+    if args.timeout is not None and not args.timeout >= 0:
+        raise ParameterError(f"--timeout must be a number of seconds >= 0, not {args.timeout:g}",
+                             piece=args.timeout)
+    with say:
+        report = analyze(system, progress=say, timeout=args.timeout)
     if args.out:
         from .plotting import write_figures
         os.makedirs(args.out, exist_ok=True)

@@ -35,6 +35,7 @@ from trigfactor.factoring.resultants import Resultant, angle_resultant, resultan
 from trigfactor.groebner.orders import MonomialOrder
 from trigfactor.ideal.solve import RealPoint, real_solutions
 from trigfactor.ideal.trig_ideal import ComponentList, CSPolynomial, TrigIdeal
+from trigfactor.progress import ProgressPrinter
 
 __all__ = [
     # the ring, its elements and their representations
@@ -49,6 +50,8 @@ __all__ = [
     "IdealError", "SizeLimitError", "TimeoutExceeded",
     # reading text (never as Python) and its size limits
     "SizeLimits", "DEFAULT_LIMITS", "parse_text", "decimal_value", "TRIG_FUNCTIONS",
+    # progress lines of long computations (both command lines print through it)
+    "ProgressPrinter",
 ]
 
 _moved.register()

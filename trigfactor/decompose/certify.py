@@ -37,8 +37,9 @@ import flint
 from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, fresh_name, gb,
                                       grevlex_of, independent_set, is_unit, leading_exponents,
                                       saturate, to_context, working_context)
-from trigfactor.errors import IdealError, TimeoutExceeded
+from trigfactor.errors import IdealError, TimeoutExceeded, timeout_step
 from trigfactor.groebner.fglm import form_matrix, multiplication_maps, standard_monomials
+from trigfactor.groebner.hilbert import is_nonzerodivisor
 from trigfactor.groebner.reduction import leading_monomial, reduce_many
 from trigfactor.factoring.flint_factor import factor as flint_factor
 
@@ -151,14 +152,14 @@ def field_by_fiber(B, ctx, U, D, hs, rng=None, tries=12, deadline=None):
     names = ctx.names()
     xs = [i for i in range(ctx.nvars()) if i not in U]
     fctx = working_context([names[i] for i in xs])
-    H = ctx.constant(1)
-    for h in hs:
-        H = H * h
     for attempt in range(tries):
         check_deadline(deadline, "prime certificate")
         spread = 3 + 4 * attempt
         u0 = {names[i]: flint.fmpq(rng.randint(-spread, spread)) for i in U}
-        if U and H.subs(u0).is_zero():
+        # H(u0) = 0 for H the product of the hs, tested factor by factor: the product
+        # itself can be too large to form (one uninterruptible FLINT product ran for
+        # minutes on a 5-angle loop)
+        if U and any(h.subs(u0).is_zero() for h in hs):
             continue
         fiber = [g.subs(u0).project_to_context(fctx) if U else to_context(g, fctx) for g in B]
         F = gb(fiber, fctx, deadline=deadline)
@@ -330,9 +331,12 @@ def _zero_dim_candidates(G, ctx, max_sets, deadline, memo=None):
             except TimeoutExceeded:
                 check_deadline(deadline)
                 continue
-        cost = (len(hs), sum(h.total_degree() for h in hs))
+        # total degree first: the saturations (or non-zero-divisor tests) grow with the
+        # degree far faster than with the number (issue 15's first hanging ideal: degrees
+        # 1, 1, 3, 3, 6, 6 over U = {L} take 3 s, degrees 2, 2, 6, 12, 14 over an angle 50 s)
+        cost = (sum(h.total_degree() for h in hs), len(hs))
         candidates.append((cost, len(candidates), U, B, D, hs))
-        if cost <= (1, 2):
+        if cost <= (2, 1):
             break                      # at most one cheap saturation: not worth a search
     candidates.sort(key=lambda c: c[:2])
     return candidates
@@ -379,6 +383,7 @@ def is_graph_over_circles(P, ctx):
     return True
 
 
+@timeout_step("certify_prime")
 def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tries=12,
                   minimal_polynomials=True, memo=None):
     """Prove that the ideal of the reduced grevlex basis ``P`` is prime; ``False`` if no proof found.
@@ -421,7 +426,12 @@ def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tr
         field = _field_by_minimal_polynomials(B, ctx, U, D, rng, tries, deadline)
     if not field:
         return False
+    nzd_memo = {}
     for h in hs:
+        # P : h^oo = P, proved by a Hilbert series comparison when h is a non-zero-divisor
+        # modulo P (trigfactor.groebner.hilbert), else by the saturation itself
+        if is_nonzerodivisor(P, h, ctx, deadline, nzd_memo):
+            continue
         if not contains_all(P, saturate(P, h, ctx, deadline), ctx):
             return False
     return True

@@ -33,56 +33,11 @@ import numpy as np
 from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb, grevlex_of,
                                       is_unit, leading_exponents, working_context)
 from trigfactor.decompose.certify import certify_prime, independent_sets  # noqa: F401 (doctests)
-from trigfactor.errors import IdealError
+from trigfactor.errors import IdealError, timeout_step
 from trigfactor.groebner.fglm import is_zero_dimensional, multiplication_maps, standard_monomials
+from trigfactor.groebner.hilbert import hilbert_numerator
 
 __all__ = ["curve_from_fibers", "degree", "hilbert_numerator"]
-
-
-def _minimal_monomials(ms):
-    out = []
-    for m in sorted(set(ms), key=sum):
-        if not any(all(a <= b for a, b in zip(o, m)) for o in out):
-            out.append(m)
-    return frozenset(out)
-
-
-def hilbert_numerator(lead_exps, nvars):
-    """``K(t)`` with Hilbert series ``K(t) / (1 - t)**nvars`` of ``Q[x]/M``, ``M`` the
-    monomial ideal of the exponent tuples ``lead_exps``.
-
-    Pivots on a variable ``x``: ``K(M) = K(M + <x>) + t K(M : x)`` (the exact sequence
-    of multiplication by ``x``).
-
-    Examples
-    --------
-    >>> print(hilbert_numerator([(2, 0), (1, 1)], 2))     # Q[x, y]/(x^2, x y): 1 + 2t + t^2 + ...
-    x^3 + (-2)*x^2 + 1
-    """
-    t, one = flint.fmpz_poly([0, 1]), flint.fmpz_poly([1])
-    memo = {}
-
-    def K(M):
-        got = memo.get(M)
-        if got is not None:
-            return got
-        if not M:
-            out = one
-        elif any(sum(m) == 0 for m in M):
-            out = flint.fmpz_poly([])
-        elif all(sum(m) == 1 for m in M):
-            out = (one - t) ** len(M)
-        else:
-            # the variable in the most nonlinear generators: both branches shrink fastest
-            counts = [sum(1 for m in M if m[i] and sum(m) > 1) for i in range(nvars)]
-            i = max(range(nvars), key=lambda j: counts[j])
-            xi = tuple(int(j == i) for j in range(nvars))
-            quot = _minimal_monomials(m[:i] + (max(m[i] - 1, 0),) + m[i + 1:] for m in M)
-            out = K(_minimal_monomials(list(M) + [xi])) + t * K(quot)
-        memo[M] = out
-        return out
-
-    return K(_minimal_monomials(tuple(int(v) for v in m) for m in lead_exps))
 
 
 def degree(basis, ctx):
@@ -277,6 +232,7 @@ def _bm_candidates(fibers, ui, ctx, kmax, deadline):
     return None
 
 
+@timeout_step("curve from fibres")
 def curve_from_fibers(G, ctx, deadline=None, max_fibers=150):
     """The prime of the one-dimensional part of ``G``, when that part is one prime of
     multiplicity one; ``None`` otherwise (or when the fibres do not show it).

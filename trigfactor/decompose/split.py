@@ -31,6 +31,7 @@ of polynomial ideals* (1988); Becker, Weispfenning, *Gröbner Bases* ch. 8.
 """
 
 import random
+import time
 
 from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, gb, is_unit, independent_set,
                                       keep_minimal,
@@ -38,8 +39,9 @@ from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, gb, is_
                                       to_context, working_context)  # noqa: F401 (doctests)
 from trigfactor.decompose.certify import (field_by_fiber, irreducible_z_factors, minimal_polynomial,
                                           normalize, poly_key, zero_dim_data)
-from trigfactor.errors import IdealError
 from trigfactor.factoring.flint_factor import factor as flint_factor
+from trigfactor.errors import IdealError, timeout_step
+from trigfactor.groebner.hilbert import is_nonzerodivisor
 
 __all__ = ["RESULTANT_MIN_VARS", "SplitEngine", "variables_of"]
 
@@ -97,9 +99,14 @@ class SplitEngine:
     #: Entries of the polynomial memos (objects they keep alive) before they are reset.
     _MEMO_SIZE = 200000
 
+    #: Seconds between two progress lines of the search (when a ``progress`` is given).
+    PROGRESS_EVERY = 2.0
+
     def __init__(self, ctx, inequations=(), filters=(), deadline=None, resultants="auto",
-                 seed=1, min_dim=0):
+                 seed=1, min_dim=0, progress=None):
         self.ctx = ctx
+        self.progress = progress
+        self._last_report = time.monotonic()
         self.min_dim = min_dim
         self.ineqs = {}
         for q in inequations:
@@ -185,6 +192,7 @@ class SplitEngine:
         return False
 
     # -- driver ----------------------------------------------------------------------
+    @timeout_step("decompose_split")
     def run(self, gens):
         """All minimal primes as ``[(reduced grevlex basis, dimension), ...]``."""
         gens = [to_context(g, self.ctx) for g in gens]
@@ -208,6 +216,10 @@ class SplitEngine:
         path: the generators are a basis plus one new polynomial, so go to step 4."""
         check_deadline(self.deadline)
         self.stats["nodes"] += 1
+        if self.progress is not None and time.monotonic() - self._last_report > self.PROGRESS_EVERY:
+            self._last_report = time.monotonic()
+            self.progress(f"  splitting: {self.stats['nodes']} nodes, {self.stats['gb']} Gröbner "
+                          f"bases, {self.stats['gtz_leaves']} GTZ leaves, {len(self.primes)} primes")
         if not raw:
             self._after_gb(gens, local, tried)
             return
@@ -444,9 +456,12 @@ class SplitEngine:
                 raise IdealError("GTZ: no separating linear form found", G)
         start = len(self.primes)
         if prime_ext:
-            P = G
+            P, memo = G, {}
             for h in hs:
-                P = saturate(P, h, ctx, self.deadline)
+                # a leading coefficient that is a non-zero-divisor modulo P leaves it
+                # saturated: a Hilbert series comparison instead of an elimination
+                if not is_nonzerodivisor(P, h, ctx, self.deadline, memo):
+                    P = saturate(P, h, ctx, self.deadline)
             self._record(P, len(U), local)
         else:
             self.stats["gtz_splits"] = self.stats.get("gtz_splits", 0) + 1

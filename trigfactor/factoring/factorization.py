@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -43,7 +44,8 @@ from trigfactor.core.printing import expr_str
 from trigfactor.factoring.flint_factor import factor as flint_factor
 from trigfactor.factoring.flint_factor import factor_squarefree as flint_factor_squarefree
 from trigfactor.core.normal_factors import numerator_normal_factors
-from trigfactor.errors import TrigFactorError, VerificationError
+from trigfactor.errors import (TimeoutExceeded, TrigFactorError, VerificationError, deadline_for,
+                               timeout_step)
 
 __all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
 
@@ -370,7 +372,9 @@ def _group_full_angle(ring, items):
     return full
 
 
-def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True) -> Factorization:
+@timeout_step("factor", limit="timeout")
+def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True,
+           timeout: float | None = None) -> Factorization:
     """Factor a trig polynomial over Q.
 
     Parameters
@@ -384,6 +388,10 @@ def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True) -> Fac
     verify : bool
         Check ``constant * prod f**m == p`` exactly before returning (default;
         a failure raises :class:`VerificationError`).
+    timeout : float, optional
+        Seconds; :class:`~trigfactor.errors.TimeoutExceeded` is raised when they have
+        passed after the half-tangent factorization (one FLINT call, which cannot be
+        interrupted) or the rewriting of the factors.
 
     Returns
     -------
@@ -405,10 +413,16 @@ def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True) -> Fac
     if not isinstance(p, TrigPoly):
         raise TrigFactorError(f"factor expects a TrigPoly, not {type(p).__name__}; parse it with a TrigRing", p)
     ring = p.ring
+    deadline = deadline_for(timeout)
     if p.is_zero:
         return Factorization(ring, sympy.Integer(0), ())
     content, facs, pi_mult, _ = _numerator_factors(p)
-    return _assemble(p, content, facs, pi_mult, half_angles, verify)
+    if deadline is not None and time.monotonic() > deadline:
+        raise TimeoutExceeded("the half-tangent factorization ran past the time limit")
+    out = _assemble(p, content, facs, pi_mult, half_angles, verify)
+    if deadline is not None and time.monotonic() > deadline:
+        raise TimeoutExceeded("rewriting the factors ran past the time limit")
+    return out
 
 
 def sqf_list(p: TrigPoly, *, verify: bool = True) -> Factorization:

@@ -20,7 +20,7 @@ import time
 
 import flint
 
-from trigfactor.errors import IdealError, TimeoutExceeded
+from trigfactor.errors import IdealError, TimeoutExceeded, deadline_for
 from trigfactor.groebner.buchberger import buchberger as _buchberger
 from trigfactor.groebner.buchberger import interreduce as _interreduce
 from trigfactor.groebner.buchberger import naive_reduced_basis as _naive_reduced_basis
@@ -42,7 +42,7 @@ __all__ = [
 _METHODS = ("auto", "buchberger")
 
 
-def groebner(polys, order, *, deadline=None, method="auto"):
+def groebner(polys, order, *, deadline=None, method="auto", timeout=None):
     """Reduced Gröbner basis over Q.
 
     Parameters
@@ -53,7 +53,7 @@ def groebner(polys, order, *, deadline=None, method="auto"):
         The monomial order; a string ``"lex"``, ``"deglex"`` or ``"grevlex"``
         means that order on the context's generators in context order.
     deadline : float, optional
-        A :func:`time.monotonic` value; past it the computation stops.
+        Internal: a :func:`time.monotonic` value; past it the computation stops.
     method : {"auto", "buchberger"}
         ``"auto"`` first lets FLINT's naive Buchberger (``buchberger_naive``)
         try a graded or native order, within the size limits
@@ -61,6 +61,9 @@ def groebner(polys, order, *, deadline=None, method="auto"):
         faster from it.  Past the limits, and for block orders, the
         Gebauer–Möller engine of :mod:`trigfactor.groebner.buchberger` computes the
         basis, which ``"buchberger"`` asks for from the start.
+    timeout : float, optional
+        Seconds (the public spelling of the time limit); the earlier of it and
+        ``deadline`` counts.
 
     Returns
     -------
@@ -92,6 +95,11 @@ def groebner(polys, order, *, deadline=None, method="auto"):
     """
     if method not in _METHODS:
         raise IdealError(f"method must be one of {_METHODS!r}, not {method!r}", method)
+    if timeout is not None:
+        deadline = deadline_for(timeout, deadline)
+    if deadline is not None and time.monotonic() > deadline:
+        # before FLINT's naive run too, which cannot be stopped once started
+        raise TimeoutExceeded("Gröbner basis computation ran past its deadline")
     polys = [p for p in polys]
     ctx = context_of(polys)
     polys = [p for p in polys if not p.is_zero()]

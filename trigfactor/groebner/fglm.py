@@ -10,7 +10,7 @@ import time
 
 import flint
 
-from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
+from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError, timeout_step
 from trigfactor.groebner.reduction import _divides, reduce_many
 
 __all__ = ["fglm", "standard_monomials", "multiplication_maps", "form_matrix",
@@ -82,6 +82,7 @@ def is_zero_dimensional(lms, positions):
 _FGLM_PRIMES = (1048573, 1048571, 1048559, 1048549, 1048517)
 
 
+@timeout_step("FGLM")
 def fglm(basis, source, target, ctx, deadline):
     """Reduced basis for ``target`` from the reduced ``source`` basis of a
     zero-dimensional ideal (Faugère–Gianni–Lazard–Mora).

@@ -6,6 +6,7 @@ integer polynomials (``reduction_primitive_part``), in the working context of a
 """
 
 import operator
+import threading
 
 import flint
 
@@ -30,7 +31,12 @@ def _disjoint(a, b):
     return not any(map(min, a, b))
 
 
-_INTEGERS = {}   # id(p) -> (p, primitive integer multiple), for inputs met again
+#: id(p) -> (p, primitive integer multiple), for inputs met again.  Safe across threads:
+#: an entry keeps ``p`` alive (its id is not reused while it is there) and a hit is taken
+#: only when the stored object *is* ``p``; the lock makes "clear when full, then insert"
+#: one step, so a concurrent computation never sees a half-updated cache.
+_INTEGERS = {}
+_INTEGERS_LOCK = threading.Lock()
 
 
 def integer_multiple(p, zctx):
@@ -53,9 +59,10 @@ def integer_multiple(p, zctx):
 
 
 def _remember_integer(p, w):
-    if len(_INTEGERS) >= 4096:
-        _INTEGERS.clear()
-    _INTEGERS[id(p)] = (p, w)
+    with _INTEGERS_LOCK:
+        if len(_INTEGERS) >= 4096:
+            _INTEGERS.clear()
+        _INTEGERS[id(p)] = (p, w)
 
 def reduce(p, basis, order):
     """Normal form of ``p`` modulo the Gröbner basis ``basis``, exactly over Q.

@@ -11,16 +11,18 @@ multiple-angle generators of the same ideal.
 
 from __future__ import annotations
 
+import warnings
+
 from trigfactor.core.cs_form import flint_to_sympy
 from trigfactor.core.element import TrigPoly
 from trigfactor.core.ring import TrigRing
 from trigfactor.decompose.dispatch import minimal_primes, primary_decomposition
-from trigfactor.errors import IdealError, TrigParseError
-from trigfactor.factoring.factorization import factor
+from trigfactor.errors import IdealError, TrigParseError, deadline_for, timeout_step
 from trigfactor.groebner.bases import MonomialOrder, groebner, reduce
 from trigfactor.groebner.ideal_ops import (BasisMembership, dimension_of, eliminate, intersect,
                                            quotient, radical_contains, saturate)
 from trigfactor.ideal.generators import GeneratorChoice, _monic_image
+from trigfactor.ideal.principal import principal_primes
 from trigfactor.ideal.solve import real_solutions
 
 __all__ = ["TrigIdeal", "CSPolynomial", "ComponentList"]
@@ -193,7 +195,8 @@ class TrigIdeal(GeneratorChoice):
             self._gb_cache[key] = basis
         return basis
 
-    def groebner(self, order="grevlex", variables=None, *, deadline=None):
+    @timeout_step("groebner", limit="timeout")
+    def groebner(self, order="grevlex", variables=None, *, timeout=None, deadline=None):
         """Reduced Gröbner basis in ``Q[c, s, variables]``.
 
         Parameters
@@ -205,11 +208,19 @@ class TrigIdeal(GeneratorChoice):
         variables : sequence of str, optional
             All generator names, most significant first (Appendix B uses
             ``["s_phi_a", "c_phi_a", "s_psi_a", "c_psi_a"]``).
+        timeout : float, optional
+            Seconds; past them :class:`~trigfactor.errors.TimeoutExceeded` is raised.
+        deadline : float, optional
+            Deprecated, internal: a :func:`time.monotonic` value (use ``timeout``).
 
         Returns
         -------
         list of CSPolynomial
         """
+        if deadline is not None:
+            warnings.warn("TrigIdeal.groebner(deadline=...) is deprecated: pass timeout= in "
+                          "seconds", DeprecationWarning, stacklevel=3)
+        deadline = deadline_for(timeout, deadline)
         return [CSPolynomial(self._ring, p) for p in self._basis(order, variables, deadline)]
 
     def is_unit(self) -> bool:
@@ -255,14 +266,24 @@ class TrigIdeal(GeneratorChoice):
         return self._ring.from_flint(reduce(q._poly, self._basis(), _order(self._ring, "grevlex", None)))
 
     def __eq__(self, other):
+        """Mathematical equality: the same ideal of the same ring (compares reduced bases).
+
+        >>> from trigfactor import TrigRing
+        >>> R = TrigRing(["x"])
+        >>> R.ideal(["cos(x) - 1"]) == R.ideal(["sin(x)**2", "cos(x) - 1"])
+        True
+        """
         if not isinstance(other, TrigIdeal):
             return NotImplemented
         if other._ring is not self._ring:
             return False
         return self._basis() == other._basis()
 
-    def __hash__(self):
-        return hash((self._ring, tuple(str(p) for p in self._basis())))
+    #: Ideals are unhashable.  ``==`` is equality of ideals, so a hash consistent with it
+    #: must come from the reduced basis, a Gröbner computation of unbounded cost; a hash
+    #: of the generators would make equal ideals hash differently.  Key dicts by
+    #: ``tuple(I.generators)`` (structural) or by a basis you computed on purpose.
+    __hash__ = None  # type: ignore[assignment]
 
     def __add__(self, other):
         """Sum of ideals (or the ideal with more generators)."""
@@ -279,31 +300,49 @@ class TrigIdeal(GeneratorChoice):
         return all(other.contains(g) for g in self._gens)
 
     # -- dimension and structure ---------------------------------------------------
-    def dimension(self) -> int:
-        """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode."""
+    @timeout_step("dimension", limit="timeout")
+    def dimension(self, *, timeout: float | None = None) -> int:
+        """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode.
+
+        ``timeout`` (seconds) bounds the Gröbner basis it needs, as for every operation below.
+        """
         if self._dimension is None:
             # read off the reduced basis itself
-            self._dimension = dimension_of(self._basis(), self._ring.ctx)
+            self._dimension = dimension_of(self._basis(deadline=deadline_for(timeout)),
+                                           self._ring.ctx)
         return self._dimension
 
-    def intersect(self, other: TrigIdeal) -> TrigIdeal:
+    @timeout_step("intersect", limit="timeout")
+    def intersect(self, other: TrigIdeal, *, timeout: float | None = None) -> TrigIdeal:
         """Intersection of two ideals of the same ring."""
         self._ring.check_same(other._ring)
-        return self._new(intersect(self._basis(), other._basis(), self._ring.ctx))
+        d = deadline_for(timeout)
+        return self._new(intersect(self._basis(deadline=d), other._basis(deadline=d),
+                                   self._ring.ctx, d))
 
-    def saturate(self, p: object) -> TrigIdeal:
+    @timeout_step("saturate", limit="timeout")
+    def saturate(self, p: object, *, timeout: float | None = None) -> TrigIdeal:
         """The saturation ``I : p**oo``."""
-        return self._new(saturate(self._basis(), self._coerce(p)._poly, self._ring.ctx))
+        d = deadline_for(timeout)
+        return self._new(saturate(self._basis(deadline=d), self._coerce(p)._poly,
+                                  self._ring.ctx, d))
 
-    def quotient(self, p: object) -> TrigIdeal:
+    @timeout_step("quotient", limit="timeout")
+    def quotient(self, p: object, *, timeout: float | None = None) -> TrigIdeal:
         """The ideal quotient ``I : p``."""
-        return self._new(quotient(self._basis(), self._coerce(p)._poly, self._ring.ctx))
+        d = deadline_for(timeout)
+        return self._new(quotient(self._basis(deadline=d), self._coerce(p)._poly,
+                                  self._ring.ctx, d))
 
-    def radical_contains(self, p: object) -> bool:
+    @timeout_step("radical_contains", limit="timeout")
+    def radical_contains(self, p: object, *, timeout: float | None = None) -> bool:
         """True when some power of ``p`` lies in the ideal."""
-        return radical_contains(self._basis(), self._coerce(p)._poly, self._ring.ctx)
+        d = deadline_for(timeout)
+        return radical_contains(self._basis(deadline=d), self._coerce(p)._poly,
+                                self._ring.ctx, d)
 
-    def eliminate(self, names):
+    @timeout_step("eliminate", limit="timeout")
+    def eliminate(self, names, *, timeout=None):
         """Elimination ideal: drop the given angles (their ``c``, ``s``) and variables.
 
         Returns an ideal of the smaller ring on the remaining angles and variables.
@@ -315,9 +354,10 @@ class TrigIdeal(GeneratorChoice):
         unknown = set(names) - set(self._ring.angles) - set(self._ring.variables)
         if unknown:
             raise TrigParseError(f"unknown names {sorted(unknown)} to eliminate", unknown)
-        return self.projection(keep_angles + keep_vars)
+        return self.projection(keep_angles + keep_vars, timeout=timeout)
 
-    def projection(self, names):
+    @timeout_step("projection", limit="timeout")
+    def projection(self, names, *, timeout=None):
         """The elimination ideal onto the given angles and variables, in the ring of those names.
 
         Examples
@@ -351,7 +391,9 @@ class TrigIdeal(GeneratorChoice):
             flips = self._mirror[1]
             kept = [_monic_image(ring, g, flips) for g in mirror[0]]
         else:
-            kept = eliminate(self.flint_generators(), drop, ring.ctx) if drop else self._basis()
+            d = deadline_for(timeout)
+            kept = (eliminate(self.flint_generators(), drop, ring.ctx, d) if drop
+                    else self._basis(deadline=d))
         angles = [a for a in ring.angles if a in names]
         variables = [v for v in ring.variables if v in names]
         pairs = {a: p for a, p in zip(ring.angles, ring.cs_pairs) if a in names}
@@ -392,6 +434,7 @@ class TrigIdeal(GeneratorChoice):
         return list(self._trig_gens)
 
     # -- decomposition ------------------------------------------------------------------
+    @timeout_step("minimal_primes", limit="timeout")
     def minimal_primes(self, *, strategy="auto", timeout=None, progress=None):
         """The minimal primes over Q, verified (see :mod:`trigfactor.decompose.dispatch`).
 
@@ -403,9 +446,11 @@ class TrigIdeal(GeneratorChoice):
             sharing no angle (only ordinary variables,
             :mod:`trigfactor.decompose.blocks`), else ``"halftangent"``.
         timeout : float, optional
-            Seconds; past them :class:`~trigfactor.errors.TimeoutExceeded` is raised.
+            Seconds; past them :class:`~trigfactor.errors.TimeoutExceeded` is raised
+            (whatever the strategy), naming the step that ran out.
         progress : callable, optional
-            ``progress(message)`` after each step of the ``"blocks"`` strategy.
+            ``progress(message)`` at the start of each long step (factoring, charts,
+            splitting, certificates, verification; each block of ``"blocks"``).
 
         Returns
         -------
@@ -422,62 +467,27 @@ class TrigIdeal(GeneratorChoice):
         >>> primes.strategy, [P.dimension() for P in primes]
         ('blocks', [0, 0, 0, 0])
         """
+        deadline = deadline_for(timeout)
         if strategy in ("auto", "factor"):
-            primes = self._principal_primes()
+            primes = principal_primes(self, deadline, progress)
             if primes is not None:
                 return ComponentList(primes, "factor")
             if strategy == "factor":
                 raise IdealError("strategy 'factor' needs a principal ideal whose factors are "
                                  "full-angle trig polynomials", self)
         dec = minimal_primes(self.flint_generators(), self.circles(), strategy=strategy,
-                             deadline=_deadline(timeout), progress=progress)
+                             deadline=deadline, progress=progress)
         return ComponentList([self._component(c) for c in dec.components], dec.strategy,
                               dec.stats)
 
-    def _principal_primes(self):
-        """Minimal primes of ``<p> + circles`` read off the factorization of ``p``, or None.
+    @timeout_step("primary_decomposition", limit="timeout")
+    def primary_decomposition(self, *, strategy="auto", timeout=None, progress=None):
+        """Primary decomposition over Q, verified: a list of ``(primary, associated prime)``.
 
-        ``A = Q[c, s, variables]/circles`` is a regular complete intersection, and
-        away from ``c_k = -1`` it is the localisation ``Q[t, variables][1/(1+t^2)]``
-        of the half-tangent chart.  So the minimal primes of ``p A`` are the
-        closures of the ``V(F)`` for the irreducible factors ``F`` of the
-        numerator, and ``<c_k + 1, s_k>`` for a factor ``cos(u_k/2)``.  When the
-        factor ``F~ = F(t) prod cos(u_k/2)^e_k`` is full-angle (every ``e_k``
-        even), ``F~ A`` is that prime itself: it is unmixed (a hypersurface of a
-        Cohen-Macaulay ring), reduced (``F`` is square-free), and has no component
-        inside ``{u_k = pi}`` (``F~`` does not vanish identically there: the top
-        coefficient of ``F`` in ``t_k`` is not zero).  Half-angle factors (odd
-        ``e_k``) are left to the decomposition engine: the method returns None.
+        ``timeout`` (seconds) and ``progress`` as for :meth:`minimal_primes`.
         """
-        if len(self._gens) != 1 or any(d != 1 for d in self._ring.denominators):
-            return None
-        (p,) = self._gens
-        if p.is_constant:
-            return []
-        fz = factor(p)
-        ring = self._ring
-        half = ring.half_angle_ring()
-        primes = []
-        for f, _ in fz.factors:
-            if f.ring is ring:
-                primes.append(TrigIdeal(ring, [f], _prime=True))
-                continue
-            # a cos(u_k/2) factor: the point u_k = pi of the circle
-            if f.ring is half and len(f.fourier()) == 1:
-                (m, which), = f.fourier().items()
-                if which == "cos" and sum(abs(x) for x in m) == 1:
-                    k = [abs(x) for x in m].index(1)
-                    a = ring.angles[k]
-                    primes.append(TrigIdeal(ring, [ring.cos(a) + 1, ring.sin(a)], _prime=True))
-                    continue
-            return None
-        primes.sort(key=lambda P: (-P.dimension(), [str(g) for g in P._basis()]))
-        return primes
-
-    def primary_decomposition(self, *, strategy="auto", timeout=None):
-        """Primary decomposition over Q, verified: a list of ``(primary, associated prime)``."""
         dec = primary_decomposition(self.flint_generators(), self.circles(), strategy=strategy,
-                                    deadline=_deadline(timeout))
+                                    deadline=deadline_for(timeout), progress=progress)
         out = []
         for comp in dec.components:
             q_basis, p_basis = _component_bases(comp)
@@ -501,7 +511,9 @@ class TrigIdeal(GeneratorChoice):
         return self._from_basis(basis, prime=True)
 
     # -- real points ----------------------------------------------------------------------
-    def real_solutions(self, inequalities=(), *, digits=10, strict=True):
+    @timeout_step("real_solutions", limit="timeout")
+    def real_solutions(self, inequalities=(), *, digits=10, strict=True, timeout=None,
+                       progress=None):
         """All real points of a zero-dimensional ideal, certified.
 
         Parameters
@@ -512,13 +524,19 @@ class TrigIdeal(GeneratorChoice):
         digits : int
             Correct decimal digits guaranteed for every reported value.
 
+        timeout : float, optional
+            Seconds; past them :class:`~trigfactor.errors.TimeoutExceeded` is raised.
+        progress : callable, optional
+            ``progress(message)`` at each long step (decomposition, each prime, refinement).
+
         Returns
         -------
         list of dict
             ``{name: float}`` with angles in (-pi, pi] and variable values, each
             correct to ``digits`` digits (see :mod:`trigfactor.ideal.solve`).
         """
-        return real_solutions(self, [self._coerce(q) for q in inequalities], digits=digits, strict=strict)
+        return real_solutions(self, [self._coerce(q) for q in inequalities], digits=digits,
+                              strict=strict, deadline=deadline_for(timeout), progress=progress)
 
 
 class ComponentList(list):
@@ -565,7 +583,3 @@ def _component_bases(comp):
         q = p
     return list(q), list(p)
 
-
-def _deadline(timeout):
-    import time
-    return None if timeout is None else time.monotonic() + timeout
