@@ -8,6 +8,8 @@ Figures use matplotlib's object API with the Agg canvas (no pyplot state, no dis
 * :func:`draw_mechanism` / :func:`configurations_figure` -- the linkage in a configuration:
   binary links as bars, collinear ternary links as long bars, other links as filled
   polygons, joints as circles labelled ``A``, ``B``, ``A11``... (Figures 2 and 5).
+* :func:`modes_figure` / :func:`transitions_figure` -- every mode in its sample
+  configuration, every transition configuration (``modes.png``, ``transitions.png``).
 * :func:`animate` -- a GIF moving the mechanism through the modes via the transitions.
 * :func:`write_figures` -- all of them into a directory.
 
@@ -33,7 +35,8 @@ from .errors import NumericsError
 from .numerics import CurveTracer, newton_project, wrap_angles
 
 __all__ = ["MODE_COLORS", "mode_color", "mode_curves", "plane_figure", "draw_mechanism",
-           "configurations_figure", "itinerary", "animate", "write_figures", "point_label"]
+           "configurations_figure", "modes_figure", "transitions_figure", "itinerary", "animate",
+           "write_figures", "point_label"]
 
 #: Colours by mode id (the paper's Figure 6 for modes 2-5).
 MODE_COLORS = {1: "0.45", 2: "tab:green", 3: "hotpink", 4: "red", 5: "blue"}
@@ -527,6 +530,36 @@ def configurations_figure(system, items, path=None, ncols=3):
     return fig
 
 
+def modes_figure(report, path=None):
+    """Every mode of ``report`` drawn in its sample configuration (the paper's Figure 2).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    items = [(f"mode {m.id}: {m.name} ({m.dof}-DOF)", m.sample) for m in report.modes]
+    return configurations_figure(report.system, items, path)
+
+
+def transitions_figure(report, path=None):
+    """Every transition configuration of ``report`` (the paper's Figure 5).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    NumericsError
+        When the report has no transition configuration to draw.
+    """
+    if not report.transitions:
+        raise NumericsError(f"{report.mechanism}: no transition configurations to draw")
+    items = [(f"{t.label} (inst. DOF {t.instantaneous_dof})", t.configuration)
+             for t in report.transitions]
+    return configurations_figure(report.system, items, path, ncols=4)
+
+
 # -- animation ---------------------------------------------------------------------------
 
 def itinerary(report):
@@ -690,15 +723,12 @@ def write_figures(report, out_dir, gif=True, progress=None):
         p = os.path.join(out_dir, "plane.png")
         plane_figure(report, p, curves=curves)
         written.append(p)
-    items = [(f"mode {m.id}: {m.name} ({m.dof}-DOF)", m.sample) for m in report.modes]
     p = os.path.join(out_dir, "modes.png")
-    configurations_figure(system, items, p)
+    modes_figure(report, p)
     written.append(p)
     if report.transitions:
-        items = [(f"{t.label} (inst. DOF {t.instantaneous_dof})", t.configuration)
-                 for t in report.transitions]
         p = os.path.join(out_dir, "transitions.png")
-        configurations_figure(system, items, p, ncols=4)
+        transitions_figure(report, p)
         written.append(p)
         if gif:
             say("rendering the animation")

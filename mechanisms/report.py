@@ -2,11 +2,13 @@
 
 :meth:`Report.to_json` follows the schema of issue 5 (documented in ``docs/mechanisms.md``);
 :meth:`Report.text` prints Table 1 (modes) and Table 2 (transitions) and the sections a
-linkage contributes.
+linkage contributes; in a notebook a report displays the same tables as HTML
+(:meth:`Report._repr_html_`) and :meth:`Report.plot` returns its figures.
 """
 
 from __future__ import annotations
 
+import html
 import json
 import textwrap
 from dataclasses import dataclass, field
@@ -223,35 +225,104 @@ class Report:
         """The report as one JSON document."""
         return json.dumps(self.to_dict(), indent=indent)
 
+    _TABLE1 = ("Mode", "DOF", "Name", "Equations", "Inactive joints", "Characteristics")
+    _TABLE2 = ("Transition", "Modes", "Configuration", "Inst. DOF", "Characteristics")
+
+    def _table1_rows(self):
+        return [(str(m.id), str(m.dof), m.name, "; ".join(f"{e} = 0" for e in m.equations),
+                 ", ".join(m.inactive_joints) or "none", m.description) for m in self.modes]
+
+    def _table2_rows(self):
+        names = list(self.coordinates)
+        return [(t.label, ",".join(map(str, t.modes)),
+                 "  ".join(f"{n}={t.configuration[n]:.4f}" for n in names),
+                 str(t.instantaneous_dof), t.description) for t in self.transitions]
+
+    def _no_transitions_text(self):
+        pairs = ", ".join(f"{a} and {b}" for a, b in self.no_transitions)
+        return f"No transition configurations between modes {pairs}."
+
+    def _header(self):
+        params = ", ".join(f"{k} = {v}" for k, v in self.parameters.items())
+        return f"{self.mechanism} ({params}); coordinates {', '.join(self.coordinates)}"
+
     def table1(self, width=150):
         """Table 1: the motion modes, as text."""
-        rows = [(str(m.id), str(m.dof), m.name, "; ".join(f"{e} = 0" for e in m.equations),
-                 ", ".join(m.inactive_joints) or "none", m.description) for m in self.modes]
-        return _table(("Mode", "DOF", "Name", "Equations", "Inactive joints", "Characteristics"),
-                      rows, (4, 3, 20, 50, 9, 50), width)
+        return _table(self._TABLE1, self._table1_rows(), (4, 3, 20, 50, 9, 50), width)
 
     def table2(self, width=150):
         """Table 2: the transition configurations, as text."""
-        names = list(self.coordinates)
-        rows = [(t.label, ",".join(map(str, t.modes)),
-                 "  ".join(f"{n}={t.configuration[n]:.4f}" for n in names),
-                 str(t.instantaneous_dof), t.description) for t in self.transitions]
-        table = _table(("Transition", "Modes", "Configuration", "Inst. DOF", "Characteristics"),
-                       rows, (15, 7, 45, 5, 55), width)
+        table = _table(self._TABLE2, self._table2_rows(), (15, 7, 45, 5, 55), width)
         if self.no_transitions:
-            pairs = ", ".join(f"{a} and {b}" for a, b in self.no_transitions)
-            table += f"\nNo transition configurations between modes {pairs}."
+            table += "\n" + self._no_transitions_text()
         return table
 
     def text(self):
         """Human-readable report: header, Table 1, Table 2."""
-        params = ", ".join(f"{k} = {v}" for k, v in self.parameters.items())
-        head = f"{self.mechanism} ({params}); coordinates {', '.join(self.coordinates)}"
-        parts = [head, "Table 1. Motion modes", self.table1(),
+        parts = [self._header(), "Table 1. Motion modes", self.table1(),
                  "Table 2. Transition configurations", self.table2()]
         for sec in self.sections:
             parts += [sec.title, sec.text]
         return "\n\n".join(parts)
+
+    def _repr_html_(self):
+        """Tables 1 and 2 (and the sections) as HTML, for notebooks.
+
+        The cells are those of :meth:`table1` and :meth:`table2`, unwrapped and escaped.
+        """
+        parts = [f"<p><b>{html.escape(self._header())}</b></p>",
+                 _html_table("Table 1. Motion modes", self._TABLE1, self._table1_rows()),
+                 _html_table("Table 2. Transition configurations", self._TABLE2,
+                             self._table2_rows())]
+        if self.no_transitions:
+            parts.append(f"<p>{html.escape(self._no_transitions_text())}</p>")
+        for sec in self.sections:
+            parts.append(f"<p><b>{html.escape(sec.title)}</b></p>"
+                         f"<pre>{html.escape(sec.text)}</pre>")
+        return "<div class=\"mechanisms-report\">\n" + "\n".join(parts) + "\n</div>"
+
+    def plot(self, kind="plane", path=None):
+        """A figure of the analysis, as a :class:`matplotlib.figure.Figure`.
+
+        Parameters
+        ----------
+        kind : {"plane", "modes", "transitions"}
+            ``"plane"``: the 1-DOF mode curves and the transitions on the system's plane
+            (the paper's Figures 4 and 6); ``"modes"``: each mode in its sample
+            configuration (Figure 2); ``"transitions"``: each transition configuration
+            (Figure 5).
+        path : str, optional
+            Also write the figure there (PNG).
+
+        Raises
+        ------
+        AnalysisError
+            Unknown ``kind``, a report without its system, ``"plane"`` for a system without
+            a plane, ``"transitions"`` for a report without transitions.
+        """
+        from . import plotting
+        kinds = ("plane", "modes", "transitions")
+        if kind not in kinds:
+            raise AnalysisError(f"unknown figure {kind!r}: use one of {', '.join(kinds)}")
+        if self.system is None:
+            raise AnalysisError(f"{self.mechanism}: the report has no system to draw")
+        if kind == "plane":
+            if not self.system.plane:
+                raise AnalysisError(f"{self.mechanism}: the system has no plane to draw on")
+            return plotting.plane_figure(self, path)
+        if kind == "modes":
+            return plotting.modes_figure(self, path)
+        if not self.transitions:
+            raise AnalysisError(f"{self.mechanism}: no transition configurations to draw")
+        return plotting.transitions_figure(self, path)
+
+
+def _html_table(caption, headers, rows):
+    esc = html.escape
+    head = "".join(f"<th>{esc(h)}</th>" for h in headers)
+    body = "\n".join("<tr>" + "".join(f"<td>{esc(c)}</td>" for c in row) + "</tr>" for row in rows)
+    return (f"<table>\n<caption>{esc(caption)}</caption>\n<thead><tr>{head}</tr></thead>\n"
+            f"<tbody>\n{body}\n</tbody>\n</table>")
 
 
 def _table(headers, rows, widths, total):
