@@ -1,4 +1,7 @@
-"""The 8-link variable-DOF planar mechanism of Kong & Wang (2023), plug-in ``eight-link``.
+"""The 8-link variable-DOF planar mechanism of Kong and Wang (2023), plug-in ``eight-link``.
+
+X. Kong and J. Wang, Machines 11(5):529 (2023).  ``docs/paper.md`` walks through the paper's
+method on this model, equation by equation.
 
 Geometry
 --------
@@ -163,7 +166,7 @@ class EightLink(LinkagePlugin):
 
     name = "eight-link"
     description = ("8-link variable-DOF planar mechanism with five motion modes "
-                   "(Kong & Wang 2023); parameters a1 < a2, L1")
+                   "(X. Kong and J. Wang, Machines 11(5):529, 2023); parameters a1 < a2, L1")
     parameters = {"a1": 45, "a2": 75, "L1": 25}
 
     def build(self, **params):
