@@ -58,6 +58,8 @@ class Mode:
         An admissible real configuration on the mode (from the engine).
     samples : tuple of dict
         Further sample configurations (numerical, on the component).
+    ideal : TrigIdeal
+        The component itself (a minimal prime of the loop equations, in the system's ring).
     """
 
     id: int

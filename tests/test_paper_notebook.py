@@ -7,7 +7,8 @@ fresh ``python3`` kernel, and compares every code cell's printed and displayed t
 outputs the document expects (which the doctest of ``docs/paper.md`` checks against the
 paper); the display cells must give an HTML Table 1 and 2 and three inline PNG figures.
 
-Run this file as a script to rewrite the notebook from the document.
+Run this file as a script to rewrite the notebook from the document (executed, so that the
+stored notebook shows its outputs and figures).
 """
 
 import doctest
@@ -114,21 +115,29 @@ def kernel_env(tmp_path_factory):
             os.environ["JUPYTER_PATH"] = old
 
 
+def execute(nb):
+    """Run ``nb`` in place in a ``python3`` kernel started in the repository root."""
+    env_path = os.environ.get("PYTHONPATH")
+    # the kernel imports this checkout's packages first
+    os.environ["PYTHONPATH"] = str(ROOT) + (os.pathsep + env_path if env_path else "")
+    try:
+        nbclient.NotebookClient(nb, timeout=120, kernel_name="python3", record_timing=False,
+                                resources={"metadata": {"path": str(ROOT)}}).execute()
+    finally:
+        if env_path is None:
+            del os.environ["PYTHONPATH"]
+        else:
+            os.environ["PYTHONPATH"] = env_path
+    return nb
+
+
 @pytest.fixture(scope="module")
 def executed(kernel_env):
     nb = nbformat.read(str(NOTEBOOK), as_version=4)
-    env_path = os.environ.get("PYTHONPATH", "")
-    # the kernel imports this checkout's packages first (its cwd is the repository root)
-    os.environ["PYTHONPATH"] = str(ROOT) + (os.pathsep + env_path if env_path else "")
-    try:
-        client = nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
-                                         resources={"metadata": {"path": str(ROOT)}})
-        client.execute()
-    finally:
-        os.environ["PYTHONPATH"] = env_path
-        if not env_path:
-            del os.environ["PYTHONPATH"]
-    return nb
+    for cell in nb.cells:                       # run it afresh, not the stored outputs
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    return execute(nb)
 
 
 def test_notebook_is_the_document():
@@ -167,5 +176,6 @@ def test_notebook_displays_tables_and_figures(executed):
 
 
 if __name__ == "__main__":
-    nbformat.write(build_notebook(DOC.read_text()), str(NOTEBOOK))
+    # the stored notebook carries its outputs, so that it reads with the figures inline
+    nbformat.write(execute(build_notebook(DOC.read_text())), str(NOTEBOOK))
     print(f"wrote {NOTEBOOK.relative_to(ROOT)}")
