@@ -144,3 +144,22 @@ def test_plot_rejects_what_it_cannot_draw(report):
                   no_transitions=())
     with pytest.raises(AnalysisError, match="no system"):
         bare.plot("modes")
+
+
+def test_engine_objects_keep_their_latex():
+    """Appendix B's objects display as LaTeX: g1 as an element, g = g1 g2, the prime <g1>."""
+    import sympy as sp
+    from trigfactor import TrigRing, factor
+
+    R = TrigRing(["phi_a", "psi_a"])
+    g1 = R("-281 + 135*cos(2*phi_a) - 306*cos(phi_a - psi_a) + 295*cos(phi_a + psi_a)"
+           " + 135*cos(2*psi_a)")
+    g2 = R("-281 + 135*cos(2*phi_a) + 295*cos(phi_a - psi_a) - 306*cos(phi_a + psi_a)"
+           " + 135*cos(2*psi_a)")
+    text = g1._repr_latex_()
+    assert text.startswith("$") and text.endswith("$") and "306" in text and r"\cos" in text
+    F = factor(g1 * g2)
+    assert F._repr_latex_().count("281") == 2
+    ideal = R.ideal([g1])._repr_latex_()
+    assert ideal.startswith(r"$\left\langle ") and ideal.endswith(r" \right\rangle$")
+    assert sp.latex(g1.to_sympy()) in ideal
