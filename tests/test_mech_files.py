@@ -174,7 +174,9 @@ EXAMPLE_TESTS = {
 
 
 def test_every_example_file_is_analysed():
-    assert sorted(os.listdir(EXAMPLES)) == sorted(EXAMPLE_TESTS)
+    # description files; the notebooks beside them are run by test_paper_notebook
+    files = [f for f in os.listdir(EXAMPLES) if not f.endswith(".ipynb")]
+    assert sorted(files) == sorted(EXAMPLE_TESTS)
     assert all(callable(globals()[t]) for t in EXAMPLE_TESTS.values())
 
 

@@ -141,6 +141,7 @@ def executed(kernel_env):
 
 
 def test_notebook_is_the_document():
+    assert sorted(p.name for p in NOTEBOOK.parent.glob("*.ipynb")) == [NOTEBOOK.name]
     nb = nbformat.read(str(NOTEBOOK), as_version=4)
     nbformat.validate(nb)
     fresh = build_notebook(DOC.read_text())
