@@ -17,7 +17,7 @@ from trigfactor.backends import parse_poly
 from trigfactor.backends import singular
 from trigfactor.decompose.dispatch import (Decomposition, minimal_primes, primary_decomposition,
                                   verify_minimal_primes, verify_primary)
-from trigfactor.groebner.engine_ops import (contains_all, dimension_of, gb, intersect, radical_contains,
+from trigfactor.groebner.ideal_ops import (contains_all, dimension_of, gb, intersect, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose.certify import certify_prime
 from trigfactor.errors import IdealError, TimeoutExceeded, VerificationError
@@ -311,7 +311,8 @@ def test_primary_by_separators_and_by_forms_agree(names, polys, circles):
     gens += [from_text(f"{c}**2 + {s}**2 - 1", ctx) for c, s in circles]
     results = []
     for separators in (True, False):
-        found = gtz_primary(gens, ctx, circles=circles, separators=separators)
+        found = gtz_primary(gens, ctx, circles=circles, separators=separators,
+                            minimal_primes=minimal_primes)
         verify_primary(gens, [(Q, P) for Q, P, _ in found], ctx)
         results.append(sorted(str(P) for _, P, _ in found))
     assert results[0] == results[1]

@@ -21,7 +21,7 @@ import nbclient      # the [test] extra installs nbclient, nbformat and ipykerne
 import nbformat
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 DOC = ROOT / "docs" / "paper.md"
 NOTEBOOK = ROOT / "examples" / "paper.ipynb"
 
@@ -147,7 +147,7 @@ def test_notebook_is_the_document():
     fresh = build_notebook(DOC.read_text())
     assert [(c.cell_type, c.source) for c in nb.cells] == \
         [(c.cell_type, c.source) for c in fresh.cells], \
-        "examples/paper.ipynb is out of step with docs/paper.md: run tests/test_paper_notebook.py"
+        "examples/paper.ipynb is out of step with docs/paper.md: run tests/mech/test_paper_notebook.py"
     assert nb.metadata["kernelspec"]["name"] == "python3"
 
 
