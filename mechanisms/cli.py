@@ -5,6 +5,11 @@
     mechanisms list
     mechanisms analyze eight-link [--set a1=40 --set L1=7/2 ...] [--json] [--out DIR]
     mechanisms analyze --file examples/four_bar.toml [--set b=3 ...] [--json] [--out DIR]
+    mechanisms sweep NAME --vary a1=30:60:31 [--set a2=75] [--out DIR] [--workers N] ...
+    mechanisms classify NAME --vary a1 --vary L1 [--set a2=75] [--box ...] [--out DIR]
+
+``sweep`` and ``classify`` live in :mod:`mechanisms.families` (``sweep`` needs the
+optional ``[sweep]`` extra).
 
 ``--file`` reads a linkage description (``.toml`` or ``.json``, see
 :mod:`mechanisms.files`) instead of a registered plug-in; a NAME ending in ``.toml`` or
@@ -76,6 +81,8 @@ def _parser():
     a.add_argument("--json", action="store_true", help="print one JSON document on stdout")
     a.add_argument("--out", metavar="DIR", help="write report.json, tables.txt and figures here")
     a.add_argument("--no-gif", action="store_true", help="with --out: skip the animation")
+    from .families.commands import add_parsers     # sweep, classify
+    add_parsers(sub)
     return p
 
 
@@ -145,6 +152,9 @@ def main(argv=None, registry=None):
     try:
         if args.command == "list":
             return _list(registry)
+        if args.command in ("sweep", "classify"):
+            from .families.commands import run_command
+            return run_command(args, registry)
         return _analyze(args, registry)
     except Exception as exc:  # one line, no traceback, unless debugging
         if os.environ.get("MECHANISMS_DEBUG"):
