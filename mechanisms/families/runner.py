@@ -195,7 +195,7 @@ def _local_client(workers):
                           "distributed.worker.daemon": False,
                           "logging.distributed": "error"}):
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=40)
+                               dashboard_address=":0", silence_logs=40)
         return Client(cluster), cluster
 
 

@@ -207,6 +207,13 @@ def _in_child(source, parameters, timeout):
     return json.loads(b"".join(chunks)), None
 
 
+def _warm(source):
+    """Import the engine and load the plug-in in the worker, once: every child inherits them
+    at the fork instead of importing them again (about a second per point otherwise)."""
+    from .. import analysis  # noqa: F401
+    source.load()
+
+
 def run_point(source, index, parameters, timeout=None, key="", version=None, isolate=True):
     """Analyse one parameter point and return its record (never raises for the point).
 
@@ -228,6 +235,7 @@ def run_point(source, index, parameters, timeout=None, key="", version=None, iso
     params = {k: str(v) for k, v in parameters.items()}
     t0 = time.perf_counter()
     if isolate and hasattr(os, "fork"):
+        _warm(source)
         result, problem = _in_child(source, params, timeout)
         if result is None:
             result = {"status": "timeout" if problem == "timeout" else "error",
