@@ -7,6 +7,7 @@ plug-in's default point (the paper's, for the 8-link) marked when it lies in the
 
 from __future__ import annotations
 
+import textwrap
 from fractions import Fraction
 
 __all__ = ["sweep_figure", "class_colours", "mark_default"]
@@ -61,6 +62,10 @@ def mark_default(ax, default, names, box, fixed=None):
                                                           for n in names) + ")")
 
 
+def _wrap(text, width=100):
+    return "\n".join(textwrap.wrap(text, width)) or text
+
+
 def sweep_figure(result, path=None):
     """The map (two varied parameters) or strip chart (one) of a :class:`SweepResult`.
 
@@ -83,7 +88,7 @@ def sweep_figure(result, path=None):
         for lab in colours:
             pts = [(x, y) for x, y, l in zip(xs, ys, labels) if l == lab]
             ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=size, marker="s",
-                       color=colours[lab], edgecolors="none", label=f"{lab} ({len(pts)})")
+                       color=colours[lab], edgecolors="none", label=_wrap(f"{lab} ({len(pts)})"))
         ax.set_ylabel(names[1])
         extra = f" (other varied parameters: {', '.join(names[2:])})" if len(names) > 2 else ""
         ax.set_title(f"{recs[0]['linkage'] if recs else ''}: mode signatures over "
@@ -92,7 +97,7 @@ def sweep_figure(result, path=None):
         for lab in colours:
             pts = [x for x, l in zip(xs, labels) if l == lab]
             ax.scatter(pts, [0.5] * len(pts), s=80, marker="|", linewidths=6,
-                       color=colours[lab], label=f"{lab} ({len(pts)})")
+                       color=colours[lab], label=_wrap(f"{lab} ({len(pts)})"))
         ax.set_yticks([])
         ax.set_ylim(0, 1)
         ax.set_title(f"{recs[0]['linkage'] if recs else ''}: mode signatures along {names[0]}")
@@ -102,7 +107,6 @@ def sweep_figure(result, path=None):
     ax.set_xlabel(names[0])
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1,
               frameon=False)
-    fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=110, bbox_inches="tight")
         plt.close(fig)

@@ -208,10 +208,27 @@ def _in_child(source, parameters, timeout):
 
 
 def _warm(source):
-    """Import the engine and load the plug-in in the worker, once: every child inherits them
-    at the fork instead of importing them again (about a second per point otherwise)."""
-    from .. import analysis  # noqa: F401
+    """Prepare the worker once so that every child inherits a warm process at the fork.
+
+    The engine is imported, the plug-in loaded, and one small analysis (the bare four-bar
+    loop, without the plug-in's circuit tracing: about 0.2 s) runs in the worker itself:
+    the first analysis in a process pays for imports and first-call set-up that children
+    would otherwise pay again at every point (about 0.4 s of a 0.6 s 8-link point).
+    """
     source.load()
+    _warm_engine()
+
+
+@lru_cache(maxsize=1)
+def _warm_engine():
+    from ..analysis import analyze
+    from ..base import system_from_linkage
+    from ..linkages.four_bar import four_bar_linkage
+    try:
+        analyze(system_from_linkage(four_bar_linkage(4, 3, 2, 3)))
+    except Exception:  # pragma: no cover - only a warm-up: the points report their own errors
+        pass
+    return True
 
 
 def run_point(source, index, parameters, timeout=None, key="", version=None, isolate=True):
