@@ -10,7 +10,7 @@ from __future__ import annotations
 import textwrap
 from fractions import Fraction
 
-__all__ = ["sweep_figure", "class_colours", "mark_default"]
+__all__ = ["sweep_figure", "classification_figure", "class_colours", "mark_default"]
 
 
 def _plt():
@@ -111,3 +111,125 @@ def sweep_figure(result, path=None):
         fig.savefig(path, dpi=110, bbox_inches="tight")
         plt.close(fig)
     return fig
+
+
+def _stack_position(ys_roots, y):
+    k = 0
+    for r in ys_roots:
+        if y > r:
+            k += 1
+    return 2 * k
+
+
+def classification_figure(result, path=None, pixels=160):
+    """The region map of a :class:`~mechanisms.families.classify.Classification`.
+
+    Two parameters: every pixel is coloured by the region of its cell (column and stack
+    position found numerically, for drawing only); the exact critical curves are drawn on
+    top; regions of lower dimension (on curves, at points) are marked at their samples.
+    One parameter: a strip with the critical values as vertical lines.
+    """
+    import numpy as np
+    import sympy as sp
+    plt = _plt()
+    names = result.names
+    labels = [r.label for r in result.regions]
+    colours = class_colours(labels)
+    where = {c.position: r for r in result.regions for c in r.cells}
+    fig, ax = plt.subplots(figsize=(8.5, 6.5) if len(names) == 2 else (9, 3.2))
+    (x,) = names[:1]
+    xlo, xhi = (float(v) for v in result.box[x])
+    seen = set()
+    if len(names) == 2:
+        y = names[1]
+        ylo, yhi = (float(v) for v in result.box[y])
+        X, Y = sp.Symbol(x), sp.Symbol(y)
+        xsf = [float(r.evalf(20)) for r in result.xs]
+        img = np.ones((pixels, pixels, 4))
+        gx = np.linspace(xlo, xhi, pixels + 2)[1:-1]
+        gy = np.linspace(ylo, yhi, pixels + 2)[1:-1]
+        polys = [sp.Poly(f, Y) for f in result.critical]
+        for i, xv in enumerate(gx):
+            col = 2 * sum(xv > c for c in xsf)
+            roots = []
+            for p in polys:
+                coeffs = [float(sp.sympify(c).subs(X, xv)) for c in p.all_coeffs()]
+                if len(coeffs) < 2:
+                    continue
+                for r in np.roots(coeffs):
+                    if abs(r.imag) < 1e-9 and ylo < r.real < yhi:
+                        roots.append(r.real)
+            roots = sorted(roots)
+            for j, yv in enumerate(gy):
+                reg = where.get((col, _stack_position(roots, yv)))
+                if reg is not None:
+                    img[j, i] = _rgba(colours[reg.label])
+        ax.imshow(img, origin="lower", extent=(xlo, xhi, ylo, yhi), aspect="auto",
+                  interpolation="nearest")
+        mx, my = np.meshgrid(np.linspace(xlo, xhi, 400), np.linspace(ylo, yhi, 400))
+        for f in result.critical:
+            fn = sp.lambdify((X, Y), f, "numpy")
+            val = np.asarray(fn(mx, my), dtype=float) * np.ones_like(mx)
+            if val.min() < 0 < val.max():
+                ax.contour(mx, my, val, levels=[0], colors="black", linewidths=1.0)
+        for r in result.regions:
+            if r.dim < 2 and all(v is not None for v in r.sample.values()):
+                for c in r.cells:
+                    if all(v is not None for v in c.sample.values()):
+                        ax.plot(float(c.sample[x]), float(c.sample[y]),
+                                marker="o" if r.dim == 1 else "D", markersize=5,
+                                color=colours[r.label], markeredgecolor="black")
+        ax.set_ylabel(y)
+    else:
+        for c in result.cells:
+            reg = where.get(c.position)
+            if reg is None or c.dim != 1:
+                continue
+            s = c.sample[x]
+            ax.axvspan(*_cell_span(result, c.position[1], xlo, xhi), color=colours[reg.label])
+        for r in result.xs or []:
+            pass
+        for f in result.critical:
+            for r in sp.real_roots(sp.Poly(f, sp.Symbol(x))):
+                if xlo < float(r) < xhi:
+                    ax.axvline(float(r), color="black", linewidth=1.2)
+        ax.set_yticks([])
+    for r in result.regions:
+        if r.label in seen:
+            continue
+        seen.add(r.label)
+        ax.plot([], [], marker="s", linestyle="", markersize=10, color=colours[r.label],
+                label=_wrap(f"{r.label}"))
+    defaults = {}
+    try:
+        from .runner import source_for
+        defaults = {k: str(v) for k, v in source_for(result.linkage).load().defaults().items()}
+    except Exception:  # pragma: no cover - a plug-in object, not a registered name
+        pass
+    mark_default(ax, defaults, names, [result.box[n] for n in names],
+                 {k: str(v) for k, v in result.fixed.items()})
+    ax.set_xlabel(x)
+    ax.set_title(f"{result.linkage}: regions over {', '.join(names)} "
+                 f"({len(result.regions)} regions, black: critical curves)")
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), frameon=False)
+    if path is not None:
+        fig.savefig(path, dpi=110, bbox_inches="tight")
+        plt.close(fig)
+    return fig
+
+
+def _rgba(colour):
+    from matplotlib.colors import to_rgba
+    return to_rgba(colour)
+
+
+def _cell_span(result, j, lo, hi):
+    import sympy as sp
+    roots = []
+    for f in result.critical:
+        roots += [float(r) for r in sp.real_roots(sp.Poly(f, sp.Symbol(result.names[0])))
+                  if lo < float(r) < hi]
+    roots = sorted(set(roots))
+    pts = [lo] + roots + [hi]
+    k = j // 2
+    return pts[k], pts[k + 1]
