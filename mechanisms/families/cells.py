@@ -20,6 +20,10 @@ Examples
 >>> x = sp.Symbol("x")
 >>> [str(c.sample["x"]) for c in cells_1d([x**2 - 2, x - 1], "x", (0, 3))]
 ['1/2', '1', '4/3', 'None', '2']
+>>> y = sp.Symbol("y")   # the line x + y = 3 enters the box (0, 2)**2 at x = 1
+>>> cells, xs = cells_2d([x + y - 3], ["x", "y"], {"x": (0, 2), "y": (0, 2)})
+>>> xs, len(cells)
+([1], 5)
 """
 
 from __future__ import annotations
@@ -120,10 +124,17 @@ def cells_1d(critical, name, box):
     return out
 
 
-def projection_set(critical, x, y):
-    """Univariate polynomials in ``x`` whose roots bound the columns."""
+def projection_set(critical, x, y, box_y=None):
+    """Univariate polynomials in ``x`` whose roots bound the columns.
+
+    With ``box_y = (lo, hi)``, also the curves' traces ``f(x, lo)``, ``f(x, hi)`` on the
+    box's edges (where a curve enters or leaves the box).
+    """
     X, Y = sp.Symbol(x), sp.Symbol(y)
     out = []
+    for f in critical:
+        for edge in box_y or ():
+            out.append(sp.expand(f.subs(Y, edge)))
     polys = [sp.Poly(f, Y) for f in critical]
     for p, f in zip(polys, critical):
         if p.degree() < 1:
@@ -157,7 +168,7 @@ def cells_2d(critical, names, box):
     """Cells of a 2-parameter box (see the module docstring)."""
     x, y = names
     X, Y = sp.Symbol(x), sp.Symbol(y)
-    xs = _roots(projection_set(critical, x, y), x, *box[x])
+    xs = _roots(projection_set(critical, x, y, box[y]), x, *box[x])
     out = []
     for k, (kind, val) in enumerate(_stack(xs, *box[x])):
         if kind == "sector":

@@ -21,6 +21,11 @@ by elimination onto the parameters (``TrigIdeal.projection``):
 ``inequality``
     ``P + (g)`` for each inequality ``g > 0`` of the system (``L > 0``): where real points
     may cross its boundary.
+``leading coefficient``
+    the leading coefficients in the parameters of the reduced Gröbner basis of each
+    dominant component for a block order (coordinates >> parameters): that basis is a
+    Gröbner basis over ``Q(parameters)``, and it specialises to one at every parameter
+    point where no leading coefficient vanishes.
 ``denominator``
     the denominators the plug-in divided its equations by.
 
@@ -74,6 +79,28 @@ def _diff(expr, name):
     return sp.diff(expr, sp.Symbol(name))
 
 
+def _leading_coefficients(ring, P, params):
+    """Leading coefficients (in the parameters) of P's basis for coordinates >> parameters."""
+    from trigfactor.groebner.bases import MonomialOrder
+    names = list(ring.generator_names)
+    xs = [n for n in names if n not in params]
+    order = MonomialOrder.block([xs, list(params)])
+    xi = [names.index(n) for n in xs]
+    pi = [names.index(n) for n in params]
+    psyms = [sp.Symbol(n) for n in params]
+    out = []
+    for g in P.groebner(order, names):
+        terms = {}
+        for exps, coef in g.poly.to_dict().items():
+            xe = tuple(int(exps[i]) for i in xi)
+            mono = sp.Mul(*[s ** int(exps[i]) for s, i in zip(psyms, pi)])
+            terms[xe] = terms.get(xe, 0) + sp.Rational(int(coef.p), int(coef.q)) * mono
+        # grevlex on the coordinates' part: total degree, then the smallest last exponent
+        lead = max(terms, key=lambda e: (sum(e), tuple(-v for v in reversed(e))))
+        out.append(sp.expand(terms[lead]))
+    return out
+
+
 def critical_polynomials(equations, angles, variables, inequalities, params, denominators,
                          *, timeout=None, progress=None):
     """``[(factor, [reasons])]``: the critical polynomials in ``params``.
@@ -117,6 +144,9 @@ def critical_polynomials(equations, angles, variables, inequalities, params, den
                     _factors(g, params, f"exceptional component (block {bk + 1})", out)
                 continue
             dominant.append(P)
+            for lc in _leading_coefficients(ring, P, params):
+                _factors(lc, params, f"leading coefficient over Q(params) (block {bk + 1})",
+                         out)
             dof = P.dimension() - len(params) - (len(angles) + len(variables) - len(coords))
             codim = len(coords) - dof
             pgens = [g.to_sympy() for g in P.trig_generators()]
