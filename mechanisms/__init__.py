@@ -15,7 +15,8 @@ sampling         real points of a component: rational slices, critical points, s
 modes            per-mode data: characteristics, inactive joints, equations, ids and names
 transitions      transition configurations of pairs of modes
 plotting         the angle-plane figure, mechanism drawings, the animation
-cli              ``mechanisms list`` / ``mechanisms analyze NAME``
+families         parameter sweeps (:func:`sweep`, on Dask) and :func:`classify`
+cli              ``mechanisms list`` / ``analyze`` / ``sweep`` / ``classify``
 
 Examples
 --------
@@ -37,7 +38,7 @@ __all__ = [
     "Link", "Linkage", "GroundFrame", "FloatingFrame", "JointSpec", "LoopConstraints",
     "LinkagePlugin", "MechanismSystem", "system_from_linkage",
     "Registry", "default_registry", "get_linkage",
-    "analyze",
+    "analyze", "sweep", "SweepResult", "classify",
 ]
 
 
@@ -46,4 +47,7 @@ def __getattr__(name):
     if name == "analyze":
         from .analysis import analyze
         return analyze
+    if name in ("sweep", "SweepResult", "classify"):     # parameter families
+        from . import families
+        return getattr(families, name)
     raise AttributeError(f"module 'mechanisms' has no attribute {name!r}")
