@@ -43,9 +43,11 @@ def test_critical_polynomials_four_bar_are_change_point_lines():
     crit = [f for f, _ in critical_polynomials([F], ["theta_crank", "theta_coupler"], [], [],
                                                ["crank", "coupler"], [1])]
     hand = [s1 * a + s2 * b + s3 * c + d for s1 in (1, -1) for s2 in (1, -1) for s3 in (1, -1)]
-    assert len(crit) == 8
     for h in hand:
         assert sum(_same_zero_set(h, f) for f in crit) == 1, h
+    # besides: the leading coefficients of the basis over Q(crank, coupler), links of length 0
+    assert {str(f) for f in crit if not any(_same_zero_set(h, f) for h in hand)} == {
+        "crank", "coupler"}
 
 
 def test_critical_polynomials_eight_link_chain():
@@ -60,7 +62,7 @@ def test_critical_polynomials_eight_link_chain():
     found = {str(f): r for f, r in crit}
     assert any("exceptional" in s for f, r in crit if _same_zero_set(f, a1 - 75) for s in r)
     assert any(_same_zero_set(f, a1 + L1 - 75) for f, _ in crit)     # a1 + L1 = a2
-    assert found["a1"] == ["denominator"]
+    assert "denominator" in found["a1"]
 
 
 def test_cells_exact():

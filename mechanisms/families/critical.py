@@ -30,7 +30,9 @@ by elimination onto the parameters (``TrigIdeal.projection``):
     the denominators the plug-in divided its equations by.
 
 Every nonzero polynomial found is factored over Q; the critical set is the set of distinct
-irreducible factors (up to sign) with a real zero in the open box (or all, if undecided).
+irreducible factors (up to sign).  (:func:`~mechanisms.families.classify.classify` sets
+apart those of one sign on the whole box.)  For the four-bar the leading coefficients add
+``crank`` and ``coupler`` (a link of length zero) to the change-point lines.
 
 Examples
 --------
@@ -41,8 +43,8 @@ Examples
 ...                             ["crank", "coupler"], [1])
 >>> sorted(str(f) for f, _ in crit)   # doctest: +NORMALIZE_WHITESPACE
 ['-coupler + crank + 1', '-coupler + crank + 7', '-coupler + crank - 1',
- '-coupler + crank - 7', 'coupler + crank + 1', 'coupler + crank + 7',
- 'coupler + crank - 1', 'coupler + crank - 7']
+ '-coupler + crank - 7', 'coupler', 'coupler + crank + 1', 'coupler + crank + 7',
+ 'coupler + crank - 1', 'coupler + crank - 7', 'crank']
 """
 
 from __future__ import annotations

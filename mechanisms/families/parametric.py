@@ -22,9 +22,11 @@ Examples
 >>> eqs, den = parametric_equations(get_linkage("four-bar"), ["crank", "coupler"],
 ...                                 {"ground": 4, "rocker": 3}, {"crank": (1, 6),
 ...                                 "coupler": (1, 6)})
->>> eqs[0]   # doctest: +NORMALIZE_WHITESPACE
-2*coupler*crank*sin(theta_coupler)*sin(theta_crank) + 2*coupler*crank*cos(theta_coupler)*cos(theta_crank)
-    - 8*coupler*cos(theta_coupler) + coupler**2 + crank**2 - 8*crank*cos(theta_crank) + 7
+>>> b, c, x, y = sp.symbols("crank coupler theta_crank theta_coupler")
+>>> hand = (b*sp.cos(x) + c*sp.cos(y) - 4)**2 + (b*sp.sin(x) + c*sp.sin(y))**2 - 9
+>>> sp.expand(sp.expand_trig(eqs[0] - hand)).subs(sp.sin(x)**2, 1 - sp.cos(x)**2).subs(
+...     sp.sin(y)**2, 1 - sp.cos(y)**2).expand()
+0
 >>> den
 [1]
 """
