@@ -7,6 +7,7 @@ grid      exact rational grids (``lo:hi:n``, lists, random samples)
 store     the output directory: manifest, ``results.jsonl``, resume keys, finalisation
 worker    one point: an exact analysis in a child process that can be killed (timeouts)
 runner    :func:`sweep` on any executor (Dask ``Client``, ``concurrent.futures``)
+labels    signatures and records in words
 maps      region maps, strip charts, ``summary.json``
 classify  critical polynomials, cells, regions (:func:`classify`)
 """

@@ -29,7 +29,8 @@ from .cells import cells_1d, cells_2d, locate_cell
 from .critical import critical_polynomials
 from .grid import parse_box
 from .parametric import parametric_equations
-from .runner import record_label, signature_text, source_for
+from .labels import record_label
+from .runner import source_for
 from .store import ResultStore
 from .worker import package_version, point_key, run_point
 
@@ -232,6 +233,7 @@ def classify(linkage, vary, fixed=None, *, box=None, workers=None, timeout=None,
     result = Classification(source.name, names, fixed_all, full, critical, reasons, cells, xs,
                             regions)
     result.outside = outside
+    result.defaults = defaults
     return result
 
 
@@ -320,7 +322,7 @@ def self_check(result, source, n, workers, timeout, progress, say):
 
 def classify_command(args, registry):
     """``mechanisms classify`` (see :mod:`mechanisms.families.commands`)."""
-    from ..cli import parse_settings
+    from .grid import parse_settings
     from .maps import classification_figure
     if (args.name is None) == (args.file is None):
         raise ParameterError("classify needs a linkage NAME or --file PATH (one of them, not "

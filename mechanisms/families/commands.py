@@ -63,7 +63,7 @@ def add_parsers(sub):
 
 
 def _linkage(args):
-    from ..cli import parse_settings
+    from .grid import parse_settings
     if (args.name is None) == (args.file is None):
         raise ParameterError(f"{args.command} needs a linkage NAME or --file PATH (one of "
                              "them, not both)", piece=(args.name, args.file))

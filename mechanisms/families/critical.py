@@ -83,7 +83,7 @@ def _diff(expr, name):
 
 def _leading_coefficients(ring, P, params):
     """Leading coefficients (in the parameters) of P's basis for coordinates >> parameters."""
-    from trigfactor.groebner.bases import MonomialOrder
+    from trigfactor import MonomialOrder
     names = list(ring.generator_names)
     xs = [n for n in names if n not in params]
     order = MonomialOrder.block([xs, list(params)])
@@ -120,7 +120,7 @@ def critical_polynomials(equations, angles, variables, inequalities, params, den
     denominators : list of sympy.Expr
     """
     import trigfactor as tf
-    from trigfactor.decompose.blocks import angle_blocks
+    from trigfactor import angle_blocks
     say = progress or (lambda msg: None)
     out = {}
     for d in denominators:

@@ -73,7 +73,7 @@ def sweep_figure(result, path=None):
     -------
     matplotlib.figure.Figure
     """
-    from .runner import record_label
+    from .labels import record_label
     plt = _plt()
     names = result.grid.names
     recs = result.records
@@ -200,12 +200,7 @@ def classification_figure(result, path=None, pixels=160):
         seen.add(r.label)
         ax.plot([], [], marker="s", linestyle="", markersize=10, color=colours[r.label],
                 label=_wrap(f"{r.label}"))
-    defaults = {}
-    try:
-        from .runner import source_for
-        defaults = {k: str(v) for k, v in source_for(result.linkage).load().defaults().items()}
-    except Exception:  # pragma: no cover - a plug-in object, not a registered name
-        pass
+    defaults = {k: str(v) for k, v in getattr(result, "defaults", {}).items()}
     mark_default(ax, defaults, names, [result.box[n] for n in names],
                  {k: str(v) for k, v in result.fixed.items()})
     ax.set_xlabel(x)

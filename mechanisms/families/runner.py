@@ -34,9 +34,10 @@ from concurrent.futures import as_completed as cf_as_completed
 from ..errors import ParameterError
 from .grid import Grid
 from .store import ResultStore
+from .labels import record_label, signature_text
 from .worker import LinkageSource, package_version, point_key, run_point
 
-__all__ = ["sweep", "sweep_finalize", "SweepResult", "need_extra", "source_for", "signature_text"]
+__all__ = ["sweep", "sweep_finalize", "SweepResult", "need_extra", "source_for"]
 
 _EXTRA = "pip install 'trigfactor[sweep]'"
 
@@ -69,33 +70,6 @@ def source_for(linkage, registry=None):
 def _registry():
     from ..registry import default_registry
     return default_registry()
-
-
-def signature_text(sig):
-    """A signature in words.
-
-    Examples
-    --------
-    >>> signature_text([[1, "kite", []], [2, "double parallelogram", []], ["circuits", 2]])
-    '2-DOF double parallelogram; 1-DOF kite; 2 circuits'
-    >>> signature_text(None), signature_text([])
-    ('not analysed', 'no real configurations')
-    """
-    if sig is None:
-        return "not analysed"
-    modes = sorted((s for s in sig if isinstance(s[0], int)), key=lambda s: (-s[0], s[1]))
-    words = [f"{d}-DOF {n}" + (f" (inactive {', '.join(j)})" if j else "") for d, n, j in modes]
-    words += [f"{v} {k}" for k, v, *_ in (s for s in sig if not isinstance(s[0], int))]
-    return "; ".join(words) or "no real configurations"
-
-
-def record_label(rec):
-    """The class of a record for maps and summaries: its signature in words, or its failure."""
-    if rec.get("status") == "ok":
-        return signature_text(rec.get("signature"))
-    if rec.get("invalid"):
-        return "cannot be assembled / invalid"
-    return rec.get("status", "error")
 
 
 class SweepResult:

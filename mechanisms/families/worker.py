@@ -39,12 +39,9 @@ __all__ = ["LinkageSource", "run_point", "signature_of", "package_version", "poi
 
 
 def package_version():
-    """The installed package's version (part of every resume key)."""
-    try:
-        from importlib.metadata import version
-        return version("trigfactor")
-    except Exception:  # pragma: no cover - not installed (running from a checkout)
-        return "0+unknown"
+    """The package's version, ``trigfactor.__version__`` (part of every resume key)."""
+    from trigfactor import __version__
+    return __version__
 
 
 @dataclass(frozen=True)
