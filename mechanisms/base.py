@@ -131,7 +131,9 @@ class MechanismSystem:
         Two angles onto which 1-DOF modes are projected and plotted.
     mode_namer : callable or None
         ``mode_namer(mode_dict) -> (id or None, name or None)``; ``mode_dict`` has keys
-        ``dof``, ``characteristics``, ``inactive_joints``, ``equations``.
+        ``dof``, ``characteristics``, ``inactive_joints``, ``equations`` and
+        ``relations`` (the linear angle relations ``(angles, op, c)``, proved on the
+        component: ``angles[0] op angles[1] = c`` with ``c`` 0 or pi).
     characteristic_hook : callable or None
         ``hook(system, coords) -> dict`` of extra characteristics at a configuration.
     description : str

@@ -58,7 +58,7 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     equations = (_plane_equations(system, P, dof, relations, gens)
                  or _concise(R, gens, relations, generators))
     info = {"dof": dof, "characteristics": chars, "inactive_joints": list(inactive),
-            "equations": list(equations)}
+            "equations": list(equations), "relations": [r for _, r in relations]}
     mid, name = system.mode_namer(info) if system.mode_namer else (None, None)
     if name is None:
         name = _generic_name(chars, inactive)

@@ -23,7 +23,7 @@ True
 >>> reg.get("nine-link")
 Traceback (most recent call last):
 ...
-mechanisms.errors.PluginError: unknown linkage 'nine-link' (available: eight-link, eight-link-triangular, four-bar, rr-parallelogram)
+mechanisms.errors.PluginError: unknown linkage 'nine-link' (available: eight-link, eight-link-triangular, four-bar, k-chains, rr-parallelogram)
 """
 
 from __future__ import annotations
@@ -45,6 +45,7 @@ BUILTINS = {
     "eight-link": "mechanisms.linkages.eight_link:EightLink",
     "eight-link-triangular": "mechanisms.linkages.eight_link_triangular:EightLinkTriangular",
     "four-bar": "mechanisms.linkages.four_bar:FourBar",
+    "k-chains": "mechanisms.linkages.k_chains:KChains",
     "rr-parallelogram": "mechanisms.linkages.rr_parallelogram:RRParallelogram",
 }
 _NAME = re.compile(r"^[a-z][a-z0-9]*(-[a-z0-9]+)*$")

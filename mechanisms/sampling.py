@@ -56,6 +56,8 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     tries = 0
     constant = {a: True for a, (f, _) in sub0.forms.items() if not f}
     for combo in itertools.combinations(prefer, dof):
+        if not _independent(sub0, combo):
+            continue           # the relations tie these angles: their slices are empty
         values = itertools.permutations(SLICE_VALUES, dof) if dof > 1 else (
             (t,) for t in SLICE_VALUES)
         for ts in values:
@@ -79,6 +81,24 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     if dof == 1:
         return critical_points(system, P, prefer, ineqs, digits, constant)
     return []
+
+
+def _independent(sub, combo):
+    """False when the linear relations of ``sub`` make the angles of ``combo`` dependent.
+
+    Each angle is a form in the free angles (itself when free); slicing dependent angles
+    at independent rational points gives the empty set (``phi_b = pi - phi_a`` sliced in
+    both ``phi_a`` and ``phi_b``), which would spend the whole budget on one combination.
+    """
+    rows = []
+    for a in combo:
+        form = sub.forms[a][0] if a in sub.forms else {a: 1}
+        rows.append(form)
+    cols = sorted({b for f in rows for b in f})
+    if len(cols) < len(rows):
+        return False
+    M = sp.Matrix([[f.get(b, 0) for b in cols] for f in rows])
+    return M.rank() == len(rows)
 
 
 def is_constant(P, angle, cache):

@@ -44,7 +44,8 @@ def make_registry():
 
 def test_registry_collects_problems():
     reg = make_registry()
-    assert reg.names() == ["eight-link", "eight-link-triangular", "four-bar", "good-one", "rr-parallelogram"]
+    assert reg.names() == ["eight-link", "eight-link-triangular", "four-bar", "good-one", "k-chains",
+                           "rr-parallelogram"]
     probs = reg.problems()
     assert "missing_dependency" in probs["broken"]
     assert "duplicate linkage name 'eight-link'" in probs["eight-link (duplicate)"]
