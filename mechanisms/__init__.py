@@ -14,7 +14,8 @@ relations        linear angle relations; exact real solving in the angles they l
 sampling         real points of a component: rational slices, critical points, samples
 modes            per-mode data: characteristics, inactive joints, equations, ids and names
 transitions      transition configurations of pairs of modes
-plotting         the angle-plane figure, mechanism drawings, the animation
+plotting         the angle-plane figure(s), mode colours and styles; drawing: mechanism
+                 drawings; animation: the reconfiguration GIF
 cli              ``mechanisms list`` / ``mechanisms analyze NAME``
 
 Examples
