@@ -3,7 +3,8 @@
 ::
 
     mechanisms list
-    mechanisms analyze eight-link [--set a1=40 --set L1=7/2 ...] [--json] [--out DIR]
+    mechanisms analyze eight-link [--set a1=40 --set L1=7/2 ...] [--json] [--out DIR [--gif]]
+                                  [--plane phi_a,phi_b]
     mechanisms analyze --file examples/four_bar.toml [--set b=3 ...] [--json] [--out DIR]
 
 ``--file`` reads a linkage description (``.toml`` or ``.json``, see
@@ -32,7 +33,7 @@ import time
 
 from .errors import ParameterError
 
-__all__ = ["main", "parse_settings"]
+__all__ = ["main", "parse_settings", "with_plane"]
 
 
 def parse_settings(items):
@@ -60,6 +61,36 @@ def parse_settings(items):
     return out
 
 
+def with_plane(system, text):
+    """The system with its plane set to ``"A,B"`` (two of its angles).
+
+    Raises
+    ------
+    ParameterError
+        Naming the piece that is not one of the system's angles.
+
+    Examples
+    --------
+    >>> from mechanisms.linkages.eight_link import EightLink
+    >>> with_plane(EightLink().build(), "phi_a, phi_b").plane
+    ('phi_a', 'phi_b')
+    >>> with_plane(EightLink().build(), "phi_a,L")
+    Traceback (most recent call last):
+    ...
+    mechanisms.errors.ParameterError: --plane: 'L' is not an angle of eight-link (angles: phi_a, phi_b, psi_a, psi_b)
+    """
+    from dataclasses import replace
+    names = [n.strip() for n in text.split(",")]
+    if len(names) != 2 or names[0] == names[1]:
+        raise ParameterError(f"--plane expects two different angles A,B, not {text!r}",
+                             piece=text)
+    for n in names:
+        if n not in system.angles:
+            raise ParameterError(f"--plane: {n!r} is not an angle of {system.name} (angles: "
+                                 f"{', '.join(system.angles)})", piece=n)
+    return replace(system, plane=tuple(names))
+
+
 def _parser():
     p = argparse.ArgumentParser(prog="mechanisms",
                                 description="Reconfiguration analysis of variable-DOF planar "
@@ -75,7 +106,13 @@ def _parser():
                    help="override a parameter (exact numbers: 40, 7/2)")
     a.add_argument("--json", action="store_true", help="print one JSON document on stdout")
     a.add_argument("--out", metavar="DIR", help="write report.json, tables.txt and figures here")
-    a.add_argument("--no-gif", action="store_true", help="with --out: skip the animation")
+    a.add_argument("--plane", metavar="A,B",
+                   help="the two angles of the plane figure and of the modes' projected "
+                        "equations (default: the linkage's own)")
+    a.add_argument("--gif", action="store_true",
+                   help="with --out: also render the reconfiguration animation (slow)")
+    a.add_argument("--no-gif", action="store_true",
+                   help="with --out: no animation (the default; kept for old scripts)")
     return p
 
 
@@ -115,6 +152,8 @@ def _analyze(args, registry):
     settings = parse_settings(args.set)
     say(f"building {args.name or args.file}")
     system = plugin.build(**settings)
+    if args.plane:
+        system = with_plane(system, args.plane)
     report = analyze(system, progress=say)
     if args.out:
         from .plotting import write_figures
@@ -123,7 +162,8 @@ def _analyze(args, registry):
             fh.write(report.to_json() + "\n")
         with open(os.path.join(args.out, "tables.txt"), "w") as fh:
             fh.write(report.text() + "\n")
-        for path in write_figures(report, args.out, gif=not args.no_gif, progress=say):
+        gif = args.gif and not args.no_gif
+        for path in write_figures(report, args.out, gif=gif, progress=say):
             say(f"wrote {path}")
     if args.json:
         print(report.to_json())

@@ -40,7 +40,7 @@ def _canvas(fig):
 
 
 def _greek(name):
-    m = re.match(r"^(phi|psi|theta|alpha|beta|gamma)_?(\w*)$", name)
+    m = re.match(r"^(phi|psi|chi|eta|zeta|rho|sigma|tau|omega|theta|alpha|beta|gamma)_?(\w*)$", name)
     return rf"$\{m.group(1)}_{{{m.group(2)}}}$" if m and m.group(2) else (
         rf"$\{m.group(1)}$" if m else name)
 

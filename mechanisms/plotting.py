@@ -29,7 +29,7 @@ from .drawing import _canvas, _greek, configurations_figure, draw_mechanism, poi
 from .errors import NumericsError
 from .numerics import CurveTracer, wrap_angles
 
-__all__ = ["MODE_COLORS", "mode_color", "mode_curves", "plane_figure", "draw_mechanism",
+__all__ = ["MODE_COLORS", "mode_color", "mode_style", "mode_curves", "plane_figure", "draw_mechanism",
            "configurations_figure", "itinerary", "animate", "write_figures", "point_label"]
 
 #: Colours by mode id (the paper's Figure 6 for modes 2-5).
@@ -37,15 +37,39 @@ MODE_COLORS = {1: "0.45", 2: "tab:green", 3: "hotpink", 4: "red", 5: "blue"}
 _EXTRA = ["tab:orange", "tab:purple", "tab:brown", "tab:cyan", "tab:olive", "gold"]
 
 
+_PALETTE = [_EXTRA[(i + 5) % len(_EXTRA)] for i in range(len(_EXTRA))] + [
+    "#1f77b4", "#d62728", "#2ca02c", "#8c564b", "#e377c2", "#7f7f7f", "#17becf", "#000080"]
+_STYLES = ["-", "--", ":", "-.", (0, (6, 2, 1, 2, 1, 2))]
+
+
+def mode_style(mode_id):
+    """``(colour, line style)`` of a mode id: distinct for the first 75 ids.
+
+    Ids 1-5 have the paper's colours, solid; then 14 colours, solid, then the same
+    colours dashed, dotted, dash-dotted and dash-dot-dotted.
+
+    Examples
+    --------
+    >>> mode_style(2), mode_style(9), mode_style(20)
+    (('tab:green', '-'), ('tab:brown', '-'), ('gold', '--'))
+    >>> len({str(mode_style(i)) for i in range(1, 76)})
+    75
+    """
+    if mode_id in MODE_COLORS:
+        return MODE_COLORS[mode_id], "-"
+    n = mode_id - 1 - len(MODE_COLORS)
+    return _PALETTE[n % len(_PALETTE)], _STYLES[(n // len(_PALETTE)) % len(_STYLES)]
+
+
 def mode_color(mode_id):
-    """Colour of a mode id (paper colours for 1-5, then a fixed cycle).
+    """Colour of a mode id (paper colours for 1-5, then :func:`mode_style`'s palette).
 
     Examples
     --------
     >>> mode_color(2), mode_color(9)
     ('tab:green', 'tab:brown')
     """
-    return MODE_COLORS.get(mode_id, _EXTRA[(mode_id - 1) % len(_EXTRA)])
+    return mode_style(mode_id)[0]
 
 
 def _sym(system, text):
@@ -100,8 +124,8 @@ def _near_curve(system, x, pts, tol=0.05):
     return bool(np.min(np.linalg.norm(d, axis=1)) < tol)
 
 
-def _plane_xy(system, pts):
-    i, j = (system.coordinates.index(n) for n in system.plane)
+def _plane_xy(system, pts, plane=None):
+    i, j = (system.coordinates.index(n) for n in (plane or system.plane))
     xy = wrap_angles(np.asarray(pts)[:, [i, j]], 2)
     jumps = np.nonzero(np.max(np.abs(np.diff(xy, axis=0)), axis=1) > math.pi)[0]
     return np.split(xy, jumps + 1)
@@ -130,7 +154,8 @@ def _place_label(ax, text, x, y, placed, fontsize=8):
                 bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.85))
 
 
-def plane_figure(report, path=None, curves=None, ax=None, marker=None):
+def plane_figure(report, path=None, curves=None, ax=None, marker=None, plane=None,
+                 legend=True):
     """The mode curves and transitions on the system's plane (Figures 4 and 6).
 
     Parameters
@@ -144,6 +169,10 @@ def plane_figure(report, path=None, curves=None, ax=None, marker=None):
         Draw into this axes instead of a new figure.
     marker : sequence of float, optional
         A configuration vector to mark (used by the animation).
+    plane : pair of str, optional
+        The two angles (default: the system's plane).
+    legend : bool
+        Draw the legend below the axes (the multi-panel figure draws one for all).
 
     Returns
     -------
@@ -151,7 +180,8 @@ def plane_figure(report, path=None, curves=None, ax=None, marker=None):
         (or, when drawing into ``ax``, the marker's Line2D or None).
     """
     system = report.system
-    if not system.plane:
+    plane = tuple(plane or system.plane or ())
+    if len(plane) != 2:
         raise NumericsError(f"{system.name} has no plane to plot on")
     curves = mode_curves(report) if curves is None else curves
     fig = None
@@ -166,16 +196,17 @@ def plane_figure(report, path=None, curves=None, ax=None, marker=None):
     for mid, branches in curves.items():
         mode = report.mode(mid)
         for b, pts in enumerate(branches):
-            for k, seg in enumerate(_plane_xy(system, pts)):
-                ax.plot(seg[:, 0], seg[:, 1], color=mode_color(mid), lw=2,
+            for k, seg in enumerate(_plane_xy(system, pts, plane)):
+                colour, style = mode_style(mid)
+                ax.plot(seg[:, 0], seg[:, 1], color=colour, ls=style, lw=2,
                         label=f"mode {mid}: {mode.name}" if b == 0 and k == 0 else None)
-    i, j = (system.coordinates.index(n) for n in system.plane)
+    i, j = (system.coordinates.index(n) for n in plane)
     ax.set_xlim(-math.pi - 0.1, math.pi + 0.1)
     ax.set_ylim(-math.pi - 0.1, math.pi + 0.1)
     ax.set_aspect("equal")
     placed = []
     for t in report.transitions:
-        x, y = t.configuration[system.plane[0]], t.configuration[system.plane[1]]
+        x, y = t.configuration[plane[0]], t.configuration[plane[1]]
         xs = [x] + ([-x] if abs(abs(x) - math.pi) < 1e-9 else [])
         ys = [y] + ([-y] if abs(abs(y) - math.pi) < 1e-9 else [])
         for u in xs:
@@ -191,22 +222,28 @@ def plane_figure(report, path=None, curves=None, ax=None, marker=None):
     ax.set_xticks(ticks, names)
     ax.set_yticks(ticks, names)
     ax.grid(alpha=0.3)
-    ax.set_xlabel(_greek(system.plane[0]))
-    ax.set_ylabel(_greek(system.plane[1]))
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=8,
-              frameon=False)
+    ax.set_xlabel(_greek(plane[0]))
+    ax.set_ylabel(_greek(plane[1]))
+    if legend:
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=8,
+                  frameon=False)
     if fig is None:
         return marker_line
     ax.set_title(f"{report.mechanism}: motion modes and transitions on the "
-                 f"{_greek(system.plane[0])}\u2013{_greek(system.plane[1])} plane", fontsize=10)
+                 f"{_greek(plane[0])}\u2013{_greek(plane[1])} plane", fontsize=10)
     fig.tight_layout()
     if path:
-        fig.savefig(path, dpi=120)
+        # the legend below the axes is part of the saved image, never clipped
+        fig.savefig(path, dpi=120, bbox_inches="tight")
     return fig
 
 
 def write_figures(report, out_dir, gif=True, progress=None):
     """Write ``plane.png``, ``modes.png``, ``transitions.png`` and ``reconfiguration.gif``.
+
+    ``plane.png`` has one panel per plane of :func:`~mechanisms.panels.choose_planes` when
+    the system has more than two loops (every mode distinct in one panel); the GIF is
+    written only with ``gif=True``.
 
     Returns
     -------
@@ -221,7 +258,15 @@ def write_figures(report, out_dir, gif=True, progress=None):
     curves = mode_curves(report)
     if system.plane:
         p = os.path.join(out_dir, "plane.png")
-        plane_figure(report, p, curves=curves)
+        if len(system.chains) > 2:
+            # more than two loops: one plane hides modes, so as many planes as it takes
+            from .panels import choose_planes, panels_figure
+            planes, alike = choose_planes(system, curves)
+            if alike:
+                say(f"{len(alike)} pairs of modes project alike on every plane tried")
+            panels_figure(report, planes, p, curves=curves)
+        else:
+            plane_figure(report, p, curves=curves)
         written.append(p)
     items = [(f"mode {m.id}: {m.name} ({m.dof}-DOF)", m.sample) for m in report.modes]
     p = os.path.join(out_dir, "modes.png")

@@ -155,3 +155,31 @@ def test_every_real_configuration_lies_on_a_mode(three_chains, L):
         x = [float(v) for pair in combo for v in pair] + [float(L)]
         on = [k for k, gens in enumerate(modes) if max(abs(g(*x)) for g in gens) < 1e-6]
         assert on, (L, x)
+
+
+def test_panels_separate_every_pair_of_modes(three_chains, tmp_path):
+    from mechanisms.panels import choose_planes, groups_on, panels_figure
+    from mechanisms.plotting import mode_curves, mode_style
+    system = three_chains.system
+    curves = mode_curves(three_chains, step=0.12)    # coarse: enough to tell curves apart
+    assert len([m for m, b in curves.items() if b]) == 16
+    # one plane of two angles sees one placement: four curves for sixteen modes
+    assert sorted(map(len, groups_on(system, curves, system.plane))) == [4, 4, 4, 4]
+    planes, alike = choose_planes(system, curves)
+    assert not alike and len(planes) == 2
+    for a, b in itertools.combinations(sorted(curves), 2):
+        assert any(not any({a, b} <= set(g) for g in groups_on(system, curves, p))
+                   for p in planes), (a, b)
+    panels_figure(three_chains, planes, str(tmp_path / "plane.png"), curves=curves)
+    assert (tmp_path / "plane.png").stat().st_size > 10000
+    assert len({mode_style(i) for i in range(1, 76)}) == 75
+
+
+def test_cli_plane_option(capsys):
+    from mechanisms.cli import main
+    assert main(["analyze", "eight-link", "--plane", "phi_a,phi_b", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    kite = next(m for m in data["modes"] if m["name"] == "kite")
+    assert all("psi" not in e for e in kite["equations"]), kite["equations"]
+    assert main(["analyze", "eight-link", "--plane", "phi_a,L"]) == 1
+    assert "'L' is not an angle" in capsys.readouterr().err
