@@ -75,6 +75,7 @@ from typing import Mapping
 from .base import LinkagePlugin, system_from_linkage
 from .errors import LinkageError, ParameterError
 from .model import Link, Linkage, exact_number
+from .naming import ModeRules
 
 if sys.version_info >= (3, 11):
     import tomllib as _toml
@@ -87,7 +88,7 @@ __all__ = ["TOP_KEYS", "LINK_KEYS", "FRAME_KEYS", "LinkageFile", "load_linkage_f
 #: Keys accepted at the top level of a description file (``name``, ``frame``, ``links``
 #: are required).
 TOP_KEYS = ("name", "description", "frame", "parameters", "links", "angles", "plane",
-            "overconstrained")
+            "overconstrained", "modes")
 #: Keys of one ``[[links]]`` entry.
 LINK_KEYS = ("name", "points")
 #: Keys of the ``frame`` table: ``ground``, or ``origin`` and ``x_axis`` (and ``variable``).
@@ -233,6 +234,8 @@ class LinkageFile(LinkagePlugin):
         if not isinstance(over, bool):
             raise _err(self.source, "overconstrained", f"expected true or false, not {over!r}", over)
         self._overconstrained = over
+        # [[modes]]: a rule table naming the modes (mechanisms.naming)
+        self._mode_rules = ModeRules(data.get("modes", []), self.source)
         self.linkage()                        # validate the structure now
 
     # -- reading -------------------------------------------------------------------------
@@ -438,7 +441,8 @@ class LinkageFile(LinkagePlugin):
         linkage = self.linkage(**params)
         try:
             system = system_from_linkage(linkage, distances=True, angle_map=self._angles or None,
-                                         plane=self._plane, description=self.description)
+                                         plane=self._plane, description=self.description,
+                                         mode_namer=self._mode_rules or None)
         except LinkageError as exc:
             entry = "angles" if "angle" in str(exc) else "links"
             raise _err(self.source, entry, str(exc), exc.piece) from None
