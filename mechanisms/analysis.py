@@ -46,6 +46,7 @@ import numpy as np
 from .conditions import Membership, RingConditions
 from .errors import AnalysisError
 from .modes import assign_ids, joint_functions, mode_data
+from .numerics import instantaneous_dof
 from .relations import linear_relations
 from .report import Mode, Report, Section, Transition, roman
 from .sampling import SLICE_VALUES, admissible_fn, slice_points
@@ -173,8 +174,11 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
         member = Membership(P)      # P's basis converted once for all its membership tests
         # linear angle relations: exact data of the mode, and fewer angles to solve in
         rels = linear_relations(R, P, system.angles, contains=member)
+        # the sample must be a generic point of its mode (kernel dimension = dof): never a
+        # transition, so never shared with another mode
+        generic = lambda p, dof=dof: instantaneous_dof(system, p) == dof
         pts = slice_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
-                           relations=[r for _, r in rels])
+                           relations=[r for _, r in rels], accept=generic)
         if not pts:
             discarded.append({"dof": dof, "generators": list(_strs(gens)),
                               "reason": "no real point satisfying the inequalities on "

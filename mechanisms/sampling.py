@@ -38,7 +38,8 @@ def base_substitution(R, relations):
     return sub
 
 
-def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=()):
+def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
+                 accept=None):
     """Admissible real points of ``P`` on rational slices; ``[]`` if none within budget.
 
     ``gens`` are trig generators of ``P`` and ``relations`` its linear angle relations
@@ -47,6 +48,11 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     projection onto the angle is finite) are skipped without using the budget.  A 1-DOF
     component whose rational slices all miss its real points (a short arc) gets a second
     chance at its critical points (:func:`critical_points`).
+
+    ``accept(point) -> bool`` (optional) keeps only the points it accepts (the analysis
+    accepts generic points of the component: Jacobian kernel of dimension ``dof``, so never
+    a transition); a slice whose points it all rejects does not end the search, and when
+    no slice in the budget has an accepted point the first points found are returned.
     """
     polys = list(gens if gens is not None else P.trig_generators())
     sub0 = base_substitution(R, relations)
@@ -54,6 +60,7 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
         return Reduced(R, polys, sub0).real_solutions(ineqs, digits=digits)
     prefer = list(system.plane or ()) + [a for a in system.angles if a not in (system.plane or ())]
     tries = 0
+    fallback = []          # points found that ``accept`` rejected (returned if nothing better)
     constant = {a: True for a, (f, _) in sub0.forms.items() if not f}
     for combo in itertools.combinations(prefer, dof):
         if not _independent(sub0, combo):
@@ -76,8 +83,12 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
             if dim < 0:
                 continue
             pts = S.real_solutions(ineqs, digits=digits)
-            if pts:
-                return pts
+            good = [p for p in pts if accept(p)] if accept is not None and pts else pts
+            if good:
+                return good
+            fallback = fallback or pts
+    if fallback:
+        return fallback
     if dof == 1:
         return critical_points(system, P, prefer, ineqs, digits, constant)
     return []

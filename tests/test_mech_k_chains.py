@@ -183,3 +183,10 @@ def test_cli_plane_option(capsys):
     assert all("psi" not in e for e in kite["equations"]), kite["equations"]
     assert main(["analyze", "eight-link", "--plane", "phi_a,L"]) == 1
     assert "'L' is not an angle" in capsys.readouterr().err
+
+
+def test_three_chain_samples_are_generic(three_chains):
+    system = three_chains.system
+    for m in three_chains.modes:
+        sv = np.linalg.svd(system.jacobian(system.vector(m.sample)), compute_uv=False)
+        assert len(system.coordinates) - int(np.sum(sv > 1e-8 * sv[0])) == m.dof, m.name
