@@ -1,4 +1,4 @@
-"""Command line: ``mechanisms list``, ``mechanisms analyze NAME`` and ``analyze --file PATH``.
+"""Command line: ``mechanisms list``, ``analyze NAME``, ``analyze --file PATH``, ``equations``.
 
 ::
 
@@ -6,6 +6,7 @@
     mechanisms analyze eight-link [--set a1=40 --set L1=7/2 ...] [--json] [--out DIR [--gif]]
                                   [--plane phi_a,phi_b]
     mechanisms analyze --file examples/four_bar.toml [--set b=3 ...] [--json] [--out DIR]
+    mechanisms equations eight-link|--file F [--set ...] --format singular|macaulay2|sympy|json
 
 ``--file`` reads a linkage description (``.toml`` or ``.json``, see
 :mod:`mechanisms.files`) instead of a registered plug-in; a NAME ending in ``.toml`` or
@@ -113,6 +114,14 @@ def _parser():
                    help="with --out: also render the reconfiguration animation (slow)")
     a.add_argument("--no-gif", action="store_true",
                    help="with --out: no animation (the default; kept for old scripts)")
+    e = sub.add_parser("equations", help="the loop equations as polynomials, for another "
+                                         "computer algebra system")
+    e.add_argument("name", nargs="?", help="linkage name, or a .toml/.json description file")
+    e.add_argument("--file", metavar="PATH", help="a linkage description file instead")
+    e.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a parameter (exact numbers: 40, 7/2)")
+    e.add_argument("--format", choices=("singular", "macaulay2", "sympy", "json"),
+                   default="singular", help="output format (default: singular)")
     return p
 
 
@@ -133,22 +142,33 @@ def _list(registry):
     return 0
 
 
-def _analyze(args, registry):
-    from .analysis import analyze
-    say = _progress(time.perf_counter())
+def _plugin(args, registry):
+    """The plug-in named by ``args.name`` or the description file ``args.file``."""
     if (args.name is None) == (args.file is None):
-        raise ParameterError("analyze needs a linkage NAME or --file PATH (one of them, not "
-                             "both)", piece=(args.name, args.file))
+        raise ParameterError(f"{args.command} needs a linkage NAME or --file PATH (one of "
+                             "them, not both)", piece=(args.name, args.file))
     path = args.file
     if path is None and args.name.lower().endswith((".toml", ".json")):
         # a description file given where a name goes: what a new user types first
         path, args.name = args.name, None
     if path is not None:
         from .files import load_linkage_file
-        plugin = load_linkage_file(path)
         args.file = path
-    else:
-        plugin = registry.get(args.name)
+        return load_linkage_file(path)
+    return registry.get(args.name)
+
+
+def _equations(args, registry):
+    from .equations import render
+    system = _plugin(args, registry).build(**parse_settings(args.set))
+    print(render(system, args.format))
+    return 0
+
+
+def _analyze(args, registry):
+    from .analysis import analyze
+    say = _progress(time.perf_counter())
+    plugin = _plugin(args, registry)
     settings = parse_settings(args.set)
     say(f"building {args.name or args.file}")
     system = plugin.build(**settings)
@@ -185,6 +205,8 @@ def main(argv=None, registry=None):
     try:
         if args.command == "list":
             return _list(registry)
+        if args.command == "equations":
+            return _equations(args, registry)
         return _analyze(args, registry)
     except Exception as exc:  # one line, no traceback, unless debugging
         if os.environ.get("MECHANISMS_DEBUG"):
