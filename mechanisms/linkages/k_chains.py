@@ -26,13 +26,13 @@ and names.
 Mode names
 ----------
 ``k = 2`` uses the 8-link's own names.  For other ``k`` a mode is named by
-:meth:`KChains.name_mode` from its computed data: the chains that are parallelograms,
-the chains that are rigid (their four leg joints inactive), the groups of chains that
-coincide (the joints ``A`` and ``B`` between them inactive) and the symmetry (``kite``:
-about AB, ``half-turn``, ``trapezium``: about the bisector of AB) of the others, e.g.
-``P{1,2} R{3}`` or ``P{1} coincident{2,3}``.  The names are unique for every ``k`` measured
-(see docs/mechanisms.md); where two modes would still share one, the analysis numbers
-them (``... #2``).
+:meth:`KChains.name_mode` from its computed data: the chains that are parallelograms
+(``P{..}``), rigid (``R{..}``: their four leg joints inactive) or moving
+anti-parallelograms (``AP{..}``), and how chains are placed against each other (``2=1``
+coincident, ``2 kite 1``, ``2 turn 1``, ``2 trap 1``, ``2 free``), read off the mode's proved
+linear angle relations, e.g. ``2-DOF P{1,3} R{2}``, ``AP{1,2,3}: 2=1, 3 kite 1``,
+``P{2}; R{1,3}: 3 turn 1``.  The names are distinct for every case measured (collinear
+``k = 3, 4``, triangular ``k = 3``; see docs/mechanisms.md).
 
 Examples
 --------
@@ -204,8 +204,10 @@ class KChains(LinkagePlugin):
 
         The name lists the parallelogram chains ``P{..}``, the chains rigid on their
         general branch ``R{..}`` (four leg joints inactive), the moving anti-parallelogram
-        chains ``AP{..}`` and how each of these is placed relative to the first of them,
-        read off the mode's proved linear relations (chain ``y`` against chain ``x``):
+        chains ``AP{..}`` and, within the rigid and within the moving ones, how each is
+        placed relative to the others,
+        read off the mode's proved linear relations (chain ``y`` against the first earlier
+        moving chain ``x`` it has relations with):
         ``y=x`` coincident (``y_a = x_a, y_b = x_b``; joints ``A``, ``B`` between them
         inactive), ``y kite x`` (mirrored in AB: ``y_a = -x_a, y_b = -x_b``), ``y turn x``
         (the half-turn about the midpoint of AB: ``y_a = -x_b, y_b = -x_a``), ``y trap x``
@@ -235,23 +237,25 @@ class KChains(LinkagePlugin):
                 rels[frozenset(names)] = op
         parts = [] if mode.get("dof", 1) == 1 else [f"{mode.get('dof')}-DOF"]
         parts += [f"P{_chain_set(par)}"] if par else []
-        parts += [f"R{_chain_set(rigid)}"] if rigid else []
-        if moving:
-            text = f"AP{_chain_set(moving)}"
-            places = [_placement(rels, moving[0], j) for j in moving[1:]]
-            if places:
-                text += ": " + ", ".join(places)
-            parts.append(text)
-        return None, " ".join(parts) or None
+        for tag, chains in (("R", rigid), ("AP", moving)):
+            if chains:
+                text = f"{tag}{_chain_set(chains)}"
+                places = [_placement(rels, chains[:n], j) for n, j in enumerate(chains) if n]
+                if places:
+                    text += ": " + ", ".join(places)
+                parts.append(text)
+        sep = "; " if any(":" in p for p in parts) else " "
+        return None, sep.join(parts) or None
 
 
-def _placement(rels, i, j):
-    """How chain ``j`` sits relative to chain ``i`` (see :meth:`KChains.name_mode`)."""
-    xa, xb = (f"{CHAIN_ANGLES[i - 1]}_{s}" for s in "ab")
+def _placement(rels, earlier, j):
+    """How chain ``j`` sits against the first chain of ``earlier`` it has relations with."""
     ya, yb = (f"{CHAIN_ANGLES[j - 1]}_{s}" for s in "ab")
     rel = lambda a, b: rels.get(frozenset((a, b)))
-    for word, (p, q, op) in (("=", (ya, yb, "-")), (" kite ", (ya, yb, "+")),
-                             (" turn ", (yb, ya, "+")), (" trap ", (yb, ya, "-"))):
-        if rel(xa, p) == op and rel(xb, q) == op:
-            return f"{j}{word}{i}"
+    for i in earlier:
+        xa, xb = (f"{CHAIN_ANGLES[i - 1]}_{s}" for s in "ab")
+        for word, (p, q, op) in (("=", (ya, yb, "-")), (" kite ", (ya, yb, "+")),
+                                 (" turn ", (yb, ya, "+")), (" trap ", (yb, ya, "-"))):
+            if rel(xa, p) == op and rel(xb, q) == op:
+                return f"{j}{word}{i}"
     return f"{j} free"

@@ -1,0 +1,76 @@
+"""k chains between A and B: our decomposition and whole analysis beside Singular's minAssGTZ.
+
+For each ``k`` (default 2, 3, 4): our ``minimal_primes`` of the loop equations (the trig
+ring, public API) and the whole analysis, against Singular's ``minAssGTZ`` of the same
+equations in the cosines and sines with the circle relations, in two variable orders (the
+ring's own, ``s_phi_a > c_phi_a > ... > L``, and reversed, ``L`` first: Singular's best of
+those tried).  Both sides timed in one run (see ``benchmarks/_peers.py``).  The component
+counts are checked against ``tests/data/k_chains_reference.json`` (written by
+``benchmarks/k_chains_reference.py`` with Singular).  Below the table: the analysis's
+per-step seconds.
+
+Usage: ``python benchmarks/k_chains.py [--k 2 3 4] [--repeat 1] [--timeout 600]``.
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))   # run from a checkout
+
+from benchmarks._peers import Case, peer, print_table, run_cases  # noqa: E402
+from benchmarks.analysis import format_steps  # noqa: E402
+
+
+def _problem(k):
+    import trigfactor
+    from mechanisms.linkages.k_chains import KChains
+    system = KChains().build(k=k)
+    R = trigfactor.TrigRing(list(system.angles), variables=list(system.variables))
+    eqs = [R.parse(str(e)) for e in system.equations]
+    text = [e.to_cs_text() for e in eqs] + [f"{c}**2 + {s}**2 - 1" for c, s in R.cs_pairs]
+    return system, R, eqs, text, list(R.generator_names)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--k", type=int, nargs="+", default=[2, 3, 4])
+    ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--timeout", type=float, default=600.0)
+    args = ap.parse_args(argv)
+    from mechanisms.analysis import analyze
+    ref = json.loads((ROOT / "tests" / "data" / "k_chains_reference.json").read_text())
+    cases, steps, counts = [], {}, {}
+    for k in args.k:
+        system, R, eqs, text, names = _problem(k)
+        peers = {"Sing GTZ (L first)": peer("singular", "minimal_primes", text, names[::-1],
+                                            "GTZ", timeout=args.timeout),
+                 "Sing GTZ (ring order)": peer("singular", "minimal_primes", text, names,
+                                               "GTZ", timeout=args.timeout)}
+
+        def ours(R=R, eqs=eqs, k=k):
+            primes = R.ideal(eqs).minimal_primes()
+            counts[k] = len(primes)
+            return primes
+
+        runs = steps[k] = []
+        cases.append(Case(f"{k} chains: minimal primes", ours=ours, peers=peers))
+        cases.append(Case(f"{k} chains: whole analysis", peers=peers,
+                          ours=lambda s=system, r=runs: r.append(analyze(s).timings)))
+    print_table(run_cases(cases, repeat=args.repeat, peer_repeat=1))
+    print("\nsteps of our analysis (median wall-clock seconds):")
+    for k, runs in steps.items():
+        if runs:
+            print("  " + format_steps(f"{k} chains", runs))
+    print("\ncomponents (ours / Singular reference):")
+    for k, n in counts.items():
+        theirs = ref.get(str(k), {}).get("components")
+        print(f"  k = {k}: {n} / {theirs}" + ("" if n == theirs else "  MISMATCH"))
+        if theirs is not None and n != theirs:
+            raise SystemExit(f"k = {k}: {n} components, Singular's reference has {theirs}")
+
+
+if __name__ == "__main__":
+    main()
