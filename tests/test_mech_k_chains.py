@@ -190,3 +190,25 @@ def test_three_chain_samples_are_generic(three_chains):
     for m in three_chains.modes:
         sv = np.linalg.svd(system.jacobian(system.vector(m.sample)), compute_uv=False)
         assert len(system.coordinates) - int(np.sum(sv > 1e-8 * sv[0])) == m.dof, m.name
+
+
+REFERENCE = json.loads((__import__("pathlib").Path(__file__).resolve().parent / "data"
+                        / "k_chains_reference.json").read_text())
+
+
+def test_counts_against_the_singular_reference(three_chains):
+    """Singular's counts (benchmarks/k_chains_reference.py) against ours and the derivation.
+
+    Derived: one ``k``-DOF component with every chain a parallelogram for each sign of
+    ``L = +-L1`` and ``4**(k-1)`` curves with every chain an anti-parallelogram; ours for
+    k = 2, 3 here, k = 4 in ``benchmarks/k_chains.py`` (its decomposition alone takes tens
+    of seconds).
+    """
+    for k in (2, 3, 4):
+        assert REFERENCE[str(k)]["components"] == 2 + 4 ** (k - 1)
+        assert REFERENCE[str(k)]["dimensions"] == [1] * 4 ** (k - 1) + [k, k]
+    assert three_chains.components == REFERENCE["3"]["components"]
+    dims = sorted([m.dof for m in three_chains.modes] + [d["dof"] for d in three_chains.discarded])
+    assert dims == REFERENCE["3"]["dimensions"]
+    two = analyze(KChains().build(k=2))
+    assert two.components == REFERENCE["2"]["components"]
