@@ -38,7 +38,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--k", type=int, nargs="+", default=[2, 3, 4])
     ap.add_argument("--repeat", type=int, default=1)
-    ap.add_argument("--timeout", type=float, default=600.0)
+    ap.add_argument("--timeout", type=float, default=120.0,
+                    help="seconds per Singular process (a timeout is reported, not raised)")
     args = ap.parse_args(argv)
     from mechanisms.analysis import analyze
     ref = json.loads((ROOT / "tests" / "data" / "k_chains_reference.json").read_text())
