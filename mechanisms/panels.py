@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import textwrap
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -48,6 +49,24 @@ def _same(a, b, tol=0.15):
                       for di in (-1, 0, 1) for dj in (-1, 0, 1)}
     ga, gb = grow(a), grow(b)
     return len(a - gb) <= tol * len(a) and len(b - ga) <= tol * len(b)
+
+
+def _compact(ids):
+    """``[2, 3, 4, 7]`` -> ``"2-4, 7"``.
+
+    Examples
+    --------
+    >>> _compact([2, 3, 4, 7, 9, 10])
+    '2-4, 7, 9, 10'
+    """
+    out, run = [], [ids[0]]
+    for i in list(ids[1:]) + [None]:
+        if i is not None and i == run[-1] + 1:
+            run.append(i)
+            continue
+        out.append(f"{run[0]}-{run[-1]}" if len(run) > 2 else ", ".join(map(str, run)))
+        run = [i]
+    return ", ".join(out)
 
 
 def _rasters(system, curves, plane):
@@ -139,7 +158,9 @@ def panels_figure(report, planes, path=None, curves=None):
     legend_h = 0.2 * math.ceil(entries / legend_cols) + 0.5
     # a grid: each panel has a row for its own legend under it, the names table last;
     # constrained layout keeps tick labels, legends and the table apart
-    ratios = [4.6, 0.7] * rows + [legend_h]
+    lines = max(sum(1 + len(_compact(g)) // 40 for g in groups_on(system, curves, p))
+                for p in planes)
+    ratios = [4.6, 0.15 * lines + 0.2] * rows + [legend_h]
     fig = _canvas(Figure(figsize=(5.0 * cols, sum(ratios)), layout="constrained"))
     grid = fig.add_gridspec(len(ratios), cols, height_ratios=ratios)
     ticks = [-math.pi, 0, math.pi]
@@ -152,7 +173,8 @@ def panels_figure(report, planes, path=None, curves=None):
         handles = []
         for g, group in enumerate(groups_on(system, curves, plane)):
             colour, style = mode_style(g + 2)
-            label = ("mode " if len(group) == 1 else "modes ") + ", ".join(map(str, group))
+            label = textwrap.fill(("mode " if len(group) == 1 else "modes ")
+                                  + _compact(group), 48)
             for b, pts in enumerate(curves[group[0]]):
                 for s, seg in enumerate(_plane_xy(system, pts, plane)):
                     line, = ax.plot(seg[:, 0], seg[:, 1], color=colour, ls=style, lw=2,
@@ -170,7 +192,7 @@ def panels_figure(report, planes, path=None, curves=None):
         ax.grid(alpha=0.3)
         ax.set_xlabel(_greek(plane[0]))
         ax.set_ylabel(_greek(plane[1]))
-        lax.legend(handles=handles, loc="upper center", ncol=2, fontsize=6, frameon=False)
+        lax.legend(handles=handles, loc="upper center", ncol=1, fontsize=6, frameon=False)
     tax = fig.add_subplot(grid[-1, :])
     tax.axis("off")
     names = [f"{m.id}: {m.name} ({m.dof}-DOF)" for m in report.modes]
