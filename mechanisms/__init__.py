@@ -14,8 +14,9 @@ relations        linear angle relations; exact real solving in the angles they l
 sampling         real points of a component: rational slices, critical points, samples
 modes            per-mode data: characteristics, inactive joints, equations, ids and names
 transitions      transition configurations of pairs of modes
-plotting         the angle-plane figure(s), mode colours and styles; drawing: mechanism
-                 drawings; animation: the reconfiguration GIF
+plotting         the angle-plane figure, mode colours and styles, mode curves
+drawing          a configuration's drawing; panels: the multi-panel plane figure
+animation        the reconfiguration GIF; figures: all figures into a directory
 cli              ``mechanisms list`` / ``mechanisms analyze NAME``
 
 Examples

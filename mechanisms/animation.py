@@ -15,6 +15,7 @@ from matplotlib.transforms import IdentityTransform
 from .drawing import _canvas, _limits, draw_mechanism
 from .errors import NumericsError
 from .numerics import newton_project, wrap_angles
+from .plotting import _sym, mode_curves, plane_figure
 
 __all__ = ["itinerary", "animate"]
 
@@ -80,7 +81,6 @@ def _leg_points(report, curves, mode_id, a, b, frames):
             sel = idx[np.linspace(0, len(idx) - 1, max(2, frames)).astype(int)]
             return [pts[i] for i in sel]
         return []
-    from .plotting import _sym
     fun_exprs = [_sym(system, g) for g in mode.generators]
     from .base import numeric_function, numeric_jacobian
     f = numeric_function(fun_exprs, system.angles, system.variables)
@@ -106,7 +106,6 @@ def animate(report, path, curves=None, frames_per_leg=20, hold=4, fps=10):
     """
     from matplotlib.animation import PillowWriter
     system = report.system
-    from .plotting import mode_curves, plane_figure
     curves = mode_curves(report) if curves is None else curves
     frames = []
     for mode_id, a, b in itinerary(report):

@@ -176,7 +176,7 @@ def _analyze(args, registry):
         system = with_plane(system, args.plane)
     report = analyze(system, progress=say)
     if args.out:
-        from .plotting import write_figures
+        from .figures import write_figures
         os.makedirs(args.out, exist_ok=True)
         with open(os.path.join(args.out, "report.json"), "w") as fh:
             fh.write(report.to_json() + "\n")

@@ -26,8 +26,9 @@ import textwrap
 import numpy as np
 from matplotlib.figure import Figure
 
-from .drawing import _canvas
+from .drawing import _canvas, _greek
 from .numerics import wrap_angles
+from .plotting import _plane_xy, mode_curves, mode_style
 
 __all__ = ["choose_planes", "groups_on", "panels_figure"]
 
@@ -146,8 +147,6 @@ def panels_figure(report, planes, path=None, curves=None):
     -------
     matplotlib.figure.Figure
     """
-    from .drawing import _greek
-    from .plotting import _plane_xy, mode_curves, mode_style
     system = report.system
     curves = mode_curves(report) if curves is None else curves
     n = len(planes)

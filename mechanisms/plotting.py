@@ -1,7 +1,8 @@
 """Figures of an analysis: the mode curves on the angle plane, mechanism drawings, a GIF.
 
-The drawings of a configuration live in :mod:`mechanisms.drawing`, the animation in
-:mod:`mechanisms.animation`; their public names are importable from here too.  Figures use matplotlib's object API with the Agg canvas (no pyplot state, no display).
+The drawings of a configuration live in :mod:`mechanisms.drawing` (re-exported here), the
+animation in :mod:`mechanisms.animation`, the multi-panel figure in :mod:`mechanisms.panels`
+and :func:`~mechanisms.figures.write_figures` in :mod:`mechanisms.figures`.  Figures use matplotlib's object API with the Agg canvas (no pyplot state, no display).
 
 * :func:`plane_figure` -- the 1-DOF mode curves on the system's plane (``phi_a``-``psi_a``)
   in distinct colours (ids 2, 3, 4, 5 in the paper's green, pink, red, blue), the
@@ -10,7 +11,7 @@ The drawings of a configuration live in :mod:`mechanisms.drawing`, the animation
   binary links as bars, collinear ternary links as long bars, other links as filled
   polygons, joints as circles labelled ``A``, ``B``, ``A11``... (Figures 2 and 5).
 * :func:`animate` -- a GIF moving the mechanism through the modes via the transitions.
-* :func:`write_figures` -- all of them into a directory.
+* :func:`mechanisms.figures.write_figures` -- all of them into a directory.
 
 Curves are traced numerically (:class:`~mechanisms.numerics.CurveTracer`) on each mode's
 generators from the engine's certified sample and transition points.
@@ -19,7 +20,6 @@ generators from the engine's certified sample and transition points.
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 import sympy as sp
@@ -29,8 +29,8 @@ from .drawing import _canvas, _greek, configurations_figure, draw_mechanism, poi
 from .errors import NumericsError
 from .numerics import CurveTracer, wrap_angles
 
-__all__ = ["MODE_COLORS", "mode_color", "mode_style", "mode_curves", "plane_figure", "draw_mechanism",
-           "configurations_figure", "itinerary", "animate", "write_figures", "point_label"]
+__all__ = ["MODE_COLORS", "mode_color", "mode_style", "mode_curves", "plane_figure",
+           "draw_mechanism", "configurations_figure", "point_label"]
 
 #: Colours by mode id (the paper's Figure 6 for modes 2-5).
 MODE_COLORS = {1: "0.45", 2: "tab:green", 3: "hotpink", 4: "red", 5: "blue"}
@@ -236,57 +236,3 @@ def plane_figure(report, path=None, curves=None, ax=None, marker=None, plane=Non
         # the legend below the axes is part of the saved image, never clipped
         fig.savefig(path, dpi=120, bbox_inches="tight")
     return fig
-
-
-def write_figures(report, out_dir, gif=True, progress=None):
-    """Write ``plane.png``, ``modes.png``, ``transitions.png`` and ``reconfiguration.gif``.
-
-    ``plane.png`` has one panel per plane of :func:`~mechanisms.panels.choose_planes` when
-    the system has more than two loops (every mode distinct in one panel); the GIF is
-    written only with ``gif=True``.
-
-    Returns
-    -------
-    list of str
-        Paths written.
-    """
-    say = progress or (lambda m: None)
-    os.makedirs(out_dir, exist_ok=True)
-    system = report.system
-    written = []
-    say("tracing mode curves")
-    curves = mode_curves(report)
-    if system.plane:
-        p = os.path.join(out_dir, "plane.png")
-        if len(system.chains) > 2:
-            # more than two loops: one plane hides modes, so as many planes as it takes
-            from .panels import choose_planes, panels_figure
-            planes, alike = choose_planes(system, curves)
-            if alike:
-                say(f"{len(alike)} pairs of modes project alike on every plane tried")
-            panels_figure(report, planes, p, curves=curves)
-        else:
-            plane_figure(report, p, curves=curves)
-        written.append(p)
-    items = [(f"mode {m.id}: {m.name} ({m.dof}-DOF)", m.sample) for m in report.modes]
-    p = os.path.join(out_dir, "modes.png")
-    configurations_figure(system, items, p)
-    written.append(p)
-    if report.transitions:
-        items = [(f"{t.label} (inst. DOF {t.instantaneous_dof})", t.configuration)
-                 for t in report.transitions]
-        p = os.path.join(out_dir, "transitions.png")
-        configurations_figure(system, items, p, ncols=4)
-        written.append(p)
-        if gif:
-            say("rendering the animation")
-            p = os.path.join(out_dir, "reconfiguration.gif")
-            from .animation import animate
-            animate(report, p, curves=curves)
-            written.append(p)
-    return written
-
-
-
-# the animation lives in its own module (it imports this one lazily); its names stay here
-from .animation import animate, itinerary  # noqa: E402

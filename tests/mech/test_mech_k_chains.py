@@ -192,7 +192,7 @@ def test_three_chain_samples_are_generic(three_chains):
         assert len(system.coordinates) - int(np.sum(sv > 1e-8 * sv[0])) == m.dof, m.name
 
 
-REFERENCE = json.loads((__import__("pathlib").Path(__file__).resolve().parent / "data"
+REFERENCE = json.loads((__import__("pathlib").Path(__file__).resolve().parents[1] / "data"
                         / "k_chains_reference.json").read_text())
 
 

@@ -9,7 +9,7 @@ from mechanisms.errors import LinkageError
 from mechanisms.files import loads
 from mechanisms.linkages.eight_link import EightLink
 
-EXAMPLE = pathlib.Path(__file__).resolve().parent.parent / "examples" / "eight_link.toml"
+EXAMPLE = pathlib.Path(__file__).resolve().parents[2] / "examples" / "eight_link.toml"
 
 RULES = '''
 [[modes]]

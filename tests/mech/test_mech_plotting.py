@@ -6,8 +6,9 @@ import pytest
 from PIL import Image
 
 from test_mech_reference import reference_report
-from mechanisms.plotting import (animate, configurations_figure, itinerary, mode_color,
-                                 mode_curves, plane_figure, point_label)
+from mechanisms.animation import animate, itinerary
+from mechanisms.plotting import (configurations_figure, mode_color, mode_curves, plane_figure,
+                                 point_label)
 
 
 @pytest.fixture(scope="module")

@@ -7,7 +7,7 @@ LIMIT = 600
 
 #: Modules that are being split under their own issues; an entry must go once its module
 #: is under the limit (the second test fails while a stale exemption remains).
-EXEMPT = {"mechanisms/model.py", "mechanisms/plotting.py"}
+EXEMPT = {"mechanisms/model.py"}
 
 
 def _sizes():
