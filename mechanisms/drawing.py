@@ -16,6 +16,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
+from .plotting_sliders import draw_guides
+
 
 __all__ = ["draw_mechanism", "configurations_figure", "point_label"]
 
@@ -226,8 +228,10 @@ def draw_mechanism(system, coords, ax, title=None, labels=True, limits=None, pla
     configuration is drawn with each link on its own layer unless ``layered=False``.
     """
     pos = system.positions(coords)
-    if layered or (layered is None and _collinear(pos)):
+    # sliders are drawn as blocks on their guides, in the plane (never on layers)
+    if layered or (layered is None and not system.guides and _collinear(pos)):
         return _draw_layered(system, pos, ax, title, plain)
+    draw_guides(system, system.vector(coords) if isinstance(coords, dict) else coords, pos, ax)
     owners = {}
     for name, pts in system.links:
         for p in pts:
@@ -255,6 +259,7 @@ def draw_mechanism(system, coords, ax, title=None, labels=True, limits=None, pla
         else:
             ax.add_patch(Polygon(xy, closed=True, fc=c, ec=c, alpha=0.45, lw=2, zorder=2))
     drawn, segments = [], []
+    slid = {g[1] for g in system.guides}
     for name, pts in system.links:
         xy = np.array([pos[p] for p in pts])
         if len(pts) == 2:
@@ -268,7 +273,7 @@ def draw_mechanism(system, coords, ax, title=None, labels=True, limits=None, pla
         else:
             segments += [(xy[i], xy[(i + 1) % len(xy)]) for i in range(len(xy))]
     for p, xy in pos.items():
-        if len(owners.get(p, ())) < 2 and p not in system.frame_points:
+        if len(owners.get(p, ())) < 2 and p not in system.frame_points and p not in slid:
             continue
         ax.plot([xy[0]], [xy[1]], "o", ms=5.5, mfc="white", mec="black", mew=1.2, zorder=4)
         if not labels:
