@@ -14,9 +14,11 @@ relations        linear angle relations; exact real solving in the angles they l
 sampling         real points of a component: rational slices, critical points, samples
 modes            per-mode data: characteristics, inactive joints, equations, ids and names
 transitions      transition configurations of pairs of modes
-plotting         the angle-plane figure, mechanism drawings, the animation
+plotting         the angle-plane figure, mode colours and styles, mode curves
+drawing          a configuration's drawing; panels: the multi-panel plane figure
+animation        the reconfiguration GIF; figures: all figures into a directory
 families         parameter sweeps (:func:`sweep`, on Dask) and :func:`classify`
-cli              ``mechanisms list`` / ``analyze`` / ``sweep`` / ``classify``
+cli              ``mechanisms list`` / ``analyze`` / ``equations`` / ``sweep`` / ``classify``
 
 Examples
 --------

@@ -1,10 +1,12 @@
-"""Command line: ``mechanisms list``, ``mechanisms analyze NAME`` and ``analyze --file PATH``.
+"""Command line: ``mechanisms list``, ``analyze NAME``, ``analyze --file PATH``, ``equations``.
 
 ::
 
     mechanisms list
-    mechanisms analyze eight-link [--set a1=40 --set L1=7/2 ...] [--json] [--out DIR]
+    mechanisms analyze eight-link [--set a1=40 --set L1=7/2 ...] [--json] [--out DIR [--gif]]
+                                  [--plane phi_a,phi_b]
     mechanisms analyze --file examples/four_bar.toml [--set b=3 ...] [--json] [--out DIR]
+    mechanisms equations eight-link|--file F [--set ...] --format singular|macaulay2|sympy|json
     mechanisms sweep NAME --vary a1=30:60:31 [--set a2=75] [--out DIR] [--workers N] ...
     mechanisms classify NAME --vary a1 --vary L1 [--set a2=75] [--box ...] [--out DIR]
 
@@ -38,7 +40,7 @@ import time
 
 from .errors import ParameterError
 
-__all__ = ["main", "parse_settings"]
+__all__ = ["main", "parse_settings", "with_plane"]
 
 
 def parse_settings(items):
@@ -66,6 +68,36 @@ def parse_settings(items):
     return out
 
 
+def with_plane(system, text):
+    """The system with its plane set to ``"A,B"`` (two of its angles).
+
+    Raises
+    ------
+    ParameterError
+        Naming the piece that is not one of the system's angles.
+
+    Examples
+    --------
+    >>> from mechanisms.linkages.eight_link import EightLink
+    >>> with_plane(EightLink().build(), "phi_a, phi_b").plane
+    ('phi_a', 'phi_b')
+    >>> with_plane(EightLink().build(), "phi_a,L")
+    Traceback (most recent call last):
+    ...
+    mechanisms.errors.ParameterError: --plane: 'L' is not an angle of eight-link (angles: phi_a, phi_b, psi_a, psi_b)
+    """
+    from dataclasses import replace
+    names = [n.strip() for n in text.split(",")]
+    if len(names) != 2 or names[0] == names[1]:
+        raise ParameterError(f"--plane expects two different angles A,B, not {text!r}",
+                             piece=text)
+    for n in names:
+        if n not in system.angles:
+            raise ParameterError(f"--plane: {n!r} is not an angle of {system.name} (angles: "
+                                 f"{', '.join(system.angles)})", piece=n)
+    return replace(system, plane=tuple(names))
+
+
 def _parser():
     p = argparse.ArgumentParser(prog="mechanisms",
                                 description="Reconfiguration analysis of variable-DOF planar "
@@ -81,9 +113,23 @@ def _parser():
                    help="override a parameter (exact numbers: 40, 7/2)")
     a.add_argument("--json", action="store_true", help="print one JSON document on stdout")
     a.add_argument("--out", metavar="DIR", help="write report.json, tables.txt and figures here")
-    a.add_argument("--no-gif", action="store_true", help="with --out: skip the animation")
     a.add_argument("--timeout", type=float, default=None, metavar="S",
                    help="stop after S seconds with a message naming the step that ran out")
+    a.add_argument("--plane", metavar="A,B",
+                   help="the two angles of the plane figure and of the modes' projected "
+                        "equations (default: the linkage's own)")
+    a.add_argument("--gif", action="store_true",
+                   help="with --out: also render the reconfiguration animation (slow)")
+    a.add_argument("--no-gif", action="store_true",
+                   help="with --out: no animation (the default; kept for old scripts)")
+    e = sub.add_parser("equations", help="the loop equations as polynomials, for another "
+                                         "computer algebra system")
+    e.add_argument("name", nargs="?", help="linkage name, or a .toml/.json description file")
+    e.add_argument("--file", metavar="PATH", help="a linkage description file instead")
+    e.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a parameter (exact numbers: 40, 7/2)")
+    e.add_argument("--format", choices=("singular", "macaulay2", "sympy", "json"),
+                   default="singular", help="output format (default: singular)")
     from .families.commands import add_parsers     # sweep, classify
     add_parsers(sub)
     return p
@@ -122,40 +168,54 @@ def _list(registry):
     return 0
 
 
-def _analyze(args, registry):
-    from .analysis import analyze
-    say = _progress(time.perf_counter())
+def _plugin(args, registry):
+    """The plug-in named by ``args.name`` or the description file ``args.file``."""
     if (args.name is None) == (args.file is None):
-        raise ParameterError("analyze needs a linkage NAME or --file PATH (one of them, not "
-                             "both)", piece=(args.name, args.file))
+        raise ParameterError(f"{args.command} needs a linkage NAME or --file PATH (one of "
+                             "them, not both)", piece=(args.name, args.file))
     path = args.file
     if path is None and args.name.lower().endswith((".toml", ".json")):
         # a description file given where a name goes: what a new user types first
         path, args.name = args.name, None
     if path is not None:
         from .files import load_linkage_file
-        plugin = load_linkage_file(path)
         args.file = path
-    else:
-        plugin = registry.get(args.name)
+        return load_linkage_file(path)
+    return registry.get(args.name)
+
+
+def _equations(args, registry):
+    from .equations import render
+    system = _plugin(args, registry).build(**parse_settings(args.set))
+    print(render(system, args.format))
+    return 0
+
+
+def _analyze(args, registry):
+    from .analysis import analyze
+    say = _progress(time.perf_counter())
+    plugin = _plugin(args, registry)
     settings = parse_settings(args.set)
     if args.out:
         _check_out(args.out)
     say(f"building {args.name or args.file}")
     system = plugin.build(**settings)
+    if args.plane:
+        system = with_plane(system, args.plane)
     if args.timeout is not None and not args.timeout >= 0:
         raise ParameterError(f"--timeout must be a number of seconds >= 0, not {args.timeout:g}",
                              piece=args.timeout)
     with say:
         report = analyze(system, progress=say, timeout=args.timeout)
     if args.out:
-        from .plotting import write_figures
+        from .figures import write_figures
         os.makedirs(args.out, exist_ok=True)
         with open(os.path.join(args.out, "report.json"), "w") as fh:
             fh.write(report.to_json() + "\n")
         with open(os.path.join(args.out, "tables.txt"), "w") as fh:
             fh.write(report.text() + "\n")
-        for path in write_figures(report, args.out, gif=not args.no_gif, progress=say):
+        gif = args.gif and not args.no_gif
+        for path in write_figures(report, args.out, gif=gif, progress=say):
             say(f"wrote {path}")
     if args.json:
         print(report.to_json())
@@ -180,6 +240,8 @@ def main(argv=None, registry=None):
         if args.command in ("sweep", "classify"):
             from .families.commands import run_command
             return run_command(args, registry)
+        if args.command == "equations":
+            return _equations(args, registry)
         return _analyze(args, registry)
     except Exception as exc:  # one line, no traceback, unless debugging
         if os.environ.get("MECHANISMS_DEBUG"):

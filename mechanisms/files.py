@@ -91,6 +91,7 @@ from trigfactor.errors import SizeLimitError
 
 from .errors import LinkageError, LinkageSizeError, ParameterError
 from .model import Link, Linkage, Slider, exact_number
+from .naming import ModeRules
 
 if sys.version_info >= (3, 11):
     import tomllib as _toml
@@ -103,7 +104,7 @@ __all__ = ["TOP_KEYS", "LINK_KEYS", "SLIDER_KEYS", "FRAME_KEYS", "LinkageFile", 
 #: Keys accepted at the top level of a description file (``name``, ``frame``, ``links``
 #: are required).
 TOP_KEYS = ("name", "description", "frame", "parameters", "links", "angles", "plane",
-            "overconstrained", "sliders")
+            "overconstrained", "sliders", "modes")
 #: Keys of one ``[[links]]`` entry.
 LINK_KEYS = ("name", "points")
 #: Keys of one ``[[sliders]]`` entry (``point``, ``guide`` and a line are required).
@@ -280,6 +281,8 @@ class LinkageFile(LinkagePlugin):
         if not isinstance(over, bool):
             raise _err(self.source, "overconstrained", f"expected true or false, not {over!r}", over)
         self._overconstrained = over
+        # [[modes]]: a rule table naming the modes (mechanisms.naming)
+        self._mode_rules = ModeRules(data.get("modes", []), self.source)
         self.linkage()                        # validate the structure now
 
     # -- reading -------------------------------------------------------------------------
@@ -566,7 +569,8 @@ class LinkageFile(LinkagePlugin):
         linkage = self.linkage(**params)
         try:
             system = system_from_linkage(linkage, distances=True, angle_map=self._angles or None,
-                                         plane=self._plane, description=self.description)
+                                         plane=self._plane, description=self.description,
+                                         mode_namer=self._mode_rules or None)
         except LinkageError as exc:
             entry = "angles" if "angle" in str(exc) else "links"
             raise _err(self.source, entry, str(exc), exc.piece, cls=_cls(exc)) from None

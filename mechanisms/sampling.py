@@ -38,7 +38,8 @@ def base_substitution(R, relations):
     return sub
 
 
-def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=()):
+def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
+                 accept=None):
     """Admissible real points of ``P`` on rational slices; ``[]`` if none within budget.
 
     ``gens`` are trig generators of ``P`` and ``relations`` its linear angle relations
@@ -47,6 +48,11 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     projection onto the angle is finite) are skipped without using the budget.  A 1-DOF
     component whose rational slices all miss its real points (a short arc) gets a second
     chance at its critical points (:func:`critical_points`).
+
+    ``accept(point) -> bool`` (optional) keeps only the points it accepts (the analysis
+    accepts generic points of the component: Jacobian kernel of dimension ``dof``, so never
+    a transition); a slice whose points it all rejects does not end the search, and when
+    no slice in the budget has an accepted point the first points found are returned.
     """
     polys = list(gens if gens is not None else P.trig_generators())
     sub0 = base_substitution(R, relations)
@@ -54,8 +60,11 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
         return Reduced(R, polys, sub0).real_solutions(ineqs, digits=digits)
     prefer = list(system.plane or ()) + [a for a in system.angles if a not in (system.plane or ())]
     tries = 0
+    fallback = []          # points found that ``accept`` rejected (returned if nothing better)
     constant = {a: True for a, (f, _) in sub0.forms.items() if not f}
     for combo in itertools.combinations(prefer, dof):
+        if not _independent(sub0, combo):
+            continue           # the relations tie these angles: their slices are empty
         values = itertools.permutations(SLICE_VALUES, dof) if dof > 1 else (
             (t,) for t in SLICE_VALUES)
         for ts in values:
@@ -74,11 +83,33 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
             if dim < 0:
                 continue
             pts = S.real_solutions(ineqs, digits=digits)
-            if pts:
-                return pts
+            good = [p for p in pts if accept(p)] if accept is not None and pts else pts
+            if good:
+                return good
+            fallback = fallback or pts
+    if fallback:
+        return fallback
     if dof == 1:
         return critical_points(system, P, prefer, ineqs, digits, constant)
     return []
+
+
+def _independent(sub, combo):
+    """False when the linear relations of ``sub`` make the angles of ``combo`` dependent.
+
+    Each angle is a form in the free angles (itself when free); slicing dependent angles
+    at independent rational points gives the empty set (``phi_b = pi - phi_a`` sliced in
+    both ``phi_a`` and ``phi_b``), which would spend the whole budget on one combination.
+    """
+    rows = []
+    for a in combo:
+        form = sub.forms[a][0] if a in sub.forms else {a: 1}
+        rows.append(form)
+    cols = sorted({b for f in rows for b in f})
+    if len(cols) < len(rows):
+        return False
+    M = sp.Matrix([[f.get(b, 0) for b in cols] for f in rows])
+    return M.rank() == len(rows)
 
 
 def is_constant(P, angle, cache):

@@ -44,7 +44,7 @@ def make_registry():
 
 def test_registry_collects_problems():
     reg = make_registry()
-    assert reg.names() == ["eight-link", "eight-link-triangular", "four-bar", "good-one",
+    assert reg.names() == ["eight-link", "eight-link-triangular", "four-bar", "good-one", "k-chains",
                            "rr-parallelogram", "slider-crank"]
     probs = reg.problems()
     assert "missing_dependency" in probs["broken"]
