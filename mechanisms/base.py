@@ -191,6 +191,17 @@ class MechanismSystem:
         return numeric_jacobian(exprs, self.angles, self.variables)
 
     @cached_property
+    def _size_fn(self):
+        # each equation's natural size: the sum over its terms of |coefficient| times the
+        # length scale to the term's degree in the variables (sines and cosines count 1),
+        # for unit-free row scaling; unlike a row's norm it never vanishes at a point
+        trig = lambda f: isinstance(f, (sp.sin, sp.cos))
+        exprs = [sum((abs(t.replace(trig, lambda f: sp.Integer(1)))
+                      for t in sp.Add.make_args(sp.expand(e))), sp.Integer(0))
+                 for e in self.equations]
+        return numeric_function(exprs, self.angles, self.variables)
+
+    @cached_property
     def _jacobian_fn(self):
         return numeric_jacobian(self.equations, self.angles, self.variables)
 
@@ -198,6 +209,15 @@ class MechanismSystem:
         """Constraint Jacobian (equations x coordinates) at a configuration, exact derivatives."""
         x = coords if not isinstance(coords, Mapping) else self.vector(coords)
         return self._jacobian_fn(x)
+
+    def equation_sizes(self, length):
+        """Each equation's natural size for a length scale (see :func:`~mechanisms.numerics.scaled_jacobian`).
+
+        The sum over its terms of ``|coefficient| * length**k`` (``k`` the term's degree in
+        the variables; sines and cosines count 1).
+        """
+        x = np.array([0.0] * len(self.angles) + [float(length)] * len(self.variables))
+        return np.asarray(self._size_fn(x), float)
 
     def residuals(self, coords):
         """Values of the equations at a configuration (a dict or a vector)."""

@@ -20,7 +20,8 @@ Each characteristic found numerically also has an exact polynomial form
 that the analysis checks with ``TrigIdeal.contains`` on the whole component.
 
 Tolerances: lengths are compared with ``rtol * scale`` where ``scale`` is the largest
-distance of a point from the origin (at least 1).
+distance of a point from the origin, so no test depends on the unit of length (scaling
+the linkage by ``10**6`` or ``10**-6`` gives the same characteristics).
 
 Examples
 --------
@@ -65,7 +66,8 @@ def _scale(positions):
     # numpy's hypot of the whole column: the same values as point by point (math.hypot
     # may differ in the last bit)
     arr = np.array(list(positions.values()), float).reshape(-1, 2)
-    return max([1.0] + np.hypot(arr[:, 0], arr[:, 1]).tolist())
+    big = max(np.hypot(arr[:, 0], arr[:, 1]).tolist(), default=0.0)
+    return big if big > 0 else 1.0     # every point at the origin: any unit will do
 
 
 def four_bar_loops(system):
@@ -133,7 +135,7 @@ def chain_shape(positions, chain, rtol=1e-7, *, scale=None):
     sides = [(x2 - x1, y2 - y1), (x3 - x2, y3 - y2), (x4 - x3, y4 - y3), (x1 - x4, y1 - y4)]
     cross = lambda u, v: u[0] * v[1] - u[1] * v[0]
     lengths = [np.hypot(*s) for s in sides]
-    collinear = all(abs(cross(sides[0], s)) < tol * max(1.0, lengths[0]) for s in sides[1:])
+    collinear = all(abs(cross(sides[0], s)) < tol * max(tol, lengths[0]) for s in sides[1:])
     if collinear and min(lengths) > tol:
         return "folded"
     if np.hypot(x1 - x2 + x3 - x4, y1 - y2 + y3 - y4) < tol:
@@ -299,7 +301,7 @@ def joint_angles(system, coords):
     return vals
 
 
-def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None):
+def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None, scaled=False):
     """Joints whose relative angle is stationary along every tangent direction.
 
     Parameters
@@ -316,6 +318,11 @@ def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None):
         The joints' ``(cos, sin)`` compiled from the engine's ring
         (:class:`~mechanisms.numerics.TrigFunctions`, values and Jacobian), as the analysis
         builds them once; default: the system's own (sympy-compiled) functions.
+    scaled : bool
+        The tangents have unit length in scaled coordinates (variables divided by the
+        configuration's length scale, as :func:`~mechanisms.numerics.tangent_space` with
+        ``scales`` returns them): used as they are, so the test does not depend on the
+        unit of length.  Default: each is normalised in the coordinates themselves.
 
     Returns
     -------
@@ -331,7 +338,8 @@ def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None):
     t = np.asarray(tangents, float).reshape(len(x), -1)
     if t.size == 0:
         return [j.name for j in system.joints]
-    t = t / np.linalg.norm(t, axis=0)
+    if not scaled:
+        t = t / np.linalg.norm(t, axis=0)
     out = []
     for i, j in enumerate(system.joints):
         c, s = vals[2 * i], vals[2 * i + 1]
@@ -360,7 +368,8 @@ def parallel_links(system, positions, rtol=1e-7):
         if len(pts) != 2 or set(system.frame_points[:2]) <= set(pts):
             continue
         v = positions[pts[1]] - positions[pts[0]]
-        if abs(d[0] * v[1] - d[1] * v[0]) < rtol * max(1.0, np.hypot(*d) * np.hypot(*v)):
+        # relative to both lengths (not at least 1): the same answer in any unit
+        if abs(d[0] * v[1] - d[1] * v[0]) < rtol * np.hypot(*d) * np.hypot(*v):
             out.append(name)
     return out
 

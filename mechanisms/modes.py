@@ -16,7 +16,7 @@ import numpy as np
 
 from . import characteristics as ch
 from .conditions import Membership, RingConditions
-from .numerics import TrigFunctions, tangent_space
+from .numerics import TrigFunctions, coordinate_scales, length_scale, tangent_space
 from .relations import relation_elements, relation_polys
 from .report import Mode
 from .sampling import more_samples
@@ -48,8 +48,13 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     gfun = TrigFunctions(R, gens)        # compiled from the ring: no sympy round trip
     gjac = gfun.jacobian
     x0 = np.array([float(sol[n]) for n in system.coordinates])
-    pts = [x0] + more_samples(system, gfun, gjac, x0, dof, admissible, samples, rng)
-    tangents = [tangent_space(gjac, x, dim=dof) for x in pts]
+    # one unit of length for the mode (its sample's size): every numeric step below is
+    # taken in coordinates scaled by it, so nothing depends on the unit of length
+    length = length_scale(system, x0)
+    scales, sizes = coordinate_scales(system, x0, length), gfun.sizes(length)
+    pts = [x0] + more_samples(system, gfun, gjac, x0, dof, admissible, samples, rng,
+                              scales=scales, sizes=sizes)
+    tangents = [tangent_space(gjac, x, dim=dof, scales=scales, sizes=sizes) for x in pts]
     chars = _intersect_chars([ch.configuration_characteristics(system, x) for x in pts])
     chars = _confirm(chars, contains, conditions)
     inactive, inactive_exact = _inactive(system, pts, tangents, joints, contains, conditions)
@@ -131,7 +136,7 @@ def _confirm(chars, contains, conditions):
 def _inactive(system, samples, tangents, joints, contains, conditions):
     names = None
     for x, T in zip(samples, tangents):
-        found = set(ch.inactive_joints(system, x, T, joints=joints))
+        found = set(ch.inactive_joints(system, x, T, joints=joints, scaled=True))
         names = found if names is None else names & found
     names = names or set()
     vals = joints(samples[0])

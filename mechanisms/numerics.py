@@ -4,14 +4,21 @@ Numbers here are floats (numpy); exact results come from :mod:`trigfactor`.  The
 is exact (``sympy.diff`` of the trig polynomials, compiled with ``lambdify``; for elements
 of the engine's ring, :class:`TrigFunctions` differentiates the flint polynomials instead).
 
-Rank tolerance
---------------
-:func:`instantaneous_dof` counts the singular values of the constraint Jacobian that
-exceed ``rtol * max(1, sigma_max)`` with ``rtol = 1e-6`` by default.  Configurations from
-the engine carry 10 correct digits, which perturbs a zero singular value by about
-``1e-10 * sigma_max``; the smallest non-zero singular values at the 8-link's transitions
-are about ``1e-2 * sigma_max``.  ``1e-6`` sits between the two with four orders of
-magnitude to spare on either side.
+Rank tolerance and units
+------------------------
+Every decision here is independent of the unit of length.  The ordinary variables of a
+linkage (the floating frame's ``L``) are lengths and the angles are not, so the numerics
+work in *scaled coordinates*: angles as they are, variables divided by the configuration's
+length scale (:func:`length_scale`, the largest distance of a point from the origin).  The
+Jacobian in these coordinates has its variable columns multiplied by that scale and each
+row divided by its norm (:func:`scaled_jacobian`): scaling every length by ``s`` leaves it
+unchanged.  :func:`instantaneous_dof` counts its singular values that exceed
+``rtol * max(1, sigma_max)`` with ``rtol = 1e-6`` by default (the rows are divided by the
+equations' natural sizes, so the entries are of order 1 and a row of noise stays small).  Configurations from the engine carry
+10 correct digits, which perturbs a zero singular value by about ``1e-10 * sigma_max``; the
+smallest non-zero singular values at the 8-link's transitions are about
+``1e-2 * sigma_max``.  ``1e-6`` sits between the two with four orders of magnitude to spare
+on either side.
 
 Examples
 --------
@@ -35,6 +42,9 @@ from .errors import NumericsError
 
 __all__ = [
     "DEFAULT_RTOL",
+    "length_scale",
+    "coordinate_scales",
+    "scaled_jacobian",
     "loop_residuals",
     "max_residual",
     "singular_values",
@@ -70,14 +80,77 @@ def singular_values(system, coords):
     return np.linalg.svd(system.jacobian(_vec(system, coords)), compute_uv=False)
 
 
+def length_scale(system, coords):
+    """The configuration's size: the largest distance of a point from the origin.
+
+    Scaling every length of the linkage by ``s`` scales it by ``s``.  Without points (or
+    with all of them at the origin) it is the largest absolute variable, else 1.
+
+    Examples
+    --------
+    >>> from mechanisms.linkages.four_bar import FourBar
+    >>> s = FourBar().build()
+    >>> length_scale(s, {"theta_crank": 0.0, "theta_coupler": 0.0})
+    6.0
+    >>> length_scale(FourBar().build(ground=4000, crank=2000, coupler=4000, rocker=2000),
+    ...              {"theta_crank": 0.0, "theta_coupler": 0.0})
+    6000.0
+    """
+    x = _vec(system, coords)
+    sizes = []
+    if system.points:
+        arr = np.asarray(system._position_fn(x), float).reshape(-1, 2)
+        sizes = np.hypot(arr[:, 0], arr[:, 1]).tolist()
+    sizes += [abs(float(v)) for v in x[len(system.angles):]]
+    big = max(sizes, default=0.0)
+    return big if big > 0 and math.isfinite(big) else 1.0
+
+
+def coordinate_scales(system, coords, length=None):
+    """Unit of each coordinate in scaled coordinates: 1 for angles, the length scale for variables."""
+    length = length_scale(system, coords) if length is None else length
+    n = len(system.angles)
+    return np.array([1.0] * n + [float(length)] * len(system.variables))
+
+
+def scaled_jacobian(J, scales, sizes=None):
+    """``J`` in scaled coordinates: columns times ``scales``, rows divided by ``sizes``.
+
+    ``sizes`` are the equations' natural sizes (the sum over the terms of ``|coefficient|``
+    times the length scale to the term's degree in the variables:
+    :meth:`MechanismSystem.equation_sizes`, :meth:`TrigFunctions.sizes`), which scale
+    with the unit of length as the rows do but, unlike a row's own norm, do not vanish
+    where its gradient does.  Neither
+    operation changes the rank; together they make the singular values independent of the
+    units of the equations and of the length variables.
+
+    Examples
+    --------
+    >>> scaled_jacobian(np.array([[3e6, 4.0], [1e-4, 0.0]]), np.array([1.0, 1e6]),
+    ...                 sizes=np.array([1e6, 1e6])).tolist()
+    [[3.0, 4.0], [1e-10, 0.0]]
+    """
+    J = np.atleast_2d(np.asarray(J, float)) * np.asarray(scales, float)[None, :]
+    if J.size == 0 or sizes is None:
+        return J
+    sizes = np.asarray(sizes, float)
+    sizes = np.where(sizes > 0, sizes, 1.0)
+    return J / sizes[:, None]
+
+
 def _rank(sv, rtol):
     if sv.size == 0:
         return 0
+    # against at least 1, not only sigma_max: a Jacobian that is all noise (a folded
+    # four-bar's single equation) has rank 0.  Unit-free on a scaled_jacobian with sizes.
     return int(np.sum(sv > rtol * max(1.0, float(sv[0]))))
 
 
-def instantaneous_dof(system, coords, rtol=DEFAULT_RTOL, jacobian=None):
+def instantaneous_dof(system, coords, rtol=DEFAULT_RTOL, jacobian=None, sizes=None):
     """Kernel dimension of the constraint Jacobian (the instantaneous DOF).
+
+    The rank is taken in scaled coordinates (:func:`scaled_jacobian`), so the answer does
+    not depend on the unit of length.
 
     Parameters
     ----------
@@ -88,6 +161,10 @@ def instantaneous_dof(system, coords, rtol=DEFAULT_RTOL, jacobian=None):
     jacobian : callable, optional
         The constraint Jacobian ``J(x)`` (the analysis passes the loop equations compiled
         from the engine's ring, :class:`TrigFunctions`); default :meth:`MechanismSystem.jacobian`.
+    sizes : callable, optional
+        ``sizes(length)``: the equations' natural sizes for the row scaling
+        (:meth:`TrigFunctions.sizes` of the same equations); default
+        :meth:`MechanismSystem.equation_sizes`.
 
     Returns
     -------
@@ -95,11 +172,14 @@ def instantaneous_dof(system, coords, rtol=DEFAULT_RTOL, jacobian=None):
     """
     x = _vec(system, coords)
     jac = system.jacobian if jacobian is None else jacobian
-    return len(x) - _rank(np.linalg.svd(jac(x), compute_uv=False), rtol)
+    length = length_scale(system, x)
+    rows = (system.equation_sizes if sizes is None else sizes)(length)
+    J = scaled_jacobian(jac(x), coordinate_scales(system, x, length), rows)
+    return len(x) - _rank(np.linalg.svd(J, compute_uv=False), rtol)
 
 
-def tangent_space(jac, x, dim=None, rtol=DEFAULT_RTOL):
-    """Orthonormal basis (columns) of the kernel of ``jac(x)``.
+def tangent_space(jac, x, dim=None, rtol=DEFAULT_RTOL, scales=None, sizes=None):
+    """Basis (columns) of the kernel of ``jac(x)``.
 
     Parameters
     ----------
@@ -108,15 +188,26 @@ def tangent_space(jac, x, dim=None, rtol=DEFAULT_RTOL):
     x : array
     dim : int, optional
         Kernel dimension to return (default: from the rank with ``rtol``).
+    scales : array, optional
+        Units of the coordinates (:func:`coordinate_scales`).  Given, the kernel is computed
+        in scaled coordinates (the columns of :func:`scaled_jacobian`) and its orthonormal
+        basis there is returned in the original coordinates (columns of unit length in
+        scaled coordinates); default: orthonormal in the original coordinates.
+    sizes : array, optional
+        With ``scales``: the equations' natural sizes (:meth:`TrigFunctions.sizes`),
+        dividing the rows, so that equations of different degrees in the lengths weigh alike.
     """
     J = np.atleast_2d(jac(np.asarray(x, float)))
     n = J.shape[1]
     if J.size == 0:
-        return np.eye(n)
+        return np.eye(n) if scales is None else np.diag(np.asarray(scales, float))
+    if scales is not None:
+        J = scaled_jacobian(J, scales, sizes)
     _, sv, vt = np.linalg.svd(J)
     if dim is None:
         dim = n - _rank(sv, rtol)
-    return vt[n - dim:].T if dim else np.zeros((n, 0))
+    T = vt[n - dim:].T if dim else np.zeros((n, 0))
+    return T if scales is None else T * np.asarray(scales, float)[:, None]
 
 
 def wrap_angles(x, n_angles):
@@ -196,6 +287,22 @@ class TrigFunctions:
         """Values at ``x`` (angles then variables, in the ring's order)."""
         return self._values(self._bases(x))
 
+    def sizes(self, length=1.0):
+        """Each polynomial's natural size for a length scale (:func:`scaled_jacobian`).
+
+        The sum over its terms of ``|coefficient| * length**k``, ``k`` the term's degree in
+        the variables (the angles' sines and cosines count 1).
+
+        >>> from trigfactor import TrigRing
+        >>> R = TrigRing(["t"], ["L"])
+        >>> TrigFunctions(R, [R("L**2*cos(t) - 3*L + 1")]).sizes(10.0).tolist()
+        [131.0]
+        """
+        bases = np.ones(self._values.nvars)
+        for i in self._vars:
+            bases[i] = float(length)
+        return self._values.magnitudes(bases)
+
     def jacobian(self, x):
         """Jacobian at ``x``: shape ``(len(polys), len(angles) + len(variables))``."""
         bases = self._bases(x)
@@ -235,17 +342,31 @@ class _MonomialTable:
         monomials = np.prod(np.power(bases, self.exponents), axis=1)
         return self.coefficients @ monomials
 
+    def magnitudes(self, bases):
+        monomials = np.prod(np.power(bases, self.exponents), axis=1)
+        return np.abs(self.coefficients) @ np.abs(monomials)
 
-def _row_scales(jac, x):
+
+def _row_scales(jac, x, unit_free=False):
     J = np.atleast_2d(jac(x))
-    return np.maximum(1.0, np.linalg.norm(J, axis=1)) if J.size else np.ones(0)
+    if not J.size:
+        return np.ones(0)
+    norms = np.linalg.norm(J, axis=1)
+    if not unit_free:            # at least 1: the plots' weights, as they were
+        return np.maximum(1.0, norms)
+    # relative to the largest row (not to 1): the same weights in any unit of length
+    floor = max(float(np.max(norms)), 1e-300) * 1e-12
+    return np.maximum(norms, floor)
 
 
-def newton_project(fun, jac, x0, tol=1e-11, maxit=30):
+def newton_project(fun, jac, x0, tol=1e-11, maxit=30, unit_free=False):
     """Gauss-Newton (minimal-norm steps) from ``x0`` onto ``fun = 0``.
 
-    Each equation is divided by the norm of its gradient at ``x0`` (at least 1), so
-    equations of very different sizes (``L**4`` next to ``cos(phi)``) weigh alike.
+    Each equation is divided by the norm of its gradient at ``x0`` (at least 1, unless
+    ``unit_free``), so equations of very different sizes (``L**4`` next to ``cos(phi)``)
+    weigh alike.  With ``unit_free`` (and ``fun``, ``jac`` in scaled coordinates) the
+    scaled residual is a distance in those coordinates and the result does not depend on
+    the unit of length.
     Converged when the scaled residual is below ``tol * (1 + |x|)`` or the step is below
     ``tol * (1 + |x|)`` with a residual below ``1e-6``.
 
@@ -259,7 +380,7 @@ def newton_project(fun, jac, x0, tol=1e-11, maxit=30):
         If Newton does not converge within ``maxit`` steps.
     """
     x = np.array(x0, float)
-    w = _row_scales(jac, x)
+    w = _row_scales(jac, x, unit_free)
     for _ in range(maxit):
         r = fun(x) / w
         size = tol * (1 + np.max(np.abs(x)))

@@ -128,19 +128,33 @@ def admissible_fn(system):
     return lambda x: bool(np.all(f(x) > 0))
 
 
-def more_samples(system, gens_fn, gens_jac, x0, dof, admissible, count, rng):
-    """Nearby points on the component: random tangent steps projected back."""
+def more_samples(system, gens_fn, gens_jac, x0, dof, admissible, count, rng, scales=None,
+                 sizes=None):
+    """Nearby points on the component: random tangent steps projected back.
+
+    Steps and Newton's projection are taken in scaled coordinates (variables divided by
+    ``scales``, :func:`~mechanisms.numerics.coordinate_scales`; the generators divided by
+    their natural ``sizes``, :meth:`~mechanisms.numerics.TrigFunctions.sizes`), so the
+    samples are the same configurations in any unit of length.
+    """
+    D = np.ones(len(x0)) if scales is None else np.asarray(scales, float)
+    w = (np.ones(len(np.atleast_1d(gens_fn(x0)))) if sizes is None
+         else np.where(np.asarray(sizes, float) > 0, sizes, 1.0))
+    fun_w = lambda y: gens_fn(y * D) / w
+    jac = lambda y: np.atleast_2d(gens_jac(y * D)) * D[None, :] / w[:, None]
+    y0 = np.asarray(x0, float) / D
     out = []
     for k in range(count * 4):
         if len(out) >= count:
             break
-        T = tangent_space(gens_jac, x0, dim=dof)
+        T = tangent_space(jac, y0, dim=dof)
         step = T @ rng.normal(size=dof)
         step *= (0.25 + 0.25 * k) / max(1e-12, np.linalg.norm(step))
         try:
-            x = newton_project(gens_fn, gens_jac, x0 + step)
+            y = newton_project(fun_w, jac, y0 + step, unit_free=True)
         except NumericsError:
             continue
-        if admissible(x) and np.linalg.norm(x - x0) > 1e-3:
+        x = y * D
+        if admissible(x) and np.linalg.norm(y - y0) > 1e-3:
             out.append(wrap_angles(x, len(system.angles)))
     return out

@@ -19,7 +19,8 @@ import math
 import numpy as np
 
 from . import characteristics as ch
-from .numerics import TrigFunctions, instantaneous_dof, max_residual, wrap_angles
+from .numerics import (TrigFunctions, coordinate_scales, instantaneous_dof, max_residual,
+                       wrap_angles)
 from .relations import Reduced
 from .report import Transition, roman
 from .sampling import base_substitution
@@ -56,8 +57,11 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     if equations is None:
         equations = [R.parse(e) for e in system.equations]
     # compiled from the ring: no sympy differentiation and printing of the equations
-    jacobian = TrigFunctions(R, equations).jacobian
+    functions = TrigFunctions(R, equations)
+    jacobian, sizes = functions.jacobian, functions.sizes
     found = []                 # (vector, set of mode ids)
+    # configurations are compared in scaled coordinates (variables divided by the
+    # configuration's length scale): the same merging in any unit of length
     posdim = []
     for a, b in itertools.combinations(modes, 2):
         (ga, ra), (gb, rb) = known[a.id], known[b.id]
@@ -70,9 +74,10 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
             continue
         for sol in S.real_solutions(ineqs, digits=digits):
             x = np.array([float(sol[n]) for n in system.coordinates])
+            D = coordinate_scales(system, x)
             for entry in found:
-                diff = wrap_angles(entry[0] - x, len(system.angles))
-                if np.max(np.abs(diff)) < 1e-7 * (1 + np.max(np.abs(x))):
+                diff = wrap_angles(entry[0] - x, len(system.angles)) / D
+                if np.max(np.abs(diff)) < 1e-7 * (1 + np.max(np.abs(x / D))):
                     entry[1].update((a.id, b.id))
                     break
             else:
@@ -87,7 +92,7 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
             label = f"T({'^'.join(map(str, key))})" + (f" {roman(n)}" if len(pts) > 1 else "")
             conf = dict(zip(system.coordinates, (float(v) for v in x)))
             chars = ch.configuration_characteristics(system, x)
-            dof = instantaneous_dof(system, x, jacobian=jacobian)
+            dof = instantaneous_dof(system, x, jacobian=jacobian, sizes=sizes)
             out.append(Transition(label=label, modes=key, configuration=conf,
                                   instantaneous_dof=dof,
                                   characteristics=chars, description=ch.describe(system, chars),

@@ -174,7 +174,8 @@ def kite_axes(system, coords, rtol=1e-7):
     {'kite': 'axis OQ'}
     """
     pos = system.positions(coords)
-    scale = max([1.0] + [float(np.hypot(*p)) for p in pos.values()])
+    # the configuration's size (not at least 1): the same axes in any unit of length
+    scale = max([float(np.hypot(*p)) for p in pos.values()], default=0.0) or 1.0
     tol = rtol * scale
 
     def mirror(p, a, b):
