@@ -10,9 +10,17 @@
    and the zero-dimensional slice is solved by ``real_solutions`` with the inequalities,
    after the slice and the component's linear angle relations (``phi_a + psi_a = 0``...)
    are substituted, so the engine solves in the angles that stay free
-   (:mod:`mechanisms.sampling`, :mod:`mechanisms.relations`).  A component is discarded
-   when no slice out of ``slice_budget`` has an admissible real point (its reason is kept
-   in :attr:`Report.discarded`).
+   (:mod:`mechanisms.sampling`, :mod:`mechanisms.relations`).  Only angles free on the
+   component are sliced (a transcendence basis: angles tied on it, as two legs of a
+   parallelogram, are never sliced at independent values).  A component is discarded
+   only with a proof that it has no admissible real point (an inequality that is a
+   constant ``<= 0`` on it, certified real solving of a zero-dimensional one, the exact
+   1-DOF argument of :func:`~mechanisms.sampling.one_dof_real_locus`), kept with its proof
+   in :attr:`Report.discarded`; a component where no slice out of ``slice_budget`` finds a
+   point and nothing proves it empty is *undecided* (:attr:`Report.undecided`), reported,
+   never dropped.  Each mode gets its **real dimension** (the local dimension of its real
+   locus): its DOF when a smooth real point is known, 0 when its real points are proved
+   isolated (a rigid configuration, as a four-bar that can only be stretched).
 2. For each mode (:mod:`mechanisms.modes`): DOF (``dimension``); concise equations
    (``projection`` onto the system's plane, else ``trig_generators``); characteristics
    (:mod:`mechanisms.characteristics`) found at sample points and confirmed exactly with
@@ -48,7 +56,7 @@ from .errors import AnalysisError
 from .modes import assign_ids, joint_functions, mode_data
 from .relations import linear_relations
 from .report import Mode, Report, Section, Transition, roman
-from .sampling import SLICE_VALUES, admissible_fn, slice_points
+from .sampling import SLICE_VALUES, admissible_fn, real_points
 from .transitions import transitions as find_transitions
 
 __all__ = ["Mode", "Transition", "Section", "Report", "analyze", "decompose", "angle_blocks",
@@ -160,7 +168,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     timings["decomposition"] = time.perf_counter() - t0
     say(f"{len(primes)} components; looking for real admissible points")
     admissible = admissible_fn(system)
-    raw, discarded = [], []
+    raw, discarded, undecided = [], [], []
     t1 = time.perf_counter()
     for k, P in enumerate(primes):
         # a component that is an earlier one reflected (a -> -a in some angles, checked on
@@ -173,27 +181,31 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
         member = Membership(P)      # P's basis converted once for all its membership tests
         # linear angle relations: exact data of the mode, and fewer angles to solve in
         rels = linear_relations(R, P, system.angles, contains=member)
-        pts = slice_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
-                           relations=[r for _, r in rels])
-        if not pts:
-            discarded.append({"dof": dof, "generators": list(_strs(gens)),
-                              "reason": "no real point satisfying the inequalities on "
-                                        f"{slice_budget} rational slices"})
+        found = real_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
+                            relations=[r for _, r in rels])
+        if not found.points:
+            entry = {"dof": dof, "generators": list(_strs(gens)),
+                     "reason": "no real point satisfying the inequalities on "
+                               f"{slice_budget} rational slices"}
+            if found.proof is None:     # nothing proves it empty: reported, not dropped
+                undecided.append(entry)
+            else:
+                discarded.append({**entry, "proof": found.proof})
             continue
-        raw.append((P, dof, gens, rels, pts[0], member))
+        raw.append((P, dof, gens, rels, found.points[0], member, found.real_dimension))
     timings["real points"] = time.perf_counter() - t1
     say(f"{len(raw)} motion modes; computing characteristics")
     t2 = time.perf_counter()
     joints = joint_functions(system, R)       # compiled once for every mode
     conditions = RingConditions(system, R, joints.polys)   # parsed once for every mode
     modes = [mode_data(system, R, P, dof, gens, rels, sol, admissible, samples, rng, joints,
-                       contains=member, conditions=conditions)
-             for P, dof, gens, rels, sol, member in raw]
+                       contains=member, conditions=conditions, real_dimension=rdim)
+             for P, dof, gens, rels, sol, member, rdim in raw]
     modes = assign_ids(modes)
     timings["characteristics"] = time.perf_counter() - t2
     say("intersecting pairs of modes for transition configurations")
     t3 = time.perf_counter()
-    by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _, _ in raw}
+    by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _, _, _ in raw}
     transitions, none, posdim = find_transitions(system, R, modes, ineqs, digits,
                                                  {m.id: by_ideal[id(m.ideal)] for m in modes},
                                                  equations=eqs)
@@ -201,7 +213,8 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     report = Report(mechanism=system.name, parameters=dict(system.parameters),
                     coordinates=system.coordinates, modes=tuple(modes),
                     transitions=tuple(transitions), no_transitions=tuple(none),
-                    discarded=tuple(discarded), positive_dimensional_intersections=tuple(posdim),
+                    discarded=tuple(discarded), undecided=tuple(undecided),
+                    positive_dimensional_intersections=tuple(posdim),
                     timings=timings, system=system, strategy=strategy,
                     components=len(primes))
     hook = getattr(system, "report_sections", None)

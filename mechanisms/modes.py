@@ -21,7 +21,10 @@ from .relations import relation_elements, relation_polys
 from .report import Mode
 from .sampling import more_samples
 
-__all__ = ["mode_data", "assign_ids", "joint_functions"]
+__all__ = ["mode_data", "assign_ids", "joint_functions", "RIGID"]
+
+#: How a mode whose real points are isolated (real dimension 0) is described.
+RIGID = "rigid (isolated real configurations)"
 
 
 def _strs(polys):
@@ -29,7 +32,7 @@ def _strs(polys):
 
 
 def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng, joints=None,
-              *, contains=None, conditions=None):
+              *, contains=None, conditions=None, real_dimension=None):
     """The fields of a :class:`~mechanisms.report.Mode` (``id`` None unless the system names it).
 
     ``relations`` are the component's linear angle relations
@@ -39,7 +42,10 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     ``contains`` is ``P``'s membership test (default a
     :class:`~mechanisms.conditions.Membership` of ``P``) and ``conditions`` the exact
     conditions of characteristics in ``R`` (a :class:`~mechanisms.conditions.RingConditions`,
-    shared by the modes of one analysis; default: built here).
+    shared by the modes of one analysis; default: built here).  ``real_dimension`` is the
+    local dimension of the real locus (:class:`~mechanisms.sampling.RealSearch`): 0 for a
+    component whose real points are isolated (a rigid configuration, nothing moves: no
+    tangent directions, every joint inactive), ``None`` when undecided.
     """
     if joints is None:
         joints = joint_functions(system, R)
@@ -52,9 +58,11 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     # taken in coordinates scaled by it, so nothing depends on the unit of length
     length = length_scale(system, x0)
     scales, sizes = coordinate_scales(system, x0, length), gfun.sizes(length)
-    pts = [x0] + more_samples(system, gfun, gjac, x0, dof, admissible, samples, rng,
+    # a rigid component (isolated real points) has no real tangent directions
+    moving = dof if real_dimension is None else real_dimension
+    pts = [x0] + more_samples(system, gfun, gjac, x0, moving, admissible, samples, rng,
                               scales=scales, sizes=sizes)
-    tangents = [tangent_space(gjac, x, dim=dof, scales=scales, sizes=sizes) for x in pts]
+    tangents = [tangent_space(gjac, x, dim=moving, scales=scales, sizes=sizes) for x in pts]
     chars = _intersect_chars([ch.configuration_characteristics(system, x) for x in pts])
     chars = _confirm(chars, contains, conditions)
     inactive, inactive_exact = _inactive(system, pts, tangents, joints, contains, conditions)
@@ -63,15 +71,19 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     equations = (_plane_equations(system, P, dof, relations, gens)
                  or _concise(R, gens, relations, generators))
     info = {"dof": dof, "characteristics": chars, "inactive_joints": list(inactive),
-            "equations": list(equations)}
+            "equations": list(equations), "real_dimension": real_dimension}
     mid, name = system.mode_namer(info) if system.mode_namer else (None, None)
     if name is None:
         name = _generic_name(chars, inactive)
     desc = ch.describe(system, chars)
+    if real_dimension == 0 and dof > 0:
+        desc = f"{RIGID} (complex dimension {dof}); {desc}"
+    elif real_dimension is None:
+        desc = f"real dimension undecided; {desc}"
     if inactive:
         desc += f"; inactive joints {', '.join(inactive)}"
     sample = dict(zip(system.coordinates, (float(v) for v in x0)))
-    return dict(id=mid, name=name, dof=dof, equations=equations,
+    return dict(id=mid, name=name, dof=dof, real_dimension=real_dimension, equations=equations,
                 generators=generators, relations=tuple(r[0] for r in relations),
                 inactive_joints=tuple(inactive), characteristics=chars,
                 description=desc, sample=sample,

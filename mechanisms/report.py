@@ -56,6 +56,10 @@ class Mode:
         An admissible real configuration on the mode (from the engine).
     samples : tuple of dict
         Further sample configurations (numerical, on the component).
+    real_dimension : int or None
+        Local dimension of the mode's real locus: ``dof`` for a mobile mode, 0 when its
+        real points are isolated (a rigid configuration: a four-bar that can only be
+        stretched), ``None`` when undecided.
     """
 
     id: int
@@ -70,6 +74,7 @@ class Mode:
     samples: tuple = ()
     relations: tuple = ()
     ideal: object = field(default=None, compare=False, repr=False)
+    real_dimension: int | None = None
 
 
 @dataclass(frozen=True)
@@ -143,7 +148,11 @@ class Report:
     no_transitions : tuple of (int, int)
         Pairs of modes sharing no admissible real point.
     discarded : tuple of dict
-        Components without an admissible real point (``dof``, ``generators``, ``reason``).
+        Components proved to have no admissible real point (``dof``, ``generators``,
+        ``reason``, ``proof``: the exact argument).
+    undecided : tuple of dict
+        Components where no admissible real point was found and none was proved absent
+        (``dof``, ``generators``, ``reason``): reported, not dropped.
     positive_dimensional_intersections : tuple of ((int, int), int)
         Pairs of modes meeting in a set of positive dimension (not solved for points).
     timings : dict
@@ -163,6 +172,7 @@ class Report:
     no_transitions: tuple
     discarded: tuple = ()
     positive_dimensional_intersections: tuple = ()
+    undecided: tuple = ()
     timings: dict = field(default_factory=dict)
     system: object = field(default=None, compare=False, repr=False)
     strategy: str = ""
@@ -190,7 +200,8 @@ class Report:
             "parameters": {k: str(v) for k, v in self.parameters.items()},
             "coordinates": list(self.coordinates),
             "modes": [{
-                "id": m.id, "dof": m.dof, "name": m.name, "equations": list(m.equations),
+                "id": m.id, "dof": m.dof, "real_dimension": m.real_dimension,
+                "name": m.name, "equations": list(m.equations),
                 "generators": list(m.generators), "relations": list(m.relations),
                 "inactive_joints": list(m.inactive_joints),
                 "characteristics": m.description,
@@ -210,6 +221,7 @@ class Report:
             "positive_dimensional_intersections": [
                 {"modes": list(m), "dimension": d} for m, d in self.positive_dimensional_intersections],
             "discarded_components": [dict(d) for d in self.discarded],
+            "undecided_components": [dict(d) for d in self.undecided],
             "decomposition": {"strategy": self.strategy, "components": self.components},
             "timings": {k: round(v, 3) for k, v in self.timings.items()},
         }
@@ -225,10 +237,20 @@ class Report:
 
     def table1(self, width=150):
         """Table 1: the motion modes, as text."""
-        rows = [(str(m.id), str(m.dof), m.name, "; ".join(f"{e} = 0" for e in m.equations),
+        rows = [(str(m.id), _dof_cell(m), m.name, "; ".join(f"{e} = 0" for e in m.equations),
                  ", ".join(m.inactive_joints) or "none", m.description) for m in self.modes]
-        return _table(("Mode", "DOF", "Name", "Equations", "Inactive joints", "Characteristics"),
-                      rows, (4, 3, 20, 50, 9, 50), width)
+        table = _table(("Mode", "DOF", "Name", "Equations", "Inactive joints", "Characteristics"),
+                       rows, (4, 3, 20, 50, 9, 50), width)
+        if any(m.real_dimension == 0 and m.dof > 0 for m in self.modes):
+            table += ("\nDOF 0*: the component has positive dimension but its real points are "
+                      "isolated: a rigid configuration, not a motion mode.")
+        if any(m.real_dimension is None for m in self.modes):
+            table += "\nDOF ?: the real dimension of the mode is undecided."
+        if self.undecided:
+            table += (f"\nUndecided: {len(self.undecided)} component(s) of DOF "
+                      f"{', '.join(str(d['dof']) for d in self.undecided)} with no real point "
+                      "found and none proved absent (see undecided_components).")
+        return table
 
     def table2(self, width=150):
         """Table 2: the transition configurations, as text."""
@@ -252,6 +274,15 @@ class Report:
         for sec in self.sections:
             parts += [sec.title, sec.text]
         return "\n\n".join(parts)
+
+
+def _dof_cell(m):
+    """The DOF column: the dimension, ``0*`` for a rigid component, ``?`` when undecided."""
+    if m.real_dimension is None:
+        return f"{m.dof}?"
+    if m.real_dimension != m.dof:
+        return f"{m.real_dimension}*"
+    return str(m.dof)
 
 
 def _table(headers, rows, widths, total):

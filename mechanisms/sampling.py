@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
@@ -20,14 +21,188 @@ import sympy as sp
 
 from .base import numeric_function
 from .errors import NumericsError
-from .numerics import newton_project, tangent_space, wrap_angles
+from .numerics import (DEFAULT_RTOL, TrigFunctions, coordinate_scales, length_scale,
+                       newton_project, scaled_jacobian, tangent_space, wrap_angles)
 from .relations import Reduced, Substitution
 
-__all__ = ["SLICE_VALUES", "slice_points", "critical_points", "admissible_fn", "more_samples"]
+__all__ = ["SLICE_VALUES", "RealSearch", "real_points", "slice_points", "critical_points",
+           "is_dependent", "one_dof_real_locus", "is_smooth", "admissible_fn", "more_samples"]
 
 #: Half-tangents ``t = tan(a/2)`` of the rational circle points used to slice components.
 SLICE_VALUES = (Fraction(1), Fraction(-1), Fraction(1, 2), Fraction(-2), Fraction(2),
                 Fraction(-1, 2), Fraction(1, 3), Fraction(-3), Fraction(3, 2), Fraction(-2, 3))
+
+
+@dataclass(frozen=True)
+class RealSearch:
+    """What the search for admissible real points of a component found.
+
+    Attributes
+    ----------
+    points : list of CertifiedPoint
+        Admissible real points (the first is the mode's sample); empty when none was found.
+    real_dimension : int or None
+        Local dimension of the real locus at its points: the component's dimension when a
+        smooth real point is known, 0 when its real points are proved isolated (a rigid
+        configuration), ``None`` when undecided.
+    proof : str or None
+        Without points: why the component has no admissible real point (an exact
+        argument), or ``None`` when nothing was proved (the component is undecided).
+    """
+
+    points: list
+    real_dimension: int | None = None
+    proof: str | None = None
+
+
+def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=()):
+    """Admissible real points of ``P``, their real dimension, or a proof that there are none.
+
+    1. Rational slices in angles free on ``P`` (:func:`slice_points`).
+    2. The real dimension: ``dof`` when a point found is smooth (:func:`is_smooth`: the
+       real locus is then a manifold of that dimension near it); else, for a 1-DOF
+       component in angles only and without inequalities, decided exactly by
+       :func:`one_dof_real_locus` (which also finds points the slices missed).
+    3. Without points, a proof that there are none: an inequality constant and ``<= 0`` on
+       ``P`` (``L + 25`` in ``P`` against ``L > 0``), certified real solving of a
+       zero-dimensional ``P``, or :func:`one_dof_real_locus`.  Otherwise the component is
+       undecided (``proof`` is ``None``): never silently dropped.
+    """
+    gens = list(gens if gens is not None else P.trig_generators())
+    pts = slice_points(system, R, P, dof, ineqs, budget, digits, gens=gens,
+                       relations=relations)
+    compact = not system.variables and not ineqs
+    if pts:
+        if dof == 0 or any(is_smooth(system, R, gens, dof, p) for p in pts):
+            return RealSearch(pts, dof)
+        locus = one_dof_real_locus(system, R, P, gens, relations, digits) if (
+            dof == 1 and compact) else None
+        if locus is None:
+            return RealSearch(pts, None)
+        found, rdim, _ = locus
+        return RealSearch(found if rdim == 1 else pts, rdim)
+    proof = inequality_certificate(P, ineqs)
+    if proof:
+        return RealSearch([], None, proof)
+    if dof == 0:
+        return RealSearch([], None, "certified real solving of the zero-dimensional "
+                                    "component finds no admissible real point")
+    if dof == 1 and compact:
+        locus = one_dof_real_locus(system, R, P, gens, relations, digits)
+        if locus is not None:
+            found, rdim, proof = locus
+            return RealSearch(found, rdim, proof)
+    return RealSearch([], None, None)
+
+
+def inequality_certificate(P, ineqs):
+    """A reason why no point of ``P`` is admissible: an inequality ``q > 0`` with ``q``
+    congruent to a constant ``<= 0`` modulo ``P``; ``None`` when there is none."""
+    for q in ineqs:
+        r = P.reduce(q)
+        if r.is_constant and r.to_sympy() <= 0:
+            return f"{q} = {r} on the whole component, against the inequality {q} > 0"
+    return None
+
+
+def is_smooth(system, R, gens, dof, point, rtol=DEFAULT_RTOL):
+    """True when the generators' Jacobian has rank ``n - dof`` at ``point`` (a smooth point).
+
+    Computed in scaled coordinates (:func:`~mechanisms.numerics.scaled_jacobian`), so the
+    answer does not depend on the unit of length.  At a smooth real point of a component
+    defined over the rationals the real locus is a manifold of dimension ``dof``.
+    """
+    x = np.array([float(point[n]) for n in system.coordinates])
+    f = TrigFunctions(R, gens)
+    length = length_scale(system, x)
+    J = scaled_jacobian(f.jacobian(x), coordinate_scales(system, x, length), f.sizes(length))
+    sv = np.linalg.svd(np.atleast_2d(J), compute_uv=False)
+    rank = int(np.sum(sv > rtol * max(1.0, float(sv[0])))) if sv.size else 0
+    return rank == len(x) - dof
+
+
+def one_dof_real_locus(system, R, P, gens, relations, digits, max_minors=40):
+    """The real locus of a 1-DOF component in angles only, decided exactly.
+
+    Returns ``(points, real_dimension, proof)``, or ``None`` when no angle gives a
+    zero-dimensional critical set (or the gaps between critical values are too narrow to
+    place a rational slice in them).
+
+    The argument: the real locus ``V`` lies in the torus, so it is compact.  Take an angle
+    ``a`` not constant on ``P`` and its critical points (:func:`_critical_ideal`: the
+    singular points and those where the tangent is orthogonal to ``a``), solved exactly.
+    Over an open arc ``I`` of the circle holding no critical value, ``a`` restricted to
+    ``V`` is a local diffeomorphism (so its image is open) and proper (``V`` is compact, so
+    its image is closed): ``I`` is covered entirely or not at all.  One rational slice
+    inside each arc therefore decides: a real point there is smooth (not critical) and the
+    real dimension is 1; when no arc is covered, the real points are the critical ones
+    (real dimension 0: isolated configurations) or there are none.
+    """
+    constant = {}
+    sub0 = base_substitution(R, relations)
+    for a in system.angles:
+        if is_constant(P, a, constant):
+            continue
+        S = _critical_ideal(system, P, a, max_minors)
+        if S is None or S.dimension() != 0:
+            continue
+        crit = S.real_solutions((), digits=digits)
+        values = sorted(float(p[a]) for p in crit)
+        arcs = _arcs(values)
+        if arcs is None:
+            return None
+        for lo, hi in arcs:
+            point = _rational_point_between(lo, hi)
+            if point is None:
+                return None
+            sub = sub0.copy()
+            sub.add_point(a, *point)
+            Sl = Reduced(R, gens, sub)
+            if Sl.dimension() != 0:
+                return None
+            pts = Sl.real_solutions((), digits=digits)
+            if pts:
+                return pts, 1, None
+        if crit:
+            return crit, 0, None
+        return [], None, (f"no real critical point of {a} and no real point on a slice "
+                          f"of {a}: the compact real locus is empty")
+    return None
+
+
+def _arcs(values, gap=1e-7):
+    """Open arcs of the circle between consecutive critical values (``None``: too close)."""
+    if not values:
+        return [(-math.pi, math.pi)]
+    merged = [values[0]]
+    for v in values[1:]:
+        if v - merged[-1] > 1e-9:
+            merged.append(v)
+    ends = merged + [merged[0] + 2 * math.pi]
+    arcs = [(lo, hi) for lo, hi in zip(ends, ends[1:]) if hi - lo > 1e-9]
+    if any(hi - lo < gap for lo, hi in arcs):
+        return None
+    return arcs
+
+
+def _rational_point_between(lo, hi, margin=1e-8):
+    """An exact rational point ``(cos, sin)`` of the circle strictly inside the arc (lo, hi)."""
+    mid = (lo + hi) / 2
+    if abs(math.cos(mid / 2)) < 1e-6:               # mid near pi: tan(mid/2) is huge
+        if lo + margin < math.pi < hi - margin or lo + margin < -math.pi < hi - margin:
+            return Fraction(-1), Fraction(0)
+        return None
+    for den in (10 ** 4, 10 ** 8, 10 ** 12):
+        t = Fraction(math.tan(mid / 2)).limit_denominator(den)
+        theta = 2 * math.atan(float(t))
+        # the arc may pass through pi: compare on the branch of the arc
+        while theta < lo:
+            theta += 2 * math.pi
+        while theta > hi:
+            theta -= 2 * math.pi
+        if lo + margin < theta < hi - margin:
+            return (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)
+    return None
 
 
 def base_substitution(R, relations):
@@ -56,6 +231,9 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     tries = 0
     constant = {a: True for a, (f, _) in sub0.forms.items() if not f}
     for combo in itertools.combinations(prefer, dof):
+        # only angles free on the component are sliced (a transcendence basis): angles
+        # tied on it (two legs of a parallelogram) meet its real points on no slice of
+        # independent rational values, and would spend the budget for nothing
         values = itertools.permutations(SLICE_VALUES, dof) if dof > 1 else (
             (t,) for t in SLICE_VALUES)
         for ts in values:
@@ -68,8 +246,9 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
             dim = S.dimension()
             if dim > 0:
                 break          # these angles do not cut the component: try others
-            if dim < 0 and any(is_constant(P, a, constant) for a in combo):
-                break          # an angle of the combination is constant on the component
+            if dim < 0 and (any(is_constant(P, a, constant) for a in combo)
+                            or is_dependent(P, combo, constant)):
+                break          # the angles are not independent on the component
             tries += 1
             if dim < 0:
                 continue
@@ -89,6 +268,41 @@ def is_constant(P, angle, cache):
     return cache[angle]
 
 
+def is_dependent(P, angles, cache):
+    """True when the ``angles`` are algebraically dependent on ``P`` (cached per set).
+
+    They are when the projection of ``P`` onto them is not the whole torus of these
+    angles: some non-zero polynomial in them alone lies in ``P``.  One angle: as
+    :func:`is_constant`.
+    """
+    key = tuple(angles)
+    if len(key) == 1:
+        return is_constant(P, key[0], cache)
+    if key not in cache:
+        cache[key] = any(not g.is_zero and not g.is_constant
+                         for g in P.projection(list(key)).generators)
+    return cache[key]
+
+
+def _critical_ideal(system, P, angle, max_minors):
+    """``P`` plus the ``(n-1)``-minors of its generators' Jacobian without ``angle``'s column.
+
+    Its points are the singular points of ``P`` and the smooth points where the tangent has
+    no component along ``angle``; ``None`` when the minors are too many.
+    """
+    gens = [g for g in P.trig_generators() if not g.is_constant]
+    names = list(system.coordinates)
+    size = len(names) - 1
+    if len(gens) < size or math.comb(len(gens), size) > max_minors:
+        return None
+    exprs = [g.to_sympy() for g in gens]
+    cols = [sp.Symbol(v) for v in names if v != angle]
+    J = sp.Matrix([[sp.diff(e, v) for v in cols] for e in exprs])
+    minors = [sp.expand(J.extract(list(rows), list(range(size))).det())
+              for rows in itertools.combinations(range(len(exprs)), size)]
+    return P + [str(m) for m in minors if m != 0]
+
+
 def critical_points(system, P, prefer, ineqs, digits, constant, max_minors=40):
     """Real admissible points of a 1-DOF component where its tangent is orthogonal to an angle.
 
@@ -98,20 +312,12 @@ def critical_points(system, P, prefer, ineqs, digits, constant, max_minors=40):
     zero-dimensional ideal of those points is solved exactly; ``[]`` when no angle gives
     one (or the minors are too many).
     """
-    gens = [g for g in P.trig_generators() if not g.is_constant]
-    names = list(system.coordinates)
-    size = len(names) - 1
-    if len(gens) < size or math.comb(len(gens), size) > max_minors:
-        return []
-    exprs = [g.to_sympy() for g in gens]
     for a in prefer:
         if is_constant(P, a, constant):
             continue
-        cols = [sp.Symbol(v) for v in names if v != a]
-        J = sp.Matrix([[sp.diff(e, v) for v in cols] for e in exprs])
-        minors = [sp.expand(J.extract(list(rows), list(range(size))).det())
-                  for rows in itertools.combinations(range(len(exprs)), size)]
-        S = P + [str(m) for m in minors if m != 0]
+        S = _critical_ideal(system, P, a, max_minors)
+        if S is None:
+            return []
         if S.dimension() != 0:
             continue
         pts = S.real_solutions(ineqs, digits=digits)
