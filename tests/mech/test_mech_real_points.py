@@ -29,8 +29,8 @@ from mechanisms.modes import RIGID
 
 trigfactor = pytest.importorskip("trigfactor")
 
-DATA = Path(__file__).parent / "data"
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+DATA = Path(__file__).resolve().parent.parent / "data"
+EXAMPLES = Path(__file__).resolve().parent.parent.parent / "examples"
 
 
 @pytest.fixture(scope="module")
