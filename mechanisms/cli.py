@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import tempfile
 import time
 
 from .errors import ParameterError
@@ -76,12 +77,30 @@ def _parser():
     a.add_argument("--json", action="store_true", help="print one JSON document on stdout")
     a.add_argument("--out", metavar="DIR", help="write report.json, tables.txt and figures here")
     a.add_argument("--no-gif", action="store_true", help="with --out: skip the animation")
+    a.add_argument("--timeout", type=float, default=None, metavar="S",
+                   help="stop after S seconds with a message naming the step that ran out")
     return p
 
 
+def _check_out(out):
+    """Refuse an ``--out`` directory that cannot be written, before the analysis runs."""
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise ParameterError(f"--out {out}: exists and is not a directory", piece=out)
+    try:
+        os.makedirs(out, exist_ok=True)
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as exc:
+        raise ParameterError(f"--out {out}: cannot write there ({exc.strerror or exc})",
+                             piece=out) from None
+
+
 def _progress(start):
-    def say(msg):
-        print(f"[{time.perf_counter() - start:6.1f}s] {msg}", file=sys.stderr, flush=True)
+    """Progress lines on stderr from ``start``, and a ``still working`` line when a step
+    runs more than 5 s without one (trigfactor's printer: one format for both commands)."""
+    from trigfactor import ProgressPrinter
+    say = ProgressPrinter(sys.stderr, quiet_for=0.0)
+    say.start = start
     return say
 
 
@@ -113,9 +132,15 @@ def _analyze(args, registry):
     else:
         plugin = registry.get(args.name)
     settings = parse_settings(args.set)
+    if args.out:
+        _check_out(args.out)
     say(f"building {args.name or args.file}")
     system = plugin.build(**settings)
-    report = analyze(system, progress=say)
+    if args.timeout is not None and not args.timeout >= 0:
+        raise ParameterError(f"--timeout must be a number of seconds >= 0, not {args.timeout:g}",
+                             piece=args.timeout)
+    with say:
+        report = analyze(system, progress=say, timeout=args.timeout)
     if args.out:
         from .plotting import write_figures
         os.makedirs(args.out, exist_ok=True)
@@ -151,6 +176,8 @@ def main(argv=None, registry=None):
             raise
         kind = "" if isinstance(exc, ValueError) else f"internal error ({type(exc).__name__}): "
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        if len(msg) > 1000:                    # never repeat a huge input
+            msg = f"{msg[:600]} ...({len(msg)} characters)... {msg[-300:]}"
         print(f"mechanisms: error: {kind}{msg}", file=sys.stderr)
         return 1
 

@@ -52,7 +52,7 @@ from typing import Mapping
 import sympy as sp
 
 from .errors import LinkageError
-from .loops import JointSpec, LoopConstraints, build_constraints, locked_groups
+from .loops import JointSpec, LoopConstraints, _substituted, build_constraints, locked_groups
 from .parts import _IDENT, FloatingFrame, GroundFrame, Link, Slider, _frame, exact_number
 
 __all__ = [
@@ -178,6 +178,7 @@ class Linkage:
                     "link only: a joint needs the same point name on every link it connects",
                     piece=link.name)
         self._check_connected(owners)
+        self._check_lengths()
         dof = self.generic_dof()
         if dof <= 0 and not self.overconstrained:
             raise LinkageError(
@@ -186,6 +187,29 @@ class Linkage:
 
     def _is_frame_point(self, p):
         return isinstance(self.frame, FloatingFrame) and p in (self.frame.origin, self.frame.x_axis)
+
+    def _check_lengths(self):
+        """A link whose points all coincide (at the parameter values) has zero length."""
+        subs = self.parameter_values()
+
+        def same(a, b):
+            d = _substituted(a, subs) - _substituted(b, subs)
+            return d == 0 or (d.free_symbols and sp.cancel(d) == 0)
+
+        # a slider's line points are references on its guide, not joints: the guide may
+        # carry one at its pivot (the slider-crank's line through the crank pivot)
+        refs = {(s.guide, p) for s in self.sliders for p in (s.through, s.to) if p is not None}
+        for link in self.links:
+            points = [(p, xy) for p, xy in link.points if (link.name, p) not in refs]
+            if len(points) < 2:
+                continue
+            fx, fy = first = points[0][1]
+            if all(same(x, fx) and same(y, fy) for _, (x, y) in points[1:]):
+                first = [_substituted(c, subs) for c in first]
+                raise LinkageError(
+                    f"link '{link.name}' has zero length: its points "
+                    f"{', '.join(link.point_names)} are all at ({first[0]}, {first[1]})",
+                    piece=link.name)
 
     def _check_connected(self, owners):
         start = (self.frame.link if isinstance(self.frame, GroundFrame)
@@ -273,10 +297,10 @@ class Linkage:
         guide = next(k for k in self.links if k.name == s.guide)
         if s.to is not None:
             a, b = guide.local(s.through), guide.local(s.to)
-            d = tuple(sp.sympify(q - p).subs(subs) for p, q in zip(a, b))
+            d = tuple(sp.sympify(q - p, strict=True).subs(subs) for p, q in zip(a, b))
             what = f"line through '{s.through}' and '{s.to}': two coincident points"
         else:
-            d = tuple(sp.sympify(c).subs(subs) for c in s.direction)
+            d = tuple(sp.sympify(c, strict=True).subs(subs) for c in s.direction)
             what = f"direction ({s.direction[0]}, {s.direction[1]}) is zero"
         if all(sp.expand(c) == 0 for c in d):
             raise LinkageError(f"slider '{s.name}': {what}", piece=s.name)

@@ -22,6 +22,8 @@ __version__ = "0.1.0"
 
 from trigfactor import _moved
 from trigfactor.core.element import TrigPoly
+from trigfactor.core.grammar import TRIG_FUNCTIONS, decimal_value, parse_text
+from trigfactor.core.limits import DEFAULT_LIMITS, SizeLimits
 from trigfactor.core.half_tangent import HalfTangentForm
 from trigfactor.core.ring import TrigRing
 from trigfactor.decompose.block_plan import angle_blocks
@@ -33,6 +35,7 @@ from trigfactor.factoring.resultants import Resultant, angle_resultant, resultan
 from trigfactor.groebner.orders import MonomialOrder
 from trigfactor.ideal.solve import RealPoint, real_solutions
 from trigfactor.ideal.trig_ideal import ComponentList, CSPolynomial, TrigIdeal
+from trigfactor.progress import ProgressPrinter
 
 __all__ = [
     # the ring, its elements and their representations
@@ -45,6 +48,10 @@ __all__ = [
     # errors
     "TrigFactorError", "TrigParseError", "IncompatibleRingError", "VerificationError",
     "IdealError", "SizeLimitError", "TimeoutExceeded",
+    # reading text (never as Python) and its size limits
+    "SizeLimits", "DEFAULT_LIMITS", "parse_text", "decimal_value", "TRIG_FUNCTIONS",
+    # progress lines of long computations (both command lines print through it)
+    "ProgressPrinter",
 ]
 
 _moved.register()

@@ -79,7 +79,7 @@ from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains
                                       fresh_name, gb, is_unit, leading_exponents, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose.split import SplitEngine
-from trigfactor.errors import TimeoutExceeded
+from trigfactor.errors import TimeoutExceeded, timeout_step
 
 __all__ = ["FIBER_BUDGET", "blocks_minimal_primes"]
 
@@ -92,6 +92,7 @@ __all__ = ["FIBER_BUDGET", "blocks_minimal_primes"]
 FIBER_BUDGET = 1.0
 
 
+@timeout_step("blocks")
 def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, decompose,
                           circle_factors, plan=None, fiber_budget=FIBER_BUDGET, graphs=True,
                           progress=None, memo=None):
@@ -255,6 +256,7 @@ def _to_full(ctx, comps, certificates):
 # --------------------------------------------------------------------------- sums
 
 
+@timeout_step("combining blocks")
 def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, names,
              deadline, stats, fiber_budget, say=None, graphs=True, images=None, *,
              circle_factors):

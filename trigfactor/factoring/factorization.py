@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -39,8 +40,12 @@ from trigfactor.core.element import TrigPoly
 from trigfactor.core.half_tangent import (integer_numerator, numerator, numerator_to_half_angles,
                                           tangent_context)
 from trigfactor.core.multiple_angle import coarsen, refine
+from trigfactor.core.printing import expr_str
+from trigfactor.factoring.flint_factor import factor as flint_factor
+from trigfactor.factoring.flint_factor import factor_squarefree as flint_factor_squarefree
 from trigfactor.core.normal_factors import numerator_normal_factors
-from trigfactor.errors import TrigFactorError, VerificationError
+from trigfactor.errors import (TimeoutExceeded, TrigFactorError, VerificationError, deadline_for,
+                               timeout_step)
 
 __all__ = ["Factorization", "factor", "sqf_list", "gcd", "normalize"]
 
@@ -133,12 +138,12 @@ class Factorization:
                 text = f"({text})"
             parts.append(text if m == 1 else f"{text}**{m}")
         if not parts:
-            return str(c)
+            return expr_str(c)
         if c == 1:
             return "*".join(parts)
         if c == -1:
             return "-" + "*".join(parts)
-        return f"{c}*" + "*".join(parts)
+        return f"{expr_str(c)}*" + "*".join(parts)
 
     def __repr__(self):
         return f"Factorization({str(self)!r})"
@@ -151,7 +156,7 @@ class Factorization:
 
     def to_json(self):
         """``{"constant": "-2", "factors": [{"expr": ..., "multiplicity": 1}, ...]}``."""
-        return {"constant": str(self.constant),
+        return {"constant": expr_str(self.constant),
                 "factors": [{"expr": str(f), "multiplicity": m,
                              "half_angle": f.ring is not self.ring} for f, m in self.factors]}
 
@@ -237,7 +242,7 @@ def _numerator_factors(p, squarefree=False):
     side by :func:`_assemble`.
     """
     Nz, den, d = integer_numerator(p)
-    cz, facs = Nz.factor_squarefree() if squarefree else Nz.factor()
+    cz, facs = flint_factor_squarefree(Nz) if squarefree else flint_factor(Nz)
     n = p.ring.nangles
     used = [0] * n
     out = []
@@ -367,7 +372,9 @@ def _group_full_angle(ring, items):
     return full
 
 
-def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True) -> Factorization:
+@timeout_step("factor", limit="timeout")
+def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True,
+           timeout: float | None = None) -> Factorization:
     """Factor a trig polynomial over Q.
 
     Parameters
@@ -381,6 +388,10 @@ def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True) -> Fac
     verify : bool
         Check ``constant * prod f**m == p`` exactly before returning (default;
         a failure raises :class:`VerificationError`).
+    timeout : float, optional
+        Seconds; :class:`~trigfactor.errors.TimeoutExceeded` is raised when they have
+        passed after the half-tangent factorization (one FLINT call, which cannot be
+        interrupted) or the rewriting of the factors.
 
     Returns
     -------
@@ -402,10 +413,16 @@ def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True) -> Fac
     if not isinstance(p, TrigPoly):
         raise TrigFactorError(f"factor expects a TrigPoly, not {type(p).__name__}; parse it with a TrigRing", p)
     ring = p.ring
+    deadline = deadline_for(timeout)
     if p.is_zero:
         return Factorization(ring, sympy.Integer(0), ())
     content, facs, pi_mult, _ = _numerator_factors(p)
-    return _assemble(p, content, facs, pi_mult, half_angles, verify)
+    if deadline is not None and time.monotonic() > deadline:
+        raise TimeoutExceeded("the half-tangent factorization ran past the time limit")
+    out = _assemble(p, content, facs, pi_mult, half_angles, verify)
+    if deadline is not None and time.monotonic() > deadline:
+        raise TimeoutExceeded("rewriting the factors ran past the time limit")
+    return out
 
 
 def sqf_list(p: TrigPoly, *, verify: bool = True) -> Factorization:

@@ -7,6 +7,8 @@ remainder of an integer multiple is zero.  :func:`reduces_to_zero` and
 :class:`IntegerGrevlex` serves many tests, and growing bases, in one integer context.
 """
 
+import threading
+
 import flint
 
 from trigfactor.groebner.buchberger import NAIVE_LIMITS
@@ -17,7 +19,10 @@ from trigfactor.groebner.reduction import reduce as _gb_reduce
 __all__ = ["integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "small_power_in",
            "keep_minimal", "IntegerGrevlex", "BasisMembership"]
 
+#: Integer bases by the identity of the basis list (the entry keeps it alive); the lock
+#: makes "clear when full, then insert" one step for concurrent threads.
 _ZCACHE = {}
+_ZCACHE_LOCK = threading.Lock()
 
 
 def integer_basis(basis, ctx):
@@ -41,9 +46,10 @@ def integer_basis(basis, ctx):
 
 
 def _remember_integer_basis(basis, vec):
-    if len(_ZCACHE) > 512:
-        _ZCACHE.clear()
-    _ZCACHE[id(basis)] = (basis, vec)
+    with _ZCACHE_LOCK:
+        if len(_ZCACHE) > 512:
+            _ZCACHE.clear()
+        _ZCACHE[id(basis)] = (basis, vec)
 
 
 def reduces_to_zero(p, basis, ctx, order=None):
