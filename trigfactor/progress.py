@@ -5,9 +5,15 @@ Both command lines (``trigfactor``, ``mechanisms``) print their progress through
 ``progress(message)``.
 """
 
+from __future__ import annotations
+
 import sys
 import threading
 import time
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from typing import TextIO
 
 __all__ = ["ProgressPrinter"]
 
@@ -29,7 +35,8 @@ class ProgressPrinter:
     'factoring'
     """
 
-    def __init__(self, stream=None, *, quiet_for=0.0, heartbeat=5.0):
+    def __init__(self, stream: TextIO | None = None, *, quiet_for: float = 0.0,
+                 heartbeat: float = 5.0) -> None:
         self.stream = stream if stream is not None else sys.stderr
         self.quiet_for, self.heartbeat = quiet_for, heartbeat
         self.start = self._last = time.perf_counter()
@@ -38,7 +45,7 @@ class ProgressPrinter:
         self._lock = threading.Lock()
         self._thread = None
 
-    def __call__(self, message):
+    def __call__(self, message: str) -> None:
         with self._lock:
             self._message, self._last = message, time.perf_counter()
             self._print(message)

@@ -12,10 +12,18 @@ from __future__ import annotations
 
 from fractions import Fraction
 from numbers import Integral
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, TrigParseError
+
+if TYPE_CHECKING:  # annotations only: the ring imports this module
+    from collections.abc import Mapping
+
+    import sympy
+
+    from trigfactor.core.half_tangent import HalfTangentForm
+    from trigfactor.core.ring import TrigRing
 
 __all__ = ["TrigPoly"]
 
@@ -46,7 +54,7 @@ class TrigPoly:
     _hash: int | None
     _fourier: dict | None
 
-    def __init__(self, *args, **kwargs):
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
         raise TypeError("create TrigPoly elements through a TrigRing: R.parse(...) or R(...)")
 
     @classmethod
@@ -62,26 +70,26 @@ class TrigPoly:
 
     # -- attributes -----------------------------------------------------------
     @property
-    def ring(self):
+    def ring(self) -> TrigRing:
         """The :class:`~trigfactor.TrigRing` this element belongs to."""
         return self._ring
 
     @property
-    def poly(self):
+    def poly(self) -> Any:
         """A copy of the canonical form, a flint ``fmpq_mpoly`` in ``ring.ctx``."""
         return self._poly * 1
 
     @property
-    def is_zero(self):
+    def is_zero(self) -> bool:
         """True when the element is zero."""
         return self._poly.is_zero()
 
     @property
-    def is_constant(self):
+    def is_constant(self) -> bool:
         """True when the element is a rational constant."""
         return self._poly.is_constant()
 
-    def constant_value(self):
+    def constant_value(self) -> Fraction:
         """The rational value of a constant element, as a Fraction."""
         if not self._poly.is_constant():
             raise TrigParseError(f"{self} is not a constant", self)
@@ -90,7 +98,7 @@ class TrigPoly:
         q = self._poly.leading_coefficient()
         return Fraction(int(q.p), int(q.q))
 
-    def degree(self, name):
+    def degree(self, name: str) -> int:
         """Trig degree in an angle, or polynomial degree in a variable.
 
         For an angle this is the largest ``|m|`` such that ``cos(m*u)`` or
@@ -104,7 +112,7 @@ class TrigPoly:
             return int(max(e[2 * k] + e[2 * k + 1] for e in self._poly.monoms()))
         return int(self._poly.degrees()[self._ring.variable_index(name)])
 
-    def degrees(self):
+    def degrees(self) -> tuple[int, ...]:
         """Trig degrees of all angles, as a tuple in ring order."""
         if self._poly.is_zero():
             return (-1,) * self._ring.nangles
@@ -113,7 +121,7 @@ class TrigPoly:
         # canonical form has deg(s_k) <= 1), not a loop over the terms
         return tuple(trig_degrees(self._ring, self._poly))
 
-    def free_names(self):
+    def free_names(self) -> tuple[str, ...]:
         """Names of the angles and variables the element depends on."""
         used = self._poly.degrees()
         out = [a for k, a in enumerate(self._ring.angles) if used[2 * k] or used[2 * k + 1]]
@@ -170,7 +178,7 @@ class TrigPoly:
 
     __rmul__ = __mul__
 
-    def scale(self, c):
+    def scale(self, c: object) -> TrigPoly:
         """``c * self`` for a rational ``c``, keeping the multiple-angle form if it is known.
 
         Parameters
@@ -276,7 +284,7 @@ class TrigPoly:
         return (_rebuild_element, (self._ring, self.to_cs_text()))
 
     # -- substitution and evaluation ---------------------------------------------
-    def subs(self, values=None, **kwargs):
+    def subs(self, values: Mapping[str, object] | None = None, **kwargs: object) -> TrigPoly:
         """Substitute exact values (or elements of the ring) for ordinary variables.
 
         Examples
@@ -309,7 +317,7 @@ class TrigPoly:
                 raise TrigParseError(f"value for {name!r} is not exact: {value!r}", value) from None
         return self._ring.ctx.constant(q)
 
-    def evaluate(self, values=None, **kwargs):
+    def evaluate(self, values: Mapping[str, Any] | None = None, **kwargs: Any) -> Any:
         """Numeric value at given angles (radians) and variable values; vectorised over numpy arrays.
 
         Examples
@@ -327,7 +335,7 @@ class TrigPoly:
         return evaluate(self, dict(values or {}, **kwargs))
 
     # -- conversions ---------------------------------------------------------------
-    def fourier(self):
+    def fourier(self) -> dict[tuple[tuple[int, ...], str], Any]:
         """Multiple-angle terms ``{(m, "cos"|"sin"): coefficient}``.
 
         ``m`` is a tuple of integers (multiples of the ring's angle units) whose
@@ -340,7 +348,7 @@ class TrigPoly:
             self._fourier = fourier_terms(self)
         return self._fourier
 
-    def to_sympy(self):
+    def to_sympy(self) -> sympy.Expr:
         """The multiple-angle form as a sympy expression.
 
         A linear combination of ``cos``/``sin`` of integer combinations of the
@@ -349,7 +357,7 @@ class TrigPoly:
         from trigfactor.core.multiple_angle import to_sympy
         return to_sympy(self)
 
-    def to_cs(self, names=None):
+    def to_cs(self, names: Mapping[str, tuple[str, str]] | None = None) -> sympy.Expr:
         """The canonical form as a sympy polynomial in ``c_*``, ``s_*`` and the variables.
 
         ``names`` may map angle -> ``(c_name, s_name)`` to print other generator names.
@@ -357,12 +365,12 @@ class TrigPoly:
         from trigfactor.core.cs_form import to_cs
         return to_cs(self, names)
 
-    def to_cs_text(self):
+    def to_cs_text(self) -> str:
         """The canonical form as sympy-parsable text (``**`` for powers)."""
         from trigfactor.core.cs_form import to_cs_text
         return to_cs_text(self)
 
-    def to_half_tangent(self, names=None):
+    def to_half_tangent(self, names: Mapping[str, str] | None = None) -> HalfTangentForm:
         """The half-tangent form: a :class:`~trigfactor.core.half_tangent.HalfTangentForm`.
 
         ``numerator`` is a sympy polynomial ``N`` in ``t_<angle>`` = tan(angle/2)

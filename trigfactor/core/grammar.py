@@ -46,11 +46,17 @@ trigfactor.errors.TrigParseError: cannot read 'cos(x) + 7//2': '//' is not an op
 from __future__ import annotations
 
 import re
+from typing import TYPE_CHECKING, Any
 
 import sympy
 
 from trigfactor.core.limits import DEFAULT_LIMITS, number_digits, short_text
 from trigfactor.errors import SizeLimitError, TrigParseError
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Mapping
+
+    from trigfactor.core.limits import SizeLimits
 
 __all__ = ["parse_text", "decimal_value", "excerpt", "TRIG_FUNCTIONS"]
 
@@ -341,7 +347,7 @@ def _short(e, width=_SHOW):
     return short_text(e, width)
 
 
-def decimal_value(text, limits=DEFAULT_LIMITS):
+def decimal_value(text: str, limits: SizeLimits = DEFAULT_LIMITS) -> sympy.Rational:
     """Exact rational value of a decimal literal (``"0.1"`` -> 1/10), bounded by ``max_digits``.
 
     Examples
@@ -365,8 +371,11 @@ def decimal_value(text, limits=DEFAULT_LIMITS):
     return sympy.Rational(num * 10 ** e) if e >= 0 else sympy.Rational(num, 10 ** -e)
 
 
-def parse_text(text, *, names, functions=None, floats=None, caret=False, limits=DEFAULT_LIMITS,
-               unknown_names=None):
+def parse_text(text: str, *, names: Mapping[str, Any],
+               functions: Mapping[str, Callable[..., Any]] | None = None,
+               floats: Callable[[str, int], Any] | None = None, caret: bool = False,
+               limits: SizeLimits = DEFAULT_LIMITS,
+               unknown_names: Callable[[str], str] | None = None) -> sympy.Expr:
     """A sympy expression from ``text`` by the grammar of this module.
 
     Parameters

@@ -53,7 +53,7 @@ class HalfTangentForm:
     exponents: dict
     t_names: tuple
 
-    def to_sympy(self):
+    def to_sympy(self) -> sympy.Expr:
         """The rational function ``numerator / prod (1 + t**2)**d`` as a sympy expression."""
         den = sympy.Mul(*[(1 + sympy.Symbol(t) ** 2) ** d
                           for t, d in zip(self.t_names, self.exponents.values())])

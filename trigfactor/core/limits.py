@@ -78,7 +78,7 @@ class SizeLimits:
                 from trigfactor.errors import TrigParseError
                 raise TrigParseError(f"SizeLimits.{f.name} must be a positive integer, not {v!r}", v)
 
-    def exceeded(self, name, value, what):
+    def exceeded(self, name: str, value: object, what: str) -> SizeLimitError:
         """The :class:`SizeLimitError` for ``value`` above limit ``name``, ``what`` naming the piece."""
         return SizeLimitError(
             f"{what}: {value} is above the limit {name} = {getattr(self, name)} (see SizeLimits)", what)

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Iterable
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import flint
 
@@ -26,6 +26,10 @@ from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, TrigParseError
 
 if TYPE_CHECKING:  # annotations only: the element and the ideal import this module
+    from collections.abc import Callable, Hashable, Mapping, Sequence
+
+    import sympy
+
     from trigfactor.core.element import TrigPoly
     from trigfactor.ideal.trig_ideal import TrigIdeal
 
@@ -88,6 +92,7 @@ class TrigRing:
     """
 
     _cache: dict = {}
+    _limits: SizeLimits        # set in __new__ (declared for the type checker)
     _lock = threading.Lock()
 
     def __new__(cls, angles, variables=(), *, denominators=None, cs_names=None, limits=None):
@@ -191,17 +196,17 @@ class TrigRing:
         return self._variables
 
     @property
-    def denominators(self):
+    def denominators(self) -> tuple[int, ...]:
         """Angle unit of each angle: generator ``k`` stands for ``cos(angle_k/denominators[k])``."""
         return self._denominators
 
     @property
-    def cs_names(self):
+    def cs_names(self) -> tuple[str, ...]:
         """Names of the generators, ``(c_1, s_1, c_2, s_2, ...)``."""
         return tuple(x for pair in self._pairs for x in pair)
 
     @property
-    def cs_pairs(self):
+    def cs_pairs(self) -> tuple[tuple[str, str], ...]:
         """``((c_1, s_1), ...)``, one pair of generator names per angle."""
         return self._pairs
 
@@ -211,7 +216,7 @@ class TrigRing:
         return self._gen_names
 
     @property
-    def ctx(self):
+    def ctx(self) -> flint.fmpq_mpoly_ctx:
         """The python-flint ``fmpq_mpoly_ctx`` of canonical forms."""
         return self._ctx
 
@@ -220,7 +225,7 @@ class TrigRing:
         return len(self._angles)
 
     @property
-    def limits(self):
+    def limits(self) -> SizeLimits:
         """The :class:`~trigfactor.core.limits.SizeLimits` of the input this ring reads."""
         return self._limits
 
@@ -255,7 +260,7 @@ class TrigRing:
                 f"unknown variable {name!r}; the ring's variables are {list(self._variables)}", name) from None
 
     # -- derived rings ------------------------------------------------------
-    def with_denominators(self, denominators):
+    def with_denominators(self, denominators: dict[str, int] | Sequence[int]) -> TrigRing:
         """The ring with the same names whose angle units are divided further.
 
         ``denominators`` multiplies the current ones: ``R.with_denominators({"phi": 2})``
@@ -270,7 +275,7 @@ class TrigRing:
         """The ring whose generators are cos and sin of half of this ring's angle units."""
         return self.memo("half_ring", lambda: self.with_denominators((2,) * len(self._angles)))
 
-    def unit_ring(self):
+    def unit_ring(self) -> TrigRing:
         """The ring with the same angles and variables and angle unit 1."""
         return TrigRing(self._angles, self._variables, limits=self._limits)
 
@@ -284,7 +289,7 @@ class TrigRing:
         from trigfactor.core.element import TrigPoly
         return TrigPoly._new(self, poly, fourier)
 
-    def canonical(self, poly):
+    def canonical(self, poly: flint.fmpq_mpoly) -> flint.fmpq_mpoly:
         """The canonical form of a flint polynomial of :attr:`ctx`: reduced modulo the circle
         relations (``s_k**2 -> 1 - c_k**2``), degree at most one in every ``s_k``.
 
@@ -358,11 +363,11 @@ class TrigRing:
         """The ordinary variable ``name`` as an element."""
         return self._element(self._ctx.gens()[self.variable_index(name)])
 
-    def __call__(self, x, **kwargs):
+    def __call__(self, x: object, **kwargs: Any) -> TrigPoly:
         """Same as :meth:`parse`."""
         return self.parse(x, **kwargs)
 
-    def parse(self, x, *, floats="error"):
+    def parse(self, x: object, *, floats: str = "error") -> TrigPoly:
         """Element from a string, a sympy expression, a number or an element of this ring.
 
         Parameters
@@ -396,7 +401,7 @@ class TrigRing:
         from trigfactor.core.parsing import parse
         return parse(self, x, floats=floats)
 
-    def parse_all(self, xs, *, floats="error"):
+    def parse_all(self, xs: Iterable[object], *, floats: str = "error") -> list[TrigPoly]:
         """``[self.parse(x) for x in xs]``, sharing the work on repeated subexpressions.
 
         Examples
@@ -408,7 +413,7 @@ class TrigRing:
         from trigfactor.core.parsing import parse_all
         return parse_all(self, xs, floats=floats)
 
-    def from_cs(self, expr):
+    def from_cs(self, expr: str | sympy.Expr | TrigPoly) -> TrigPoly:
         """Element from a polynomial in the generators ``c_*``, ``s_*`` and the variables.
 
         Inverse of :meth:`TrigPoly.to_cs`.
@@ -422,7 +427,8 @@ class TrigRing:
         from trigfactor.core.cs_form import from_cs
         return from_cs(self, expr)
 
-    def from_half_tangent(self, numerator, exponents):
+    def from_half_tangent(self, numerator: str | sympy.Expr | flint.fmpq_mpoly,
+                          exponents: dict[str, int] | Sequence[int]) -> TrigPoly:
         """Element ``numerator / prod (1 + t_k**2)**exponents[k]`` with ``t_k = tan(angle_k/2)``.
 
         Inverse of :meth:`TrigPoly.to_half_tangent`.
@@ -430,7 +436,7 @@ class TrigRing:
         from trigfactor.core.half_tangent import from_half_tangent
         return from_half_tangent(self, numerator, exponents)
 
-    def from_fourier(self, terms):
+    def from_fourier(self, terms: Mapping[tuple[tuple[int, ...], str], object]) -> TrigPoly:
         """Element from ``{(m, "cos"|"sin"): coefficient}`` (see :meth:`TrigPoly.fourier`)."""
         from trigfactor.core.multiple_angle import from_fourier
         return from_fourier(self, terms)
@@ -440,12 +446,12 @@ class TrigRing:
         from trigfactor.ideal.trig_ideal import TrigIdeal
         return TrigIdeal(self, polys)
 
-    def symbols(self):
+    def symbols(self) -> dict[str, sympy.Symbol]:
         """sympy Symbols of the angles and variables, as a dict name -> Symbol."""
         import sympy
         return {n: sympy.Symbol(n) for n in self._angles + self._variables}
 
-    def memo(self, key, build):
+    def memo(self, key: Hashable, build: Callable[[], Any]) -> Any:
         """Per-ring cache for conversion tables (internal)."""
         try:
             return self._memo[key]

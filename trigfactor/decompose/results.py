@@ -28,7 +28,7 @@ class Component:
     primary: list | None = None
 
     @property
-    def basis(self):
+    def basis(self) -> list:
         """The primary basis for a primary component, else the prime basis."""
         return self.primary if self.primary is not None else self.prime
 

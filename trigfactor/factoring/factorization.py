@@ -44,6 +44,8 @@ from trigfactor.core.printing import expr_str
 from trigfactor.factoring.flint_factor import factor as flint_factor
 from trigfactor.factoring.flint_factor import factor_squarefree as flint_factor_squarefree
 from trigfactor.core.normal_factors import numerator_normal_factors
+from typing import Any
+
 from trigfactor.errors import (TimeoutExceeded, TrigFactorError, VerificationError, deadline_for,
                                timeout_step)
 
@@ -70,7 +72,7 @@ class Factorization:
     constant: sympy.Rational
     factors: tuple
 
-    def expand(self):
+    def expand(self) -> TrigPoly:
         """The product, as an element of :attr:`ring` (equal to the factored input)."""
         return coarsen(self._expand_half(), self.ring)
 
@@ -82,7 +84,7 @@ class Factorization:
             acc = acc * g ** m
         return acc
 
-    def check(self, p):
+    def check(self, p: TrigPoly) -> bool:
         """True when the product equals ``p`` exactly.
 
         The product is formed in :attr:`ring`.  Half-angle factors are
@@ -124,7 +126,7 @@ class Factorization:
             return False          # the half-angle factors do not multiply to a full-angle one
         return ring._reduce(acc) == p._poly
 
-    def to_sympy(self):
+    def to_sympy(self) -> sympy.Expr:
         """The product as a sympy expression (factors unexpanded)."""
         return sympy.Mul(self.constant, *[sympy.Pow(f.to_sympy(), m) for f, m in self.factors])
 
@@ -154,7 +156,7 @@ class Factorization:
     def __iter__(self):
         return iter((self.constant, list(self.factors)))
 
-    def to_json(self):
+    def to_json(self) -> dict[str, Any]:
         """``{"constant": "-2", "factors": [{"expr": ..., "multiplicity": 1}, ...]}``."""
         return {"constant": expr_str(self.constant),
                 "factors": [{"expr": str(f), "multiplicity": m,

@@ -13,12 +13,18 @@ division stays inside the image; only S-polynomials need a monomial
 correction, since FLINT's lcm of two images is not the image of the lcm.
 """
 
+from __future__ import annotations
+
 import itertools
 import operator
+from typing import TYPE_CHECKING
 
 import flint
 
 from trigfactor.errors import IdealError
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Iterable, Sequence
 
 __all__ = ["MonomialOrder", "context_of", "as_order"]
 
@@ -60,9 +66,13 @@ class MonomialOrder:
     """
 
     __slots__ = ("_blocks", "_variables", "_cache")
+    # set once in __init__ through object.__setattr__ (declared for the type checker)
+    _blocks: tuple[tuple[str, tuple[str, ...]], ...]
+    _variables: tuple[str, ...]
+    _cache: dict
 
-    def __init__(self, blocks):
-        canon = []
+    def __init__(self, blocks: Iterable[tuple[str, Sequence[str]]]) -> None:
+        canon: list[tuple[str, tuple[str, ...]]] = []
         for kind, names in blocks:
             if kind not in _KINDS:
                 raise IdealError(
@@ -86,7 +96,7 @@ class MonomialOrder:
         raise AttributeError("MonomialOrder is immutable")
 
     @classmethod
-    def lex(cls, variables):
+    def lex(cls, variables: Sequence[str]) -> MonomialOrder:
         """Lexicographic order, ``variables[0]`` most significant.
 
         >>> MonomialOrder.lex(["x", "y"]).blocks
@@ -95,7 +105,7 @@ class MonomialOrder:
         return cls([("lex", _check_names(variables, "lex"))])
 
     @classmethod
-    def deglex(cls, variables):
+    def deglex(cls, variables: Sequence[str]) -> MonomialOrder:
         """Total degree, ties broken by lex (Singular ``Dp``).
 
         >>> MonomialOrder.deglex(["x", "y", "z"]).kind
@@ -104,7 +114,7 @@ class MonomialOrder:
         return cls([("deglex", _check_names(variables, "deglex"))])
 
     @classmethod
-    def grevlex(cls, variables):
+    def grevlex(cls, variables: Sequence[str]) -> MonomialOrder:
         """Graded reverse lexicographic order (Singular ``dp``, Maple ``tdeg``).
 
         >>> MonomialOrder.grevlex(["x", "y", "z"]).kind
@@ -113,7 +123,8 @@ class MonomialOrder:
         return cls([("grevlex", _check_names(variables, "grevlex"))])
 
     @classmethod
-    def block(cls, blocks, inner="grevlex"):
+    def block(cls, blocks: Sequence[Sequence[str]],
+              inner: str | Sequence[str] = "grevlex") -> MonomialOrder:
         """Product order of blocks; an elimination order for the first block.
 
         Parameters
@@ -139,17 +150,17 @@ class MonomialOrder:
         return cls(list(zip(inners, blocks)))
 
     @property
-    def blocks(self):
+    def blocks(self) -> tuple[tuple[str, tuple[str, ...]], ...]:
         """The canonical blocks, a tuple of ``(inner_kind, names)``."""
         return self._blocks
 
     @property
-    def variables(self):
+    def variables(self) -> tuple[str, ...]:
         """All variable names, most significant first."""
         return self._variables
 
     @property
-    def kind(self):
+    def kind(self) -> str:
         """``"lex"``, ``"deglex"``, ``"grevlex"`` for one block, else ``"block"``."""
         return self._blocks[0][0] if len(self._blocks) == 1 else "block"
 
@@ -168,7 +179,7 @@ class MonomialOrder:
         return (f"MonomialOrder.block({[list(n) for _, n in self._blocks]!r}, "
                 f"inner={inner})")
 
-    def sort_key(self, names):
+    def sort_key(self, names: Sequence[str]) -> Callable[[Sequence[int]], tuple]:
         """A key function on exponent tuples in the generator order ``names``.
 
         Larger keys are larger monomials.  Generators of ``names`` that the

@@ -21,7 +21,7 @@ import math
 import random
 import time
 from collections.abc import Iterable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import flint
 
@@ -31,13 +31,16 @@ from trigfactor.groebner.contexts import check_deadline
 from trigfactor.groebner.fglm import form_matrix, multiplication_maps, standard_monomials
 from trigfactor.groebner.bases import MonomialOrder
 
+if TYPE_CHECKING:
+    from collections.abc import Callable, Mapping
+
 __all__ = ["real_solutions", "RealPoint"]
 
 
 class RealPoint(dict):
     """``{name: float}`` of one real solution; ``.balls`` holds the certified ``arb`` enclosures."""
 
-    def __init__(self, values, balls):
+    def __init__(self, values: Mapping[str, float], balls: Mapping[str, Any]) -> None:
         super().__init__(values)
         self.balls = balls
 
@@ -173,7 +176,7 @@ def _real_roots(q):
 @timeout_step("real_solutions")
 def real_solutions(ideal: Any, inequalities: Iterable = (), *, digits: int = 10,
                    strict: bool = True, deadline: float | None = None,
-                   progress=None) -> list[RealPoint]:
+                   progress: Callable[[str], None] | None = None) -> list[RealPoint]:
     """Real points of a zero-dimensional :class:`~trigfactor.TrigIdeal` (see the module doc).
 
     ``deadline`` (a :func:`time.monotonic` value; ``TrigIdeal.real_solutions`` takes

@@ -12,6 +12,7 @@ multiple-angle generators of the same ideal.
 from __future__ import annotations
 
 import warnings
+from typing import TYPE_CHECKING, Any
 
 from trigfactor.core.cs_form import flint_to_sympy
 from trigfactor.core.element import TrigPoly
@@ -24,6 +25,14 @@ from trigfactor.groebner.ideal_ops import (BasisMembership, dimension_of, elimin
 from trigfactor.ideal.generators import GeneratorChoice, _monic_image
 from trigfactor.ideal.principal import principal_primes
 from trigfactor.ideal.solve import real_solutions
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Iterable, Sequence
+
+    import flint
+    import sympy
+
+    from trigfactor.ideal.solve import RealPoint
 
 __all__ = ["TrigIdeal", "CSPolynomial", "ComponentList"]
 
@@ -44,19 +53,19 @@ class CSPolynomial:
 
     __slots__ = ("ring", "poly")
 
-    def __init__(self, ring, poly):
+    def __init__(self, ring: TrigRing, poly: flint.fmpq_mpoly) -> None:
         self.ring = ring
         self.poly = poly
 
-    def to_cs(self):
+    def to_cs(self) -> sympy.Expr:
         """The polynomial as a sympy expression in ``c_*``, ``s_*`` and the variables."""
         return flint_to_sympy(self.poly, self.ring.generator_names)
 
-    def to_trig(self):
+    def to_trig(self) -> TrigPoly:
         """The trig polynomial it defines (canonical form; zero for a circle relation)."""
         return self.ring.from_flint(self.poly)
 
-    def to_sympy(self):
+    def to_sympy(self) -> sympy.Expr:
         """Multiple-angle form of :meth:`to_trig`."""
         return self.to_trig().to_sympy()
 
@@ -117,7 +126,8 @@ class TrigIdeal(GeneratorChoice):
     [['cos(x) - cos(y)', 'sin(x) + sin(y)'], ['cos(x) - cos(y)', 'sin(x) - sin(y)']]
     """
 
-    def __init__(self, ring, polys, *, _basis=None, _prime=None):
+    def __init__(self, ring: TrigRing, polys: str | TrigPoly | Iterable[object], *,
+                 _basis: list[flint.fmpq_mpoly] | None = None, _prime: bool | None = None) -> None:
         if isinstance(polys, (str, TrigPoly)):
             polys = [polys]
         gens = []
@@ -131,33 +141,33 @@ class TrigIdeal(GeneratorChoice):
         if _basis is not None:
             self._gb_cache["grevlex"] = _basis
         self._prime = _prime
-        self._trig_gens = None
+        self._trig_gens: tuple[TrigPoly, ...] | None = None
         self._trig_work = None      # (sorted candidates, indices kept) of trig_generators
-        self._dimension = None
+        self._dimension: int | None = None
         self._mirror = None         # (other, flips): this ideal is other reflected (see below)
         self._peers = ()            # ideals whose trig generators' choice may carry over
-        self._projections = {}      # dropped names -> (kept basis, projection), per object
-        self._member = None         # the BasisMembership of contains(), built on first use
+        self._projections: dict[Any, Any] = {}  # dropped names -> (kept basis, projection), per object
+        self._member: BasisMembership | None = None  # the BasisMembership of contains(), built on first use
 
     # -- basic data --------------------------------------------------------------
     @property
-    def ring(self):
+    def ring(self) -> TrigRing:
         return self._ring
 
     @property
-    def generators(self):
+    def generators(self) -> tuple[TrigPoly, ...]:
         """The given generators (circle relations not listed), as ring elements."""
         return self._gens
 
-    def circle_relations(self):
+    def circle_relations(self) -> list[flint.fmpq_mpoly]:
         """The circle relations ``s_k**2 + c_k**2 - 1`` as flint polynomials."""
         return [data[2] for data in self._ring._circle_data()]
 
-    def flint_generators(self):
+    def flint_generators(self) -> list[flint.fmpq_mpoly]:
         """All generators of the polynomial ideal (circle relations included), as flint polynomials."""
         return [g._poly for g in self._gens] + self.circle_relations()
 
-    def circles(self):
+    def circles(self) -> tuple[tuple[str, str], ...]:
         """``((c_name, s_name), ...)`` of the ring's angles, for the decomposition engine."""
         return self._ring.cs_pairs
 
@@ -196,7 +206,8 @@ class TrigIdeal(GeneratorChoice):
         return basis
 
     @timeout_step("groebner", limit="timeout")
-    def groebner(self, order="grevlex", variables=None, *, timeout=None, deadline=None):
+    def groebner(self, order: str | MonomialOrder = "grevlex", variables: Sequence[str] | None = None,
+                 *, timeout: float | None = None, deadline: float | None = None) -> list[CSPolynomial]:
         """Reduced Gröbner basis in ``Q[c, s, variables]``.
 
         Parameters
@@ -342,7 +353,7 @@ class TrigIdeal(GeneratorChoice):
                                 self._ring.ctx, d)
 
     @timeout_step("eliminate", limit="timeout")
-    def eliminate(self, names, *, timeout=None):
+    def eliminate(self, names: str | Sequence[str], *, timeout: float | None = None) -> TrigIdeal:
         """Elimination ideal: drop the given angles (their ``c``, ``s``) and variables.
 
         Returns an ideal of the smaller ring on the remaining angles and variables.
@@ -357,7 +368,7 @@ class TrigIdeal(GeneratorChoice):
         return self.projection(keep_angles + keep_vars, timeout=timeout)
 
     @timeout_step("projection", limit="timeout")
-    def projection(self, names, *, timeout=None):
+    def projection(self, names: str | Sequence[str], *, timeout: float | None = None) -> TrigIdeal:
         """The elimination ideal onto the given angles and variables, in the ring of those names.
 
         Examples
@@ -435,7 +446,8 @@ class TrigIdeal(GeneratorChoice):
 
     # -- decomposition ------------------------------------------------------------------
     @timeout_step("minimal_primes", limit="timeout")
-    def minimal_primes(self, *, strategy="auto", timeout=None, progress=None):
+    def minimal_primes(self, *, strategy: str = "auto", timeout: float | None = None,
+                       progress: Callable[[str], None] | None = None) -> ComponentList:
         """The minimal primes over Q, verified (see :mod:`trigfactor.decompose.dispatch`).
 
         Parameters
@@ -481,7 +493,8 @@ class TrigIdeal(GeneratorChoice):
                               dec.stats)
 
     @timeout_step("primary_decomposition", limit="timeout")
-    def primary_decomposition(self, *, strategy="auto", timeout=None, progress=None):
+    def primary_decomposition(self, *, strategy: str = "auto", timeout: float | None = None,
+                              progress: Callable[[str], None] | None = None) -> ComponentList:
         """Primary decomposition over Q, verified: a list of ``(primary, associated prime)``.
 
         ``timeout`` (seconds) and ``progress`` as for :meth:`minimal_primes`.
@@ -512,8 +525,9 @@ class TrigIdeal(GeneratorChoice):
 
     # -- real points ----------------------------------------------------------------------
     @timeout_step("real_solutions", limit="timeout")
-    def real_solutions(self, inequalities=(), *, digits=10, strict=True, timeout=None,
-                       progress=None):
+    def real_solutions(self, inequalities: Iterable[object] = (), *, digits: int = 10,
+                       strict: bool = True, timeout: float | None = None,
+                       progress: Callable[[str], None] | None = None) -> list[RealPoint]:
         """All real points of a zero-dimensional ideal, certified.
 
         Parameters
@@ -561,7 +575,7 @@ class ComponentList(list):
     (True, 2, 'halftangent')
     """
 
-    def __init__(self, items, strategy, stats=None):
+    def __init__(self, items: Iterable[Any], strategy: str, stats: dict[str, Any] | None = None) -> None:
         super().__init__(items)
         self.strategy = strategy
         self.stats = dict(stats or {})
