@@ -5,7 +5,9 @@ angles (``cos a = (1 - t**2)/(1 + t**2)``, ``sin a = 2t/(1 + t**2)``, ``t`` in
 :data:`SLICE_VALUES`) and the zero-dimensional slice is solved by the engine's certified
 real solving, with the inequalities.  The slice and the component's linear angle relations
 are substituted before solving (:class:`~mechanisms.relations.Reduced`): the engine works
-in the angles that stay free, and every point keeps its certified digits.  Further sample
+in the angles that stay free, and every point keeps its certified digits.  When no angles
+cut a component (a mode moving only slider displacements), ordinary variables are sliced
+at rational values too (:func:`variable_slice_points`).  Further sample
 points (for the characteristics) are numerical: tangent steps projected back by Newton.
 """
 
@@ -25,12 +27,21 @@ from .numerics import (DEFAULT_RTOL, TrigFunctions, coordinate_scales, length_sc
                        newton_project, scaled_jacobian, tangent_space, wrap_angles)
 from .relations import Reduced, Substitution
 
-__all__ = ["SLICE_VALUES", "RealSearch", "real_points", "slice_points", "critical_points",
-           "is_dependent", "one_dof_real_locus", "is_smooth", "admissible_fn", "more_samples"]
+__all__ = ["SLICE_VALUES", "VARIABLE_SLICE_VALUES", "RealSearch", "real_points", "slice_points",
+           "variable_slice_points", "critical_points", "is_dependent", "one_dof_real_locus",
+           "is_smooth", "admissible_fn", "more_samples"]
 
 #: Half-tangents ``t = tan(a/2)`` of the rational circle points used to slice components.
 SLICE_VALUES = (Fraction(1), Fraction(-1), Fraction(1, 2), Fraction(-2), Fraction(2),
                 Fraction(-1, 2), Fraction(1, 3), Fraction(-3), Fraction(3, 2), Fraction(-2, 3))
+
+#: Values, in units of the linkage's length scale, at which ordinary variables (slider
+#: displacements, lengths) are sliced when no angles cut a component.  A variable may be
+#: unbounded while the component's real points lie in a bounded range of it, so the values
+#: spread over small and large ones of both signs; 0 comes late (often a special position).
+VARIABLE_SLICE_VALUES = (Fraction(1, 2), Fraction(-1, 2), Fraction(1, 3), Fraction(-1, 3),
+                         Fraction(1), Fraction(-1), Fraction(2), Fraction(-2), Fraction(0),
+                         Fraction(1, 5), Fraction(-1, 5), Fraction(5), Fraction(-5))
 
 
 @dataclass(frozen=True)
@@ -59,7 +70,8 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
                 accept=None):
     """Admissible real points of ``P``, their real dimension, or a proof that there are none.
 
-    1. Rational slices in angles free on ``P`` (:func:`slice_points`).
+    1. Rational slices in angles free on ``P`` (:func:`slice_points`), then, when they
+       find nothing, in ordinary variables (:func:`variable_slice_points`).
     2. The real dimension: ``dof`` when a point found is smooth (:func:`is_smooth`: the
        real locus is then a manifold of that dimension near it); else, for a 1-DOF
        component in angles only and without inequalities, decided exactly by
@@ -270,8 +282,95 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     if fallback:
         return fallback
     if dof == 1:
-        return critical_points(system, P, prefer, ineqs, digits, constant)
-    return []
+        pts = critical_points(system, P, prefer, ineqs, digits, constant)
+        if pts:
+            return pts
+    # only when the angles found nothing (so no analysis that found points changes): the
+    # free directions may need ordinary variables (a mode moving only slider displacements)
+    return variable_slice_points(system, R, polys, sub0, prefer, dof, ineqs, digits, accept)
+
+
+def variable_slice_points(system, R, polys, sub0, angles, dof, ineqs, digits, accept=None):
+    """Admissible real points on slices fixing at least one ordinary variable.
+
+    Each combination of ``dof`` coordinates holding at least one variable of the system is
+    sliced at rational values: angles at the circle points of :data:`SLICE_VALUES`,
+    variables at :data:`VARIABLE_SLICE_VALUES` times the linkage's length scale (rounded
+    to a rational), so the slices do not depend on the unit of length.  Coordinates that
+    do not cut the component (a zero-dimensional slice is needed) are skipped.  ``accept``
+    as in :func:`slice_points`; ``[]`` when no slice has a real admissible point.
+
+    Examples
+    --------
+    >>> import trigfactor as tf
+    >>> from mechanisms.base import MechanismSystem
+    >>> x, y = sp.symbols("x y")
+    >>> s = MechanismSystem("circle", (), (), ("x", "y"), (x**2 + y**2 - 4,))
+    >>> R = tf.TrigRing([], variables=["x", "y"])
+    >>> pts = variable_slice_points(s, R, R.parse_all(s.equations), Substitution(R), [], 1,
+    ...                             (), 10)
+    >>> p = pts[0]                   # x sliced at 1/2 of the scale 4/3 (sqrt(2), rounded)
+    >>> round(p["x"], 6), round(p["x"] ** 2 + p["y"] ** 2, 9)
+    (0.666667, 4.0)
+    """
+    if not system.variables or dof == 0:
+        return []
+    scale = _variable_scale(system)
+    fallback = []
+    coords = list(angles) + list(system.variables)
+    for combo in itertools.combinations(coords, dof):
+        if not any(c in system.variables for c in combo):
+            continue
+        if not _independent(sub0, [c for c in combo if c not in system.variables]):
+            continue
+        choices = [SLICE_VALUES if c not in system.variables else
+                   tuple(v * scale for v in VARIABLE_SLICE_VALUES) for c in combo]
+        # a bounded number of slices per combination (several, since an unbounded
+        # variable meets the real points only on some of them)
+        for ts in itertools.islice(itertools.product(*choices), 2 * len(VARIABLE_SLICE_VALUES)):
+            sub = sub0.copy()
+            fixed = []
+            for c, t in zip(combo, ts):
+                if c in system.variables:
+                    fixed.append(R.var(c) - R.parse(sp.Rational(t.numerator, t.denominator)))
+                else:
+                    sub.add_point(c, (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t))
+            S = Reduced(R, list(polys) + fixed, sub)
+            dim = S.dimension()
+            if dim > 0:
+                break          # these coordinates do not cut the component: try others
+            if dim < 0:
+                continue       # this value misses the component (or its complex points)
+            pts = S.real_solutions(ineqs, digits=digits)
+            good = [p for p in pts if accept(p)] if accept is not None and pts else pts
+            if good:
+                return good
+            fallback = fallback or pts
+    return fallback
+
+
+def _variable_scale(system):
+    """A rational length scale for the variables: where the equations' terms balance.
+
+    For each equation, a polynomial in the variables (sines and cosines count 1), the
+    size ``(c_0 / c_d)**(1/d)`` at which its constant terms (total absolute coefficient
+    ``c_0``) and its terms of top degree ``d`` (``c_d``) are of one size: 3 for
+    ``s**2 + u**2 - 9``.  The largest of these and of the configuration's size with every
+    coordinate 0 (:func:`~mechanisms.numerics.length_scale`), rounded to a rational.
+    """
+    names = [sp.Symbol(v) for v in system.variables]
+    sizes = [length_scale(system, {n: 0.0 for n in system.coordinates})]
+    for eq in system.equations:
+        terms = sp.Poly(sp.expand(eq), *names).terms()
+        by_degree = {}
+        for monom, coeff in terms:
+            size = sum(abs(float(t.as_coeff_Mul()[0])) for t in sp.Add.make_args(coeff))
+            by_degree[sum(monom)] = by_degree.get(sum(monom), 0.0) + size
+        top = max(by_degree, default=0)
+        if top > 0 and by_degree.get(0):
+            sizes.append((by_degree[0] / by_degree[top]) ** (1.0 / top))
+    big = max(s for s in sizes if math.isfinite(s))
+    return Fraction(big).limit_denominator(4) or Fraction(1)
 
 
 def _independent(sub, combo):

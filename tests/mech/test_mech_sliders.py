@@ -196,6 +196,35 @@ def test_elliptic_trammel():
         assert np.linalg.matrix_rank(report.system.jacobian(pt), tol=1e-8) == 2
 
 
+def test_trammel_with_locked_blocks_moves_only_displacements():
+    """Blocks locked on the guides remove the bar's angle: the one mode moves only the
+    displacements, ``s_sA**2 + s_sB**2 = 9`` (the bar ``A-B`` of length 3 with ``A`` on
+    the x axis and ``B`` on the y axis), and is found by slicing a displacement."""
+    lk = Linkage("trammel, blocks", [
+        Link("ground", {"O": (0, 0), "X": (1, 0), "Y": (0, 1)}),
+        Link("bar", {"A": (0, 0), "B": (3, 0)}),
+        Link("blockA", {"A": (0, 0), "A2": (1, 0)}),
+        Link("blockB", {"B": (0, 0), "B2": (1, 0)})], frame={"ground": "ground"},
+        sliders=[Slider("sA", point="A", guide="ground", through="O", to="X", locked=True,
+                        moving="blockA"),
+                 Slider("sB", point="B", guide="ground", through="O", to="Y", locked=True,
+                        moving="blockB")])
+    system = system_from_linkage(lk, distances=True, plane=None)
+    assert system.angles == () and system.variables == ("s_sA", "s_sB")
+    report = analyze(system)
+    assert not report.undecided and [m.dof for m in report.modes] == [1]
+    check_against_singular(report)
+    (mode,) = report.modes
+    R = trigfactor.TrigRing([], variables=["s_sA", "s_sB"])
+    assert mode.ideal == R.ideal(["s_sA**2 + s_sB**2 - 9"])
+    sample = {k: float(v) for k, v in mode.sample.items()}
+    assert abs(sample["s_sA"] ** 2 + sample["s_sB"] ** 2 - 9) < 1e-9
+    # generic: the Jacobian kernel has dimension 1 (rank 1 in two coordinates)
+    assert np.linalg.matrix_rank(system.jacobian(sample), tol=1e-8) == 1
+    for pt in newton_points(system, 10) + [sample]:
+        assert abs(math.hypot(pt["s_sA"], pt["s_sB"]) - 3) < 1e-8 and on_mode(mode, pt)
+
+
 def test_generic_inverted_slider_crank():
     report = analyze(rrpr(2, 3))
     check_against_singular(report)
