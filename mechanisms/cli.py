@@ -39,33 +39,9 @@ import tempfile
 import time
 
 from .errors import ParameterError
+from .settings import parse_settings
 
 __all__ = ["main", "parse_settings", "with_plane"]
-
-
-def parse_settings(items):
-    """``["a1=40", "L1=7/2"]`` -> ``{"a1": "40", "L1": "7/2"}``.
-
-    Raises
-    ------
-    ParameterError
-        For an item without ``=`` or a name given twice.
-
-    Examples
-    --------
-    >>> parse_settings(["a1=40", "L1 = 7/2"])
-    {'a1': '40', 'L1': '7/2'}
-    """
-    out = {}
-    for item in items or ():
-        key, sep, value = item.partition("=")
-        key, value = key.strip(), value.strip()
-        if not sep or not key or not value:
-            raise ParameterError(f"--set expects key=value, not {item!r}", piece=item)
-        if key in out:
-            raise ParameterError(f"--set gives {key!r} twice", piece=key)
-        out[key] = value
-    return out
 
 
 def with_plane(system, text):

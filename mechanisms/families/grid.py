@@ -33,6 +33,7 @@ import sympy as sp
 
 from ..errors import LinkageError, ParameterError
 from ..model import exact_number
+from ..settings import parse_settings
 
 __all__ = ["MAX_POINTS", "parse_axis", "parse_box", "parse_settings", "Grid"]
 
@@ -92,26 +93,6 @@ def parse_axis(item):
         raise ParameterError(f"--vary expects name=lo:hi:n or name=v1,v2,..., not {item!r}",
                              piece=item)
     return name, parse_range(name, spec, f"--vary {item.strip().replace(' ', '')}")
-
-
-def parse_settings(items):
-    """``["a2=75"]`` -> ``{"a2": "75"}`` (``--set``; the same rules as ``mechanisms analyze``).
-
-    Examples
-    --------
-    >>> parse_settings(["a2 = 75"])
-    {'a2': '75'}
-    """
-    out = {}
-    for item in items or ():
-        key, sep, value = item.partition("=")
-        key, value = key.strip(), value.strip()
-        if not sep or not key or not value:
-            raise ParameterError(f"--set expects key=value, not {item!r}", piece=item)
-        if key in out:
-            raise ParameterError(f"--set gives {key!r} twice", piece=key)
-        out[key] = value
-    return out
 
 
 def parse_box(text):
