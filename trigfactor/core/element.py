@@ -231,7 +231,7 @@ class TrigPoly:
                 raise TrigParseError(f"exponent must be a non-negative integer, not {n!r}", n) from None
         if n < 0:
             raise TrigParseError(f"exponent must be a non-negative integer, not {n!r}", n)
-        from trigfactor.core.limits import check_product, number_digits
+        from trigfactor.core.limits import bounded_power, number_digits
         limits = self._ring.limits
         base = self._poly
         if not base.is_constant() and n > limits.max_exponent:
@@ -242,16 +242,8 @@ class TrigPoly:
             digits = n * number_digits(sympy.Rational(int(c.p), int(c.q)))
             if digits > limits.max_digits:
                 raise limits.exceeded("max_digits", f"about {digits} digits", f"({self})**{n}"[:200])
-        result = self._ring.ctx.constant(1)
-        reduce = self._ring._reduce
-        while n:
-            if n & 1:
-                check_product(limits, result, base, self)
-                result = reduce(result * base)
-            n >>= 1
-            if n:
-                check_product(limits, base, base, self)
-                base = reduce(base * base)
+        result = bounded_power(base, n, self._ring.ctx.constant(1), self._ring._reduce,
+                               limits, self)
         return TrigPoly._new(self._ring, result)
 
     def __eq__(self, other):

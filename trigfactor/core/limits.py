@@ -32,7 +32,8 @@ from dataclasses import dataclass, fields
 
 from trigfactor.errors import SizeLimitError
 
-__all__ = ["SizeLimits", "DEFAULT_LIMITS", "check_product", "number_digits", "short_text"]
+__all__ = ["SizeLimits", "DEFAULT_LIMITS", "check_product", "bounded_power", "number_digits",
+           "short_text"]
 
 
 @dataclass(frozen=True)
@@ -129,3 +130,27 @@ def check_product(limits, a, b, what):
         raise SizeLimitError(
             f"{what}: a product of {na} and {nb} terms may have up to {bound} terms, above the "
             f"limit max_terms = {limits.max_terms} (see SizeLimits)", what)
+
+
+def bounded_power(base, n, one, reduce, limits, what):
+    """``base**n`` by repeated squaring, each product reduced by ``reduce`` and checked by
+    :func:`check_product` before it is formed (``one``: the ring's constant 1).
+
+    Examples
+    --------
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x",), "lex")
+    >>> x = ctx.gen(0)
+    >>> bounded_power(x + 1, 3, ctx.constant(1), lambda p: p, DEFAULT_LIMITS, "(x + 1)**3")
+    x^3 + 3*x^2 + 3*x + 1
+    """
+    result = one
+    while n:
+        if n & 1:
+            check_product(limits, result, base, what)
+            result = reduce(result * base)
+        n >>= 1
+        if n:
+            check_product(limits, base, base, what)
+            base = reduce(base * base)
+    return result

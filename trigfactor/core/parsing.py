@@ -20,7 +20,7 @@ import flint
 import sympy
 
 from trigfactor.core.grammar import TRIG_FUNCTIONS, _short, decimal_value, parse_text
-from trigfactor.core.limits import DEFAULT_LIMITS, check_product
+from trigfactor.core.limits import DEFAULT_LIMITS, bounded_power, check_product
 from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import IncompatibleRingError, SizeLimitError, TrigParseError
 from trigfactor.core.element import TrigPoly
@@ -407,19 +407,8 @@ class _Walker:
                     raise TrigParseError(f"{_short(e)}: division by zero", e)
             raise TrigParseError(
                 f"{_short(e)}: division by the non-constant {_short(base)} is not a trig polynomial", e)
-        b = self.walk(base)
-        result = self.ctx.constant(1)
-        reduce = self.ring._reduce
-        what = e
-        while n:
-            if n & 1:
-                check_product(limits, result, b, what)
-                result = reduce(result * b)
-            n >>= 1
-            if n:
-                check_product(limits, b, b, what)
-                b = reduce(b * b)
-        return result
+        return bounded_power(self.walk(base), n, self.ctx.constant(1), self.ring._reduce,
+                             limits, e)
 
     def _trig(self, e):
         ring = self.ring
