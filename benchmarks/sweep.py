@@ -5,8 +5,9 @@ Measured side by side in one run, wall clock, on the same ``N`` generic points (
 exceptional line a1 + L1 = a2):
 
 - ``in process``: the analyses in a loop in this process (no child, no Dask);
-- ``forked child``: :func:`run_point` in a loop (each analysis in a forked child, as
-  every sweep point runs, so it can be killed at its timeout);
+- ``forked child``: :func:`run_point` in a loop (each analysis in a child forked from
+  the thread's warm point server, as every sweep point runs, so it can be killed at its
+  timeout; the server is started before the clock, its start-up is printed apart);
 - ``Dask, 1 worker`` and ``Dask, 2 workers``: :func:`mechanisms.families.sweep` on local
   clusters started before the clock.
 
@@ -58,6 +59,10 @@ def main(argv=None):
         analyze(plugin.build(**p))
     inproc = (time.perf_counter() - t0) / len(pts)
     src = LinkageSource.named("eight-link")
+    warm = {"a1": "50", "a2": "75", "L1": "10"}        # not one of the timed points
+    t0 = time.perf_counter()
+    assert run_point(src, -1, warm)["status"] == "ok"  # starts this thread's point server
+    start = time.perf_counter() - t0
     t0 = time.perf_counter()
     for k, p in enumerate(pts):
         assert run_point(src, k, p)["status"] == "ok"
@@ -69,8 +74,10 @@ def main(argv=None):
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                    dashboard_address=":0", silence_logs=40)
             client = Client(cluster)
-        # warm each worker (imports) before the clock, then the timed sweep of the points
-        client.run(lambda: __import__("mechanisms.analysis"))
+        # warm each worker before the clock (its point server starts at its first point),
+        # then the timed sweep of the points
+        client.gather([client.submit(run_point, src, -1, warm, workers=[w], pure=False)
+                       for w in client.scheduler_info()["workers"]])
         t0 = time.perf_counter()
         futs = [client.submit(run_point, src, k, p, None, "", None, pure=False)
                 for k, p in enumerate(pts)]
@@ -95,6 +102,8 @@ def main(argv=None):
     print("worker utilisation (time inside the points / workers x wall): "
           + ", ".join(f"{w} worker(s) {busy[w]:.2f}" for w in (1, 2))
           + " -- what Dask itself loses, whatever the load")
+    print(f"a worker's point server starts (and warms on its first point) once: "
+          f"{start:.2f} s, not counted above")
     print(f"per point: analysis {inproc:.3f} s, child process {forked - inproc:+.3f} s, "
           f"Dask {1 / rates[1] - forked:+.3f} s "
           f"({(1 / rates[1] - forked) / inproc:+.1%} of the analysis)")

@@ -4,7 +4,7 @@
    (:mod:`~mechanisms.families.parametric`);
 2. the critical polynomials (:mod:`~mechanisms.families.critical`);
 3. the cells of the box (:mod:`~mechanisms.families.cells`), one exact analysis at each
-   rational sample (in forked children, as sweep points, on a process pool);
+   rational sample (as sweep points: children of point servers, one per pool thread);
 4. regions: adjacent cells with the same signature merged (same column, consecutive in
    the stack; or neighbouring columns with the same sign vector of the critical
    polynomials); cells on critical curves and points stay their own rows;
@@ -19,8 +19,7 @@ from __future__ import annotations
 import json
 import os
 import sys
-from concurrent.futures import ProcessPoolExecutor
-from multiprocessing import get_context
+from concurrent.futures import ThreadPoolExecutor
 
 import sympy as sp
 
@@ -146,9 +145,9 @@ def _analyse(source, samples, workers, timeout, progress, store):
         if stored.get(keys[k], {}).get("status") != "ok":
             todo.append((k, p))
     if todo:
-        ctx = get_context("fork") if hasattr(os, "fork") else None
-        with ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1,
-                                 mp_context=ctx) as ex:
+        # threads suffice: each thread's points run in its own point server's children
+        # (never a fork of this possibly multi-threaded process)
+        with ThreadPoolExecutor(max_workers=workers or os.cpu_count() or 1) as ex:
             _run(ex, source, todo, keys, timeout, version, store, progress, None)
     latest = store.latest()
     return [latest.get(keys[k]) for k in range(len(samples))]

@@ -1,12 +1,13 @@
 """One point of a sweep: an exact analysis in a child process, recorded as a JSON-ready dict.
 
-Dask (and ``concurrent.futures``) cannot stop a running task, so :func:`run_point` forks
-the worker process and runs the analysis in the child; the parent waits at most
-``timeout`` seconds for the child's answer on a pipe and kills it otherwise (the point is
-recorded as ``timeout`` and the worker is free at once).  The child starts from the
-worker's state at the fork and its caches die with it, so a point's result does not
-depend on which points the worker analysed before.  Where ``fork`` is missing the
-analysis runs in the worker itself (no timeout).
+Dask (and ``concurrent.futures``) cannot stop a running task, so :func:`run_point` runs
+the analysis in a child process, forked not from the (multi-threaded) worker but from a
+warm single-threaded point server the worker thread starts once
+(:mod:`mechanisms.families.zygote`); the server waits at most ``timeout`` seconds for the
+child's answer and kills it otherwise (the point is recorded as ``timeout`` and the worker
+is free at once).  The child's caches die with it, so a point's result does not depend on
+which points the worker analysed before.  Where ``fork`` is missing the analysis runs in
+the worker itself (no timeout).
 
 A record (one line of ``results.jsonl``)::
 
@@ -29,8 +30,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import select
-import signal
 import time
 from dataclasses import dataclass
 from functools import lru_cache
@@ -157,67 +156,14 @@ def _safe(source, parameters):
         return {"status": "error", "message": _line(exc), "invalid": False}
 
 
-def _die_with_parent():
-    """Linux: the child is killed when the worker dies (no orphan analyses)."""
-    try:
-        import ctypes
-        ctypes.CDLL(None).prctl(1, signal.SIGKILL)          # PR_SET_PDEATHSIG
-    except Exception:  # pragma: no cover - not Linux
-        pass
-
-
-def _in_child(source, parameters, timeout):
-    """``(result dict, None)`` or ``(None, "timeout" | message)``."""
-    rfd, wfd = os.pipe()
-    pid = os.fork()
-    if pid == 0:                                    # the child: analyse, answer, leave
-        os.close(rfd)
-        code = 0
-        try:
-            _die_with_parent()
-            data = json.dumps(_safe(source, parameters)).encode()
-            with os.fdopen(wfd, "wb") as fh:
-                fh.write(data)
-        except BaseException:
-            code = 1
-        os._exit(code)
-    os.close(wfd)
-    chunks, deadline = [], None if timeout is None else time.monotonic() + float(timeout)
-    try:
-        while True:
-            wait = None if deadline is None else max(0.0, deadline - time.monotonic())
-            ready, _, _ = select.select([rfd], [], [], wait)
-            if not ready:
-                os.kill(pid, signal.SIGKILL)
-                return None, "timeout"
-            chunk = os.read(rfd, 1 << 16)
-            if not chunk:
-                break
-            chunks.append(chunk)
-    finally:
-        os.close(rfd)
-        _, status = os.waitpid(pid, 0)
-    if not chunks:
-        how = (f"signal {os.WTERMSIG(status)}" if os.WIFSIGNALED(status)
-               else f"exit status {os.WEXITSTATUS(status)}")
-        return None, f"the analysis process died ({how})"
-    return json.loads(b"".join(chunks)), None
-
-
-def _warm(source):
-    """Prepare the worker once so that every child inherits a warm process at the fork.
-
-    The engine is imported, the plug-in loaded, and one small analysis (the bare four-bar
-    loop, without the plug-in's circuit tracing: about 0.2 s) runs in the worker itself:
-    the first analysis in a process pays for imports and first-call set-up that children
-    would otherwise pay again at every point (about 0.4 s of a 0.6 s 8-link point).
-    """
-    source.load()
-    _warm_engine()
-
-
 @lru_cache(maxsize=1)
 def _warm_engine():
+    """Run one small analysis (the bare four-bar loop, about 0.2 s) in this process.
+
+    The first analysis in a process pays for imports and first-call set-up (about 0.4 s
+    of a 0.6 s 8-link point); the point server pays it once, and every child forked from
+    it starts warm.
+    """
     from ..analysis import analyze
     from ..base import system_from_linkage
     from ..linkages.four_bar import four_bar_linkage
@@ -243,14 +189,15 @@ def run_point(source, index, parameters, timeout=None, key="", version=None, iso
     key, version : str
         Stored with the record (the resume key, the package version).
     isolate : bool
-        Fork a child for the analysis (default; needed for ``timeout``).
+        Run the analysis in a child forked from this thread's point server
+        (:mod:`mechanisms.families.zygote`; default, needed for ``timeout``).
     """
     version = version or package_version()
     params = {k: str(v) for k, v in parameters.items()}
     t0 = time.perf_counter()
     if isolate and hasattr(os, "fork"):
-        _warm(source)
-        result, problem = _in_child(source, params, timeout)
+        from .zygote import thread_server
+        result, problem = thread_server().run(source, params, timeout)
         if result is None:
             result = {"status": "timeout" if problem == "timeout" else "error",
                       "message": (f"no answer within {timeout} s" if problem == "timeout"
