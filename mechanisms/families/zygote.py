@@ -7,9 +7,10 @@ while another thread holds a lock (an import lock, a library's or the allocator'
 block on it forever -- the sweep then hangs on a point that never answers.  So each worker
 thread starts, once, a *point server*: a fresh interpreter (``subprocess``: fork and exec
 at once, safe from any thread) that imports the engine, runs one small analysis to warm
-its caches, and then only ever has one thread.  Every point is a child forked from that
-server: it starts warm, its state dies with it (a point's result does not depend on the
-points before it), and the server kills it at its timeout.
+its caches, and then only ever has one thread.  The server analyses the first point of
+each linkage itself (so its caches are warm for that linkage); every later point is a
+child forked from it: it starts warm, its state dies with it (a point's result does not
+depend on the points before it), and the server kills it at its timeout.
 
 The server speaks length-prefixed pickles on its stdin and stdout (stray output of the
 analysis goes to stderr); it exits when its worker closes the pipe or dies.
@@ -221,18 +222,23 @@ def _analyse_in_child(source, parameters, timeout, keep_closed):
     return json.loads(b"".join(chunks)), None
 
 
-def _warm_with(source, parameters, timeout):
-    """Analyse a linkage's first point once in the server itself, so that its children
-    start with the plug-in loaded and the engine's caches filled for this linkage (an
-    8-link point in a child: 0.42 s warmed with the four-bar only, 0.34 s warmed so)."""
+def _first_point(source, parameters, timeout):
+    """Analyse a linkage's first point in the server itself, and answer it from there.
+
+    Its children then start with the plug-in loaded and the engine's caches filled for
+    this linkage (an 8-link point in a child: 0.42 s from a server warmed with the
+    four-bar only, 0.34 s from one that analysed an 8-link point).  Returns ``(reply,
+    still_usable)``: a server interrupted at the timeout may hold half-updated caches, so
+    it answers and exits (its worker starts a new one for the next point).
+    """
     from .worker import _safe
-    if timeout is not None:         # a pathological first point must not stall the server
+    if timeout is not None:         # the point's own limit, as for a child
         signal.signal(signal.SIGALRM, _alarm)
-        signal.setitimer(signal.ITIMER_REAL, float(timeout))
+        signal.setitimer(signal.ITIMER_REAL, max(float(timeout), 1e-3))
     try:
-        _safe(source, parameters)
+        return (json.loads(json.dumps(_safe(source, parameters))), None), True
     except _WarmTimeout:
-        pass
+        return (None, "timeout"), False
     finally:
         if timeout is not None:
             signal.setitimer(signal.ITIMER_REAL, 0)
@@ -272,6 +278,10 @@ def main():
         key = (source.kind, source.name, source.text)
         if key not in warmed:
             warmed.add(key)
-            _warm_with(source, parameters, timeout)
+            reply, usable = _first_point(source, parameters, timeout)
+            _write_frame(proto_out, reply)
+            if not usable:
+                return
+            continue
         _write_frame(proto_out,
                      _analyse_in_child(source, parameters, timeout, (proto_in, proto_out)))

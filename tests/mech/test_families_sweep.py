@@ -183,3 +183,46 @@ def test_unreachable_scheduler_is_one_line(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "cannot reach the Dask scheduler" in err[0]
     assert time.monotonic() - t0 < 30
+
+
+# ------------------------------------------------------------- points never fork the worker
+
+import threading                                                   # noqa: E402
+
+from mechanisms.families.worker import LinkageSource, run_point   # noqa: E402
+from mechanisms.linkages.four_bar import FourBar                   # noqa: E402
+
+_BUILD_LOCK = threading.Lock()
+
+
+class LockedFourBar(FourBar):
+    """A four-bar whose build takes a module lock, as library code takes its own locks."""
+
+    def build(self, **params):
+        with _BUILD_LOCK:
+            pass
+        return super().build(**params)
+
+
+def test_points_do_not_inherit_the_worker_s_locks():
+    # A child forked from the worker while another thread holds a lock inherits it held
+    # and blocks on it forever (how a sweep doctest hung CI).  The points run in children
+    # of a fresh single-threaded server instead, so a lock held here cannot reach them.
+    src = LinkageSource("plugin", "locked-four-bar", plugin=LockedFourBar())
+    holder_ready, release = threading.Event(), threading.Event()
+
+    def hold():
+        with _BUILD_LOCK:
+            holder_ready.set()
+            release.wait(60)
+    holder = threading.Thread(target=hold)
+    holder.start()
+    holder_ready.wait(10)
+    try:
+        recs = [run_point(src, k, {n: str(v) for n, v in FB.items()}, timeout=30)
+                for k in range(2)]                          # the server's own point, a child
+    finally:
+        release.set()
+        holder.join()
+    assert [r["status"] for r in recs] == ["ok", "ok"], recs
+    assert recs[0]["modes"] == recs[1]["modes"] == [1, 1]
