@@ -131,9 +131,10 @@ class MechanismSystem:
         Two angles onto which 1-DOF modes are projected and plotted.
     mode_namer : callable or None
         ``mode_namer(mode_dict) -> (id or None, name or None)``; ``mode_dict`` has keys
-        ``dof``, ``characteristics``, ``inactive_joints``, ``equations`` and
+        ``dof``, ``characteristics``, ``inactive_joints``, ``equations``,
         ``relations`` (the linear angle relations ``(angles, op, c)``, proved on the
-        component: ``angles[0] op angles[1] = c`` with ``c`` 0 or pi).
+        component: ``angles[0] op angles[1] = c`` with ``c`` 0 or pi), ``real_dimension``
+        and ``sample`` (a generic real configuration of the mode, ``{coordinate: float}``).
     characteristic_hook : callable or None
         ``hook(system, coords) -> dict`` of extra characteristics at a configuration.
     description : str

@@ -71,7 +71,8 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
                  or _concise(R, gens, relations, generators))
     info = {"dof": dof, "characteristics": chars, "inactive_joints": list(inactive),
             "equations": list(equations), "relations": [r for _, r in relations],
-            "real_dimension": real_dimension}
+            "real_dimension": real_dimension,
+            "sample": dict(zip(system.coordinates, (float(v) for v in x0)))}
     mid, name = system.mode_namer(info) if system.mode_namer else (None, None)
     if name is None:
         name = _generic_name(chars, inactive)

@@ -185,16 +185,21 @@ class RRParallelogram(LinkagePlugin):
 
     def name_mode(self, mode):
         """``(1, "motion (translation)")`` for the 1-DOF mode whose sub-chains are all
-        parallelograms, ``(None, "structure")`` for a 0-DOF mode.
+        parallelograms; a 0-DOF mode is a ``structure``, named by the platform's rotation
+        (the two structure modes turn it by ``+phi0`` and ``-phi0``: names stay unique).
 
         Examples
         --------
-        >>> RRParallelogram().name_mode({"dof": 0, "characteristics": {"chains": {}}})
-        (None, 'structure')
+        >>> RRParallelogram().name_mode({"dof": 0, "characteristics": {"chains": {}},
+        ...                              "sample": {"theta": -0.28, "phi": 1.287}})
+        (None, 'structure, platform at +73.7 deg')
         """
         shapes = set(mode.get("characteristics", {}).get("chains", {}).values())
         if mode.get("dof") == 1 and shapes == {"parallelogram"}:
             return 1, "motion (translation)"
         if mode.get("dof") == 0:
-            return None, "structure"
+            phi = mode.get("sample", {}).get("phi")
+            if phi is None:
+                return None, "structure"
+            return None, f"structure, platform at {math.degrees(phi):+.1f} deg"
         return None, None

@@ -49,7 +49,8 @@ def test_platform_geometry():
 def test_triangular_default_two_structure_modes():
     r = run()
     assert [(m.id, m.dof, m.name) for m in r.modes] == [
-        (1, 1, "motion (translation)"), (2, 0, "structure"), (3, 0, "structure")]
+        (1, 1, "motion (translation)"), (2, 0, "structure, platform at +73.7 deg"),
+        (3, 0, "structure, platform at -73.7 deg")]
     motion = r.mode(1)
     assert set(motion.characteristics["chains"].values()) == {"parallelogram"}
     assert motion.inactive_joints == () and motion.equations == ("phi",)
