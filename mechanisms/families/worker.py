@@ -197,7 +197,8 @@ def run_point(source, index, parameters, timeout=None, key="", version=None, iso
     t0 = time.perf_counter()
     if isolate and hasattr(os, "fork"):
         from .zygote import thread_server
-        result, problem = thread_server().run(source, params, timeout)
+        result, problem = thread_server(_warm_engine).run(
+            _safe, (source, params), timeout, key=(source.kind, source.name, source.text))
         if result is None:
             result = {"status": "timeout" if problem == "timeout" else "error",
                       "message": (f"no answer within {timeout} s" if problem == "timeout"

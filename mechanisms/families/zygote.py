@@ -15,14 +15,18 @@ depend on the points before it), and the server kills it at its timeout.
 The server speaks length-prefixed pickles on its stdin and stdout (stray output of the
 analysis goes to stderr); it exits when its worker closes the pipe or dies.
 
+The server knows nothing of linkages: it runs the functions it is sent (pickled by
+reference), a warm-up once at its start and then one call per point, whose result must be
+JSON-ready.
+
 Examples
 --------
->>> from mechanisms.families.worker import LinkageSource
+>>> import math
 >>> server = PointServer()
->>> result, problem = server.run(LinkageSource.named("four-bar"),
-...                              {"ground": "4", "crank": "2", "coupler": "4", "rocker": "2"})
->>> problem, result["status"], result["modes"]
-(None, 'ok', [1, 1])
+>>> server.run(math.gcd, (12, 18), key="gcd")      # the first call of a key: in the server
+(6, None)
+>>> server.run(math.gcd, (12, 20), key="gcd")      # later ones: in a forked child
+(4, None)
 >>> server.close()
 """
 
@@ -109,9 +113,15 @@ class PointServer:
 
     One server answers one point at a time: use one per worker thread
     (:func:`thread_server`).
+
+    Parameters
+    ----------
+    warm : callable, optional
+        Run once in each new server before its first point (importable by name).
     """
 
-    def __init__(self):
+    def __init__(self, warm=None):
+        self._warm = warm
         self._proc = None
         self._finalizer = None
 
@@ -127,19 +137,25 @@ class PointServer:
         self._proc = proc
         self._finalizer = weakref.finalize(self, _stop, proc)
         try:
+            _write_frame(proc.stdin.fileno(), self._warm)
             _read_frame(proc.stdout.fileno(), time.monotonic() + START_SECONDS)
-        except (ServerDied, EOFError, pickle.UnpicklingError):
+        except (ServerDied, OSError, EOFError, pickle.UnpicklingError):
             self.close()
             raise ServerDied("the point server did not start") from None
 
-    def run(self, source, parameters, timeout=None):
-        """``(result dict, None)`` or ``(None, "timeout" | why the analysis failed)``."""
+    def run(self, func, args, timeout=None, key=None):
+        """``(func(*args), None)`` or ``(None, "timeout" | why the call failed)``.
+
+        The first call of each ``key`` runs in the server itself (its caches stay warm for
+        the calls after it), later ones in children forked from it; ``timeout`` seconds
+        bound either.
+        """
         for attempt in (0, 1):
             try:
                 if self._proc is None or self._proc.poll() is not None:
                     self._start()
                 proc = self._proc
-                _write_frame(proc.stdin.fileno(), (source, parameters, timeout))
+                _write_frame(proc.stdin.fileno(), (func, args, timeout, key))
                 deadline = None if timeout is None else (
                     time.monotonic() + float(timeout) + GRACE_SECONDS)
                 return _read_frame(proc.stdout.fileno(), deadline)
@@ -172,19 +188,21 @@ def _stop(proc):
 _local = threading.local()
 
 
-def thread_server():
-    """This thread's :class:`PointServer` (one per thread: a server runs one point at a time)."""
+def thread_server(warm=None):
+    """This thread's :class:`PointServer` (one per thread: a server runs one point at a time).
+
+    ``warm`` is used when the thread's server is first made.
+    """
     server = getattr(_local, "server", None)
     if server is None:
-        server = _local.server = PointServer()
+        server = _local.server = PointServer(warm)
     return server
 
 
 # ----------------------------------------------------------------------- the server side
 
-def _analyse_in_child(source, parameters, timeout, keep_closed):
-    """Fork (from this single-threaded server), analyse in the child, wait at most ``timeout``."""
-    from .worker import _safe
+def _call_in_child(func, args, timeout, keep_closed):
+    """Fork (from this single-threaded server), call in the child, wait at most ``timeout``."""
     rfd, wfd = os.pipe()
     pid = os.fork()
     if pid == 0:                                    # the child: analyse, answer, leave
@@ -194,7 +212,7 @@ def _analyse_in_child(source, parameters, timeout, keep_closed):
             for fd in keep_closed:
                 os.close(fd)
             _die_with_parent()
-            data = json.dumps(_safe(source, parameters)).encode()
+            data = json.dumps(func(*args)).encode()
             with os.fdopen(wfd, "wb") as fh:
                 fh.write(data)
         except BaseException:
@@ -222,8 +240,8 @@ def _analyse_in_child(source, parameters, timeout, keep_closed):
     return json.loads(b"".join(chunks)), None
 
 
-def _first_point(source, parameters, timeout):
-    """Analyse a linkage's first point in the server itself, and answer it from there.
+def _first_call(func, args, timeout):
+    """Make a key's first call (a linkage's first point) in the server itself.
 
     Its children then start with the plug-in loaded and the engine's caches filled for
     this linkage (an 8-link point in a child: 0.42 s from a server warmed with the
@@ -231,12 +249,11 @@ def _first_point(source, parameters, timeout):
     still_usable)``: a server interrupted at the timeout may hold half-updated caches, so
     it answers and exits (its worker starts a new one for the next point).
     """
-    from .worker import _safe
     if timeout is not None:         # the point's own limit, as for a child
         signal.signal(signal.SIGALRM, _alarm)
         signal.setitimer(signal.ITIMER_REAL, max(float(timeout), 1e-3))
     try:
-        return (json.loads(json.dumps(_safe(source, parameters))), None), True
+        return (json.loads(json.dumps(func(*args))), None), True
     except _WarmTimeout:
         return (None, "timeout"), False
     finally:
@@ -260,8 +277,9 @@ def main():
     os.close(devnull)
     os.dup2(2, 1)                   # stray prints of an analysis never enter the protocol
     _die_with_parent()
-    from .worker import _warm_engine
-    _warm_engine()
+    warm = _read_frame(proto_in)
+    if warm is not None:
+        warm()
     _write_frame(proto_out, ("ready", os.getpid()))
     warmed = set()
     while True:
@@ -270,18 +288,17 @@ def main():
         except ServerDied:          # the worker closed the pipe: done
             return
         try:
-            source, parameters, timeout = pickle.loads(raw)
+            func, args, timeout, key = pickle.loads(raw)
         except Exception as exc:    # e.g. a plug-in class this interpreter cannot import
             _write_frame(proto_out, (None, f"the point could not be unpickled in the point "
                                            f"server ({type(exc).__name__}: {exc})"))
             continue
-        key = (source.kind, source.name, source.text)
         if key not in warmed:
             warmed.add(key)
-            reply, usable = _first_point(source, parameters, timeout)
+            reply, usable = _first_call(func, args, timeout)
             _write_frame(proto_out, reply)
             if not usable:
                 return
             continue
         _write_frame(proto_out,
-                     _analyse_in_child(source, parameters, timeout, (proto_in, proto_out)))
+                     _call_in_child(func, args, timeout, (proto_in, proto_out)))
