@@ -40,8 +40,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))   # run from a c
 from trigfactor.backends import BackendError, get  # noqa: E402
 from trigfactor.errors import TimeoutExceeded  # noqa: E402
 
-__all__ = ["Measurement", "Case", "Row", "time_call", "peer", "run_cases", "format_table",
-           "print_table"]
+__all__ = ["Measurement", "Case", "Row", "time_call", "peer", "best_order", "run_cases",
+           "format_table", "print_table"]
 
 _CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
 
@@ -152,6 +152,39 @@ def peer(system, operation, *args, inner=1, timeout=120.0, **kwargs):
     return measure
 
 
+def best_order(system, operation, polys, orders, *args, **kwargs):
+    """A peer measurement in the best of several variable orders.
+
+    A Gröbner-basis system's time depends on the order of the variables, often by
+    10x or more: comparing against one order only can flatter us.  Each order in
+    ``orders`` (lists of the variable names) is measured as by :func:`peer`, with the
+    same arguments; the fastest one is kept and its note names it (``"order 2 of 3"``,
+    counting from 1, and the others' times), so the table can say which it was.
+
+    Returns
+    -------
+    callable
+        ``f(repeat, clock) -> Measurement``, like :func:`peer`'s.
+    """
+    def measure(repeat, clock):
+        # an order other than the first gets at most 30 s: a bad order can take hours
+        first = kwargs.get("timeout", 120.0)
+        results = [peer(system, operation, polys, list(o), *args,
+                        **dict(kwargs, timeout=first if k == 0 else min(first, 30.0)))(
+                            repeat, clock)
+                   for k, o in enumerate(orders)]
+        timed = [(m.median, k) for k, m in enumerate(results) if m.median is not None]
+        if not timed:
+            return results[0]
+        best = min(timed)[1]
+        others = ", ".join(_fmt(m.median) if m.median is not None else m.note
+                           for m in results)
+        return Measurement(results[best].median, results[best].runs,
+                           note=f"order {best + 1} of {len(orders)} ({others})")
+
+    return measure
+
+
 def run_cases(cases, repeat=5, clock="cpu", peer_repeat=3):
     """Measure every case; returns the rows for :func:`format_table`.
 
@@ -170,10 +203,15 @@ def run_cases(cases, repeat=5, clock="cpu", peer_repeat=3):
     """
     _check_clock(clock)
     rows = []
+    done = {}       # one measurement per peer callable, however many cases show it
     for case in cases:
         ours = time_call(case.ours, repeat=repeat, clock=clock) if case.ours else Measurement(
             note="-")
-        peers = {name: measure(peer_repeat, clock) for name, measure in case.peers.items()}
+        peers = {}
+        for name, measure in case.peers.items():
+            if id(measure) not in done:
+                done[id(measure)] = (measure, measure(peer_repeat, clock))
+            peers[name] = done[id(measure)][1]
         rows.append(Row(case.label, ours, peers))
     return rows
 
@@ -201,6 +239,8 @@ def format_table(rows, clock="cpu"):
 
     A ratio above 1 means the peer took longer than we did.  A peer whose Singular
     clock read 0 (under one 10 ms tick) shows ``0 us``: measure it with ``inner``.
+    Below the table, the notes of timed peer measurements (the order
+    :func:`best_order` chose); the peers' process start-up is never in their times.
     """
     peer_names = []
     for row in rows:
@@ -224,6 +264,13 @@ def format_table(rows, clock="cpu"):
         out.append("  ".join(cells).rstrip())
         if k == 0:
             out.append("  ".join("-" * w for w in widths))
+    # notes of measurements that have a time (best_order's choice of order)
+    shown = set()
+    for row in rows:
+        for name, m in row.peers.items():
+            if m.median is not None and m.note and id(m) not in shown:
+                shown.add(id(m))
+                out.append(f"  {row.label}, {name}: {m.note}")
     return "\n".join(out)
 
 

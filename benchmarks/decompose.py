@@ -30,11 +30,19 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))   # run from a c
 
 import flint  # noqa: E402
 
-from benchmarks._peers import Case, peer, print_table, run_cases  # noqa: E402
+from benchmarks._peers import Case, best_order, peer, print_table, run_cases  # noqa: E402
 from trigfactor import TrigRing  # noqa: E402
 from trigfactor.decompose.dispatch import minimal_primes  # noqa: E402
 
-__all__ = ["appendix_b", "eq1", "appendix_b_trig", "eq1_trig", "triangular_trig", "cases", "main"]
+__all__ = ["appendix_b", "eq1", "appendix_b_trig", "eq1_trig", "triangular_trig", "small_trig",
+           "peer_orders", "cases", "main"]
+
+#: printed above the table: what each side's time covers
+CLOCKS = ("ours: CPU time in this process, median of the timed runs after a warm-up, the "
+          "mandatory verification included;\npeers: their own CPU clock around the "
+          "computation alone (process start-up, library loading and input parsing "
+          "excluded),\nmedian over fresh processes; 'best order' = the fastest of several "
+          "variable orders (listed below the table).")
 
 G_TRIG = ("72900*cos(phi_a)**4 - 5940*cos(phi_a)**3*cos(psi_a) - 215280*cos(phi_a)**2*cos(psi_a)**2"
           " - 5940*cos(phi_a)*cos(psi_a)**3 + 72900*cos(psi_a)**4 + 63661*cos(phi_a)**2"
@@ -63,6 +71,35 @@ def triangular_trig():
     eqs = [R.parse(str(e)) for e in system.equations]
     text = [e.to_cs_text() for e in eqs] + [f"{c}**2 + {s}**2 - 1" for c, s in R.cs_pairs]
     return R, eqs, text, list(R.generator_names)
+
+
+def _linkage_trig(name, **params):
+    from mechanisms.registry import get_linkage
+    system = get_linkage(name).build(**params)
+    R = TrigRing(list(system.angles), variables=list(system.variables))
+    eqs = R.parse_all(system.equations)
+    text = [e.to_cs_text() for e in eqs] + [f"{c}**2 + {s}**2 - 1" for c, s in R.cs_pairs]
+    return R, eqs, text, list(R.generator_names)
+
+
+def small_trig():
+    """``[(label, ring, equations, peer text, peer names)]``: the small linkages of issue 16
+    (parallelogram and kite four-bars, the n-RR parallelogram at its defaults)."""
+    return [(label, *_linkage_trig(name, **params)) for label, name, params in [
+        ("parallelogram four-bar 4,2,4,2", "four-bar", {}),
+        ("kite four-bar 2,2,4,4", "four-bar", {"ground": 2, "crank": 2, "coupler": 4,
+                                                "rocker": 4}),
+        ("3-RR parallelogram (defaults)", "rr-parallelogram", {})]]
+
+
+def peer_orders(names):
+    """Variable orders a peer is tried in: the ring's, reversed, and each variable
+    ``L, ...`` moved first (the order Singular prefers on the 8-links)."""
+    orders = [list(names), list(names)[::-1]]
+    plain = [n for n in names if not n.startswith(("c_", "s_"))]
+    if plain:
+        orders.append(plain + [n for n in names if n not in plain])
+    return orders
 
 
 def appendix_b():
@@ -98,19 +135,35 @@ def cases(timeout=120.0, quick=False, triangular=False):
         R, eqs, text, names = triangular_trig()
         peers = {"Sing GTZ": peer("singular", "minimal_primes", text, names, "GTZ",
                                   timeout=timeout),
-                 "Sing Char": peer("singular", "minimal_primes", text, names, "Char",
-                                   timeout=timeout)}
+                 "Sing GTZ best order": best_order("singular", "minimal_primes", text,
+                                                   peer_orders(names), "GTZ",
+                                                   timeout=timeout)}
         if not quick:
+            peers["Sing Char"] = peer("singular", "minimal_primes", text, names, "Char",
+                                      timeout=timeout)
             peers["M2"] = peer("macaulay2", "minimal_primes", text, names, timeout=timeout)
         out.append(Case("triangular 8-link (9 vars), public API",
                         ours=lambda: R.ideal(eqs).minimal_primes(), peers=peers))
+    for label, R, eqs, text, names in small_trig():
+        # a new ideal every run from elements parsed once (Singular reads its input
+        # before its timer starts)
+        out.append(Case(label + ", public API",
+                        ours=lambda R=R, t=eqs: R.ideal(list(t)).minimal_primes(),
+                        peers={"Sing GTZ": peer("singular", "minimal_primes", text, names,
+                                                "GTZ", inner=20, timeout=timeout),
+                               "Sing GTZ best order": best_order(
+                                   "singular", "minimal_primes", text, peer_orders(names),
+                                   "GTZ", inner=20, timeout=timeout)}))
     problems = [("Appendix B J (4 vars)", appendix_b(), appendix_b_trig(), 10),
                 ("Eq. (1) a=45,75 L1=25 (9 vars)", eq1(45, 75, 25), eq1_trig(45, 75, 25), 3),
                 ("Eq. (1) a=40,70 L1=20 (9 vars)", eq1(40, 70, 20), eq1_trig(40, 70, 20), 3)]
     for label, (ctx, polys, circles), (ring, trig), inner in problems:
         text, names = _peer_input(ctx, polys, circles)
         peers = {"Sing GTZ": peer("singular", "minimal_primes", text, names, "GTZ",
-                                  inner=inner, timeout=timeout)}
+                                  inner=inner, timeout=timeout),
+                 "Sing GTZ best order": best_order("singular", "minimal_primes", text,
+                                                   peer_orders(names), "GTZ", inner=inner,
+                                                   timeout=timeout)}
         if not quick:
             peers["Sing Char"] = peer("singular", "minimal_primes", text, names, "Char",
                                       inner=1, timeout=timeout)
@@ -120,18 +173,18 @@ def cases(timeout=120.0, quick=False, triangular=False):
                         ours=lambda p=polys, c=circles: minimal_primes(p, c), peers=peers))
         out.append(Case(label + ", engine, search only",
                         ours=lambda p=polys, c=circles: minimal_primes(p, c, verify=False),
-                        peers={"Sing GTZ": peers["Sing GTZ"]}))
+                        peers={k: peers[k] for k in ("Sing GTZ", "Sing GTZ best order")}))
         # a new ideal every run (a TrigIdeal caches its Groebner bases) from ring elements
         # parsed once: Singular's clock, too, starts after its ideal is read
         elements = [ring.parse(x) for x in trig]
         out.append(Case(label + ", public API R.ideal(...).minimal_primes()",
                         ours=lambda R=ring, t=elements: R.ideal(t).minimal_primes(),
-                        peers={"Sing GTZ": peers["Sing GTZ"]}))
+                        peers={k: peers[k] for k in ("Sing GTZ", "Sing GTZ best order")}))
         if len(circles) > 2:
             out.append(Case(label + ", engine, halftangent (before blocks)",
                             ours=lambda p=polys, c=circles: minimal_primes(
                                 p, c, strategy="halftangent"),
-                            peers={"Sing GTZ": peers["Sing GTZ"]}))
+                            peers={k: peers[k] for k in ("Sing GTZ", "Sing GTZ best order")}))
     return out
 
 
@@ -148,6 +201,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     rows = run_cases(cases(args.timeout, args.quick, args.triangular), repeat=args.repeat,
                      peer_repeat=args.peer_repeat)
+    print(CLOCKS)
     print_table(rows)
     for label, (ctx, polys, circles) in [("J", appendix_b()), ("Eq1", eq1(45, 75, 25))]:
         dec = minimal_primes(polys, circles)
