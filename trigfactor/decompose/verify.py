@@ -101,6 +101,10 @@ def check_lift_certificate(cert, ctx, deadline=None):
             h = h.compose(*subs)
         if h.is_constant():
             continue
+        if len(Pr) == 1 and Pr[0].gcd(h).is_constant():
+            # <f> : h^oo = <f> when f and h are coprime (Q[x] is a UFD: f | h g gives
+            # f | g), a gcd instead of a saturation basis (the four-bars' lines)
+            continue
         if is_unit(gb(list(Pr) + [h], ctx, deadline=deadline)):
             continue                        # h is a unit modulo P
         if not contains_all(Pr, saturate(Pr, h, ctx, deadline), ctx):
