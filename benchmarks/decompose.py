@@ -143,7 +143,7 @@ def cases(timeout=120.0, quick=False, triangular=False):
                                       timeout=timeout)
             peers["M2"] = peer("macaulay2", "minimal_primes", text, names, timeout=timeout)
         out.append(Case("triangular 8-link (9 vars), public API",
-                        ours=lambda: R.ideal(eqs).minimal_primes(), peers=peers))
+                        ours=lambda R=R, t=eqs: R.ideal(list(t)).minimal_primes(), peers=peers))
     for label, R, eqs, text, names in small_trig():
         # a new ideal every run from elements parsed once (Singular reads its input
         # before its timer starts)
