@@ -16,7 +16,15 @@ for the principal J and ``"blocks"`` for Eq. (1)).  For Eq. (1) the direct ``"ha
 (what ``"auto"`` did before ``"blocks"``) is timed too.
 
 The 8-link with triangular ternary links (``--triangular``; Singular's ``minAssChar``
-did not finish it in 5 minutes here) is timed through the public API, once.
+did not finish it in 5 minutes here) is timed through the public API, once.  The small
+linkages of issue 16 (parallelogram and kite four-bars, the 3-RR parallelogram) are timed
+through the public API against ``minAssGTZ`` with ``inner`` repetitions.
+
+Singular's time depends on the variable order, often by 10x or more, so each problem has
+a column "Sing GTZ best order" (:func:`benchmarks._peers.best_order` over
+:func:`peer_orders`: the ring's order, reversed, and ``L`` first), the times of every order
+listed below the table: comparing against one order only can flatter us (Appendix B's J:
+620 ms in the order ``sa, ca, sb, cb``, 28 ms reversed).
 
 Run ``python benchmarks/decompose.py [--repeat N] [--timeout S] [--quick] [--triangular]``.
 Machines are noisy: compare the ratios of one run, never absolute times across runs.
