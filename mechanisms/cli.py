@@ -4,7 +4,7 @@
 
     mechanisms list
     mechanisms analyze eight-link [--set a1=40 --set L1=7/2 ...] [--json] [--out DIR [--gif]]
-                                  [--plane phi_a,phi_b]
+                                  [--plane phi_a,phi_b] [--timeout S]
     mechanisms analyze --file examples/four_bar.toml [--set b=3 ...] [--json] [--out DIR]
     mechanisms equations eight-link|--file F [--set ...] --format singular|macaulay2|sympy|json
     mechanisms sweep NAME --vary a1=30:60:31 [--set a2=75] [--out DIR] [--workers N] ...
@@ -20,6 +20,12 @@ optional ``[sweep]`` extra).
 ``--json`` prints exactly one JSON document on stdout; progress goes to stderr; errors are
 one line on stderr with exit status 1 (2 for usage errors), never a traceback (set
 ``MECHANISMS_DEBUG=1`` to see one).
+
+``analyze --timeout S`` counts S seconds from the start of the command (building, analysis
+and figures) and stops within about a second of them, with the one-line error naming the
+step; when the limit passes inside one FLINT call, a watchdog prints that line and ends
+the process (:mod:`trigfactor.timelimit`; from ``main([...])`` in Python only the
+library's checks apply).
 
 Examples
 --------
@@ -168,8 +174,33 @@ def _equations(args, registry):
 
 
 def _analyze(args, registry):
+    from trigfactor import CommandTimeLimit, TimeoutExceeded
+    if args.timeout is not None and not args.timeout >= 0:
+        raise ParameterError(f"--timeout must be a number of seconds >= 0, not {args.timeout:g}",
+                             piece=args.timeout)
+    # the limit counts from here, building and figures included; a hard one when the
+    # command runs as the program (see trigfactor.timelimit)
+    with CommandTimeLimit(args.timeout, "mechanisms: error: ", hard=args.hard_limit) as limit:
+        try:
+            report, say = _analyze_within(args, registry, limit)
+        except TimeoutExceeded as exc:
+            exc.limit = args.timeout            # the user's limit, not the part left of it
+            raise
+    if args.json:
+        print(report.to_json())
+    else:
+        print(report.text())
+    say(f"done in {report.timings.get('total', 0):.2f}s (analysis)")
+    return 0
+
+
+def _analyze_within(args, registry, limit):
     from .analysis import analyze
-    say = _progress(time.perf_counter())
+    printer = _progress(time.perf_counter())
+
+    def say(message):
+        limit.note(message)          # the step the watchdog names if a FLINT call runs on
+        printer(message)
     plugin = _plugin(args, registry)
     settings = parse_settings(args.set)
     if args.out:
@@ -178,11 +209,8 @@ def _analyze(args, registry):
     system = plugin.build(**settings)
     if args.plane:
         system = with_plane(system, args.plane)
-    if args.timeout is not None and not args.timeout >= 0:
-        raise ParameterError(f"--timeout must be a number of seconds >= 0, not {args.timeout:g}",
-                             piece=args.timeout)
-    with say:
-        report = analyze(system, progress=say, timeout=args.timeout)
+    with printer:
+        report = analyze(system, progress=say, timeout=limit.remaining())
     if args.out:
         from .figures import write_figures
         os.makedirs(args.out, exist_ok=True)
@@ -193,12 +221,7 @@ def _analyze(args, registry):
         gif = args.gif and not args.no_gif
         for path in write_figures(report, args.out, gif=gif, progress=say):
             say(f"wrote {path}")
-    if args.json:
-        print(report.to_json())
-    else:
-        print(report.text())
-    say(f"done in {report.timings.get('total', 0):.2f}s (analysis)")
-    return 0
+    return report, printer
 
 
 def main(argv=None, registry=None):
@@ -210,6 +233,7 @@ def main(argv=None, registry=None):
     except SystemExit as exc:
         return int(exc.code or 0)
     registry = registry or default_registry()
+    args.hard_limit = argv is None      # main([...]) from Python: no watchdog ends the caller
     try:
         if args.command == "list":
             return _list(registry)

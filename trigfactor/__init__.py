@@ -36,6 +36,7 @@ from trigfactor.groebner.orders import MonomialOrder
 from trigfactor.ideal.solve import RealPoint, real_solutions
 from trigfactor.ideal.trig_ideal import ComponentList, CSPolynomial, TrigIdeal
 from trigfactor.progress import ProgressPrinter
+from trigfactor.timelimit import CommandTimeLimit
 
 __all__ = [
     # the ring, its elements and their representations
@@ -52,6 +53,8 @@ __all__ = [
     "SizeLimits", "DEFAULT_LIMITS", "parse_text", "decimal_value", "TRIG_FUNCTIONS",
     # progress lines of long computations (both command lines print through it)
     "ProgressPrinter",
+    # the hard --timeout of both command lines (library checks + SIGALRM + watchdog)
+    "CommandTimeLimit",
 ]
 
 _moved.register()

@@ -2,9 +2,10 @@
 
 Errors of the package become one line on stderr and exit status 2, never a
 traceback; ``--json`` prints exactly one JSON document on stdout.  ``factor`` and
-``decompose`` take ``--timeout S`` (seconds: past it, one line naming the step that ran
-out, exit status 3) and print progress lines on stderr once a run has taken more than
-:data:`PROGRESS_AFTER` seconds (``--progress``: from the start).
+``decompose`` take ``--timeout S`` (seconds from the start of the command: past it, one
+line naming the step that ran out, exit status 3; a hard limit, see
+:mod:`trigfactor.timelimit`) and print progress lines on stderr once a run has taken more
+than :data:`PROGRESS_AFTER` seconds (``--progress``: from the start).
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import sys
 from trigfactor.core.printing import expr_str
 from trigfactor.errors import TimeoutExceeded, TrigFactorError
 from trigfactor.progress import ProgressPrinter
+from trigfactor.timelimit import CommandTimeLimit
 from trigfactor.core.ring import TrigRing
 from trigfactor.factoring.factorization import factor
 
@@ -66,23 +68,31 @@ def _cmd_convert(args):
 
 
 def _progress(args):
-    return ProgressPrinter(quiet_for=0.0 if args.progress else PROGRESS_AFTER)
+    printer = ProgressPrinter(quiet_for=0.0 if args.progress else PROGRESS_AFTER)
+    limit = args.limit
+
+    def say(message):
+        limit.note(message)          # the step the watchdog names if a FLINT call runs on
+        printer(message)
+    return printer, say
 
 
 def _cmd_factor(args):
     ring = _ring(args)
     p = ring.parse(args.expr, floats=args.floats)
-    with _progress(args) as say:
+    printer, say = _progress(args)
+    with printer:
         say("factoring")
-        f = factor(p, half_angles=not args.full_angles, timeout=args.timeout)
+        f = factor(p, half_angles=not args.full_angles, timeout=args.limit.remaining())
     return f.to_json() if args.json else str(f)
 
 
 def _cmd_decompose(args):
     ring = _ring(args)
     ideal = ring.ideal([ring.parse(e, floats=args.floats) for e in args.exprs])
-    with _progress(args) as say:
-        kw = {"timeout": args.timeout, "progress": say}
+    printer, say = _progress(args)
+    with printer:
+        kw = {"timeout": args.limit.remaining(), "progress": say}
         comps = ideal.primary_decomposition(**kw) if args.primary else ideal.minimal_primes(**kw)
         say(f"{len(comps)} components; writing their generators")
     out = []
@@ -159,17 +169,29 @@ def build_parser():
 
 
 def main(argv=None):
-    """Entry point of the ``trigfactor`` console script."""
+    """Entry point of the ``trigfactor`` console script.
+
+    ``--timeout`` is a hard limit (:class:`~trigfactor.timelimit.CommandTimeLimit`) when
+    the command runs as the program (``argv`` None); ``main([...])`` called from Python
+    keeps the library's checks only, so no watchdog can end the caller.
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.command is None:
         args = parser.parse_args(["example"] + (argv if argv is not None else sys.argv[1:]))
     handler = {"convert": _cmd_convert, "factor": _cmd_factor,
                "decompose": _cmd_decompose, "example": _cmd_example}[args.command]
+    seconds = getattr(args, "timeout", None)
     try:
-        result = handler(args)
+        if seconds is not None and not seconds >= 0:
+            raise TrigFactorError(f"--timeout must be a number of seconds >= 0, not {seconds:g}")
+        with CommandTimeLimit(seconds, f"trigfactor {args.command}: timeout: ",
+                              hard=argv is None) as args.limit:
+            result = handler(args)
     except TimeoutExceeded as exc:
-        print(f"trigfactor {args.command}: timeout: {exc}", file=sys.stderr)
+        exc.limit = seconds                  # the user's limit, not the part left of it
+        print(f"trigfactor {args.command}: timeout: {' '.join(str(exc).split())}",
+              file=sys.stderr)
         return 3
     except TrigFactorError as exc:
         msg = " ".join(str(exc).split("\n"))
