@@ -74,7 +74,11 @@ def mode_color(mode_id):
 
 
 def _sym(system, text):
-    return sp.sympify(text, locals={n: sp.Symbol(n) for n in system.coordinates})
+    """A mode's generator text (ours, but a Mode may be built by hand) read by trigfactor's
+    grammar, never by sympy's eval-based ``sympify``."""
+    from trigfactor import TRIG_FUNCTIONS, parse_text
+    return parse_text(str(text), names={n: sp.Symbol(n) for n in system.coordinates},
+                      functions=TRIG_FUNCTIONS)
 
 
 def _admissible(system):

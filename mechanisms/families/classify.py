@@ -26,7 +26,7 @@ import sympy as sp
 from ..errors import AnalysisError, ParameterError
 from .cells import cells_1d, cells_2d, locate_cell
 from .critical import critical_polynomials
-from .grid import parse_box
+from .grid import _number, parse_box
 from .parametric import parametric_equations
 from .labels import record_label
 from .runner import source_for
@@ -85,7 +85,7 @@ class Classification:
         for n in self.names:
             if n not in point:
                 raise ParameterError(f"--locate needs {', '.join(self.names)}", piece=point)
-            v = sp.Rational(str(point[n]))
+            v = _number(point[n], f"--locate {n}")
             lo, hi = self.box[n]
             if not lo < v < hi:
                 raise ParameterError(f"--locate {n}={v} is outside the box ({lo}, {hi})",
@@ -120,8 +120,7 @@ class Classification:
 
 
 def _default_box(plugin, names, fixed):
-    vals = [abs(v) for v in list(plugin.defaults().values()) + [sp.Rational(str(v)) for v in
-                                                                 fixed.values()]]
+    vals = [abs(v) for v in list(plugin.defaults().values()) + list(fixed.values())]
     hi = 2 * max(vals + [sp.Integer(1)])
     return {n: (sp.Integer(0), hi) for n in names}
 
@@ -184,14 +183,17 @@ def classify(linkage, vary, fixed=None, *, box=None, workers=None, timeout=None,
     for n in box:
         if n not in names:
             raise ParameterError(f"--box names {n!r}, which is not varied", piece=n)
+    fixed = {k: _number(v, f"--set {k}") for k, v in fixed.items()}
     full = _default_box(plugin, names, fixed)
-    full.update({n: (sp.Rational(a), sp.Rational(b)) for n, (a, b) in box.items()})
+    full.update({n: (_number(a, f"--box {n}"), _number(b, f"--box {n}"))
+                 for n, (a, b) in box.items()})
     fixed_all = {k: v for k, v in defaults.items() if k not in names}
-    fixed_all.update({k: sp.Rational(str(v)) for k, v in fixed.items()})
+    fixed_all.update(fixed)
     say("recovering the loop equations with " + ", ".join(names) + " as variables")
     eqs, dens = parametric_equations(plugin, names, fixed_all, full)
     system = plugin.build(**fixed_all, **{n: (a + b) / 2 for n, (a, b) in full.items()})
-    ineqs = [sp.sympify(g) for g in system.inequalities]
+    # sympy objects the plug-in built (strict: a string would be refused, never evaluated)
+    ineqs = [sp.sympify(g, strict=True) for g in system.inequalities]
     say("critical polynomials by elimination")
     crit = critical_polynomials(eqs, list(system.angles), list(system.variables), ineqs,
                                 names, dens, timeout=timeout, progress=say)

@@ -65,7 +65,7 @@ def normal_factor(f, names):
 
 
 def _factors(expr, names, reason, out):
-    if expr == 0 or not (sp.sympify(expr).free_symbols & {sp.Symbol(n) for n in names}):
+    if expr == 0 or not (sp.sympify(expr, strict=True).free_symbols & {sp.Symbol(n) for n in names}):
         return
     _, facs = sp.factor_list(sp.expand(expr), *[sp.Symbol(n) for n in names])
     for f, _ in facs:

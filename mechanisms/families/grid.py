@@ -43,8 +43,10 @@ MAX_POINTS = 20000
 
 
 def _number(text, where):
+    """An exact rational by the project's number reader (never sympy's ``Rational(str)``, which
+    reads ``1e999999999`` digit by digit), a :class:`ParameterError` naming ``where``."""
     try:
-        return exact_number(text.strip(), where)
+        return exact_number(text.strip() if isinstance(text, str) else text, where)
     except LinkageError as exc:
         raise ParameterError(str(exc), piece=text) from None
 

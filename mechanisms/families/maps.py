@@ -153,7 +153,7 @@ def classification_figure(result, path=None, pixels=160):
             col = 2 * sum(xv > c for c in xsf)
             roots = []
             for p in polys:
-                coeffs = [float(sp.sympify(c).subs(X, xv)) for c in p.all_coeffs()]
+                coeffs = [float(sp.sympify(c, strict=True).subs(X, xv)) for c in p.all_coeffs()]
                 if len(coeffs) < 2:
                     continue
                 for r in np.roots(coeffs):

@@ -206,3 +206,43 @@ def test_mechanisms_cli_runs_nothing(marker, tmp_path, capsys, monkeypatch):
         assert main(args) == 1
         err = capsys.readouterr().err.splitlines()
         assert err[-1].startswith("mechanisms: error: ") and "internal error" not in err[-1], err
+
+
+def _family_commands(text):
+    """``mechanisms classify`` and ``sweep`` with a payload in each argument that takes text."""
+    return [
+        ["classify", "four-bar", "--vary", text],
+        ["classify", "four-bar", "--vary", "crank", "--set", f"rocker={text}"],
+        ["classify", "four-bar", "--vary", "crank", "--box", f"crank={text}:3"],
+        ["classify", "four-bar", "--vary", "crank", "--box", f"crank=1:{text}"],
+        ["classify", "four-bar", "--vary", "crank", "--locate", f"crank={text}"],
+        ["sweep", "four-bar", "--vary", f"crank={text}:3:3"],
+        ["sweep", "four-bar", "--vary", f"crank=1,{text}"],
+        ["sweep", "four-bar", "--vary", "crank=1:3:3", "--set", f"rocker={text}"],
+        ["sweep", "four-bar", "--vary", text],
+    ]
+
+
+def test_family_commands_run_nothing(marker, tmp_path, capsys, monkeypatch):
+    """--vary, --set, --box and --locate of ``classify`` and ``sweep``: refused, one line, no
+    code run (the families' own sympify calls are strict: they never see text)."""
+    from mechanisms.cli import main
+    monkeypatch.chdir(tmp_path)
+    for text in payloads(marker)[:4]:
+        for args in _family_commands(text):
+            assert main(args + ["--out", str(tmp_path / "out")]) != 0, args
+            err = capsys.readouterr().err.strip().splitlines()
+            assert err and err[-1].startswith("mechanisms: error: "), (args, err)
+            assert "internal error" not in err[-1] and "Traceback" not in err[-1], (args, err)
+            assert not marker.exists(), args
+
+
+def test_plot_generators_are_read_by_the_grammar(marker):
+    """A mode's generator text reaches the curve tracer through trigfactor's grammar."""
+    from mechanisms.plotting import _sym
+    from mechanisms.registry import get_linkage
+    system = get_linkage("four-bar").build()
+    assert str(_sym(system, "cos(theta_crank)**2 - 1/2")) == "cos(theta_crank)**2 - 1/2"
+    for text in payloads(marker):
+        with pytest.raises(TrigFactorError):
+            _sym(system, text)
