@@ -87,6 +87,7 @@ import sys
 from typing import Mapping
 
 from .base import LinkagePlugin, system_from_linkage
+from trigfactor import DEFAULT_LIMITS
 from trigfactor.errors import SizeLimitError
 
 from .errors import LinkageError, LinkageSizeError, ParameterError
@@ -129,6 +130,18 @@ def _number_error(source, exc):
                 cls=LinkageSizeError)
 
 
+def _check_size(source, entry, what, value, limit):
+    """Refuse an entry past a size limit of :data:`trigfactor.DEFAULT_LIMITS` (``value``: the
+    angles, variables or characters it makes), before any work on it."""
+    if value > getattr(DEFAULT_LIMITS, limit):
+        raise _err(source, entry, f"{what} {value} {_UNITS[limit]}, above the limit {limit} = "
+                                  f"{getattr(DEFAULT_LIMITS, limit)} (see trigfactor.SizeLimits)",
+                   cls=LinkageSizeError)
+
+
+_UNITS = {"max_text": "characters", "max_angles": "angles", "max_variables": "variables"}
+
+
 def _after_slider(msg):
     """A model message without its ``slider 'NAME': `` prefix (the entry names the slider)."""
     return re.sub(r"^slider '[^']+'(: )?", "", msg) or msg
@@ -167,6 +180,7 @@ def loads(text, format="toml", source="<string>"):
     """
     if text.startswith("\ufeff"):
         text = text[1:]                      # a byte-order mark, as some editors write it
+    _check_size(source, "", "a description of", len(text), "max_text")
     if format == "toml":
         try:
             data = _toml.loads(text)
@@ -211,7 +225,8 @@ def load_linkage_file(path):
         raise _err(path, "", f"unknown file type {ext or '(none)'!r}; a linkage description is "
                              "a .toml or a .json file")
     try:
-        with open(path, "rb") as fh:
+        with open(path, "rb") as fh:        # UTF-8: at most 4 bytes a character
+            _check_size(path, "", "a file of at least", os.fstat(fh.fileno()).st_size // 4, "max_text")
             data = fh.read()
     except OSError as exc:
         raise _err(path, "", f"cannot read the file: {exc.strerror or exc}") from None
@@ -317,6 +332,7 @@ class LinkageFile(LinkagePlugin):
                                              f"not {_kind(links)}", links)
         if len(links) < 2:
             raise _err(self.source, "links", f"expected at least two links, got {len(links)}")
+        _check_size(self.source, "links", f"{len(links)} links give", len(links) - 1, "max_angles")
         out, seen = [], {}
         for i, entry in enumerate(links):
             where = f"links[{i}]"
@@ -358,6 +374,8 @@ class LinkageFile(LinkagePlugin):
         if not isinstance(sliders, list):
             raise _err(self.source, "sliders", "expected an array of slider tables ([[sliders]]), "
                                                f"not {_kind(sliders)}", sliders)
+        _check_size(self.source, "sliders", f"{len(sliders)} sliders give", len(sliders),
+                    "max_variables")
         out = []
         for i, entry in enumerate(sliders):
             where = f"sliders[{i}]"

@@ -302,3 +302,56 @@ def test_one_angle_given_to_two_links():
     ok = FOUR_BAR.replace('name = "four-bar"', 'name = "four-bar"\nangles = { crank = "phi", '
                                                'coupler = "pi - psi" }')
     assert loads(ok, source="fb.toml").build().coordinates == ("phi", "psi")
+
+
+def _ladder(rungs):
+    """A ladder of ``rungs`` stacked parallelograms as description data: 3 rungs + 1 links."""
+    d = {"name": "ladder", "frame": {"ground": "ground"}, "parameters": {"leg": 3, "width": 4},
+         "links": [{"name": "ground", "points": {"A0": [0, 0], "B0": ["width", 0]}}]}
+    for k in range(1, rungs + 1):
+        d["links"] += [{"name": f"legA{k}", "points": {f"A{k-1}": [0, 0], f"A{k}": ["leg", 0]}},
+                       {"name": f"legB{k}", "points": {f"B{k-1}": [0, 0], f"B{k}": ["leg", 0]}},
+                       {"name": f"rung{k}", "points": {f"A{k}": [0, 0], f"B{k}": ["width", 0]}}]
+    return d
+
+
+def test_description_files_obey_the_angle_and_variable_limits():
+    """SizeLimits.max_angles (64) bounds the links before any work (73 links ran for minutes
+    in the loop builder); max_variables the sliders; the entry is named."""
+    limit = SizeLimits().max_angles
+    assert len(_ladder(21)["links"]) - 1 <= limit < len(_ladder(22)["links"]) - 1
+    loads(json.dumps(_ladder(21)), "json", source="l.json")          # 63 angles: read
+    with pytest.raises(LinkageSizeError) as info:
+        loads(json.dumps(_ladder(24)), "json", source="l.json")
+    assert str(info.value) == ("l.json: links: 73 links give 72 angles, above the limit "
+                               "max_angles = 64 (see trigfactor.SizeLimits)")
+    assert isinstance(info.value, SizeLimitError)
+    sliders = "".join(f'[[sliders]]\nname = "s{i}"\npoint = "P"\nguide = "ground"\n'
+                      f'through = "O"\ndirection = [1, 0]\n'
+                      for i in range(SizeLimits().max_variables + 1))
+    with pytest.raises(LinkageSizeError, match=r"^fb\.toml: sliders: 65 sliders give 65 "
+                                               r"variables, above the limit max_variables = 64"):
+        loads(FOUR_BAR + sliders, source="fb.toml")
+
+
+def test_description_text_obeys_max_text(tmp_path):
+    limit = SizeLimits().max_text
+    with pytest.raises(LinkageSizeError, match=rf"^fb\.toml: a description of {limit + 1} "
+                                               rf"characters, above the limit max_text"):
+        loads(FOUR_BAR + " " * (limit + 1 - len(FOUR_BAR)), source="fb.toml")
+    big = tmp_path / "big.json"
+    with open(big, "wb") as fh:                   # refused from its size, before reading it
+        fh.seek(4 * limit + 8)
+        fh.write(b"{}")
+    with pytest.raises(LinkageSizeError, match=r"big\.json: a file of at least \d+ characters"):
+        load_linkage_file(big)
+
+
+def test_mechanisms_cli_names_a_size_limit_in_one_line(tmp_path, capsys):
+    from mechanisms.cli import main
+    path = tmp_path / "ladder.json"
+    path.write_text(json.dumps(_ladder(24)))
+    assert main(["analyze", str(path)]) == 1
+    err = capsys.readouterr().err
+    assert err == f"mechanisms: error: {path}: links: 73 links give 72 angles, above the limit " \
+                  "max_angles = 64 (see trigfactor.SizeLimits)\n"
