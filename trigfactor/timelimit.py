@@ -8,8 +8,9 @@ adds two backstops around the library's own checks:
 1. ``SIGALRM`` (:func:`signal.setitimer`) ``alarm_after`` seconds past the limit raises
    :class:`~trigfactor.errors.TimeoutExceeded` in the main thread; Python runs the handler
    between two bytecodes, so it stops any Python code, and a FLINT call as soon as it
-   returns.  The steps decorated with :func:`~trigfactor.errors.timeout_step` add their
-   names on the way out, and the message names the last progress line.
+   returns.  The message names the last progress line as the innermost step, and the
+   steps decorated with :func:`~trigfactor.errors.timeout_step` add their names on the
+   way out.
 2. A watchdog *process* (``python -S -c ...``, started with :mod:`subprocess`: fork and
    exec in C, no Python code runs in a forked copy of this multi-threaded process) reads
    the progress lines from a pipe and, ``grace`` seconds past the limit, prints one line
@@ -122,17 +123,19 @@ class CommandTimeLimit:
                 pass                     # never let the watchdog's pipe stop the work
 
     def _ring(self, signum, frame):
-        exc = TimeoutExceeded("stopped by the command's time limit"
-                              + (f" during: {self.last}" if self.last else ""))
+        # the last progress line is the innermost step known; the decorated steps the
+        # exception leaves add their names before it
+        exc = TimeoutExceeded("stopped by the command's time limit")
+        exc.steps = [self.last] if self.last else []
         exc.limit = self.seconds
         raise exc
 
     def __enter__(self) -> CommandTimeLimit:
-        if self.deadline is None or not self.hard:
+        if self.deadline is None or self.seconds is None or not self.hard:
             return self
         if threading.current_thread() is threading.main_thread() and hasattr(signal, "setitimer"):
             self._old_handler = signal.signal(signal.SIGALRM, self._ring)
-            signal.setitimer(signal.ITIMER_REAL, max(1e-3, self.remaining() + self.alarm_after))
+            signal.setitimer(signal.ITIMER_REAL, max(1e-3, self.deadline - time.monotonic() + self.alarm_after))
             self._alarm = True
         try:
             self._proc = subprocess.Popen(
@@ -145,7 +148,7 @@ class CommandTimeLimit:
             self._proc = None            # no watchdog: the alarm and the checks remain
         return self
 
-    def __exit__(self, *exc: object) -> bool:
+    def __exit__(self, *exc: object) -> None:
         if self._alarm:
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, self._old_handler)  # type: ignore[arg-type]
@@ -159,4 +162,3 @@ class CommandTimeLimit:
             except subprocess.TimeoutExpired:
                 proc.kill()
                 proc.wait()
-        return False

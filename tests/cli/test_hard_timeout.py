@@ -58,8 +58,8 @@ def test_alarm_stops_python_code_between_checks():
               "    print(exc, exc.limit)\n")
     proc, wall = _run("-c", script)
     assert proc.returncode == 0, proc
-    assert proc.stdout == ("time limit of 1 s exceeded: stopped by the command's time limit "
-                           "during: spinning 1\n")
+    assert proc.stdout == "time limit of 1 s exceeded in spinning: stopped by the command's " \
+                          "time limit 1\n"
     assert wall < BOUND
 
 
@@ -109,4 +109,4 @@ def test_timeout_exceeded_is_what_the_alarm_raises():
     limit.note("step")
     with pytest.raises(TimeoutExceeded) as info:
         limit._ring(signal.SIGALRM, None)
-    assert info.value.limit == 2 and str(info.value).endswith("during: step")
+    assert info.value.limit == 2 and info.value.steps == ["step"]
