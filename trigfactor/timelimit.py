@@ -11,8 +11,9 @@ adds two backstops around the library's own checks:
    returns.  The message names the last progress line as the innermost step, and the
    steps decorated with :func:`~trigfactor.errors.timeout_step` add their names on the
    way out.
-2. A watchdog *process* (``python -S -c ...``, started with :mod:`subprocess`: fork and
-   exec in C, no Python code runs in a forked copy of this multi-threaded process) reads
+2. A watchdog *process* (``python -I -S -c ...``, the standard library only, started with
+   :mod:`subprocess`: fork and exec in C, no Python code runs in a forked copy of this
+   multi-threaded process) reads
    the progress lines from a pipe and, ``grace`` seconds past the limit, prints one line
    naming the last of them and ends the process with ``SIGKILL``.  A watchdog *thread*
    could not: python-flint keeps the GIL during its calls, so no other thread of the
@@ -135,11 +136,12 @@ class CommandTimeLimit:
             return self
         if threading.current_thread() is threading.main_thread() and hasattr(signal, "setitimer"):
             self._old_handler = signal.signal(signal.SIGALRM, self._ring)
-            signal.setitimer(signal.ITIMER_REAL, max(1e-3, self.deadline - time.monotonic() + self.alarm_after))
+            first = self.deadline - time.monotonic() + self.alarm_after
+            signal.setitimer(signal.ITIMER_REAL, max(1e-3, first))
             self._alarm = True
         try:
             self._proc = subprocess.Popen(
-                [sys.executable, "-S", "-c", _WATCHDOG, str(os.getpid()),
+                [sys.executable, "-I", "-S", "-c", _WATCHDOG, str(os.getpid()),
                  repr(self.deadline + self.grace), self.prefix, f"{self.seconds:g}"],
                 stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, close_fds=True)
             if self._proc.stdin is not None:
