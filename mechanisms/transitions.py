@@ -63,23 +63,48 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     # configurations are compared in scaled coordinates (variables divided by the
     # configuration's length scale): the same merging in any unit of length
     posdim = []
-    for a, b in itertools.combinations(modes, 2):
+
+    def match(x):
+        D = coordinate_scales(system, x)
+        for entry in found:
+            diff = wrap_angles(entry[0] - x, len(system.angles)) / D
+            if np.max(np.abs(diff)) < 1e-7 * (1 + np.max(np.abs(x / D))):
+                return entry
+        return None
+
+    def solve(a, b):
         (ga, ra), (gb, rb) = known[a.id], known[b.id]
         S = Reduced(R, list(ga) + list(gb), base_substitution(R, list(ra) + list(rb)))
         d = S.dimension()
+        if d != 0:
+            return d, []
+        return d, [np.array([float(sol[n]) for n in system.coordinates])
+                   for sol in S.real_solutions(ineqs, digits=digits)]
+
+    # pairs in one orbit of the system's exact symmetries meet in images of each other:
+    # only the first pair of each orbit is intersected, and a later one only when the
+    # images of the first one's points include a point not found yet (then it is solved
+    # itself, so every configuration reported comes from the first pair that has it)
+    orbits = _orbits(system, R, modes, ineqs, known, equations)
+    first = {}                 # first pair of an orbit -> (dimension, its points)
+    for a, b in itertools.combinations(modes, 2):
+        rep, (index, signs) = orbits.get((a.id, b.id), ((a.id, b.id), (None, None)))
+        if rep in first:
+            d, pts = first[rep]
+            images = [signs * x[index] for x in pts]
+            if d == 0 and any(match(y) is None for y in images):
+                d, images = solve(a, b)
+        else:
+            d, images = first[(a.id, b.id)] = solve(a, b)
         if d < 0:
             continue
         if d > 0:
             posdim.append(((a.id, b.id), d))
             continue
-        for sol in S.real_solutions(ineqs, digits=digits):
-            x = np.array([float(sol[n]) for n in system.coordinates])
-            D = coordinate_scales(system, x)
-            for entry in found:
-                diff = wrap_angles(entry[0] - x, len(system.angles)) / D
-                if np.max(np.abs(diff)) < 1e-7 * (1 + np.max(np.abs(x / D))):
-                    entry[1].update((a.id, b.id))
-                    break
+        for x in images:
+            entry = match(x)
+            if entry is not None:
+                entry[1].update((a.id, b.id))
             else:
                 found.append((x, {a.id, b.id}))
     groups = {}
@@ -102,6 +127,16 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     none = [(a.id, b.id) for a, b in itertools.combinations(modes, 2)
             if frozenset((a.id, b.id)) not in linked]
     return out, none, posdim
+
+
+def _orbits(system, R, modes, ineqs, known, equations):
+    """:func:`~mechanisms.symmetry.pair_orbits` of the modes under the verified symmetries."""
+    from .symmetry import block_symmetries, mode_permutations, pair_orbits
+    syms = block_symmetries(R, system.angles, list(equations), list(ineqs))
+    perms = mode_permutations(syms, system.angles, modes, known) if syms else []
+    if not perms:
+        return {}
+    return pair_orbits([m.id for m in modes], perms, system.angles)
 
 
 def order_key(system, x):
