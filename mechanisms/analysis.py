@@ -180,6 +180,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     say(f"{len(primes)} components; looking for real admissible points")
     admissible = admissible_fn(system)
     raw, discarded, undecided = [], [], []
+    others = []         # (dof, relations) of the components that are not modes
     t1 = time.perf_counter()
     for k, P in enumerate(primes):
         check(f"real points (component {k + 1} of {len(primes)})")
@@ -199,6 +200,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
         found = real_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
                             relations=[r for _, r in rels], accept=generic)
         if not found.points:
+            others.append((dof, [r for _, r in rels]))
             entry = {"dof": dof, "generators": list(_strs(gens)),
                      "reason": "no real point satisfying the inequalities on "
                                f"{slice_budget} rational slices"}
@@ -225,7 +227,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _, _, _ in raw}
     transitions, none, posdim = find_transitions(system, R, modes, ineqs, digits,
                                                  {m.id: by_ideal[id(m.ideal)] for m in modes},
-                                                 equations=eqs)
+                                                 equations=eqs, others=others)
     timings["transitions"] = time.perf_counter() - t3
     check("transitions")
     report = Report(mechanism=system.name, parameters=dict(system.parameters),

@@ -110,26 +110,38 @@ def block_symmetries(R, angles, equations, inequalities):
             blocks.append([a for a in angles if a in used])
     ident = {a: a for a in angles}
     plus = {a: 1 for a in angles}
-    cands = []
-    for i, j in itertools.combinations(range(len(blocks)), 2):
-        if len(blocks[i]) == len(blocks[j]) and i == 0:
+    ineq_text = {str(q.poly) for q in inequalities}
+
+    def holds(T):
+        return (_same_up_to_sign([T.compose(e) for e in equations], equations)
+                and all(str(T.compose(q).poly) in ineq_text for q in inequalities))
+
+    out = []
+    for j in range(1, len(blocks)):
+        if len(blocks[j]) == len(blocks[0]):
             image = dict(ident)
-            for a, b in zip(blocks[i], blocks[j]):
+            for a, b in zip(blocks[0], blocks[j]):
                 image[a], image[b] = b, a
-            cands.append(Symmetry(R, image, plus, f"blocks {i + 1}<->{j + 1}"))
-    for blk in blocks:
-        for a, b in itertools.combinations(blk, 2):
-            cands.append(Symmetry(R, {**ident, a: b, b: a}, plus, f"swap {a}<->{b}"))
+            T = Symmetry(R, image, plus, f"blocks 1<->{j + 1}")
+            if holds(T):
+                out.append(T)
+    exchanged = {j for j in range(1, len(blocks)) if any(str(T) == f"blocks 1<->{j + 1}"
+                                                         for T in out)}
+    first = []
+    for n, blk in enumerate(blocks):
+        cands = [Symmetry(R, {**ident, a: b, b: a}, plus, f"swap {a}<->{b}")
+                 for a, b in itertools.combinations(blk, 2)]
         cands.append(Symmetry(R, ident, {**plus, **{a: -1 for a in blk}},
                               f"negate {','.join(blk)}"))
-    ineq_text = {str(q.poly) for q in inequalities}
-    out = []
-    for T in cands:
-        if not _same_up_to_sign([T.compose(e) for e in equations], equations):
-            continue
-        if any(str(T.compose(q).poly) not in ineq_text for q in inequalities):
-            continue
-        out.append(T)
+        for i, T in enumerate(cands):
+            # in a block exchanged with the first one, a symmetry that holds in the first
+            # block is its conjugate by the exchange: generated already
+            if n in exchanged and i in first:
+                continue
+            if holds(T):
+                out.append(T)
+                if n == 0:
+                    first.append(i)
     return out
 
 
@@ -149,29 +161,35 @@ def _relation_image(T, angles, rel):
     return ((order[0], order[1]), "+" if e0 == e1 else "-", c)
 
 
-def mode_permutations(symmetries, angles, modes, known):
+def mode_permutations(symmetries, angles, modes, known, others=None):
     """``[(T, {mode id: image mode id}), ...]`` for the symmetries mapping modes onto modes.
 
-    ``known[id] = (trig generators, relation tuples)`` of each mode.  Candidates for
-    ``T(P)`` are the modes whose linear relations are the images of ``P``'s (the relations
-    of ``T(P)`` are exactly those: ``T`` is a bijection of the points); the image is then
-    proved by membership of every ``g o T`` (see the module docstring).
+    ``known[id] = (trig generators, relation tuples)`` of each mode.  ``T(P)`` is a minimal
+    prime of the equations whose linear relations are exactly the images of ``P``'s (``T``
+    is a bijection of the points, and a relation holds on a prime's points exactly when it
+    is in the prime).  When ``others`` lists ``(dof, relation tuples)`` of every other
+    minimal prime (those that are not modes) and one mode alone has that dimension and
+    those relations, it is ``T(P)``; otherwise ``T(P)`` is proved to be a candidate ``Q``
+    by membership of every ``g o T`` in ``Q`` (see the module docstring).
     """
     by_rels = {}
     for m in modes:
         by_rels.setdefault((m.dof, frozenset(known[m.id][1])), []).append(m)
+    taken = None
+    if others is not None:
+        taken = {(d, frozenset(r)) for d, r in others}
     out = []
     for T in symmetries:
         perm = {}
         for m in modes:
             gens, rels = known[m.id]
             key = (m.dof, frozenset(_relation_image(T, angles, r) for r in rels))
-            mapped = None
-            images = [T.compose(g) for g in gens]
-            for cand in by_rels.get(key, []):
-                if all(cand.ideal.contains(g) for g in images):
-                    mapped = cand.id
-                    break
+            cands = by_rels.get(key, [])
+            if taken is not None and len(cands) == 1 and key not in taken:
+                perm[m.id] = cands[0].id
+                continue
+            mapped = next((c.id for c in cands
+                           if all(c.ideal.contains(T.compose(g)) for g in gens)), None)
             if mapped is None:
                 break
             perm[m.id] = mapped

@@ -28,7 +28,7 @@ from .sampling import base_substitution
 __all__ = ["transitions", "order_key"]
 
 
-def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
+def transitions(system, R, modes, ineqs, digits, known=None, equations=None, others=None):
     """``(transitions, pairs without transition, positive-dimensional intersections)``.
 
     Parameters
@@ -47,6 +47,10 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     equations : sequence of TrigPoly, optional
         The loop equations as elements of ``R`` (parsed from the system by default), for
         the Jacobian of the instantaneous DOF.
+    others : list, optional
+        ``(dof, relation tuples)`` of every minimal prime of the equations that is not a
+        mode (discarded, undecided): with them a symmetry's image of a mode may be proved
+        by its linear relations alone (:func:`~mechanisms.symmetry.mode_permutations`).
     """
     from .relations import linear_relations
     known = dict(known or {})
@@ -64,13 +68,18 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     # configuration's length scale): the same merging in any unit of length
     posdim = []
 
+    stack = []                 # the found vectors as one array (rebuilt when one is added)
+
     def match(x):
+        """The first found entry within the tolerance of ``x`` (None if there is none)."""
+        if not found:
+            return None
+        if len(stack) != 1 or len(stack[0]) != len(found):
+            stack[:] = [np.array([e[0] for e in found])]
         D = coordinate_scales(system, x)
-        for entry in found:
-            diff = wrap_angles(entry[0] - x, len(system.angles)) / D
-            if np.max(np.abs(diff)) < 1e-7 * (1 + np.max(np.abs(x / D))):
-                return entry
-        return None
+        diff = wrap_angles(stack[0] - x, len(system.angles)) / D
+        near = np.flatnonzero(np.max(np.abs(diff), axis=1) < 1e-7 * (1 + np.max(np.abs(x / D))))
+        return found[near[0]] if len(near) else None
 
     def solve(a, b):
         (ga, ra), (gb, rb) = known[a.id], known[b.id]
@@ -85,7 +94,7 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     # only the first pair of each orbit is intersected, and a later one only when the
     # images of the first one's points include a point not found yet (then it is solved
     # itself, so every configuration reported comes from the first pair that has it)
-    orbits = _orbits(system, R, modes, ineqs, known, equations)
+    orbits = _orbits(system, R, modes, ineqs, known, equations, others)
     first = {}                 # first pair of an orbit -> (dimension, its points)
     for a, b in itertools.combinations(modes, 2):
         rep, (index, signs) = orbits.get((a.id, b.id), ((a.id, b.id), (None, None)))
@@ -129,11 +138,11 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     return out, none, posdim
 
 
-def _orbits(system, R, modes, ineqs, known, equations):
+def _orbits(system, R, modes, ineqs, known, equations, others=None):
     """:func:`~mechanisms.symmetry.pair_orbits` of the modes under the verified symmetries."""
     from .symmetry import block_symmetries, mode_permutations, pair_orbits
     syms = block_symmetries(R, system.angles, list(equations), list(ineqs))
-    perms = mode_permutations(syms, system.angles, modes, known) if syms else []
+    perms = mode_permutations(syms, system.angles, modes, known, others) if syms else []
     if not perms:
         return {}
     return pair_orbits([m.id for m in modes], perms, system.angles)

@@ -93,10 +93,11 @@ def test_unequal_chains_are_not_exchanged():
     R = trigfactor.TrigRing(["x1", "y1", "x2", "y2"], ["L"])
     same = [_chain(R, "x1", "y1", 45), _chain(R, "x2", "y2", 45)]
     texts = {str(t) for t in block_symmetries(R, R.angles, same, [R("L")])}
-    assert "blocks 1<->2" in texts and "negate x1,y1" in texts and "swap x2<->y2" in texts
+    # chain 2's swap and negation are chain 1's conjugated by the exchange: not listed
+    assert texts == {"blocks 1<->2", "negate x1,y1", "swap x1<->y1"}
     unequal = [_chain(R, "x1", "y1", 45), _chain(R, "x2", "y2", 40)]
     texts = {str(t) for t in block_symmetries(R, R.angles, unequal, [R("L")])}
-    assert "blocks 1<->2" not in texts and "swap x1<->y1" in texts
+    assert texts == {"negate x1,y1", "swap x1<->y1", "negate x2,y2", "swap x2<->y2"}
     # an inequality in sin(x1) is not kept by negating chain 1 (nor by swapping in it)
     texts = {str(t) for t in block_symmetries(R, R.angles, same, [R("L"), R("sin(x1)")])}
     assert not texts & {"negate x1,y1", "swap x1<->y1", "blocks 1<->2"}
