@@ -86,10 +86,18 @@ def _candidates(R, angles):
         out = []
         cands = [((a,), "") for a in angles]
         cands += [((a, b), op) for a, b in itertools.combinations(angles, 2) for op in ("+", "-")]
+        one = R.constant(1)
         for names, op in cands:
             u = names[0] if len(names) == 1 else f"{names[0]} {op} {names[1]}"
-            sin_u = R.parse(f"sin({u})")
-            coss = [(c, tail, R.parse(relation_polys((names, op, c))[1]))
+            # sin and cos of u by the addition formulas in the ring (the canonical forms the
+            # parser gives, without parsing 2 k**2 texts through sympy)
+            sin_u, cos_u = R.sin(names[0]), R.cos(names[0])
+            if len(names) == 2:
+                sb, cb = R.sin(names[1]), R.cos(names[1])
+                if op == "-":
+                    sb = -sb
+                sin_u, cos_u = sin_u * cb + cos_u * sb, cos_u * cb - sin_u * sb
+            coss = [(c, tail, cos_u - one if c == 0 else cos_u + one)
                     for c, tail in ((0, ""), (1, " - pi"))]
             out.append((names, op, u, sin_u, coss))
         return out

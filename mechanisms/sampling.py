@@ -70,18 +70,24 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
                 accept=None):
     """Admissible real points of ``P``, their real dimension, or a proof that there are none.
 
+    0. An inequality constant and ``<= 0`` on ``P`` (``L + 25`` in ``P`` against
+       ``L > 0``) proves first that there is no admissible point (no slice is tried).
     1. Rational slices in angles free on ``P`` (:func:`slice_points`), then, when they
        find nothing, in ordinary variables (:func:`variable_slice_points`).
     2. The real dimension: ``dof`` when a point found is smooth (:func:`is_smooth`: the
        real locus is then a manifold of that dimension near it); else, for a 1-DOF
        component in angles only and without inequalities, decided exactly by
        :func:`one_dof_real_locus` (which also finds points the slices missed).
-    3. Without points, a proof that there are none: an inequality constant and ``<= 0`` on
-       ``P`` (``L + 25`` in ``P`` against ``L > 0``), certified real solving of a
+    3. Without points, a proof that there are none: certified real solving of a
        zero-dimensional ``P``, or :func:`one_dof_real_locus`.  Otherwise the component is
        undecided (``proof`` is ``None``): never silently dropped.
     """
     gens = list(gens if gens is not None else P.trig_generators())
+    # an inequality constant and <= 0 on P leaves no admissible point on any slice: the
+    # proof first spares the slices (and the variable slices after them) that would all fail
+    proof = inequality_certificate(P, ineqs)
+    if proof:
+        return RealSearch([], None, proof)
     pts = slice_points(system, R, P, dof, ineqs, budget, digits, gens=gens,
                        relations=relations, accept=accept)
     compact = not system.variables and not ineqs
@@ -94,9 +100,6 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
             return RealSearch(pts, None)
         found, rdim, _ = locus
         return RealSearch(found if rdim == 1 else pts, rdim)
-    proof = inequality_certificate(P, ineqs)
-    if proof:
-        return RealSearch([], None, proof)
     if dof == 0:
         return RealSearch([], None, "certified real solving of the zero-dimensional "
                                     "component finds no admissible real point")

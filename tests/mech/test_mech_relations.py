@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from mechanisms.relations import Reduced, Substitution, linear_relations
+from mechanisms.relations import Reduced, Substitution, linear_relations, relation_polys
 
 trigfactor = pytest.importorskip("trigfactor")
 
@@ -109,3 +109,16 @@ def test_eight_link_sums_match_the_engine(eight_link, pair):
     found = {tuple(np.round([t.configuration[n] for n in r.coordinates], 8))
              for t in r.transitions if set(pair) <= set(t.modes)}
     assert len(found) == len(mine) == 2
+
+
+def test_candidate_relations_are_the_parsed_ones():
+    """The candidates built by the addition formulas equal the parser's sin/cos of u."""
+    import trigfactor
+    from mechanisms.relations import _candidates
+    R = trigfactor.TrigRing(["x", "y", "z"], variables=["L"])
+    cands = _candidates(R, R.angles)
+    assert len(cands) == 3 + 2 * 3
+    for names, op, u, sin_u, coss in cands:
+        assert sin_u.poly == R.parse(f"sin({u})").poly, u
+        for c, _, poly in coss:
+            assert poly.poly == R.parse(relation_polys((names, op, c))[1]).poly, (u, c)
