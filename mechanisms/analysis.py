@@ -54,7 +54,7 @@ import numpy as np
 from .conditions import RingConditions
 from .errors import AnalysisError
 from .modes import assign_ids, joint_functions, mode_data
-from .numerics import instantaneous_dof
+from .numerics import TrigFunctions, instantaneous_dof
 from .relations import linear_relations
 from .report import Mode, Report, Section, Transition, roman
 from .sampling import SLICE_VALUES, admissible_fn, real_points
@@ -182,6 +182,9 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     raw, discarded, undecided = [], [], []
     others = []         # (dof, relations) of the components that are not modes
     t1 = time.perf_counter()
+    # the loop equations compiled from the ring (the transitions' Jacobian too): no
+    # sympy differentiation of the system's expressions
+    loops = TrigFunctions(R, eqs)
     for k, P in enumerate(primes):
         check(f"real points (component {k + 1} of {len(primes)})")
         # a component that is an earlier one reflected (a -> -a in some angles, checked on
@@ -196,7 +199,8 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
         rels = linear_relations(R, P, system.angles, contains=member)
         # the sample must be a generic point of its mode (kernel dimension = dof): never a
         # transition, so never shared with another mode
-        generic = lambda p, dof=dof: instantaneous_dof(system, p) == dof
+        generic = lambda p, dof=dof: instantaneous_dof(system, p, jacobian=loops.jacobian,
+                                                      sizes=loops.sizes) == dof
         found = real_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
                             relations=[r for _, r in rels], accept=generic)
         if not found.points:
