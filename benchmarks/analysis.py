@@ -6,7 +6,14 @@ its own clock around ``minAssGTZ`` (start-up excluded).  Below the table, the me
 wall-clock seconds of each step of our analysis (``Report.timings`` of the timed runs):
 decomposition, real points, characteristics, transitions.
 
-Usage: ``python benchmarks/analysis.py [--repeat 3] [--timeout 600]``.
+With ``--k-chains K ...`` it prints instead the per-step costs of the analysis of the
+``k-chains`` linkage (CPU seconds of this process per step, which a loaded machine does
+not inflate as it does wall-clock seconds, medians over ``--repeat``) and how the
+transitions were found: pairs of modes, verified symmetries, orbits of pairs, pairs
+actually intersected (:mod:`mechanisms.symmetry`).
+
+Usage: ``python benchmarks/analysis.py [--repeat 3] [--timeout 600]``,
+``python benchmarks/analysis.py --k-chains 2 3 4 [--repeat 1]``.
 """
 
 import argparse
@@ -38,11 +45,57 @@ def format_steps(label, runs):
     return f"{label}: " + ", ".join(parts)
 
 
+STEPS = ("decomposition", "real points", "characteristics", "transitions")
+
+
+def cpu_steps(system):
+    """``(CPU seconds per step, Report)``: the step boundaries are the progress messages."""
+    import time
+
+    from mechanisms.analysis import analyze
+    marks = []
+
+    def say(msg):
+        # one top-level message starts each step (indented ones are the engine's)
+        if not msg.startswith((" ", "still")):
+            marks.append(time.process_time())
+    t0 = time.process_time()
+    report = analyze(system, progress=say)
+    ends = marks[1:len(STEPS)] + [time.process_time()]
+    cpu = {name: b - a for name, a, b in zip(STEPS, [t0] + ends, ends)}
+    cpu["total"] = ends[-1] - t0
+    return cpu, report
+
+
+def k_chain_steps(ks, repeat):
+    """Print the per-step costs of the ``k-chains`` analysis for each ``k``."""
+    from mechanisms.linkages.k_chains import KChains
+    print("k-chains analysis, CPU seconds per step (median of the runs), and the transitions")
+    for k in ks:
+        runs, stats = [], {}
+        for _ in range(repeat):
+            cpu, report = cpu_steps(KChains().build(k=k))
+            runs.append(cpu)
+            stats = report.transition_stats
+        print("  " + format_steps(f"{k} chains (CPU)", runs))
+        print(f"    {len(report.modes)} modes, {stats.get('pairs')} pairs: "
+              f"{stats.get('symmetries')} symmetries, {stats.get('orbits')} orbits of pairs, "
+              f"{stats.get('pairs intersected')} pairs intersected "
+              f"(symmetries found in {stats.get('symmetry seconds', 0.0):.2f} s wall)")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=None,
+                    help="runs per case (default 3 for the 8-link table, 1 for --k-chains)")
     ap.add_argument("--timeout", type=float, default=600.0, help="seconds for the Singular run")
+    ap.add_argument("--k-chains", type=int, nargs="+", metavar="K",
+                    help="per-step costs of the k-chains analysis instead of the 8-link table")
     args = ap.parse_args(argv)
+    if args.k_chains:
+        k_chain_steps(args.k_chains, args.repeat or 1)
+        return
+    args.repeat = args.repeat or 3
     cases, steps = [], {}
     for a1, a2, L1 in [(45, 75, 25), (40, 70, 20)]:
         ctx, polys, circles = eq1(a1, a2, L1)

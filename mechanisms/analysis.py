@@ -229,10 +229,13 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     say("intersecting pairs of modes for transition configurations")
     t3 = time.perf_counter()
     by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _, _, _ in raw}
+    stats = {}
     transitions, none, posdim = find_transitions(system, R, modes, ineqs, digits,
                                                  {m.id: by_ideal[id(m.ideal)] for m in modes},
-                                                 equations=eqs, others=others)
+                                                 equations=eqs, others=others, stats=stats)
     timings["transitions"] = time.perf_counter() - t3
+    # part of the transitions: finding and verifying the symmetries, the orbits of pairs
+    timings["transitions: symmetries"] = stats.get("symmetry seconds", 0.0)
     check("transitions")
     report = Report(mechanism=system.name, parameters=dict(system.parameters),
                     coordinates=system.coordinates, modes=tuple(modes),
@@ -240,7 +243,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
                     discarded=tuple(discarded), undecided=tuple(undecided),
                     positive_dimensional_intersections=tuple(posdim),
                     timings=timings, system=system, strategy=strategy,
-                    components=len(primes))
+                    components=len(primes), transition_stats=stats)
     hook = getattr(system, "report_sections", None)
     if callable(hook):
         say("computing the linkage's own report sections")

@@ -166,6 +166,9 @@ class Report:
     system : MechanismSystem
     sections : tuple of Section
         Extra parts contributed by the system (a JSON key and a text block each).
+    transition_stats : dict
+        How the transitions were found (:func:`~mechanisms.transitions.transitions`'
+        ``stats``: pairs of modes, symmetries, orbits, pairs intersected); not in the JSON.
     """
 
     mechanism: str
@@ -182,6 +185,7 @@ class Report:
     strategy: str = ""
     components: int = 0
     sections: tuple = ()
+    transition_stats: dict = field(default_factory=dict, compare=False, repr=False)
 
     def section(self, key):
         """The :class:`Section` with a given JSON key."""

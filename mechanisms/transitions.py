@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 
 import numpy as np
 
@@ -28,7 +29,8 @@ from .sampling import base_substitution
 __all__ = ["transitions", "order_key"]
 
 
-def transitions(system, R, modes, ineqs, digits, known=None, equations=None, others=None):
+def transitions(system, R, modes, ineqs, digits, known=None, equations=None, others=None,
+                stats=None):
     """``(transitions, pairs without transition, positive-dimensional intersections)``.
 
     Parameters
@@ -51,6 +53,9 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
         ``(dof, relation tuples)`` of every minimal prime of the equations that is not a
         mode (discarded, undecided): with them a symmetry's image of a mode may be proved
         by its linear relations alone (:func:`~mechanisms.symmetry.mode_permutations`).
+    stats : dict, optional
+        Filled with ``pairs`` (of modes), ``symmetries`` (verified, mapping modes onto
+        modes), ``orbits`` (of pairs), ``pairs intersected`` and ``symmetry seconds``.
     """
     from .relations import linear_relations
     known = dict(known or {})
@@ -82,6 +87,7 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
         return found[near[0]] if len(near) else None
 
     def solve(a, b):
+        solved[0] += 1
         (ga, ra), (gb, rb) = known[a.id], known[b.id]
         S = Reduced(R, list(ga) + list(gb), base_substitution(R, list(ra) + list(rb)))
         d = S.dimension()
@@ -94,7 +100,10 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
     # only the first pair of each orbit is intersected, and a later one only when the
     # images of the first one's points include a point not found yet (then it is solved
     # itself, so every configuration reported comes from the first pair that has it)
-    orbits = _orbits(system, R, modes, ineqs, known, equations, others)
+    t0 = time.perf_counter()
+    orbits, nsym = _orbits(system, R, modes, ineqs, known, equations, others)
+    seconds = time.perf_counter() - t0
+    solved = [0]
     first = {}                 # first pair of an orbit -> (dimension, its points)
     for a, b in itertools.combinations(modes, 2):
         rep, (index, signs) = orbits.get((a.id, b.id), ((a.id, b.id), (None, None)))
@@ -116,6 +125,11 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
                 entry[1].update((a.id, b.id))
             else:
                 found.append((x, {a.id, b.id}))
+    if stats is not None:
+        npairs = len(modes) * (len(modes) - 1) // 2
+        stats.update({"pairs": npairs, "symmetries": nsym,
+                      "orbits": len({rep for rep, _ in orbits.values()}) if orbits else npairs,
+                      "pairs intersected": solved[0], "symmetry seconds": seconds})
     groups = {}
     for x, ids in found:
         groups.setdefault(tuple(sorted(ids)), []).append(x)
@@ -139,13 +153,13 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
 
 
 def _orbits(system, R, modes, ineqs, known, equations, others=None):
-    """:func:`~mechanisms.symmetry.pair_orbits` of the modes under the verified symmetries."""
+    """``(pair_orbits, number of symmetries)`` of the modes under the verified symmetries."""
     from .symmetry import block_symmetries, mode_permutations, pair_orbits
     syms = block_symmetries(R, system.angles, list(equations), list(ineqs))
     perms = mode_permutations(syms, system.angles, modes, known, others) if syms else []
     if not perms:
-        return {}
-    return pair_orbits([m.id for m in modes], perms, system.angles)
+        return {}, 0
+    return pair_orbits([m.id for m in modes], perms, system.angles), len(perms)
 
 
 def order_key(system, x):
