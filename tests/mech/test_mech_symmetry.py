@@ -120,6 +120,10 @@ def test_symmetry_with_a_mode_outside_the_list_maps_no_pair():
             image = next(q for q in report.modes if q.id == perm[m.id])
             assert all(image.ideal.contains(T.compose(g)) for g in known[m.id][0])
             assert all(m.ideal.contains(T.compose(g)) for g in known[image.id][0])
+    # the images read off the linear relations (no other component: others=[]) are the
+    # ones proved by membership
+    by_relations = mode_permutations(syms, system.angles, report.modes, known, others=[])
+    assert [(str(T), p) for T, p in by_relations] == [(str(T), p) for T, p in perms]
     moved = [(T, perm) for T, perm in perms if any(perm[i] != i for i in perm)]
     assert moved
     T, perm = moved[0]
