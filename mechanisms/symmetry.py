@@ -23,9 +23,11 @@ Examples
 --------
 >>> from trigfactor import TrigRing
 >>> R = TrigRing(["x", "y"], ["L"])
->>> eqs = [R("L - cos(x) - cos(y)")]
->>> sorted(str(t) for t in block_symmetries(R, ["x", "y"], eqs, [R("L")]))
-['swap x<->y', 'negate x', 'negate y']
+>>> eqs = [R("L - 2*cos(x)"), R("L - 2*cos(y)")]        # two blocks sharing L
+>>> [str(t) for t in block_symmetries(R, ["x", "y"], eqs, [R("L")])]
+['blocks 1<->2', 'negate x']
+>>> [str(t) for t in block_symmetries(R, ["x", "y"], eqs, [R("L"), R("sin(y)")])]
+['negate x']
 """
 
 from __future__ import annotations
