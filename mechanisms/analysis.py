@@ -201,8 +201,9 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
         # transition, so never shared with another mode
         generic = lambda p, dof=dof: instantaneous_dof(system, p, jacobian=loops.jacobian,
                                                       sizes=loops.sizes) == dof
+        gfun = TrigFunctions(R, gens)   # for the smoothness test and the mode's samples
         found = real_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
-                            relations=[r for _, r in rels], accept=generic)
+                            relations=[r for _, r in rels], accept=generic, functions=gfun)
         if not found.points:
             others.append((dof, [r for _, r in rels]))
             entry = {"dof": dof, "generators": list(_strs(gens)),
@@ -213,7 +214,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
             else:
                 discarded.append({**entry, "proof": found.proof})
             continue
-        raw.append((P, dof, gens, rels, found.points[0], member, found.real_dimension))
+        raw.append((P, dof, gens, rels, found.points[0], member, found.real_dimension, gfun))
     timings["real points"] = time.perf_counter() - t1
     check("real points")
     say(f"{len(raw)} motion modes; computing characteristics")
@@ -221,14 +222,15 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     joints = joint_functions(system, R)       # compiled once for every mode
     conditions = RingConditions(system, R, joints.polys)   # parsed once for every mode
     modes = [mode_data(system, R, P, dof, gens, rels, sol, admissible, samples, rng, joints,
-                       contains=member, conditions=conditions, real_dimension=rdim)
-             for P, dof, gens, rels, sol, member, rdim in raw]
+                       contains=member, conditions=conditions, real_dimension=rdim,
+                       functions=gfun)
+             for P, dof, gens, rels, sol, member, rdim, gfun in raw]
     modes = assign_ids(modes)
     timings["characteristics"] = time.perf_counter() - t2
     check("characteristics")
     say("intersecting pairs of modes for transition configurations")
     t3 = time.perf_counter()
-    by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _, _, _ in raw}
+    by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, *_ in raw}
     stats = {}
     transitions, none, posdim = find_transitions(system, R, modes, ineqs, digits,
                                                  {m.id: by_ideal[id(m.ideal)] for m in modes},

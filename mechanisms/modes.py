@@ -32,7 +32,7 @@ def _strs(polys):
 
 
 def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng, joints=None,
-              *, contains=None, conditions=None, real_dimension=None):
+              *, contains=None, conditions=None, real_dimension=None, functions=None):
     """The fields of a :class:`~mechanisms.report.Mode` (``id`` None unless the system names it).
 
     ``relations`` are the component's linear angle relations
@@ -44,13 +44,15 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     shared by the modes of one analysis; default: built here).  ``real_dimension`` is the
     local dimension of the real locus (:class:`~mechanisms.sampling.RealSearch`): 0 for a
     component whose real points are isolated (a rigid configuration, nothing moves: no
-    tangent directions, every joint inactive), ``None`` when undecided.
+    tangent directions, every joint inactive), ``None`` when undecided.  ``functions`` are
+    ``gens`` compiled (``TrigFunctions(R, gens)``) when the caller has them.
     """
     if joints is None:
         joints = joint_functions(system, R)
     contains = contains or P.contains
     conditions = conditions or RingConditions(system, R)
-    gfun = TrigFunctions(R, gens)        # compiled from the ring: no sympy round trip
+    # compiled from the ring: no sympy round trip
+    gfun = TrigFunctions(R, gens) if functions is None else functions
     gjac = gfun.jacobian
     x0 = np.array([float(sol[n]) for n in system.coordinates])
     # one unit of length for the mode (its sample's size): every numeric step below is

@@ -67,7 +67,7 @@ class RealSearch:
 
 
 def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
-                accept=None):
+                accept=None, functions=None):
     """Admissible real points of ``P``, their real dimension, or a proof that there are none.
 
     0. An inequality constant and ``<= 0`` on ``P`` (``L + 25`` in ``P`` against
@@ -81,6 +81,9 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
     3. Without points, a proof that there are none: certified real solving of a
        zero-dimensional ``P``, or :func:`one_dof_real_locus`.  Otherwise the component is
        undecided (``proof`` is ``None``): never silently dropped.
+
+    ``functions`` are the generators compiled (``TrigFunctions(R, gens)``) when the caller
+    has them (the analysis builds them once per component, for the mode's samples too).
     """
     gens = list(gens if gens is not None else P.trig_generators())
     # an inequality constant and <= 0 on P leaves no admissible point on any slice: the
@@ -92,7 +95,8 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
                        relations=relations, accept=accept)
     compact = not system.variables and not ineqs
     if pts:
-        if dof == 0 or any(is_smooth(system, R, gens, dof, p) for p in pts):
+        if dof == 0 or any(is_smooth(system, R, gens, dof, p, functions=functions)
+                           for p in pts):
             return RealSearch(pts, dof)
         locus = one_dof_real_locus(system, R, P, gens, relations, digits) if (
             dof == 1 and compact) else None
@@ -121,15 +125,16 @@ def inequality_certificate(P, ineqs):
     return None
 
 
-def is_smooth(system, R, gens, dof, point, rtol=DEFAULT_RTOL):
+def is_smooth(system, R, gens, dof, point, rtol=DEFAULT_RTOL, functions=None):
     """True when the generators' Jacobian has rank ``n - dof`` at ``point`` (a smooth point).
 
     Computed in scaled coordinates (:func:`~mechanisms.numerics.scaled_jacobian`), so the
     answer does not depend on the unit of length.  At a smooth real point of a component
     defined over the rationals the real locus is a manifold of dimension ``dof``.
+    ``functions`` is ``TrigFunctions(R, gens)`` when the caller has it.
     """
     x = np.array([float(point[n]) for n in system.coordinates])
-    f = TrigFunctions(R, gens)
+    f = TrigFunctions(R, gens) if functions is None else functions
     length = length_scale(system, x)
     J = scaled_jacobian(f.jacobian(x), coordinate_scales(system, x, length), f.sizes(length))
     sv = np.linalg.svd(np.atleast_2d(J), compute_uv=False)
