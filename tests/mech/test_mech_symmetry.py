@@ -133,3 +133,19 @@ def test_symmetry_with_a_mode_outside_the_list_maps_no_pair():
     # without symmetries every pair is its own orbit, mapped by the identity
     orbits = pair_orbits([m.id for m in kept], [], system.angles)
     assert all(rep == pair for pair, (rep, _) in orbits.items())
+
+
+def test_triangular_chains_are_exchanged_but_not_mirrored():
+    """A triangle is oriented: mirroring a chain (negating its angles) is no symmetry."""
+    system = KChains().build(k=3, cos_alpha="3/5", sin_alpha="4/5")
+    R = trigfactor.TrigRing(list(system.angles), variables=list(system.variables))
+    eqs = R.parse_all(system.equations)
+    texts = [str(t) for t in block_symmetries(R, system.angles, eqs, R.parse_all(
+        system.inequalities))]
+    assert texts == ["blocks 1<->2", "blocks 1<->3"]
+    # the mirror fails on the equations themselves (checked here independently of the
+    # verification): cos of a negated angle is unchanged, sin changes sign
+    import sympy as sp
+    flip = {sp.Symbol(a): -sp.Symbol(a) for a in ("phi_a", "phi_b")}
+    assert any(sp.simplify(e.subs(flip) - e) != 0 and sp.simplify(e.subs(flip) + e) != 0
+               for e in system.equations)
