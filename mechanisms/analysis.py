@@ -29,7 +29,9 @@
    (never from the list position).
 3. **Transitions** (:mod:`mechanisms.transitions`) -- the real admissible points of
    ``P_i + P_j`` for every pair of modes (zero-dimensional sums, solved with both modes'
-   linear relations substituted), merged over pairs, with the instantaneous DOF (kernel
+   linear relations substituted; only one pair per orbit of the equations' verified
+   symmetries is solved, the others get its points mapped: :mod:`mechanisms.symmetry`),
+   merged over pairs, with the instantaneous DOF (kernel
    dimension of the constraint Jacobian) and labels ``T(2^4) I``, ``T(2^4) II``... (points
    of one set of modes ordered by their coordinates mapped to [0, 2 pi)).  Pairs with no
    common admissible real point are listed in :attr:`Report.no_transitions`.

@@ -1,6 +1,6 @@
 """Transition configurations: the real admissible points on two or more motion modes.
 
-For every pair of modes the sum ``P_i + P_j`` is formed; a zero-dimensional sum is solved
+For every pair of modes the sum ``P_i + P_j`` is considered; a zero-dimensional sum is solved
 by the engine's certified real solving, after the linear angle relations of both modes
 are substituted (:class:`~mechanisms.relations.Reduced`: the same points, in the angles
 that stay free; for the 8-link one or two angles instead of four).  Points found for
@@ -9,6 +9,13 @@ each gets the instantaneous DOF (kernel dimension of the constraint Jacobian) an
 label ``T(2^4) I``, ``T(2^4) II``... (points of one set of modes ordered by their
 coordinates mapped to [0, 2 pi)).  Pairs meeting in a positive-dimensional set are
 listed, not solved; pairs with no common admissible real point are reported as such.
+
+Pairs are taken in orbits of the loop equations' exact symmetries
+(:mod:`mechanisms.symmetry`: chain exchanges, swaps and negations, each verified on the
+equations and inequalities): the first pair of an orbit is solved, a later pair gets its
+dimension and the images of its points, and is solved itself only when an image is a
+point not found yet.  The result is the one of solving every pair (the same points, from
+the same pairs, in the same order).
 """
 
 from __future__ import annotations
