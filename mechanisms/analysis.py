@@ -29,7 +29,9 @@
    (never from the list position).
 3. **Transitions** (:mod:`mechanisms.transitions`) -- the real admissible points of
    ``P_i + P_j`` for every pair of modes (zero-dimensional sums, solved with both modes'
-   linear relations substituted), merged over pairs, with the instantaneous DOF (kernel
+   linear relations substituted; only one pair per orbit of the equations' verified
+   symmetries is solved, the others get its points mapped: :mod:`mechanisms.symmetry`),
+   merged over pairs, with the instantaneous DOF (kernel
    dimension of the constraint Jacobian) and labels ``T(2^4) I``, ``T(2^4) II``... (points
    of one set of modes ordered by their coordinates mapped to [0, 2 pi)).  Pairs with no
    common admissible real point are listed in :attr:`Report.no_transitions`.
@@ -54,7 +56,7 @@ import numpy as np
 from .conditions import RingConditions
 from .errors import AnalysisError
 from .modes import assign_ids, joint_functions, mode_data
-from .numerics import instantaneous_dof
+from .numerics import TrigFunctions, instantaneous_dof
 from .relations import linear_relations
 from .report import Mode, Report, Section, Transition, roman
 from .sampling import SLICE_VALUES, admissible_fn, real_points
@@ -180,7 +182,11 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     say(f"{len(primes)} components; looking for real admissible points")
     admissible = admissible_fn(system)
     raw, discarded, undecided = [], [], []
+    others = []         # (dof, relations) of the components that are not modes
     t1 = time.perf_counter()
+    # the loop equations compiled from the ring (the transitions' Jacobian too): no
+    # sympy differentiation of the system's expressions
+    loops = TrigFunctions(R, eqs)
     for k, P in enumerate(primes):
         check(f"real points (component {k + 1} of {len(primes)})")
         # a component that is an earlier one reflected (a -> -a in some angles, checked on
@@ -195,10 +201,13 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
         rels = linear_relations(R, P, system.angles, contains=member)
         # the sample must be a generic point of its mode (kernel dimension = dof): never a
         # transition, so never shared with another mode
-        generic = lambda p, dof=dof: instantaneous_dof(system, p) == dof
+        generic = lambda p, dof=dof: instantaneous_dof(system, p, jacobian=loops.jacobian,
+                                                      sizes=loops.sizes) == dof
+        gfun = TrigFunctions(R, gens)   # for the smoothness test and the mode's samples
         found = real_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
-                            relations=[r for _, r in rels], accept=generic)
+                            relations=[r for _, r in rels], accept=generic, functions=gfun)
         if not found.points:
+            others.append((dof, [r for _, r in rels]))
             entry = {"dof": dof, "generators": list(_strs(gens)),
                      "reason": "no real point satisfying the inequalities on "
                                f"{slice_budget} rational slices"}
@@ -207,7 +216,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
             else:
                 discarded.append({**entry, "proof": found.proof})
             continue
-        raw.append((P, dof, gens, rels, found.points[0], member, found.real_dimension))
+        raw.append((P, dof, gens, rels, found.points[0], member, found.real_dimension, gfun))
     timings["real points"] = time.perf_counter() - t1
     check("real points")
     say(f"{len(raw)} motion modes; computing characteristics")
@@ -215,18 +224,22 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     joints = joint_functions(system, R)       # compiled once for every mode
     conditions = RingConditions(system, R, joints.polys)   # parsed once for every mode
     modes = [mode_data(system, R, P, dof, gens, rels, sol, admissible, samples, rng, joints,
-                       contains=member, conditions=conditions, real_dimension=rdim)
-             for P, dof, gens, rels, sol, member, rdim in raw]
+                       contains=member, conditions=conditions, real_dimension=rdim,
+                       functions=gfun)
+             for P, dof, gens, rels, sol, member, rdim, gfun in raw]
     modes = assign_ids(modes)
     timings["characteristics"] = time.perf_counter() - t2
     check("characteristics")
     say("intersecting pairs of modes for transition configurations")
     t3 = time.perf_counter()
-    by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, _, _, _ in raw}
+    by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, *_ in raw}
+    stats = {}
     transitions, none, posdim = find_transitions(system, R, modes, ineqs, digits,
                                                  {m.id: by_ideal[id(m.ideal)] for m in modes},
-                                                 equations=eqs)
+                                                 equations=eqs, others=others, stats=stats)
     timings["transitions"] = time.perf_counter() - t3
+    # part of the transitions: finding and verifying the symmetries, the orbits of pairs
+    timings["transitions: symmetries"] = stats.get("symmetry seconds", 0.0)
     check("transitions")
     report = Report(mechanism=system.name, parameters=dict(system.parameters),
                     coordinates=system.coordinates, modes=tuple(modes),
@@ -234,7 +247,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
                     discarded=tuple(discarded), undecided=tuple(undecided),
                     positive_dimensional_intersections=tuple(posdim),
                     timings=timings, system=system, strategy=strategy,
-                    components=len(primes))
+                    components=len(primes), transition_stats=stats)
     hook = getattr(system, "report_sections", None)
     if callable(hook):
         say("computing the linkage's own report sections")

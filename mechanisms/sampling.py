@@ -67,26 +67,36 @@ class RealSearch:
 
 
 def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
-                accept=None):
+                accept=None, functions=None):
     """Admissible real points of ``P``, their real dimension, or a proof that there are none.
 
+    0. An inequality constant and ``<= 0`` on ``P`` (``L + 25`` in ``P`` against
+       ``L > 0``) proves first that there is no admissible point (no slice is tried).
     1. Rational slices in angles free on ``P`` (:func:`slice_points`), then, when they
        find nothing, in ordinary variables (:func:`variable_slice_points`).
     2. The real dimension: ``dof`` when a point found is smooth (:func:`is_smooth`: the
        real locus is then a manifold of that dimension near it); else, for a 1-DOF
        component in angles only and without inequalities, decided exactly by
        :func:`one_dof_real_locus` (which also finds points the slices missed).
-    3. Without points, a proof that there are none: an inequality constant and ``<= 0`` on
-       ``P`` (``L + 25`` in ``P`` against ``L > 0``), certified real solving of a
+    3. Without points, a proof that there are none: certified real solving of a
        zero-dimensional ``P``, or :func:`one_dof_real_locus`.  Otherwise the component is
        undecided (``proof`` is ``None``): never silently dropped.
+
+    ``functions`` are the generators compiled (``TrigFunctions(R, gens)``) when the caller
+    has them (the analysis builds them once per component, for the mode's samples too).
     """
     gens = list(gens if gens is not None else P.trig_generators())
+    # an inequality constant and <= 0 on P leaves no admissible point on any slice: the
+    # proof first spares the slices (and the variable slices after them) that would all fail
+    proof = inequality_certificate(P, ineqs)
+    if proof:
+        return RealSearch([], None, proof)
     pts = slice_points(system, R, P, dof, ineqs, budget, digits, gens=gens,
                        relations=relations, accept=accept)
     compact = not system.variables and not ineqs
     if pts:
-        if dof == 0 or any(is_smooth(system, R, gens, dof, p) for p in pts):
+        if dof == 0 or any(is_smooth(system, R, gens, dof, p, functions=functions)
+                           for p in pts):
             return RealSearch(pts, dof)
         locus = one_dof_real_locus(system, R, P, gens, relations, digits) if (
             dof == 1 and compact) else None
@@ -94,9 +104,6 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
             return RealSearch(pts, None)
         found, rdim, _ = locus
         return RealSearch(found if rdim == 1 else pts, rdim)
-    proof = inequality_certificate(P, ineqs)
-    if proof:
-        return RealSearch([], None, proof)
     if dof == 0:
         return RealSearch([], None, "certified real solving of the zero-dimensional "
                                     "component finds no admissible real point")
@@ -118,15 +125,16 @@ def inequality_certificate(P, ineqs):
     return None
 
 
-def is_smooth(system, R, gens, dof, point, rtol=DEFAULT_RTOL):
+def is_smooth(system, R, gens, dof, point, rtol=DEFAULT_RTOL, functions=None):
     """True when the generators' Jacobian has rank ``n - dof`` at ``point`` (a smooth point).
 
     Computed in scaled coordinates (:func:`~mechanisms.numerics.scaled_jacobian`), so the
     answer does not depend on the unit of length.  At a smooth real point of a component
     defined over the rationals the real locus is a manifold of dimension ``dof``.
+    ``functions`` is ``TrigFunctions(R, gens)`` when the caller has it.
     """
     x = np.array([float(point[n]) for n in system.coordinates])
-    f = TrigFunctions(R, gens)
+    f = TrigFunctions(R, gens) if functions is None else functions
     length = length_scale(system, x)
     J = scaled_jacobian(f.jacobian(x), coordinate_scales(system, x, length), f.sizes(length))
     sv = np.linalg.svd(np.atleast_2d(J), compute_uv=False)

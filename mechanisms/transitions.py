@@ -1,6 +1,6 @@
 """Transition configurations: the real admissible points on two or more motion modes.
 
-For every pair of modes the sum ``P_i + P_j`` is formed; a zero-dimensional sum is solved
+For every pair of modes the sum ``P_i + P_j`` is considered; a zero-dimensional sum is solved
 by the engine's certified real solving, after the linear angle relations of both modes
 are substituted (:class:`~mechanisms.relations.Reduced`: the same points, in the angles
 that stay free; for the 8-link one or two angles instead of four).  Points found for
@@ -9,12 +9,20 @@ each gets the instantaneous DOF (kernel dimension of the constraint Jacobian) an
 label ``T(2^4) I``, ``T(2^4) II``... (points of one set of modes ordered by their
 coordinates mapped to [0, 2 pi)).  Pairs meeting in a positive-dimensional set are
 listed, not solved; pairs with no common admissible real point are reported as such.
+
+Pairs are taken in orbits of the loop equations' exact symmetries
+(:mod:`mechanisms.symmetry`: chain exchanges, swaps and negations, each verified on the
+equations and inequalities): the first pair of an orbit is solved, a later pair gets its
+dimension and the images of its points, and is solved itself only when an image is a
+point not found yet.  The result is the one of solving every pair (the same points, from
+the same pairs, in the same order).
 """
 
 from __future__ import annotations
 
 import itertools
 import math
+import time
 
 import numpy as np
 
@@ -28,7 +36,8 @@ from .sampling import base_substitution
 __all__ = ["transitions", "order_key"]
 
 
-def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
+def transitions(system, R, modes, ineqs, digits, known=None, equations=None, others=None,
+                stats=None):
     """``(transitions, pairs without transition, positive-dimensional intersections)``.
 
     Parameters
@@ -47,6 +56,13 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     equations : sequence of TrigPoly, optional
         The loop equations as elements of ``R`` (parsed from the system by default), for
         the Jacobian of the instantaneous DOF.
+    others : list, optional
+        ``(dof, relation tuples)`` of every minimal prime of the equations that is not a
+        mode (discarded, undecided): with them a symmetry's image of a mode may be proved
+        by its linear relations alone (:func:`~mechanisms.symmetry.mode_permutations`).
+    stats : dict, optional
+        Filled with ``pairs`` (of modes), ``symmetries`` (verified, mapping modes onto
+        modes), ``orbits`` (of pairs), ``pairs intersected`` and ``symmetry seconds``.
     """
     from .relations import linear_relations
     known = dict(known or {})
@@ -63,25 +79,64 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     # configurations are compared in scaled coordinates (variables divided by the
     # configuration's length scale): the same merging in any unit of length
     posdim = []
-    for a, b in itertools.combinations(modes, 2):
+
+    stack = []                 # the found vectors as one array (rebuilt when one is added)
+
+    def match(x):
+        """The first found entry within the tolerance of ``x`` (None if there is none)."""
+        if not found:
+            return None
+        if len(stack) != 1 or len(stack[0]) != len(found):
+            stack[:] = [np.array([e[0] for e in found])]
+        D = coordinate_scales(system, x)
+        diff = wrap_angles(stack[0] - x, len(system.angles)) / D
+        near = np.flatnonzero(np.max(np.abs(diff), axis=1) < 1e-7 * (1 + np.max(np.abs(x / D))))
+        return found[near[0]] if len(near) else None
+
+    def solve(a, b):
+        solved[0] += 1
         (ga, ra), (gb, rb) = known[a.id], known[b.id]
         S = Reduced(R, list(ga) + list(gb), base_substitution(R, list(ra) + list(rb)))
         d = S.dimension()
+        if d != 0:
+            return d, []
+        return d, [np.array([float(sol[n]) for n in system.coordinates])
+                   for sol in S.real_solutions(ineqs, digits=digits)]
+
+    # pairs in one orbit of the system's exact symmetries meet in images of each other:
+    # only the first pair of each orbit is intersected, and a later one only when the
+    # images of the first one's points include a point not found yet (then it is solved
+    # itself, so every configuration reported comes from the first pair that has it)
+    t0 = time.perf_counter()
+    orbits, nsym = _orbits(system, R, modes, ineqs, known, equations, others)
+    seconds = time.perf_counter() - t0
+    solved = [0]
+    first = {}                 # first pair of an orbit -> (dimension, its points)
+    for a, b in itertools.combinations(modes, 2):
+        rep, (index, signs) = orbits.get((a.id, b.id), ((a.id, b.id), (None, None)))
+        if rep in first:
+            d, pts = first[rep]
+            images = [signs * x[index] for x in pts]
+            if d == 0 and any(match(y) is None for y in images):
+                d, images = solve(a, b)
+        else:
+            d, images = first[(a.id, b.id)] = solve(a, b)
         if d < 0:
             continue
         if d > 0:
             posdim.append(((a.id, b.id), d))
             continue
-        for sol in S.real_solutions(ineqs, digits=digits):
-            x = np.array([float(sol[n]) for n in system.coordinates])
-            D = coordinate_scales(system, x)
-            for entry in found:
-                diff = wrap_angles(entry[0] - x, len(system.angles)) / D
-                if np.max(np.abs(diff)) < 1e-7 * (1 + np.max(np.abs(x / D))):
-                    entry[1].update((a.id, b.id))
-                    break
+        for x in images:
+            entry = match(x)
+            if entry is not None:
+                entry[1].update((a.id, b.id))
             else:
                 found.append((x, {a.id, b.id}))
+    if stats is not None:
+        npairs = len(modes) * (len(modes) - 1) // 2
+        stats.update({"pairs": npairs, "symmetries": nsym,
+                      "orbits": len({rep for rep, _ in orbits.values()}) if orbits else npairs,
+                      "pairs intersected": solved[0], "symmetry seconds": seconds})
     groups = {}
     for x, ids in found:
         groups.setdefault(tuple(sorted(ids)), []).append(x)
@@ -102,6 +157,16 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None):
     none = [(a.id, b.id) for a, b in itertools.combinations(modes, 2)
             if frozenset((a.id, b.id)) not in linked]
     return out, none, posdim
+
+
+def _orbits(system, R, modes, ineqs, known, equations, others=None):
+    """``(pair_orbits, number of symmetries)`` of the modes under the verified symmetries."""
+    from .symmetry import block_symmetries, mode_permutations, pair_orbits
+    syms = block_symmetries(R, system.angles, list(equations), list(ineqs))
+    perms = mode_permutations(syms, system.angles, modes, known, others) if syms else []
+    if not perms:
+        return {}, 0
+    return pair_orbits([m.id for m in modes], perms, system.angles), len(perms)
 
 
 def order_key(system, x):
