@@ -73,6 +73,8 @@ from trigfactor.decompose.block_plan import plan_blocks
 from trigfactor.decompose.certify import certify_prime
 from trigfactor.decompose.charts import charts
 from trigfactor.decompose.curves import curve_from_fibers
+from trigfactor.decompose.fibers import (dominant_over, dominant_sum_is_new, fixes_shared,
+                                         lifted_graphs)
 from trigfactor.decompose.graphs import curve_degree, graph_components
 from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of,
                                       keep_minimal,
@@ -268,10 +270,18 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     images = {} if images is None else images
     short = lambda B, names: [to_context(p, uctx) for p in _short_generators(B, names, memo)]
     qshort = [short(Q, qnames) for Q, *_ in comps]
-    for P, *_ in cur:
+    for P, _, pcert in cur:
         Pu = short(P, pnames)
+        pdom = _dominant(P, pcert, pnames, shared, deadline, images)
         for (Q, *_), Qu in zip(comps, qshort):
-            if _dominant_curves(P, Q, pnames, qnames, shared, deadline, images):
+            qdom = _dominant(Q, None, qnames, shared, deadline, images)
+            if e > 0 and ((pdom and fixes_shared(Q, shared[0], qnames))
+                          or (qdom and fixes_shared(P, shared[0], pnames))):
+                # a curve over the v-line cut by h(v) = 0: finitely many points, below
+                # Krull's bound (no basis needed; 2 x 4**(k-2) sums on k chains)
+                stats["sums_skipped"] += 1
+                continue
+            if pdom and qdom:
                 # a fiber product of two curves over the line of v: finite fibres and
                 # cofinite images make it a curve; its basis waits until it is needed
                 # (graphs that are all of it need none: 3.4 ms on the paper's Eq. (1))
@@ -284,14 +294,15 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
             if d < e:
                 stats["sums_skipped"] += 1          # below Krull's bound: no minimal prime
                 continue
-            sums.append((d, G, P, Q, Pu + Qu))
+            sums.append((d, G, P, Q, Pu + Qu, pcert))
     sums.sort(key=lambda x: -x[0])
     found = []
-    for k, (d, G, P, Q, gens) in enumerate(sums, 1):
+    for k, (d, G, P, Q, gens, pcert) in enumerate(sums, 1):
         check_deadline(deadline)
-        # V(P + Q) lies on a component found (only one of at least its dimension can hold it)
+        # V(P + Q) lies on a component found (only one of at least its dimension can hold
+        # it); never for a fiber product of two curves (G not computed: dominant_sum_is_new)
         lies_on = False
-        for K, dK, *_ in found:
+        for K, dK, *_ in (found if not dominant_sum_is_new(G is None) else ()):
             if dK < d or (G is None and _over_points(K, shared[0], uctx)):
                 continue                # (a curve over the v-line lies over no finite set)
             if G is None:
@@ -308,7 +319,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # tried (both bases, short ones) the least sensitive to the variable order
         new = _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
                           pairs, names, deadline, stats, fiber_budget, images, graphs, memo,
-                          gens, circle_factors=circle_factors)
+                          gens, circle_factors=circle_factors, pcert=pcert)
         found += new
         how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
@@ -316,14 +327,13 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     return keep_minimal(found, uctx)
 
 
-def _dominant_curves(P, Q, pnames, qnames, shared, deadline, memo):
-    """Whether ``P`` and ``Q`` are curves over the one variable they share, each meeting
-    ``Q[v]`` in zero (:func:`~trigfactor.decompose.graphs.curve_degree`, memoised)."""
+def _dominant(P, cert, pnames, shared, deadline, memo):
+    """Whether ``P`` is a curve over the one shared variable, meeting ``Q[v]`` in zero
+    (:func:`~trigfactor.decompose.graphs.curve_degree`, memoised; a graph through its
+    base: :func:`~trigfactor.decompose.fibers.dominant_over`)."""
     if len(shared) != 1:
         return False
-    v = shared[0]
-    return (curve_degree(P, tuple(pnames), v, deadline, memo) is not None
-            and curve_degree(Q, tuple(qnames), v, deadline, memo) is not None)
+    return dominant_over(P, cert, pnames, shared[0], curve_degree, deadline, memo)
 
 
 def _over_points(K, v, ctx):
@@ -336,13 +346,26 @@ def _over_points(K, v, ctx):
 
 def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, pairs, names,
                 deadline, stats, fiber_budget, images=None, use_graphs=True, shorts=None,
-                gens=None, *, circle_factors):
+                gens=None, *, circle_factors, pcert=None):
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G`` (``None``:
     not computed yet, from ``gens`` when needed); ``shorts`` is the memo of
-    :func:`_short_generators`."""
+    :func:`_short_generators`; ``pcert`` is ``P``'s certificate (a graph over a block
+    prime: the graphs are lifted from the pair sum, :mod:`trigfactor.decompose.fibers`)."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
     graphs = []
-    if fiber and e <= 1 and use_graphs:
+    lifted = None
+    if fiber and e <= 1 and use_graphs and pcert is not None:
+        lifted = lifted_graphs(uctx, P, pcert, Q, qnames,
+                               [(names[pairs[a][0]], names[pairs[a][1]]) for a in side["q"][1]],
+                               [(names[c], names[s]) for c, s in pairs], shared[0], deadline,
+                               images, _short_generators(Q, qnames, shorts))
+    if lifted is not None:
+        graphs, complete = lifted
+        stats["lifted_graphs"] = stats.get("lifted_graphs", 0) + len(graphs)
+        if complete:
+            return graphs
+        known = list(known) + graphs
+    elif fiber and e <= 1 and use_graphs:
         uix = {n: i for i, n in enumerate(uctx.names())}
         xp, yp = ([(uix[names[pairs[a][0]]], uix[names[pairs[a][1]]]) for a in side[k][1]]
                   for k in ("p", "q"))

@@ -338,25 +338,36 @@ def check_family(members, family, ctx, deadline=None, proved=None):
     (4, None)
     """
     proved = {} if proved is None else proved
-    P, pn, Q, qn, v = (family[k] for k in ("P", "pnames", "Q", "qnames", "v"))
-    DP = curve_degree(P, tuple(pn), v, deadline, proved)
-    DQ = curve_degree(Q, tuple(qn), v, deadline, proved)
-    if DP is None or DQ is None or len(members) != DQ:
+    P, pn, v = (family[k] for k in ("P", "pnames", "v"))
+    # more blocks over P (the lifted graphs of trigfactor.decompose.fibers): the tensor
+    # product of the fields K_P, K_Q1, ..., K_Qm is reduced of degree DP * DQ1 * ... * DQm,
+    # its primes are all the minimal primes of S (a fiber product of curves over the
+    # v-line has only curves over it as components), and each graph has degree DP
+    blocks = [(P, pn, family.get("pshort"))] + [(family["Q"], family["qnames"],
+                                                 family.get("qshort"))]
+    blocks += [tuple(b) for b in family.get("more", ())]
+    count = 1
+    for n, (B, bn, _) in enumerate(blocks):
+        D = curve_degree(B, tuple(bn), v, deadline, proved)
+        if D is None or v not in bn or any(set(bn) & set(blocks[m][1]) != {v}
+                                           for m in range(n)):
+            return None
+        count *= D if n else 1
+    if len(members) != count:
         return None
-    if not (_proved_prime(P, pn, deadline, proved) and _proved_prime(Q, qn, deadline, proved)):
+    if not all(_proved_prime(B, bn, deadline, proved) for B, bn, _ in blocks):
         return None
-    S = [to_context(p, ctx) for p in P] + [to_context(q, ctx) for q in Q]
+    S = [to_context(p, ctx) for B, _, _ in blocks for p in B]
     if not all(contains_all(M, S, ctx) for M in members):
         return None
-    if any(same_ideal(members[i], members[j])
-           for i in range(len(members)) for j in range(i + 1, len(members))):
+    # distinct: reduced bases of one order are equal iff the ideals are (same_ideal)
+    if len({tuple(sorted(str(p) for p in M)) for M in members}) != len(members):
         return None
     # fewer generators of S when the family has some that generate P and Q (the
     # verification multiplies them with the other components': 20 x 7 products on the
     # paper's Eq. (1), 8 x 7 so)
     short = []
-    for basis, names, key in ((P, pn, "pshort"), (Q, qn, "qshort")):
-        sub = family.get(key)
+    for basis, names, sub in blocks:
         if not sub or not _generates(sub, basis, names, deadline, proved):
             sub = basis
         short += [to_context(p, ctx) for p in sub]
