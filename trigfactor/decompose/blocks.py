@@ -74,7 +74,7 @@ from trigfactor.decompose.certify import certify_prime
 from trigfactor.decompose.charts import charts
 from trigfactor.decompose.curves import curve_from_fibers
 from trigfactor.decompose.fibers import (dominant_over, dominant_sum_is_new, fixes_shared,
-                                         lifted_graphs)
+                                         keep_minimal_primes, lifted_graphs)
 from trigfactor.decompose.graphs import curve_degree, graph_components
 from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of,
                                       keep_minimal,
@@ -324,7 +324,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
             f"component{'' if len(new) == 1 else 's'} in {time.perf_counter() - start:.1f} s{how}")
-    return keep_minimal(found, uctx)
+    return keep_minimal_primes(found, uctx)      # all found are primes of the sums
 
 
 def _dominant(P, cert, pnames, shared, deadline, memo):

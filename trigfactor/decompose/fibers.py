@@ -39,10 +39,10 @@ Examples
 from __future__ import annotations
 
 from trigfactor.decompose.graphs import graph_components
-from trigfactor.groebner.ideal_ops import gb, to_context, working_context
+from trigfactor.groebner.ideal_ops import contains_all, gb, to_context, working_context
 
 __all__ = ["graph_base", "lifted_graphs", "lifted_family", "dominant_sum_is_new",
-           "dominant_over", "fixes_shared"]
+           "dominant_over", "fixes_shared", "keep_minimal_primes"]
 
 
 def graph_base(cert):
@@ -208,3 +208,29 @@ def lifted_graphs(uctx, K, kcert, Q, qnames, qpairs, circles, v, deadline=None, 
         out.append((G, 1, {"graph": {"base": B, "names": bnames, "maps": kmaps + mR,
                                      "family": fam}}))
     return out, complete
+
+
+def keep_minimal_primes(items, ctx):
+    """:func:`~trigfactor.groebner.ideal_ops.keep_minimal` for *prime* ideals: the same
+    list, with fewer containment tests.
+
+    A prime ``P`` containing a prime ``Q`` has ``dim P <= dim Q``, with equality only
+    for ``P = Q`` (dropped as a duplicate first, by its reduced basis): only kept items
+    of larger dimension are tested (the 258 components of the 5-chain: 33,000 tests of
+    curves against curves before, 4 s).
+
+    >>> from trigfactor.groebner.ideal_ops import gb
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> X, Y, XY = gb([x], ctx), gb([y], ctx), gb([x, y], ctx)
+    >>> keep_minimal_primes([(XY, 0), (X, 1), (Y, 1), (X, 1)], ctx)
+    [([x], 1), ([y], 1)]
+    """
+    uniq = {}
+    for item in items:
+        uniq.setdefault(str(sorted(str(p) for p in item[0])), item)
+    keep = []
+    for item in sorted(uniq.values(), key=lambda it: -it[1]):
+        P, d = item[0], item[1]
+        if not any(kept[1] > d and contains_all(P, kept[0], ctx) for kept in keep):
+            keep.append(item)
+    return keep

@@ -172,9 +172,20 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None, m
             continue
         if not certify_prime(P, ctx, deadline):
             raise VerificationError(f"component {P} could not be proved prime", P)
+    # all proved prime now: a prime P containing a prime Q has dim P <= dim Q, with
+    # equality only for P = Q (equal reduced bases), so only Q of larger dimension are
+    # tested (258 components of the 5-chain: 512 tests instead of 66,000)
+    dims = [dimension_of(P, ctx) for P in primes]
+    seen = {}
+    for i, P in enumerate(primes):
+        key = tuple(sorted(str(p) for p in P))
+        if key in seen:
+            raise VerificationError(f"component {P} is redundant: it contains "
+                                    f"{primes[seen[key]]}", P)
+        seen[key] = i
     for i, P in enumerate(primes):
         for j, Q in enumerate(primes):
-            if i != j and contains_all(P, Q, ctx):
+            if i != j and dims[j] > dims[i] and contains_all(P, Q, ctx):
                 raise VerificationError(f"component {P} is redundant: it contains {Q}", P)
     # a complete family of graphs has the radical of its fiber product S: S stands for
     # the intersection of its members (no elimination; decompose_graphs.check_family)
