@@ -65,10 +65,12 @@ def main(argv=None):
     for k, runs in steps.items():
         if runs:
             print("  " + format_steps(f"{k} chains", runs))
-    print("\ncomponents (ours / Singular reference):")
+    print("\ncomponents (ours / Singular reference / derived 2 + 4**(k-1)):")
     for k, n in counts.items():
         theirs = ref.get(str(k), {}).get("components")
-        print(f"  k = {k}: {n} / {theirs}" + ("" if n == theirs else "  MISMATCH"))
+        derived = 2 + 4 ** (k - 1)
+        print(f"  k = {k}: {n} / {theirs} / {derived}"
+              + ("" if n == derived and theirs in (n, None) else "  MISMATCH"))
         if theirs is not None and n != theirs:
             raise SystemExit(f"k = {k}: {n} components, Singular's reference has {theirs}")
 

@@ -4,7 +4,7 @@
 :mod:`~trigfactor.decompose.results` the result types and
 :mod:`~trigfactor.decompose.verify` the checks every answer passes; each strategy has its
 own module (``charts``, ``split``, ``block_plan`` and ``blocks``, ``graphs``, ``curves``,
-``certify``, ``primary``).  The names of the old flat module ``trigfactor.decompose``
+``certify``, ``primary``, ``lifted``).  The names of the old flat module ``trigfactor.decompose``
 are re-exported here.
 """
 

@@ -73,7 +73,7 @@ from trigfactor.decompose.block_plan import plan_blocks
 from trigfactor.decompose.certify import certify_prime
 from trigfactor.decompose.charts import charts
 from trigfactor.decompose.curves import curve_from_fibers
-from trigfactor.decompose.fibers import (dominant_over, dominant_sum_is_new, fixes_shared,
+from trigfactor.decompose.lifted import (dominant_over, dominant_sum_is_new, fixes_shared,
                                          keep_minimal_primes, lifted_graphs)
 from trigfactor.decompose.graphs import curve_degree, graph_components
 from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of,
@@ -330,7 +330,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
 def _dominant(P, cert, pnames, shared, deadline, memo):
     """Whether ``P`` is a curve over the one shared variable, meeting ``Q[v]`` in zero
     (:func:`~trigfactor.decompose.graphs.curve_degree`, memoised; a graph through its
-    base: :func:`~trigfactor.decompose.fibers.dominant_over`)."""
+    base: :func:`~trigfactor.decompose.lifted.dominant_over`)."""
     if len(shared) != 1:
         return False
     return dominant_over(P, cert, pnames, shared[0], curve_degree, deadline, memo)
@@ -350,7 +350,7 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G`` (``None``:
     not computed yet, from ``gens`` when needed); ``shorts`` is the memo of
     :func:`_short_generators`; ``pcert`` is ``P``'s certificate (a graph over a block
-    prime: the graphs are lifted from the pair sum, :mod:`trigfactor.decompose.fibers`)."""
+    prime: the graphs are lifted from the pair sum, :mod:`trigfactor.decompose.lifted`)."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
     graphs = []
     lifted = None

@@ -339,7 +339,7 @@ def check_family(members, family, ctx, deadline=None, proved=None):
     """
     proved = {} if proved is None else proved
     P, pn, v = (family[k] for k in ("P", "pnames", "v"))
-    # more blocks over P (the lifted graphs of trigfactor.decompose.fibers): the tensor
+    # more blocks over P (the lifted graphs of trigfactor.decompose.lifted): the tensor
     # product of the fields K_P, K_Q1, ..., K_Qm is reduced of degree DP * DQ1 * ... * DQm,
     # its primes are all the minimal primes of S (a fiber product of curves over the
     # v-line has only curves over it as components), and each graph has degree DP
