@@ -43,6 +43,8 @@ Algorithm
    ``P`` and ``Q`` onto one angle each and ``v``.  The resultant lies in ``P + Q``, so
    every point of ``P + Q`` lies on some ``F = 0``: the minimal primes of ``P + Q``
    are among those of the ``P + Q + F``.
+   From the third block on, the graphs of ``K + Q`` for ``K`` a graph over a block prime
+   ``B`` are lifted from the pair sum ``B + Q`` (:mod:`trigfactor.decompose.lifted`).
 5. **Minimal set**: components containing another are dropped.
 
 The caller (:func:`trigfactor.decompose.dispatch.minimal_primes`) verifies the final list with
@@ -270,15 +272,17 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     images = {} if images is None else images
     short = lambda B, names: [to_context(p, uctx) for p in _short_generators(B, names, memo)]
     qshort = [short(Q, qnames) for Q, *_ in comps]
-    for P, _, pcert in cur:
+    # curves over the one shared variable v (a graph through its base; memoised)
+    dom = lambda B, cert, bnames: len(shared) == 1 and dominant_over(
+        B, cert, bnames, shared[0], curve_degree, deadline, images)
+    for P, dP, pcert in cur:
         Pu = short(P, pnames)
-        pdom = _dominant(P, pcert, pnames, shared, deadline, images)
-        for (Q, *_), Qu in zip(comps, qshort):
-            qdom = _dominant(Q, None, qnames, shared, deadline, images)
-            if e > 0 and ((pdom and fixes_shared(Q, shared[0], qnames))
-                          or (qdom and fixes_shared(P, shared[0], pnames))):
-                # a curve over the v-line cut by h(v) = 0: finitely many points, below
-                # Krull's bound (no basis needed; 2 x 4**(k-2) sums on k chains)
+        pdom = dom(P, pcert, pnames)
+        for (Q, dQ, *_), Qu in zip(comps, qshort):
+            qdom = dom(Q, None, qnames)
+            if (pdom and fixes_shared(Q, shared[0], qnames) and dQ < e) \
+                    or (qdom and fixes_shared(P, shared[0], pnames) and dP < e):
+                # finitely many points of a curve over the v-line times V(Q): below Krull
                 stats["sums_skipped"] += 1
                 continue
             if pdom and qdom:
@@ -327,15 +331,6 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     return keep_minimal_primes(found, uctx)      # all found are primes of the sums
 
 
-def _dominant(P, cert, pnames, shared, deadline, memo):
-    """Whether ``P`` is a curve over the one shared variable, meeting ``Q[v]`` in zero
-    (:func:`~trigfactor.decompose.graphs.curve_degree`, memoised; a graph through its
-    base: :func:`~trigfactor.decompose.lifted.dominant_over`)."""
-    if len(shared) != 1:
-        return False
-    return dominant_over(P, cert, pnames, shared[0], curve_degree, deadline, memo)
-
-
 def _over_points(K, v, ctx):
     """Whether the basis ``K`` has a non-constant element in ``v`` alone: ``V(K)`` lies over
     finitely many values of ``v``."""
@@ -349,8 +344,7 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
                 gens=None, *, circle_factors, pcert=None):
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G`` (``None``:
     not computed yet, from ``gens`` when needed); ``shorts`` is the memo of
-    :func:`_short_generators`; ``pcert`` is ``P``'s certificate (a graph over a block
-    prime: the graphs are lifted from the pair sum, :mod:`trigfactor.decompose.lifted`)."""
+    :func:`_short_generators`; ``pcert`` is ``P``'s certificate (for lifted_graphs)."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
     graphs = []
     lifted = None
