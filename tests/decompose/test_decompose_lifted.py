@@ -152,3 +152,18 @@ def test_verification_still_rejects_duplicates_and_containments():
         verify_minimal_primes([x * y], [X, gb([y], ctx), X], ctx)
     with pytest.raises(VerificationError, match="redundant"):
         verify_minimal_primes([x * y], [X, gb([y], ctx), XY], ctx)
+
+
+@needs_singular
+def test_points_of_a_curve_times_a_fixed_fibre_are_kept():
+    """``c1 = v`` against ``(2 v - 1)(c2 - v) = 0``: the curve's two points over ``v = 1/2``
+    times the whole circle of ``c2`` is a component of dimension 1 (a sum of a curve and
+    a component with ``v`` fixed is not finite when that component is not); Singular's."""
+    ctx = working_context(("c1", "s1", "c2", "s2", "v"))
+    c1, s1, c2, s2, v = ctx.gens()
+    polys = [c1 - v, (2 * v - 1) * (c2 - v)]
+    dec = minimal_primes(polys, CIRCLES[:2])
+    assert dec.strategy == "blocks"
+    ref = singular_primes(polys + [c1**2 + s1**2 - 1, c2**2 + s2**2 - 1], ctx.names())
+    assert sorted(c.dimension for c in dec) == [1, 1, 1]
+    assert_match([c.prime for c in dec], ref, ctx.names())
