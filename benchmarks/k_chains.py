@@ -9,7 +9,9 @@ counts are checked against ``tests/data/k_chains_reference.json`` (written by
 ``benchmarks/k_chains_reference.py`` with Singular).  Below the table: the analysis's
 per-step seconds.
 
-Usage: ``python benchmarks/k_chains.py [--k 2 3 4] [--repeat 1] [--timeout 600]``.
+Usage: ``python benchmarks/k_chains.py [--k 2 3 4] [--repeat 1] [--timeout 600]
+[--ring-timeout S]`` (``--ring-timeout``: seconds for Singular in the ring's order, which
+has not finished in 60 s for any ``k >= 2``; default ``--timeout``).
 """
 
 import argparse
@@ -34,22 +36,41 @@ def _problem(k):
     return system, R, eqs, text, list(R.generator_names)
 
 
+def _once(measure):
+    """A peer measurement run once and shown on both rows of its ``k`` (Singular's
+    decomposition is the reference for our decomposition and for our whole analysis)."""
+    memo = {}
+
+    def run(repeat, clock):
+        if (repeat, clock) not in memo:
+            memo[repeat, clock] = measure(repeat, clock)
+        return memo[repeat, clock]
+    return run
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--k", type=int, nargs="+", default=[2, 3, 4])
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--timeout", type=float, default=120.0,
                     help="seconds per Singular process (a timeout is reported, not raised)")
+    ap.add_argument("--ring-timeout", type=float, default=None,
+                    help="seconds for Singular in the ring's order (default: --timeout)")
+    ap.add_argument("--analysis", type=int, nargs="*", default=None,
+                    help="k whose whole analysis is timed too (default: those up to 4; the "
+                         "5-chain's 258 components make its transitions the long step)")
     args = ap.parse_args(argv)
+    whole = [k for k in args.k if k <= 4] if args.analysis is None else args.analysis
     from mechanisms.analysis import analyze
     ref = json.loads((ROOT / "tests" / "data" / "k_chains_reference.json").read_text())
     cases, steps, counts = [], {}, {}
     for k in args.k:
         system, R, eqs, text, names = _problem(k)
-        peers = {"Sing GTZ (L first)": peer("singular", "minimal_primes", text, names[::-1],
-                                            "GTZ", timeout=args.timeout),
-                 "Sing GTZ (ring order)": peer("singular", "minimal_primes", text, names,
-                                               "GTZ", timeout=args.timeout)}
+        peers = {"Sing GTZ (L first)": _once(peer("singular", "minimal_primes", text,
+                                                  names[::-1], "GTZ", timeout=args.timeout)),
+                 "Sing GTZ (ring order)": _once(peer("singular", "minimal_primes", text, names,
+                                                     "GTZ",
+                                                     timeout=args.ring_timeout or args.timeout))}
 
         def ours(R=R, eqs=eqs, k=k):
             primes = R.ideal(eqs).minimal_primes()
@@ -58,8 +79,9 @@ def main(argv=None):
 
         runs = steps[k] = []
         cases.append(Case(f"{k} chains: minimal primes", ours=ours, peers=peers))
-        cases.append(Case(f"{k} chains: whole analysis", peers=peers,
-                          ours=lambda s=system, r=runs: r.append(analyze(s).timings)))
+        if k in whole:
+            cases.append(Case(f"{k} chains: whole analysis", peers=peers,
+                              ours=lambda s=system, r=runs: r.append(analyze(s).timings)))
     print_table(run_cases(cases, repeat=args.repeat, peer_repeat=1))
     print("\nsteps of our analysis (median wall-clock seconds):")
     for k, runs in steps.items():
