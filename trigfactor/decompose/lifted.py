@@ -39,7 +39,7 @@ Examples
 from __future__ import annotations
 
 from trigfactor.decompose.graphs import graph_components
-from trigfactor.groebner.ideal_ops import contains_all, gb, to_context, working_context
+from trigfactor.groebner.ideal_ops import gb, keep_minimal, to_context, working_context
 
 __all__ = ["graph_base", "lifted_graphs", "lifted_family", "dominant_sum_is_new",
            "dominant_over", "fixes_shared", "keep_minimal_primes"]
@@ -225,12 +225,4 @@ def keep_minimal_primes(items, ctx):
     >>> keep_minimal_primes([(XY, 0), (X, 1), (Y, 1), (X, 1)], ctx)
     [([x], 1), ([y], 1)]
     """
-    uniq = {}
-    for item in items:
-        uniq.setdefault(str(sorted(str(p) for p in item[0])), item)
-    keep = []
-    for item in sorted(uniq.values(), key=lambda it: -it[1]):
-        P, d = item[0], item[1]
-        if not any(kept[1] > d and contains_all(P, kept[0], ctx) for kept in keep):
-            keep.append(item)
-    return keep
+    return keep_minimal(items, ctx, primes=True)

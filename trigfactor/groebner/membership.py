@@ -95,7 +95,7 @@ def same_ideal(a, b):
     return len(a) == len(b) and all(p == q for p, q in zip(sorted(a, key=str), sorted(b, key=str)))
 
 
-def keep_minimal(items, ctx):
+def keep_minimal(items, ctx, primes=False):
     """The minimal ideals among ``items``, duplicates dropped: "keep the minimal primes".
 
     Parameters
@@ -104,6 +104,10 @@ def keep_minimal(items, ctx):
         ``(basis, dim, ...)``: a reduced grevlex basis in ``ctx``, the dimension of its
         ideal, and anything else the caller carries along (a certificate...).
     ctx : flint.fmpq_mpoly_ctx
+    primes : bool
+        The ideals are prime: one containing another of equal dimension equals it, so
+        only items of larger dimension are tested (the 258 components of the 5-chain:
+        33,000 containment tests of curves against curves otherwise, 4 s).
 
     Returns
     -------
@@ -126,7 +130,10 @@ def keep_minimal(items, ctx):
     keep = []
     for item in sorted(uniq.values(), key=lambda it: -it[1]):
         P, d = item[0], item[1]
-        if not any(kept[1] >= d and contains_all(P, kept[0], ctx) for kept in keep):
+        # a prime containing a prime of equal dimension equals it (dropped as a
+        # duplicate above): for primes only larger dimensions need a containment test
+        if not any((kept[1] > d if primes else kept[1] >= d)
+                   and contains_all(P, kept[0], ctx) for kept in keep):
             keep.append(item)
     return keep
 
