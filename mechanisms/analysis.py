@@ -54,6 +54,7 @@ from dataclasses import replace
 import numpy as np
 
 from .conditions import RingConditions
+from .deadline import Deadline
 from .errors import AnalysisError
 from .modes import assign_ids, joint_functions, mode_data
 from .numerics import TrigFunctions, instantaneous_dof
@@ -145,8 +146,13 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
         Extra numerical sample points per mode for the characteristics.
     timeout : float, optional
         Seconds for the whole analysis: the decomposition gets them, and every later
-        step (real points per component, characteristics, transitions) checks them;
-        past them ``trigfactor.TimeoutExceeded`` is raised, naming the step.
+        step checks them inside its loops (per slice of a component, per mode, per pair
+        of modes, per symmetry) and passes the time left to the engine calls that take a
+        ``timeout=`` (``dimension``, ``real_solutions``, ``projection``); past them
+        ``trigfactor.TimeoutExceeded`` is raised, naming the step (``analyze > transitions
+        between modes 3 and 7 > real_solutions``).  Only one engine call that does not
+        check the clock (a single FLINT call) can run past the limit (docs/ideals.md,
+        "Time limits and progress").
     seed : int
         Seed of the random tangent steps (results do not depend on it; samples do).
 
@@ -161,14 +167,13 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     """
     tf = _engine()
     say = progress or (lambda msg: None)
-    # one clock for the whole analysis (time.monotonic, as the engine's deadlines)
-    deadline = None if timeout is None else time.monotonic() + timeout
+    # one clock for the whole analysis (time.monotonic, as the engine's deadlines), handed
+    # down into the loops of every step after the decomposition
+    dl = Deadline(timeout)
 
     def check(step):
-        if deadline is not None and time.monotonic() > deadline:
-            exc = tf.TimeoutExceeded("the analysis ran past its deadline")
-            exc.steps, exc.limit = ["analyze", step], timeout
-            raise exc
+        with dl.step("analyze"), dl.step(step):
+            pass
     rng = np.random.default_rng(seed)
     timings = {}
     t0 = time.perf_counter()
@@ -188,45 +193,49 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     # sympy differentiation of the system's expressions
     loops = TrigFunctions(R, eqs)
     for k, P in enumerate(primes):
-        check(f"real points (component {k + 1} of {len(primes)})")
-        # a component that is an earlier one reflected (a -> -a in some angles, checked on
-        # the bases) reuses its trig generators' tests and its projections
-        P.reflection_of(primes[:k])
-        dof = P.dimension()
-        gens = P.trig_generators()
-        if dof < 0:
-            continue
-        member = P.contains         # P's basis converted once for all its membership tests
-        # linear angle relations: exact data of the mode, and fewer angles to solve in
-        rels = linear_relations(R, P, system.angles, contains=member)
-        # the sample must be a generic point of its mode (kernel dimension = dof): never a
-        # transition, so never shared with another mode
-        generic = lambda p, dof=dof: instantaneous_dof(system, p, jacobian=loops.jacobian,
-                                                      sizes=loops.sizes) == dof
-        gfun = TrigFunctions(R, gens)   # for the smoothness test and the mode's samples
-        found = real_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
-                            relations=[r for _, r in rels], accept=generic, functions=gfun)
-        if not found.points:
-            others.append((dof, [r for _, r in rels]))
-            entry = {"dof": dof, "generators": list(_strs(gens)),
-                     "reason": "no real point satisfying the inequalities on "
-                               f"{slice_budget} rational slices"}
-            if found.proof is None:     # nothing proves it empty: reported, not dropped
-                undecided.append(entry)
-            else:
-                discarded.append({**entry, "proof": found.proof})
-            continue
-        raw.append((P, dof, gens, rels, found.points[0], member, found.real_dimension, gfun))
+        # the components' own loops (slices, critical points) check the deadline too
+        with dl.step("analyze"), dl.step(f"real points of component {k + 1} of {len(primes)}"):
+            # a component that is an earlier one reflected (a -> -a in some angles, checked on
+            # the bases) reuses its trig generators' tests and its projections
+            P.reflection_of(primes[:k])
+            dof = P.dimension(timeout=dl.remaining())
+            gens = P.trig_generators()
+            if dof < 0:
+                continue
+            member = P.contains         # P's basis converted once for all its membership tests
+            # linear angle relations: exact data of the mode, and fewer angles to solve in
+            rels = linear_relations(R, P, system.angles, contains=member)
+            # the sample must be a generic point of its mode (kernel dimension = dof): never a
+            # transition, so never shared with another mode
+            generic = lambda p, dof=dof: instantaneous_dof(system, p, jacobian=loops.jacobian,
+                                                          sizes=loops.sizes) == dof
+            gfun = TrigFunctions(R, gens)   # for the smoothness test and the mode's samples
+            found = real_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
+                                relations=[r for _, r in rels], accept=generic, functions=gfun,
+                                deadline=dl)
+            if not found.points:
+                others.append((dof, [r for _, r in rels]))
+                entry = {"dof": dof, "generators": list(_strs(gens)),
+                         "reason": "no real point satisfying the inequalities on "
+                                   f"{slice_budget} rational slices"}
+                if found.proof is None:     # nothing proves it empty: reported, not dropped
+                    undecided.append(entry)
+                else:
+                    discarded.append({**entry, "proof": found.proof})
+                continue
+            raw.append((P, dof, gens, rels, found.points[0], member, found.real_dimension, gfun))
     timings["real points"] = time.perf_counter() - t1
     check("real points")
     say(f"{len(raw)} motion modes; computing characteristics")
     t2 = time.perf_counter()
     joints = joint_functions(system, R)       # compiled once for every mode
     conditions = RingConditions(system, R, joints.polys)   # parsed once for every mode
-    modes = [mode_data(system, R, P, dof, gens, rels, sol, admissible, samples, rng, joints,
-                       contains=member, conditions=conditions, real_dimension=rdim,
-                       functions=gfun)
-             for P, dof, gens, rels, sol, member, rdim, gfun in raw]
+    modes = []
+    for n, (P, dof, gens, rels, sol, member, rdim, gfun) in enumerate(raw, 1):
+        with dl.step("analyze"), dl.step(f"characteristics of mode {n} of {len(raw)}"):
+            modes.append(mode_data(system, R, P, dof, gens, rels, sol, admissible, samples,
+                                   rng, joints, contains=member, conditions=conditions,
+                                   real_dimension=rdim, functions=gfun))
     modes = assign_ids(modes)
     timings["characteristics"] = time.perf_counter() - t2
     check("characteristics")
@@ -234,9 +243,10 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     t3 = time.perf_counter()
     by_ideal = {id(P): (gens, [r for _, r in rels]) for P, _, gens, rels, *_ in raw}
     stats = {}
-    transitions, none, posdim = find_transitions(system, R, modes, ineqs, digits,
-                                                 {m.id: by_ideal[id(m.ideal)] for m in modes},
-                                                 equations=eqs, others=others, stats=stats)
+    with dl.step("analyze"):
+        transitions, none, posdim = find_transitions(
+            system, R, modes, ineqs, digits, {m.id: by_ideal[id(m.ideal)] for m in modes},
+            equations=eqs, others=others, stats=stats, deadline=dl)
     timings["transitions"] = time.perf_counter() - t3
     # part of the transitions: finding and verifying the symmetries, the orbits of pairs
     timings["transitions: symmetries"] = stats.get("symmetry seconds", 0.0)

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 from fractions import Fraction
 
 __all__ = ["linear_relations", "relation_polys", "relation_elements", "Substitution", "Reduced",
@@ -274,22 +275,26 @@ class Reduced:
             total += term
         return total
 
-    def dimension(self):
-        """Dimension of the ideal (the same as before the substitution; -1: no point)."""
+    def dimension(self, *, timeout=None):
+        """Dimension of the ideal (the same as before the substitution; -1: no point).
+
+        ``timeout`` (seconds, or None) bounds the engine's Gröbner basis."""
         if not self.sub.consistent:
             return -1
         if self.ideal is None:
             return 0 if all(v == 0 for v in self._constants) else -1
-        return self.ideal.dimension()
+        return self.ideal.dimension(timeout=timeout)
 
-    def real_solutions(self, inequalities=(), *, digits=10):
+    def real_solutions(self, inequalities=(), *, digits=10, timeout=None):
         """Certified real points of the (zero-dimensional) ideal in all the angles of ``R``.
 
         Points violating an inequality (``q > 0``) are dropped; they come sorted like
         ``TrigIdeal.real_solutions`` sorts them (by the angles, then the variables).
+        ``timeout`` (seconds, or None) is passed to the engine's ``real_solutions``.
         """
         import flint
-        if self.dimension() < 0:
+        start = time.monotonic()
+        if self.dimension(timeout=timeout) < 0:
             return []
         R, sub = self.R, self.sub
         extra = 2 + max([int(math.log10(1 + sum(map(abs, f.values()))))
@@ -299,7 +304,9 @@ class Reduced:
                 return []
             points = [{}]
         else:
-            found = self.ideal.real_solutions(self.substitute(inequalities), digits=digits + extra)
+            left = None if timeout is None else max(0.0, timeout - (time.monotonic() - start))
+            found = self.ideal.real_solutions(self.substitute(inequalities), digits=digits + extra,
+                                              timeout=left)
             points = [p.balls for p in found]
         snap = 10.0 ** -(digits + 1)
         out = []

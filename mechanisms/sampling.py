@@ -22,6 +22,7 @@ import numpy as np
 import sympy as sp
 
 from .base import numeric_function
+from .deadline import as_deadline
 from .errors import NumericsError
 from .numerics import (DEFAULT_RTOL, TrigFunctions, coordinate_scales, length_scale,
                        newton_project, scaled_jacobian, tangent_space, wrap_angles)
@@ -67,7 +68,7 @@ class RealSearch:
 
 
 def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
-                accept=None, functions=None):
+                accept=None, functions=None, deadline=None):
     """Admissible real points of ``P``, their real dimension, or a proof that there are none.
 
     0. An inequality constant and ``<= 0`` on ``P`` (``L + 25`` in ``P`` against
@@ -84,7 +85,10 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
 
     ``functions`` are the generators compiled (``TrigFunctions(R, gens)``) when the caller
     has them (the analysis builds them once per component, for the mode's samples too).
+    ``deadline`` (a :class:`~mechanisms.deadline.Deadline`) is checked at every slice and
+    its remaining time passed to the engine calls.
     """
+    dl = as_deadline(deadline)
     gens = list(gens if gens is not None else P.trig_generators())
     # an inequality constant and <= 0 on P leaves no admissible point on any slice: the
     # proof first spares the slices (and the variable slices after them) that would all fail
@@ -92,13 +96,13 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
     if proof:
         return RealSearch([], None, proof)
     pts = slice_points(system, R, P, dof, ineqs, budget, digits, gens=gens,
-                       relations=relations, accept=accept)
+                       relations=relations, accept=accept, deadline=dl)
     compact = not system.variables and not ineqs
     if pts:
         if dof == 0 or any(is_smooth(system, R, gens, dof, p, functions=functions)
                            for p in pts):
             return RealSearch(pts, dof)
-        locus = one_dof_real_locus(system, R, P, gens, relations, digits) if (
+        locus = one_dof_real_locus(system, R, P, gens, relations, digits, deadline=dl) if (
             dof == 1 and compact) else None
         if locus is None:
             return RealSearch(pts, None)
@@ -108,7 +112,7 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
         return RealSearch([], None, "certified real solving of the zero-dimensional "
                                     "component finds no admissible real point")
     if dof == 1 and compact:
-        locus = one_dof_real_locus(system, R, P, gens, relations, digits)
+        locus = one_dof_real_locus(system, R, P, gens, relations, digits, deadline=dl)
         if locus is not None:
             found, rdim, proof = locus
             return RealSearch(found, rdim, proof)
@@ -142,7 +146,7 @@ def is_smooth(system, R, gens, dof, point, rtol=DEFAULT_RTOL, functions=None):
     return rank == len(x) - dof
 
 
-def one_dof_real_locus(system, R, P, gens, relations, digits, max_minors=40):
+def one_dof_real_locus(system, R, P, gens, relations, digits, max_minors=40, deadline=None):
     """The real locus of a 1-DOF component in angles only, decided exactly.
 
     Returns ``(points, real_dimension, proof)``, or ``None`` when no angle gives a
@@ -159,15 +163,17 @@ def one_dof_real_locus(system, R, P, gens, relations, digits, max_minors=40):
     real dimension is 1; when no arc is covered, the real points are the critical ones
     (real dimension 0: isolated configurations) or there are none.
     """
+    dl = as_deadline(deadline)
     constant = {}
     sub0 = base_substitution(R, relations)
     for a in system.angles:
-        if is_constant(P, a, constant):
+        dl.check()
+        if is_constant(P, a, constant, dl):
             continue
         S = _critical_ideal(system, P, a, max_minors)
-        if S is None or S.dimension() != 0:
+        if S is None or S.dimension(timeout=dl.remaining()) != 0:
             continue
-        crit = S.real_solutions((), digits=digits)
+        crit = S.real_solutions((), digits=digits, timeout=dl.remaining())
         values = sorted(float(p[a]) for p in crit)
         arcs = _arcs(values)
         if arcs is None:
@@ -178,10 +184,11 @@ def one_dof_real_locus(system, R, P, gens, relations, digits, max_minors=40):
                 return None
             sub = sub0.copy()
             sub.add_point(a, *point)
+            dl.check()
             Sl = Reduced(R, gens, sub)
-            if Sl.dimension() != 0:
+            if Sl.dimension(timeout=dl.remaining()) != 0:
                 return None
-            pts = Sl.real_solutions((), digits=digits)
+            pts = Sl.real_solutions((), digits=digits, timeout=dl.remaining())
             if pts:
                 return pts, 1, None
         if crit:
@@ -235,7 +242,7 @@ def base_substitution(R, relations):
 
 
 def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
-                 accept=None):
+                 accept=None, deadline=None):
     """Admissible real points of ``P`` on rational slices; ``[]`` if none within budget.
 
     ``gens`` are trig generators of ``P`` and ``relations`` its linear angle relations
@@ -249,11 +256,14 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     accepts generic points of the component: Jacobian kernel of dimension ``dof``, so never
     a transition); a slice whose points it all rejects does not end the search, and when
     no slice in the budget has an accepted point the first points found are returned.
+    ``deadline`` (:class:`~mechanisms.deadline.Deadline`) is checked at every slice.
     """
+    dl = as_deadline(deadline)
     polys = list(gens if gens is not None else P.trig_generators())
     sub0 = base_substitution(R, relations)
     if dof == 0:
-        return Reduced(R, polys, sub0).real_solutions(ineqs, digits=digits)
+        return Reduced(R, polys, sub0).real_solutions(ineqs, digits=digits,
+                                                      timeout=dl.remaining())
     prefer = list(system.plane or ()) + [a for a in system.angles if a not in (system.plane or ())]
     tries = 0
     fallback = []          # points found that ``accept`` rejected (returned if nothing better)
@@ -269,20 +279,21 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
         for ts in values:
             if tries >= budget:
                 break
+            dl.check()
             sub = sub0.copy()
             for a, t in zip(combo, ts):
                 sub.add_point(a, (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t))
             S = Reduced(R, polys, sub)
-            dim = S.dimension()
+            dim = S.dimension(timeout=dl.remaining())
             if dim > 0:
                 break          # these angles do not cut the component: try others
-            if dim < 0 and (any(is_constant(P, a, constant) for a in combo)
-                            or is_dependent(P, combo, constant)):
+            if dim < 0 and (any(is_constant(P, a, constant, dl) for a in combo)
+                            or is_dependent(P, combo, constant, dl)):
                 break          # the angles are not independent on the component
             tries += 1
             if dim < 0:
                 continue
-            pts = S.real_solutions(ineqs, digits=digits)
+            pts = S.real_solutions(ineqs, digits=digits, timeout=dl.remaining())
             good = [p for p in pts if accept(p)] if accept is not None and pts else pts
             if good:
                 return good
@@ -290,15 +301,17 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     if fallback:
         return fallback
     if dof == 1:
-        pts = critical_points(system, P, prefer, ineqs, digits, constant)
+        pts = critical_points(system, P, prefer, ineqs, digits, constant, deadline=dl)
         if pts:
             return pts
     # only when the angles found nothing (so no analysis that found points changes): the
     # free directions may need ordinary variables (a mode moving only slider displacements)
-    return variable_slice_points(system, R, polys, sub0, prefer, dof, ineqs, digits, accept)
+    return variable_slice_points(system, R, polys, sub0, prefer, dof, ineqs, digits, accept,
+                                 deadline=dl)
 
 
-def variable_slice_points(system, R, polys, sub0, angles, dof, ineqs, digits, accept=None):
+def variable_slice_points(system, R, polys, sub0, angles, dof, ineqs, digits, accept=None,
+                          deadline=None):
     """Admissible real points on slices fixing at least one ordinary variable.
 
     Each combination of ``dof`` coordinates holding at least one variable of the system is
@@ -306,7 +319,8 @@ def variable_slice_points(system, R, polys, sub0, angles, dof, ineqs, digits, ac
     variables at :data:`VARIABLE_SLICE_VALUES` times the linkage's length scale (rounded
     to a rational), so the slices do not depend on the unit of length.  Coordinates that
     do not cut the component (a zero-dimensional slice is needed) are skipped.  ``accept``
-    as in :func:`slice_points`; ``[]`` when no slice has a real admissible point.
+    and ``deadline`` as in :func:`slice_points`; ``[]`` when no slice has a real admissible
+    point.
 
     Examples
     --------
@@ -323,6 +337,7 @@ def variable_slice_points(system, R, polys, sub0, angles, dof, ineqs, digits, ac
     """
     if not system.variables or dof == 0:
         return []
+    dl = as_deadline(deadline)
     scale = _variable_scale(system)
     fallback = []
     coords = list(angles) + list(system.variables)
@@ -336,6 +351,7 @@ def variable_slice_points(system, R, polys, sub0, angles, dof, ineqs, digits, ac
         # a bounded number of slices per combination (several, since an unbounded
         # variable meets the real points only on some of them)
         for ts in itertools.islice(itertools.product(*choices), 2 * len(VARIABLE_SLICE_VALUES)):
+            dl.check()
             sub = sub0.copy()
             fixed = []
             for c, t in zip(combo, ts):
@@ -344,12 +360,12 @@ def variable_slice_points(system, R, polys, sub0, angles, dof, ineqs, digits, ac
                 else:
                     sub.add_point(c, (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t))
             S = Reduced(R, list(polys) + fixed, sub)
-            dim = S.dimension()
+            dim = S.dimension(timeout=dl.remaining())
             if dim > 0:
                 break          # these coordinates do not cut the component: try others
             if dim < 0:
                 continue       # this value misses the component (or its complex points)
-            pts = S.real_solutions(ineqs, digits=digits)
+            pts = S.real_solutions(ineqs, digits=digits, timeout=dl.remaining())
             good = [p for p in pts if accept(p)] if accept is not None and pts else pts
             if good:
                 return good
@@ -399,15 +415,16 @@ def _independent(sub, combo):
     return M.rank() == len(rows)
 
 
-def is_constant(P, angle, cache):
+def is_constant(P, angle, cache, deadline=None):
     """True when ``angle`` takes finitely many values on ``P`` (cached per angle)."""
     if angle not in cache:
+        left = as_deadline(deadline).remaining()
         cache[angle] = any(not g.is_zero and not g.is_constant
-                           for g in P.projection([angle]).generators)
+                           for g in P.projection([angle], timeout=left).generators)
     return cache[angle]
 
 
-def is_dependent(P, angles, cache):
+def is_dependent(P, angles, cache, deadline=None):
     """True when the ``angles`` are algebraically dependent on ``P`` (cached per set).
 
     They are when the projection of ``P`` onto them is not the whole torus of these
@@ -416,10 +433,11 @@ def is_dependent(P, angles, cache):
     """
     key = tuple(angles)
     if len(key) == 1:
-        return is_constant(P, key[0], cache)
+        return is_constant(P, key[0], cache, deadline)
     if key not in cache:
+        left = as_deadline(deadline).remaining()
         cache[key] = any(not g.is_zero and not g.is_constant
-                         for g in P.projection(list(key)).generators)
+                         for g in P.projection(list(key), timeout=left).generators)
     return cache[key]
 
 
@@ -442,7 +460,7 @@ def _critical_ideal(system, P, angle, max_minors):
     return P + [str(m) for m in minors if m != 0]
 
 
-def critical_points(system, P, prefer, ineqs, digits, constant, max_minors=40):
+def critical_points(system, P, prefer, ineqs, digits, constant, max_minors=40, deadline=None):
     """Real admissible points of a 1-DOF component where its tangent is orthogonal to an angle.
 
     On a real curve an angle that does not wind around has extreme values, at points
@@ -451,15 +469,17 @@ def critical_points(system, P, prefer, ineqs, digits, constant, max_minors=40):
     zero-dimensional ideal of those points is solved exactly; ``[]`` when no angle gives
     one (or the minors are too many).
     """
+    dl = as_deadline(deadline)
     for a in prefer:
-        if is_constant(P, a, constant):
+        dl.check()
+        if is_constant(P, a, constant, dl):
             continue
         S = _critical_ideal(system, P, a, max_minors)
         if S is None:
             return []
-        if S.dimension() != 0:
+        if S.dimension(timeout=dl.remaining()) != 0:
             continue
-        pts = S.real_solutions(ineqs, digits=digits)
+        pts = S.real_solutions(ineqs, digits=digits, timeout=dl.remaining())
         if pts:
             return pts
     return []

@@ -36,6 +36,8 @@ import itertools
 
 import numpy as np
 
+from .deadline import as_deadline
+
 __all__ = ["Symmetry", "block_symmetries", "mode_permutations", "pair_orbits"]
 
 
@@ -163,7 +165,7 @@ def _relation_image(T, angles, rel):
     return ((order[0], order[1]), "+" if e0 == e1 else "-", c)
 
 
-def mode_permutations(symmetries, angles, modes, known, others=None):
+def mode_permutations(symmetries, angles, modes, known, others=None, deadline=None):
     """``[(T, {mode id: image mode id}), ...]`` for the symmetries mapping modes onto modes.
 
     ``known[id] = (trig generators, relation tuples)`` of each mode.  ``T(P)`` is a minimal
@@ -172,8 +174,10 @@ def mode_permutations(symmetries, angles, modes, known, others=None):
     is in the prime).  When ``others`` lists ``(dof, relation tuples)`` of every other
     minimal prime (those that are not modes) and one mode alone has that dimension and
     those relations, it is ``T(P)``; otherwise ``T(P)`` is proved to be a candidate ``Q``
-    by membership of every ``g o T`` in ``Q`` (see the module docstring).
+    by membership of every ``g o T`` in ``Q`` (see the module docstring).  ``deadline``
+    (:class:`~mechanisms.deadline.Deadline`) is checked for every mode and symmetry.
     """
+    dl = as_deadline(deadline)
     by_rels = {}
     for m in modes:
         by_rels.setdefault((m.dof, frozenset(known[m.id][1])), []).append(m)
@@ -184,6 +188,7 @@ def mode_permutations(symmetries, angles, modes, known, others=None):
     for T in symmetries:
         perm = {}
         for m in modes:
+            dl.check()
             gens, rels = known[m.id]
             key = (m.dof, frozenset(_relation_image(T, angles, r) for r in rels))
             cands = by_rels.get(key, [])

@@ -27,6 +27,7 @@ import time
 import numpy as np
 
 from . import characteristics as ch
+from .deadline import as_deadline
 from .numerics import (TrigFunctions, coordinate_scales, instantaneous_dof, max_residual,
                        wrap_angles)
 from .relations import Reduced
@@ -37,7 +38,7 @@ __all__ = ["transitions", "order_key"]
 
 
 def transitions(system, R, modes, ineqs, digits, known=None, equations=None, others=None,
-                stats=None):
+                stats=None, deadline=None):
     """``(transitions, pairs without transition, positive-dimensional intersections)``.
 
     Parameters
@@ -63,7 +64,12 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
     stats : dict, optional
         Filled with ``pairs`` (of modes), ``symmetries`` (verified, mapping modes onto
         modes), ``orbits`` (of pairs), ``pairs intersected`` and ``symmetry seconds``.
+    deadline : Deadline, optional
+        Checked at every pair of modes (and symmetry, and transition described), its
+        remaining time passed to the engine; a timeout names the pair
+        (``transitions between modes 3 and 7``).
     """
+    dl = as_deadline(deadline)
     from .relations import linear_relations
     known = dict(known or {})
     for m in modes:
@@ -97,30 +103,32 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
         solved[0] += 1
         (ga, ra), (gb, rb) = known[a.id], known[b.id]
         S = Reduced(R, list(ga) + list(gb), base_substitution(R, list(ra) + list(rb)))
-        d = S.dimension()
+        d = S.dimension(timeout=dl.remaining())
         if d != 0:
             return d, []
         return d, [np.array([float(sol[n]) for n in system.coordinates])
-                   for sol in S.real_solutions(ineqs, digits=digits)]
+                   for sol in S.real_solutions(ineqs, digits=digits, timeout=dl.remaining())]
 
     # pairs in one orbit of the system's exact symmetries meet in images of each other:
     # only the first pair of each orbit is intersected, and a later one only when the
     # images of the first one's points include a point not found yet (then it is solved
     # itself, so every configuration reported comes from the first pair that has it)
     t0 = time.perf_counter()
-    orbits, nsym = _orbits(system, R, modes, ineqs, known, equations, others)
+    with dl.step("transitions: symmetries"):
+        orbits, nsym = _orbits(system, R, modes, ineqs, known, equations, others, dl)
     seconds = time.perf_counter() - t0
     solved = [0]
     first = {}                 # first pair of an orbit -> (dimension, its points)
     for a, b in itertools.combinations(modes, 2):
         rep, (index, signs) = orbits.get((a.id, b.id), ((a.id, b.id), (None, None)))
-        if rep in first:
-            d, pts = first[rep]
-            images = [signs * x[index] for x in pts]
-            if d == 0 and any(match(y) is None for y in images):
-                d, images = solve(a, b)
-        else:
-            d, images = first[(a.id, b.id)] = solve(a, b)
+        with dl.step(f"transitions between modes {a.id} and {b.id}"):
+            if rep in first:
+                d, pts = first[rep]
+                images = [signs * x[index] for x in pts]
+                if d == 0 and any(match(y) is None for y in images):
+                    d, images = solve(a, b)
+            else:
+                d, images = first[(a.id, b.id)] = solve(a, b)
         if d < 0:
             continue
         if d > 0:
@@ -144,6 +152,7 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
     for key in sorted(groups, key=lambda k: (len(k), k)):
         pts = sorted(groups[key], key=lambda x: order_key(system, x))
         for n, x in enumerate(pts, 1):
+            dl.check()
             label = f"T({'^'.join(map(str, key))})" + (f" {roman(n)}" if len(pts) > 1 else "")
             conf = dict(zip(system.coordinates, (float(v) for v in x)))
             chars = ch.configuration_characteristics(system, x)
@@ -159,11 +168,12 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
     return out, none, posdim
 
 
-def _orbits(system, R, modes, ineqs, known, equations, others=None):
+def _orbits(system, R, modes, ineqs, known, equations, others=None, deadline=None):
     """``(pair_orbits, number of symmetries)`` of the modes under the verified symmetries."""
     from .symmetry import block_symmetries, mode_permutations, pair_orbits
     syms = block_symmetries(R, system.angles, list(equations), list(ineqs))
-    perms = mode_permutations(syms, system.angles, modes, known, others) if syms else []
+    perms = mode_permutations(syms, system.angles, modes, known, others,
+                              deadline=deadline) if syms else []
     if not perms:
         return {}, 0
     return pair_orbits([m.id for m in modes], perms, system.angles), len(perms)
