@@ -173,7 +173,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
 
     def check(step):
         with dl.step("analyze"), dl.step(step):
-            pass
+            dl.check()
     rng = np.random.default_rng(seed)
     timings = {}
     t0 = time.perf_counter()
@@ -195,6 +195,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     for k, P in enumerate(primes):
         # the components' own loops (slices, critical points) check the deadline too
         with dl.step("analyze"), dl.step(f"real points of component {k + 1} of {len(primes)}"):
+            dl.check()
             # a component that is an earlier one reflected (a -> -a in some angles, checked on
             # the bases) reuses its trig generators' tests and its projections
             P.reflection_of(primes[:k])
@@ -233,6 +234,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     modes = []
     for n, (P, dof, gens, rels, sol, member, rdim, gfun) in enumerate(raw, 1):
         with dl.step("analyze"), dl.step(f"characteristics of mode {n} of {len(raw)}"):
+            dl.check()
             modes.append(mode_data(system, R, P, dof, gens, rels, sol, admissible, samples,
                                    rng, joints, contains=member, conditions=conditions,
                                    real_dimension=rdim, functions=gfun))

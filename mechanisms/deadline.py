@@ -67,9 +67,12 @@ class Deadline:
 
     @contextmanager
     def step(self, name: str) -> Iterator[None]:
-        """Check, run the block, and name ``name`` in a timeout leaving it (outermost first)."""
+        """Run the block; a timeout leaving it names ``name`` (outermost first).
+
+        No check on entry: the innermost step checks (:meth:`check`), so a deadline passed
+        on entering nested steps names all of them.
+        """
         try:
-            self.check()
             yield
         except TimeoutExceeded as exc:
             if not exc.steps or exc.steps[0] != name:

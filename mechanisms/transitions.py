@@ -122,6 +122,7 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
     for a, b in itertools.combinations(modes, 2):
         rep, (index, signs) = orbits.get((a.id, b.id), ((a.id, b.id), (None, None)))
         with dl.step(f"transitions between modes {a.id} and {b.id}"):
+            dl.check()
             if rep in first:
                 d, pts = first[rep]
                 images = [signs * x[index] for x in pts]
