@@ -75,8 +75,8 @@ from trigfactor.decompose.block_plan import plan_blocks
 from trigfactor.decompose.certify import certify_prime
 from trigfactor.decompose.charts import charts
 from trigfactor.decompose.curves import curve_from_fibers
-from trigfactor.decompose.lifted import (dominant_over, dominant_sum_is_new, fixes_shared,
-                                         keep_minimal_primes, lifted_graphs)
+from trigfactor.decompose.lifted import (dominant_over, fixes_shared, keep_minimal_primes,
+                                         lifted_graphs)
 from trigfactor.decompose.graphs import curve_degree, graph_components
 from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of,
                                       keep_minimal,
@@ -275,11 +275,11 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     # curves over the one shared variable v (a graph through its base; memoised)
     dom = lambda B, cert, bnames: len(shared) == 1 and dominant_over(
         B, cert, bnames, shared[0], curve_degree, deadline, images)
+    qdoms = [dom(Q, None, qnames) for Q, *_ in comps]
     for P, dP, pcert in cur:
         Pu = short(P, pnames)
         pdom = dom(P, pcert, pnames)
-        for (Q, dQ, *_), Qu in zip(comps, qshort):
-            qdom = dom(Q, None, qnames)
+        for (Q, dQ, *_), Qu, qdom in zip(comps, qshort, qdoms):
             if (pdom and fixes_shared(Q, shared[0], qnames) and dQ < e) \
                     or (qdom and fixes_shared(P, shared[0], pnames) and dP < e):
                 # finitely many points of a curve over the v-line times V(Q): below Krull
@@ -304,17 +304,11 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     for k, (d, G, P, Q, gens, pcert) in enumerate(sums, 1):
         check_deadline(deadline)
         # V(P + Q) lies on a component found (only one of at least its dimension can hold
-        # it); never for a fiber product of two curves (G not computed: dominant_sum_is_new)
-        lies_on = False
-        for K, dK, *_ in (found if not dominant_sum_is_new(G is None) else ()):
-            if dK < d or (G is None and _over_points(K, shared[0], uctx)):
-                continue                # (a curve over the v-line lies over no finite set)
-            if G is None:
-                G = gb(gens, uctx, deadline=deadline)
-            if contains_all(G, K, uctx) or _on_variety(G, K, uctx, deadline):
-                lies_on = True
-                break
-        if lies_on:
+        # it); a fiber product of two dominant curves (G not computed) lies on none found
+        # from another sum: no test (proof in trigfactor.decompose.lifted, item 3)
+        if G is not None and any(dK >= d and (contains_all(G, K, uctx)
+                                              or _on_variety(G, K, uctx, deadline))
+                                 for K, dK, *_ in found):
             stats["sums_skipped"] += 1
             continue
         stats["sums"] += 1
@@ -329,14 +323,6 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
             f"component{'' if len(new) == 1 else 's'} in {time.perf_counter() - start:.1f} s{how}")
     return keep_minimal_primes(found, uctx)      # all found are primes of the sums
-
-
-def _over_points(K, v, ctx):
-    """Whether the basis ``K`` has a non-constant element in ``v`` alone: ``V(K)`` lies over
-    finitely many values of ``v``."""
-    vi = ctx.names().index(v)
-    return any(not k.is_constant() and all(d == 0 for i, d in enumerate(k.degrees()) if i != vi)
-               for k in K)
 
 
 def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, pairs, names,

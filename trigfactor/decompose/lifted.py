@@ -23,11 +23,22 @@ block prime ``B`` of chain 1: ``K = B + <y - rho(x)>`` with ``x`` the coordinate
    ``S = B + Q_2 + ... + Q_i`` equal to the intersection of its members by a degree
    count (:func:`~trigfactor.decompose.graphs.check_family`), instead of intersecting
    the ``4**(i-1)`` members (or one family per curve of the previous step).
-3. **No redundancy test for fiber products of curves** (:func:`dominant_sum_is_new`):
-   the variety of the sum of two curves dominant over ``v`` lies on no component found
-   from another sum (proof in the docstring), so those sums need no basis and no
+3. **No redundancy test for fiber products of curves**: the variety of the sum
+   ``P + Q`` of two prime curves dominant over the one variable ``v`` they share (``P``
+   from the minimal list of the blocks so far, ``Q`` a minimal prime of the new block)
+   lies on no component found from another sum, so those sums need no basis and no
    radical membership test against the components found so far (on the 4-chain: 580
    tests, 24 s of 45).
+
+   Proof.  The fibres of a curve dominant over the ``v``-line are finite (a fibre is a
+   proper closed subset of an irreducible curve), so every component ``W`` of
+   ``V(P + Q)`` has dimension at most 1, and at least 1 (a hyperplane section of
+   ``V(P) x V(Q)``, of dimension 2); its projection to the coordinates ``x`` of ``P``
+   has finite fibres, so it is dense in the irreducible curve ``V(P)``, and likewise in
+   ``V(Q)``.  A component ``K`` found from another sum ``P' + Q'`` contains ``P'`` and
+   ``Q'``.  If ``V(P + Q)`` lay on ``V(K)``, the closure of the projection of ``W``
+   would give ``V(P) ⊆ V(K ∩ Q[x]) ⊆ V(P')``, i.e. ``P' ⊆ P``, so ``P' = P`` (a minimal
+   list), and ``Q' = Q`` in the same way: the same sum.
 
 Examples
 --------
@@ -41,8 +52,8 @@ from __future__ import annotations
 from trigfactor.decompose.graphs import graph_components
 from trigfactor.groebner.ideal_ops import gb, keep_minimal, to_context, working_context
 
-__all__ = ["graph_base", "lifted_graphs", "lifted_family", "dominant_sum_is_new",
-           "dominant_over", "fixes_shared", "keep_minimal_primes"]
+__all__ = ["graph_base", "lifted_graphs", "lifted_family", "dominant_over", "fixes_shared",
+           "keep_minimal_primes"]
 
 
 def graph_base(cert):
@@ -85,28 +96,6 @@ def fixes_shared(Q, v, names):
     vi = list(names).index(v)
     return any(not q.is_constant() and all(d == 0 for i, d in enumerate(q.degrees()) if i != vi)
                for q in Q)
-
-
-def dominant_sum_is_new(dominant):
-    """Whether the variety of a sum ``P + Q`` may be taken as lying on no component found
-    from the *other* sums, without a test: true exactly when ``dominant`` (``P`` and
-    ``Q`` are prime curves dominant over the one variable ``v`` they share, ``P`` from
-    the minimal list of the blocks so far, ``Q`` a minimal prime of the new block).
-
-    Proof.  The fibres of a curve dominant over the ``v``-line are finite (a fibre is
-    a proper closed subset of an irreducible curve), so every component ``W`` of
-    ``V(P + Q)`` has dimension at most 1, and at least 1 (a hyperplane section of
-    ``V(P) x V(Q)``, of dimension 2); its projection to the coordinates ``x`` of ``P``
-    has finite fibres, so it is dense in the irreducible curve ``V(P)``, and likewise
-    in ``V(Q)``.  A component ``K`` found from another sum ``P' + Q'`` contains ``P'``
-    and ``Q'``.  If ``V(P + Q)`` lay on ``V(K)``, the closure of the projection of ``W``
-    would give ``V(P) ⊆ V(K ∩ Q[x]) ⊆ V(P')``, i.e. ``P' ⊆ P``, so ``P' = P`` (a minimal
-    list), and ``Q' = Q`` in the same way: the same sum.
-
-    >>> dominant_sum_is_new(True), dominant_sum_is_new(False)
-    (True, False)
-    """
-    return bool(dominant)
 
 
 def lifted_family(old, Q, qnames, qshort, memo):
