@@ -36,10 +36,10 @@ import flint
 
 from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, fresh_name, gb,
                                       grevlex_of, independent_set, is_unit, leading_exponents,
-                                      saturate, to_context, working_context)
+                                      to_context, working_context)
 from trigfactor.errors import IdealError, TimeoutExceeded, timeout_step
 from trigfactor.groebner.fglm import form_matrix, multiplication_maps, standard_monomials
-from trigfactor.groebner.hilbert import is_nonzerodivisor
+from trigfactor.groebner.hilbert import saturation
 from trigfactor.groebner.reduction import leading_monomial, reduce_many
 from trigfactor.factoring.flint_factor import factor as flint_factor
 
@@ -429,11 +429,8 @@ def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tr
     nzd_memo = {}
     for h in hs:
         # P : h^oo = P, proved by a Hilbert series comparison when h is a non-zero-divisor
-        # modulo P (trigfactor.groebner.hilbert), else by the saturation itself.  For a
-        # linear h the saturation (Bayer's trick, one basis) is the cheaper proof: 1.5-2x
-        # faster than the Hilbert test on the components of Eq. (1)
-        if h.total_degree() != 1 and is_nonzerodivisor(P, h, ctx, deadline, nzd_memo):
-            continue
-        if not contains_all(P, saturate(P, h, ctx, deadline), ctx):
+        # modulo P (P itself comes back), else by the saturation itself
+        S = saturation(P, h, ctx, deadline, nzd_memo)
+        if S is not P and not contains_all(P, S, ctx):
             return False
     return True

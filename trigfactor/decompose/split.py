@@ -35,13 +35,13 @@ import time
 
 from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, gb, is_unit, independent_set,
                                       keep_minimal,
-                                      leading_exponents, radical_contains, reduces_to_zero, saturate,
+                                      leading_exponents, radical_contains, reduces_to_zero,
                                       to_context, working_context)  # noqa: F401 (doctests)
 from trigfactor.decompose.certify import (field_by_fiber, irreducible_z_factors, minimal_polynomial,
                                           normalize, poly_key, zero_dim_data)
 from trigfactor.factoring.flint_factor import factor as flint_factor
 from trigfactor.errors import IdealError, timeout_step
-from trigfactor.groebner.hilbert import is_nonzerodivisor
+from trigfactor.groebner.hilbert import saturation
 
 __all__ = ["RESULTANT_MIN_VARS", "SplitEngine", "variables_of"]
 
@@ -459,12 +459,8 @@ class SplitEngine:
             P, memo = G, {}
             for h in hs:
                 # a leading coefficient that is a non-zero-divisor modulo P leaves it
-                # saturated: a Hilbert series comparison instead of an elimination.  A
-                # linear h is saturated by directly (Bayer's trick: one basis, which
-                # returns P itself when h is a non-zero-divisor; 2x faster than the test)
-                if h.total_degree() == 1 or not is_nonzerodivisor(P, h, ctx, self.deadline,
-                                                                   memo):
-                    P = saturate(P, h, ctx, self.deadline)
+                # saturated: a Hilbert series comparison instead of an elimination
+                P = saturation(P, h, ctx, self.deadline, memo)
             self._record(P, len(U), local)
         else:
             self.stats["gtz_splits"] = self.stats.get("gtz_splits", 0) + 1
