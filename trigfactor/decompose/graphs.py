@@ -42,7 +42,7 @@ from itertools import product
 
 from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of, gb,
                                       grevlex_of, integer_basis, is_unit, reduces_to_zero,
-                                      same_ideal, to_context, working_context)
+                                      same_ideal, basis_key, to_context, working_context)
 from trigfactor.groebner.fglm import is_zero_dimensional, standard_monomials
 from trigfactor.groebner.bases import integer_multiple, leading_monomial
 from trigfactor.decompose.certify import certify_prime
@@ -360,8 +360,8 @@ def check_family(members, family, ctx, deadline=None, proved=None):
     S = [to_context(p, ctx) for B, _, _ in blocks for p in B]
     if not all(contains_all(M, S, ctx) for M in members):
         return None
-    # distinct: reduced bases of one order are equal iff the ideals are (same_ideal)
-    if len({tuple(sorted(str(p) for p in M)) for M in members}) != len(members):
+    # distinct: reduced bases of one order are equal iff the ideals are
+    if len({basis_key(M) for M in members}) != len(members):
         return None
     # fewer generators of S when the family has some that generate P and Q (the
     # verification multiplies them with the other components': 20 x 7 products on the

@@ -14,7 +14,7 @@ from trigfactor.decompose.graphs import check_family, check_graph
 from trigfactor.decompose.primary import is_primary_to
 from trigfactor.factoring.flint_factor import factor as flint_factor
 from trigfactor.errors import VerificationError, timeout_step
-from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb,
+from trigfactor.groebner.ideal_ops import (basis_key, check_deadline, contains_all, dimension_of, gb,
                                            intersect, is_unit, radical_contains,
                                            reduces_to_zero, saturate, small_power_in,
                                            working_context)  # noqa: F401 (doctests)
@@ -182,7 +182,7 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None, m
     dims = [dimension_of(P, ctx) for P in primes]
     seen = {}
     for i, P in enumerate(primes):
-        key = tuple(sorted(str(p) for p in P))
+        key = basis_key(P)
         if key in seen:
             raise VerificationError(f"component {P} is redundant: it contains "
                                     f"{primes[seen[key]]}", P)

@@ -51,13 +51,15 @@ from trigfactor.groebner.dimension import (dimension_of, independent_set, leadin
                                            maximal_independent_set, vector_space_dimension)
 from trigfactor.groebner.membership import (BasisMembership, IntegerGrevlex, _remember_integer_basis,
                                             contains_all, integer_basis, keep_minimal,
-                                            reduces_to_zero, same_ideal, small_power_in)
+                                            reduces_to_zero, same_ideal, basis_key,
+                                            small_power_in)
 
 __all__ = [
     "working_context", "to_context", "fresh_name", "grevlex_of", "block_order",
     "check_deadline", "is_unit",
     "gb", "saturate", "quotient", "intersect", "eliminate", "radical_contains",
-    "integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "small_power_in",
+    "integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "basis_key",
+    "small_power_in",
     "keep_minimal", "IntegerGrevlex", "BasisMembership",
     "leading_exponents", "independent_set", "dimension_of", "maximal_independent_set",
     "vector_space_dimension",

@@ -16,7 +16,7 @@ from trigfactor.groebner.contexts import grevlex_of, is_unit
 from trigfactor.groebner.reduction import integer_multiple
 from trigfactor.groebner.reduction import reduce as _gb_reduce
 
-__all__ = ["integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "small_power_in",
+__all__ = ["integer_basis", "reduces_to_zero", "contains_all", "same_ideal", "basis_key", "small_power_in",
            "keep_minimal", "IntegerGrevlex", "BasisMembership"]
 
 #: Integer bases by the identity of the basis list (the entry keeps it alive); the lock
@@ -95,6 +95,18 @@ def same_ideal(a, b):
     return len(a) == len(b) and all(p == q for p, q in zip(sorted(a, key=str), sorted(b, key=str)))
 
 
+def basis_key(basis):
+    """A hashable key of a reduced basis: equal keys exactly when :func:`same_ideal` (same
+    order, same context), for finding equal ideals among many by a set or a dict.
+
+    >>> from trigfactor.groebner.ideal_ops import gb, working_context
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> basis_key(gb([x + y, x - y], ctx)) == basis_key(gb([y, x], ctx))
+    True
+    """
+    return tuple(sorted(str(p) for p in basis))
+
+
 def keep_minimal(items, ctx, primes=False):
     """The minimal ideals among ``items``, duplicates dropped: "keep the minimal primes".
 
@@ -126,7 +138,7 @@ def keep_minimal(items, ctx, primes=False):
     """
     uniq = {}
     for item in items:
-        uniq.setdefault(str(sorted(str(p) for p in item[0])), item)
+        uniq.setdefault(basis_key(item[0]), item)
     keep = []
     for item in sorted(uniq.values(), key=lambda it: -it[1]):
         P, d = item[0], item[1]
