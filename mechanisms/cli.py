@@ -197,10 +197,7 @@ def _analyze(args, registry):
 def _analyze_within(args, registry, limit):
     from .analysis import analyze
     printer = _progress(time.perf_counter())
-
-    def say(message):
-        limit.note(message)          # the step the watchdog names if a FLINT call runs on
-        printer(message)
+    say = limit.noting(printer)
     plugin = _plugin(args, registry)
     settings = parse_settings(args.set)
     if args.out:

@@ -69,12 +69,7 @@ def _cmd_convert(args):
 
 def _progress(args):
     printer = ProgressPrinter(quiet_for=0.0 if args.progress else PROGRESS_AFTER)
-    limit = args.limit
-
-    def say(message):
-        limit.note(message)          # the step the watchdog names if a FLINT call runs on
-        printer(message)
-    return printer, say
+    return printer, args.limit.noting(printer)
 
 
 def _cmd_factor(args):

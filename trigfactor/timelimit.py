@@ -47,6 +47,7 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Callable
 
 from trigfactor.errors import TimeoutExceeded
 
@@ -122,6 +123,14 @@ class CommandTimeLimit:
                 os.write(proc.stdin.fileno(), (self.last + "\n").encode())
             except (BlockingIOError, BrokenPipeError, OSError):
                 pass                     # never let the watchdog's pipe stop the work
+
+    def noting(self, say: Callable[[str], object]) -> Callable[[str], None]:
+        """``say`` (a progress printer) that also records each line with :meth:`note`: the
+        step the watchdog names if a FLINT call runs past the limit."""
+        def noted(message: str) -> None:
+            self.note(message)
+            say(message)
+        return noted
 
     def _ring(self, signum, frame):
         # the last progress line is the innermost step known; the decorated steps the
