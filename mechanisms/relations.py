@@ -34,8 +34,9 @@ from __future__ import annotations
 
 import itertools
 import math
-import time
 from fractions import Fraction
+
+from .deadline import Deadline
 
 __all__ = ["linear_relations", "relation_polys", "relation_elements", "Substitution", "Reduced",
            "CertifiedPoint"]
@@ -293,8 +294,8 @@ class Reduced:
         ``timeout`` (seconds, or None) is passed to the engine's ``real_solutions``.
         """
         import flint
-        start = time.monotonic()
-        if self.dimension(timeout=timeout) < 0:
+        dl = Deadline(timeout)          # one limit for the dimension and the solving
+        if self.dimension(timeout=dl.remaining()) < 0:
             return []
         R, sub = self.R, self.sub
         extra = 2 + max([int(math.log10(1 + sum(map(abs, f.values()))))
@@ -304,9 +305,8 @@ class Reduced:
                 return []
             points = [{}]
         else:
-            left = None if timeout is None else max(0.0, timeout - (time.monotonic() - start))
             found = self.ideal.real_solutions(self.substitute(inequalities), digits=digits + extra,
-                                              timeout=left)
+                                              timeout=dl.remaining())
             points = [p.balls for p in found]
         snap = 10.0 ** -(digits + 1)
         out = []

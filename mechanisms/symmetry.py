@@ -121,6 +121,7 @@ def block_symmetries(R, angles, equations, inequalities):
                 and all(str(T.compose(q).poly) in ineq_text for q in inequalities))
 
     out = []
+    exchanged = set()          # blocks verified exchangeable with the first one
     for j in range(1, len(blocks)):
         if len(blocks[j]) == len(blocks[0]):
             image = dict(ident)
@@ -129,8 +130,7 @@ def block_symmetries(R, angles, equations, inequalities):
             T = Symmetry(R, image, plus, f"blocks 1<->{j + 1}")
             if holds(T):
                 out.append(T)
-    exchanged = {j for j in range(1, len(blocks)) if any(str(T) == f"blocks 1<->{j + 1}"
-                                                         for T in out)}
+                exchanged.add(j)
     first = []
     for n, blk in enumerate(blocks):
         cands = [Symmetry(R, {**ident, a: b, b: a}, plus, f"swap {a}<->{b}")
