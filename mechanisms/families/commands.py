@@ -112,7 +112,8 @@ def _sweep(args, registry):
         print(json.dumps(summary, indent=2))
     else:
         print(f"{summary['points']} points: {summary['computed']} computed, "
-              f"{summary['resumed']} resumed, {summary['failed']} failed")
+              f"{summary['resumed']} resumed, {summary['failed']} failed, "
+              f"{summary['invalid']} cannot be assembled")
         for c in summary["classes"]:
             print(f"  {c['count']:6d}  {c['label']}")
     return 0

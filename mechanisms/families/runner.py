@@ -80,8 +80,10 @@ class SweepResult:
     records : list of dict
     grid : Grid
     directory : str or None
-    computed, resumed, failed : int
-        Points analysed in this run, found already stored, and not ``ok`` at the end.
+    computed, resumed, failed, invalid : int
+        Points analysed in this run, found already stored, not ``ok`` at the end for a
+        failure of the computation (an error or a timeout), and not ``ok`` because the
+        linkage cannot be assembled there (an answer, not a failure: never retried).
     default : dict
         The plug-in's default parameters (the paper's point for the 8-link).
     """
@@ -91,7 +93,8 @@ class SweepResult:
         self.grid = grid
         self.directory = directory
         self.computed, self.resumed = computed, resumed
-        self.failed = sum(r["status"] != "ok" for r in self.records)
+        self.invalid = sum(_is_invalid(r) for r in self.records)
+        self.failed = sum(r["status"] != "ok" and not _is_invalid(r) for r in self.records)
         self.default = dict(default or {})
 
     def signatures(self):
@@ -123,7 +126,7 @@ class SweepResult:
             e["ranges"] = {n: [_text(a), _text(b)] for n, (a, b) in e["ranges"].items()}
             classes.append(e)
         return {"points": len(self.grid), "computed": self.computed, "resumed": self.resumed,
-                "failed": self.failed,
+                "failed": self.failed, "invalid": self.invalid,
                 "signatures": [{"signature": s["signature"], "count": s["count"],
                                 "label": s["label"]} for s in self.signatures()],
                 "classes": classes, "varied": list(self.grid.names),
@@ -216,7 +219,8 @@ def sweep(linkage, vary, fixed=None, *, out=None, executor=None, workers=None,
     sample, seed : int, optional
         ``sample`` random rational points in the box instead of the product grid.
     retry_failed : bool
-        Rerun stored points whose status is not ``ok``.
+        Rerun stored points whose status is not ``ok`` (except those that cannot be
+        assembled: that answer is final).
     confirm : bool
         Accept grids above :data:`~mechanisms.families.grid.MAX_POINTS`.
     progress : bool
@@ -239,7 +243,8 @@ def sweep(linkage, vary, fixed=None, *, out=None, executor=None, workers=None,
     todo, resumed = [], 0
     for k, p in points:
         rec = stored.get(keys[k])
-        if rec is not None and (rec.get("status") == "ok" or not retry_failed):
+        if rec is not None and (rec.get("status") == "ok" or _is_invalid(rec)
+                                or not retry_failed):
             resumed += 1
             continue
         todo.append((k, p))
@@ -293,6 +298,11 @@ def sweep_finalize(linkage, vary, fixed=None, *, out, sample=None, seed=0, confi
         linkage, vary, fixed, out, sample, seed, confirm, registry)
     have = set(store.latest())
     return _finish(store, keys, grid, out, 0, sum(k in have for k in keys.values()), defaults)
+
+
+def _is_invalid(rec):
+    """Whether a record says the linkage cannot be built at its point (a final answer)."""
+    return rec["status"] != "ok" and bool(rec.get("invalid"))
 
 
 def _bar(total, progress):
@@ -355,7 +365,7 @@ def _run(executor, source, todo, keys, timeout, version, store, progress, on_rec
                 else:
                     rec = failed_record(k, exc)
             store.append(rec)
-            failures += rec["status"] != "ok"
+            failures += rec["status"] != "ok" and not _is_invalid(rec)
             if on_record is not None:
                 on_record(rec)
             if bar is not None:

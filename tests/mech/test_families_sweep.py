@@ -128,6 +128,20 @@ def test_timeout_then_retry_failed(client, tmp_path):
     assert len(_lines(out)) == 1                              # finalised: last record kept
 
 
+def test_points_that_cannot_be_assembled_are_answers_not_failures(client, tmp_path):
+    # ground 9 with crank = coupler = rocker = 1: 1 + 1 + 1 < 9, no configuration at all;
+    # crank 4: s + l = 1 + 9 > 4 + 1 as well -- both refused by the plug-in
+    out = str(tmp_path / "inv")
+    fixed = {"ground": 9, "coupler": 1, "rocker": 1}
+    res = sweep("four-bar", {"crank": "1,4"}, fixed, out=out, executor=client, progress=False)
+    assert [r["invalid"] for r in res.records] == [True, True]
+    assert (res.failed, res.invalid) == (0, 2)
+    assert res.summary()["failed"] == 0 and res.summary()["invalid"] == 2
+    again = sweep("four-bar", {"crank": "1,4"}, fixed, out=out, executor=client,
+                  progress=False, retry_failed=True)
+    assert (again.computed, again.resumed, again.invalid) == (0, 2, 2)
+
+
 def test_killed_worker_every_point_once(client, tmp_path):
     out = str(tmp_path / "kill")
     pids = client.run(os.getpid)
