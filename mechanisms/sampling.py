@@ -30,7 +30,8 @@ from .relations import Reduced, Substitution
 
 __all__ = ["SLICE_VALUES", "VARIABLE_SLICE_VALUES", "RealSearch", "real_points", "slice_points",
            "variable_slice_points", "critical_points", "is_dependent", "one_dof_real_locus",
-           "is_smooth", "admissible_fn", "more_samples"]
+           "is_smooth", "admissible_fn", "more_samples", "inequality_certificate",
+           "amplitude_certificate"]
 
 #: Half-tangents ``t = tan(a/2)`` of the rational circle points used to slice components.
 SLICE_VALUES = (Fraction(1), Fraction(-1), Fraction(1, 2), Fraction(-2), Fraction(2),
@@ -72,7 +73,9 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
     """Admissible real points of ``P``, their real dimension, or a proof that there are none.
 
     0. An inequality constant and ``<= 0`` on ``P`` (``L + 25`` in ``P`` against
-       ``L > 0``) proves first that there is no admissible point (no slice is tried).
+       ``L > 0``), or a generator whose constant term outweighs all its other terms
+       (:func:`amplitude_certificate`), proves first that there is no admissible point
+       (no slice is tried).
     1. Rational slices in angles free on ``P`` (:func:`slice_points`), then, when they
        find nothing, in ordinary variables (:func:`variable_slice_points`).
     2. The real dimension: ``dof`` when a point found is smooth (:func:`is_smooth`: the
@@ -92,7 +95,7 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
     gens = list(gens if gens is not None else P.trig_generators())
     # an inequality constant and <= 0 on P leaves no admissible point on any slice: the
     # proof first spares the slices (and the variable slices after them) that would all fail
-    proof = inequality_certificate(P, ineqs)
+    proof = inequality_certificate(P, ineqs) or amplitude_certificate(gens)
     if proof:
         return RealSearch([], None, proof)
     pts = slice_points(system, R, P, dof, ineqs, budget, digits, gens=gens,
@@ -126,6 +129,37 @@ def inequality_certificate(P, ineqs):
         r = P.reduce(q)
         if r.is_constant and r.to_sympy() <= 0:
             return f"{q} = {r} on the whole component, against the inequality {q} > 0"
+    return None
+
+
+def amplitude_certificate(gens):
+    """A reason why the generators have no common real zero: one generator in the angles
+    alone whose constant term exceeds, in absolute value, the sum of the absolute values of
+    its other multiple-angle coefficients (each ``|cos|, |sin| <= 1``, so it never
+    vanishes); ``None`` when no generator is so.
+
+    >>> from trigfactor import TrigRing
+    >>> R = TrigRing(["x", "y", "z"])
+    >>> amplitude_certificate([R("cos(x) + cos(y) + cos(z) + 4")])
+    'cos(x) + cos(y) + cos(z) + 4 has no real zero: its constant term 4 exceeds 3, the sum of the absolute values of its other multiple-angle coefficients'
+    >>> amplitude_certificate([R("cos(x) + cos(y) + 2")]) is None   # zero at x = y = pi
+    True
+    """
+    for g in gens:
+        constant, others = Fraction(0), Fraction(0)
+        for (m, _), c in g.fourier().items():
+            if not c.is_constant():
+                break               # a coefficient depending on a variable: no bound here
+            value = abs(Fraction(str(c.leading_coefficient())))
+            if any(m):
+                others += value
+            else:
+                constant = value
+        else:
+            if constant > others:
+                return (f"{g} has no real zero: its constant term {constant} exceeds "
+                        f"{others}, the sum of the absolute values of its other "
+                        f"multiple-angle coefficients")
     return None
 
 

@@ -26,8 +26,9 @@ from mechanisms.base import MechanismSystem
 from mechanisms.files import load_linkage_file
 from mechanisms.linkages.four_bar import FourBar
 from mechanisms.modes import RIGID
+from mechanisms.sampling import amplitude_certificate
 
-trigfactor = pytest.importorskip("trigfactor")
+from trigfactor import TrigRing
 
 DATA = Path(__file__).resolve().parent.parent / "data"
 EXAMPLES = Path(__file__).resolve().parent.parent.parent / "examples"
@@ -150,11 +151,34 @@ def test_unassemblable_four_bar_discarded_with_proof():
     assert entry["dof"] == 1 and "empty" in entry["proof"]
 
 
-def test_component_without_proof_is_undecided_not_dropped():
-    """cos x + cos y + cos z + 4 has no real point, but no argument here proves it."""
+def test_constant_term_outweighing_the_rest_proves_no_real_point():
+    """cos x + cos y + cos z + 4 >= 1: discarded with that proof, not left undecided."""
     x, y, z = sp.symbols("x y z")
     system = MechanismSystem(name="no real point", parameters=(), angles=("x", "y", "z"),
                              variables=(), equations=(sp.cos(x) + sp.cos(y) + sp.cos(z) + 4,))
+    report = analyze(system)
+    assert report.modes == () and report.undecided == ()
+    (entry,) = report.discarded
+    assert entry["dof"] == 2 and "constant term 4 exceeds 3" in entry["proof"]
+
+
+def test_amplitude_bound_only_when_it_holds():
+    R = TrigRing(["x", "y"], variables=["L"])
+    # 2 + cos(x) - cos(x + y): |2| = 1 + 1 is not a strict bound (zero at x = pi, y = pi)
+    assert amplitude_certificate([R("2 + cos(x) - cos(x + y)")]) is None
+    assert amplitude_certificate([R("L + 3 + cos(x)")]) is None        # depends on L
+    assert "exceeds 3/2" in amplitude_certificate([R("cos(2*x)/2 - sin(x + y) + 2")])
+    f = R("(1 + cos(x))*(1 + cos(y)) + 1/2")  # > 0, but 3/2 < 1 + 1 + 1/2 + 1/2
+    assert amplitude_certificate([f]) is None
+
+
+def test_component_without_proof_is_undecided_not_dropped():
+    """(1 + cos x)(1 + cos y)(1 + cos z) + 1/2 > 0 has no real point, but no argument here
+    proves it (its constant term 3/2 is less than the sum of the others)."""
+    x, y, z = sp.symbols("x y z")
+    f = (1 + sp.cos(x)) * (1 + sp.cos(y)) * (1 + sp.cos(z)) + sp.Rational(1, 2)
+    system = MechanismSystem(name="no real point", parameters=(), angles=("x", "y", "z"),
+                             variables=(), equations=(f,))
     report = analyze(system)
     assert report.modes == () and report.discarded == ()
     (entry,) = report.undecided
