@@ -225,7 +225,9 @@ class FourBarSystem(MechanismSystem):
             rocker = c["rocker"] if isinstance(c["rocker"], str) else (
                 f"{c['rocker'][0]:.4f} .. {c['rocker'][1]:.4f}")
             lines.append(f"circuit {c['id']} of mode {c['mode']}: crank {crank}; rocker {rocker}")
-        per_mode = {m.id: sum(1 for c in circuits if c["mode"] == m.id) for m in report.modes}
+        # a rigid component (real points isolated) has no circuit to count: say what it is
+        per_mode = {m.id: "rigid" if m.real_dimension == 0 else
+                    sum(1 for c in circuits if c["mode"] == m.id) for m in report.modes}
         summary = ", ".join(f"mode {k}: {v}" for k, v in per_mode.items())
         text = "\n".join([f"{len(circuits)} real circuit(s) ({summary}); the algebraic modes "
                           "are in Table 1"] + lines)

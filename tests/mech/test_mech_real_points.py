@@ -133,7 +133,7 @@ def test_stretched_four_bar_is_rigid():
     assert data["modes"][0]["real_dimension"] == 0 and data["modes"][0]["dof"] == 1
     table = report.table1()
     assert "0*" in table and "rigid (isolated real configurations)" in table
-    assert "0 real circuit" in report.text()
+    assert "0 real circuit(s) (mode 1: rigid)" in report.text()
 
 
 def test_mobile_four_bar_unchanged():
