@@ -52,6 +52,7 @@ import time
 from dataclasses import replace
 
 import numpy as np
+from trigfactor.isolation import hard_limit
 
 from .conditions import RingConditions
 from .deadline import Deadline
@@ -129,6 +130,7 @@ def decompose(R, polys, angles, timeout=None, progress=None, plane=()):
     return list(primes), "direct"
 
 
+@hard_limit(name="analyze")
 def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, timeout=None,
             seed=0):
     """Reconfiguration analysis of a linkage (see the module docstring).

@@ -195,6 +195,8 @@ def _analyze(args, registry):
 
 
 def _analyze_within(args, registry, limit):
+    from trigfactor import in_process
+
     from .analysis import analyze
     printer = _progress(time.perf_counter())
     say = limit.noting(printer)
@@ -206,7 +208,8 @@ def _analyze_within(args, registry, limit):
     system = plugin.build(**settings)
     if args.plane:
         system = with_plane(system, args.plane)
-    with printer:
+    # the command's own hard limit governs (CommandTimeLimit): the analysis in the process
+    with printer, in_process():
         report = analyze(system, progress=say, timeout=limit.remaining())
     if args.out:
         from .figures import write_figures

@@ -37,6 +37,7 @@ from trigfactor.ideal.solve import RealPoint, real_solutions
 from trigfactor.ideal.trig_ideal import ComponentList, CSPolynomial, TrigIdeal
 from trigfactor.progress import ProgressPrinter
 from trigfactor.timelimit import CommandTimeLimit
+from trigfactor.isolation import in_process
 
 __all__ = [
     # the ring, its elements and their representations
@@ -55,6 +56,8 @@ __all__ = [
     "ProgressPrinter",
     # the hard --timeout of both command lines (library checks + SIGALRM + watchdog)
     "CommandTimeLimit",
+    # timeout= of the library is a hard limit (an isolated process); this opts out
+    "in_process",
 ]
 
 _moved.register()

@@ -18,6 +18,7 @@ from trigfactor.core.printing import expr_str
 from trigfactor.errors import TimeoutExceeded, TrigFactorError
 from trigfactor.progress import ProgressPrinter
 from trigfactor.timelimit import CommandTimeLimit
+from trigfactor.isolation import in_process
 from trigfactor.core.ring import TrigRing
 from trigfactor.factoring.factorization import factor
 
@@ -180,8 +181,10 @@ def main(argv=None):
     try:
         if seconds is not None and not seconds >= 0:
             raise TrigFactorError(f"--timeout must be a number of seconds >= 0, not {seconds:g}")
+        # the command's own limit (in_process: no isolated library calls inside it, whose
+        # kill would end the computation with another message than the command's)
         with CommandTimeLimit(seconds, f"trigfactor {args.command}: timeout: ",
-                              hard=argv is None) as args.limit:
+                              hard=argv is None) as args.limit, in_process():
             result = handler(args)
     except TimeoutExceeded as exc:
         exc.limit = seconds                  # the user's limit, not the part left of it

@@ -5,8 +5,11 @@ so ``except ValueError`` keeps working for callers that do not know this package
 Each carries the offending object in ``.piece`` where there is one.
 """
 
+from __future__ import annotations
+
 import functools
 import time
+from collections.abc import Callable
 
 __all__ = [
     "TrigFactorError",
@@ -16,7 +19,9 @@ __all__ = [
     "IdealError",
     "SizeLimitError",
     "TimeoutExceeded",
+    "IsolationError",
     "timeout_step",
+    "report_steps_to",
     "deadline_for",
     "BackendError",
     "BackendUnavailableError",
@@ -93,6 +98,11 @@ class TimeoutExceeded(TrigFactorError):
         return f"{head} exceeded{where}: {base}"
 
 
+class IsolationError(TrigFactorError):
+    """The process an isolated call ran in (:mod:`trigfactor.isolation`) died without an
+    answer (killed from outside, out of memory, a crash of a C library)."""
+
+
 def deadline_for(timeout, deadline=None):
     """The :func:`time.monotonic` deadline of a ``timeout`` in seconds (the earlier of the two
     when an internal ``deadline`` is given too); None when neither is.
@@ -135,6 +145,9 @@ def timeout_step(name, limit=None):
     def wrap(fn):
         @functools.wraps(fn)
         def run(*args, **kwargs):
+            listener = _listener
+            if listener is not None:
+                listener(name, True)
             try:
                 return fn(*args, **kwargs)
             except TimeoutExceeded as exc:
@@ -143,8 +156,32 @@ def timeout_step(name, limit=None):
                 if limit is not None and kwargs.get(limit) is not None:
                     exc.limit = kwargs[limit]
                 raise
+            finally:
+                if listener is not None:
+                    listener(name, False)
         return run
     return wrap
+
+
+#: ``listener(step, entering)`` of the process, told of every step entered and left; set
+#: only in the child process of an isolated call (:mod:`trigfactor.isolation`), which
+#: streams the steps to its server so a kill can name them.
+_listener: Callable[[str, bool], None] | None = None
+
+
+def report_steps_to(listener: Callable[[str, bool], None] | None) -> None:
+    """Have ``listener(step, entering)`` told of every :func:`timeout_step` entered and left
+    in this process (None: no one); for the child of an isolated call.
+
+    >>> seen = []
+    >>> report_steps_to(lambda name, entering: seen.append((name, entering)))
+    >>> timeout_step("outer")(lambda: None)()
+    >>> report_steps_to(None)
+    >>> seen
+    [('outer', True), ('outer', False)]
+    """
+    global _listener
+    _listener = listener
 
 
 class BackendError(TrigFactorError):

@@ -61,6 +61,7 @@ from trigfactor.decompose.verify import (check_lift_certificate, intersect_all,
                                          verify_minimal_primes, verify_primary)
 from trigfactor.errors import IdealError, TimeoutExceeded, deadline_for, timeout_step
 from trigfactor.factoring.circles import circle_factor_ideals
+from trigfactor.isolation import hard_limit
 from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, gb, is_unit,
                                            keep_minimal, to_context, working_context)
 
@@ -199,6 +200,7 @@ def _sorted_components(items):
     return sorted(items, key=lambda c: (-c.dimension, len(c.prime), [str(p) for p in c.prime]))
 
 
+@hard_limit()
 @timeout_step("minimal_primes", limit="timeout")
 def minimal_primes(polys, circles=(), *, strategy="auto", deadline=None, verify=True,
                    progress=None, timeout=None):
@@ -291,6 +293,7 @@ def minimal_primes(polys, circles=(), *, strategy="auto", deadline=None, verify=
     return Decomposition(_sorted_components(comps), strategy, bool(verify), "minimal_primes", stats)
 
 
+@hard_limit()
 @timeout_step("primary_decomposition", limit="timeout")
 def primary_decomposition(polys, circles=(), *, strategy="auto", deadline=None, verify=True,
                           progress=None, timeout=None):

@@ -46,6 +46,8 @@ from trigfactor.factoring.flint_factor import factor_squarefree as flint_factor_
 from trigfactor.core.normal_factors import numerator_normal_factors
 from typing import Any
 
+from trigfactor.isolation import hard_limit
+
 from trigfactor.errors import (TimeoutExceeded, TrigFactorError, VerificationError, deadline_for,
                                timeout_step)
 
@@ -374,6 +376,7 @@ def _group_full_angle(ring, items):
     return full
 
 
+@hard_limit()
 @timeout_step("factor", limit="timeout")
 def factor(p: TrigPoly, *, half_angles: bool = True, verify: bool = True,
            timeout: float | None = None) -> Factorization:

@@ -21,6 +21,7 @@ import time
 import flint
 
 from trigfactor.errors import IdealError, TimeoutExceeded, deadline_for
+from trigfactor.isolation import hard_limit
 from trigfactor.groebner.buchberger import buchberger as _buchberger
 from trigfactor.groebner.buchberger import interreduce as _interreduce
 from trigfactor.groebner.buchberger import naive_reduced_basis as _naive_reduced_basis
@@ -42,6 +43,7 @@ __all__ = [
 _METHODS = ("auto", "buchberger")
 
 
+@hard_limit()
 def groebner(polys, order, *, deadline=None, method="auto", timeout=None):
     """Reduced Gröbner basis over Q.
 

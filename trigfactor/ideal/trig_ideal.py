@@ -25,6 +25,7 @@ from trigfactor.groebner.ideal_ops import (BasisMembership, dimension_of, elimin
 from trigfactor.ideal.generators import GeneratorChoice, _monic_image
 from trigfactor.ideal.principal import principal_primes
 from trigfactor.ideal.solve import real_solutions
+from trigfactor.isolation import hard_limit
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Iterable, Sequence
@@ -106,6 +107,15 @@ def _order(ring, order, variables):
     raise IdealError(f"order must be 'lex', 'grevlex' ('tdeg'), 'deglex' or a MonomialOrder, not {order!r}", order)
 
 
+def _basis_cached(ideal, order="grevlex", variables=None, **kwargs):
+    # groebner(timeout=) with the basis already computed: no process to start for it
+    return variables is None and isinstance(order, str) and order in ideal._gb_cache
+
+
+def _dimension_known(ideal, **kwargs):
+    return ideal._dimension is not None or "grevlex" in ideal._gb_cache
+
+
 class TrigIdeal(GeneratorChoice):
     """An ideal of trig polynomials (circle relations always included).
 
@@ -148,6 +158,14 @@ class TrigIdeal(GeneratorChoice):
         self._peers = ()            # ideals whose trig generators' choice may carry over
         self._projections: dict[Any, Any] = {}  # dropped names -> (kept basis, projection), per object
         self._member: BasisMembership | None = None  # the BasisMembership of contains(), built on first use
+
+    def __getstate__(self):
+        # pickled with its caches (an isolated call's answer is the same object as the
+        # one computed in the process), but not the membership tester: FLINT integer
+        # polynomials of a private context, rebuilt on first use
+        state = dict(self.__dict__)
+        state["_member"] = None
+        return state
 
     # -- basic data --------------------------------------------------------------
     @property
@@ -205,6 +223,7 @@ class TrigIdeal(GeneratorChoice):
             self._gb_cache[key] = basis
         return basis
 
+    @hard_limit(quick=_basis_cached)
     @timeout_step("groebner", limit="timeout")
     def groebner(self, order: str | MonomialOrder = "grevlex", variables: Sequence[str] | None = None,
                  *, timeout: float | None = None, deadline: float | None = None) -> list[CSPolynomial]:
@@ -311,6 +330,7 @@ class TrigIdeal(GeneratorChoice):
         return all(other.contains(g) for g in self._gens)
 
     # -- dimension and structure ---------------------------------------------------
+    @hard_limit(quick=_dimension_known)
     @timeout_step("dimension", limit="timeout")
     def dimension(self, *, timeout: float | None = None) -> int:
         """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode.
@@ -323,6 +343,7 @@ class TrigIdeal(GeneratorChoice):
                                            self._ring.ctx)
         return self._dimension
 
+    @hard_limit()
     @timeout_step("intersect", limit="timeout")
     def intersect(self, other: TrigIdeal, *, timeout: float | None = None) -> TrigIdeal:
         """Intersection of two ideals of the same ring."""
@@ -331,6 +352,7 @@ class TrigIdeal(GeneratorChoice):
         return self._new(intersect(self._basis(deadline=d), other._basis(deadline=d),
                                    self._ring.ctx, d))
 
+    @hard_limit()
     @timeout_step("saturate", limit="timeout")
     def saturate(self, p: object, *, timeout: float | None = None) -> TrigIdeal:
         """The saturation ``I : p**oo``."""
@@ -338,6 +360,7 @@ class TrigIdeal(GeneratorChoice):
         return self._new(saturate(self._basis(deadline=d), self._coerce(p)._poly,
                                   self._ring.ctx, d))
 
+    @hard_limit()
     @timeout_step("quotient", limit="timeout")
     def quotient(self, p: object, *, timeout: float | None = None) -> TrigIdeal:
         """The ideal quotient ``I : p``."""
@@ -345,6 +368,7 @@ class TrigIdeal(GeneratorChoice):
         return self._new(quotient(self._basis(deadline=d), self._coerce(p)._poly,
                                   self._ring.ctx, d))
 
+    @hard_limit()
     @timeout_step("radical_contains", limit="timeout")
     def radical_contains(self, p: object, *, timeout: float | None = None) -> bool:
         """True when some power of ``p`` lies in the ideal."""
@@ -352,6 +376,7 @@ class TrigIdeal(GeneratorChoice):
         return radical_contains(self._basis(deadline=d), self._coerce(p)._poly,
                                 self._ring.ctx, d)
 
+    @hard_limit()
     @timeout_step("eliminate", limit="timeout")
     def eliminate(self, names: str | Sequence[str], *, timeout: float | None = None) -> TrigIdeal:
         """Elimination ideal: drop the given angles (their ``c``, ``s``) and variables.
@@ -367,6 +392,7 @@ class TrigIdeal(GeneratorChoice):
             raise TrigParseError(f"unknown names {sorted(unknown)} to eliminate", unknown)
         return self.projection(keep_angles + keep_vars, timeout=timeout)
 
+    @hard_limit()
     @timeout_step("projection", limit="timeout")
     def projection(self, names: str | Sequence[str], *, timeout: float | None = None) -> TrigIdeal:
         """The elimination ideal onto the given angles and variables, in the ring of those names.
@@ -445,6 +471,7 @@ class TrigIdeal(GeneratorChoice):
         return list(self._trig_gens)
 
     # -- decomposition ------------------------------------------------------------------
+    @hard_limit()
     @timeout_step("minimal_primes", limit="timeout")
     def minimal_primes(self, *, strategy: str = "auto", timeout: float | None = None,
                        progress: Callable[[str], None] | None = None) -> ComponentList:
@@ -492,6 +519,7 @@ class TrigIdeal(GeneratorChoice):
         return ComponentList([self._component(c) for c in dec.components], dec.strategy,
                               dec.stats)
 
+    @hard_limit()
     @timeout_step("primary_decomposition", limit="timeout")
     def primary_decomposition(self, *, strategy: str = "auto", timeout: float | None = None,
                               progress: Callable[[str], None] | None = None) -> ComponentList:
@@ -524,6 +552,7 @@ class TrigIdeal(GeneratorChoice):
         return self._from_basis(basis, prime=True)
 
     # -- real points ----------------------------------------------------------------------
+    @hard_limit()
     @timeout_step("real_solutions", limit="timeout")
     def real_solutions(self, inequalities: Iterable[object] = (), *, digits: int = 10,
                        strict: bool = True, timeout: float | None = None,
