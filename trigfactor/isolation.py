@@ -62,7 +62,7 @@ import weakref
 from trigfactor.errors import (IsolationError, TimeoutExceeded, TrigFactorError,
                                deadline_for, report_steps_to)
 
-__all__ = ["PointServer", "ServerDied", "thread_server", "hard_limit", "in_process",
+__all__ = ["PointServer", "ServerDied", "thread_server", "start", "hard_limit", "in_process",
            "isolating", "dumps", "main", "KILL_AFTER", "CAN_ISOLATE"]
 
 #: Seconds a new server may take to import and warm up before it is called dead.
@@ -272,24 +272,19 @@ class PointServer:
         ``deadline`` is a :func:`time.monotonic` value (one clock for both processes) or
         None; the call gets ``timeout=`` the time left when the child starts, and
         ``progress=`` a callable streaming to ``progress`` when that is given.  Returns
-        the result or raises the call's exception; past ``deadline`` +
-        :data:`KILL_AFTER` the child is killed and :class:`TimeoutExceeded` raised
+        the result or raises the call's exception; :data:`KILL_AFTER` past ``deadline``
+        (past the child's start if that is later) the child is killed and :class:`TimeoutExceeded` raised
         naming its steps and last progress line (``limit``: the seconds it records;
         ``name``: a first step).
         """
         blob = dumps((func, args, kwargs, deadline, progress is not None))
-        kill_at = None if deadline is None else deadline + KILL_AFTER
-        module = getattr(func, "__module__", None)
         try:
-            proc = self._ready(kill_at)
-        except ServerDied:
-            if deadline is not None and time.monotonic() >= deadline:
-                raise _killed([name] if name else [], "", limit,
-                              "starting the isolated process") from None
-            raise
-        try:
-            _write_frame(proc.stdin.fileno(), ("isolated", module, blob, kill_at))
-            wait = None if kill_at is None else kill_at + GRACE_SECONDS
+            # a first call waits for the start-up (about a second) even past its limit:
+            # the child then stops at its own first check, which names its step
+            proc = self._ready()
+            _write_frame(proc.stdin.fileno(), ("isolated", blob, deadline))
+            wait = None if deadline is None else (
+                max(deadline, time.monotonic()) + KILL_AFTER + GRACE_SECONDS)
             while True:
                 tag, payload = _read_tagged(proc.stdout.fileno(), wait)
                 if tag == b"P":
@@ -311,6 +306,7 @@ class PointServer:
             raise exc
         if tag == b"K":
             steps, last = json.loads(payload)
+            name = name or getattr(func, "__name__", None)
             if name and steps[:1] != [name]:
                 steps.insert(0, name)
             raise _killed(steps, last, limit)
@@ -324,8 +320,9 @@ class PointServer:
         self._proc = self._finalizer = None
 
 
-def _killed(steps, last, limit, doing="one uninterruptible computation"):
-    exc = TimeoutExceeded(f"stopped inside {doing} (its isolated process was killed)")
+def _killed(steps, last, limit):
+    exc = TimeoutExceeded("stopped inside one uninterruptible computation (its isolated "
+                          "process was killed)")
     exc.steps = list(steps) + ([last] if last and last not in steps else [])
     exc.limit = limit
     return exc
@@ -345,6 +342,12 @@ def _stop(proc):
 
 
 _local = threading.local()
+
+
+def start():
+    """Start this thread's point server now (it starts on the first isolated call
+    otherwise, which then waits for it: about a second)."""
+    thread_server()._ready()
 
 
 def thread_server(warm=None):
@@ -481,9 +484,9 @@ def _child_exception(exc):
         return dumps(IsolationError(f"{type(exc).__name__}: {exc}"))
 
 
-def _run_isolated(blob, out):
+def _run_isolated(request, out):
     """In the forked child: run the call, stream its steps and progress, answer."""
-    func, args, kwargs, deadline, streamed = pickle.loads(blob)
+    func, args, kwargs, deadline, streamed = request
     stack = []
 
     def step(name, entering):
@@ -506,19 +509,27 @@ def _run_isolated(blob, out):
     _write_tagged(out, b"D", dumps(result))
 
 
-def _isolated(module, blob, kill_at, proto_in, proto_out):
-    """Fork a child for one isolated call; relay its progress, kill it at ``kill_at``."""
-    if module:
-        with contextlib.suppress(Exception):   # import once here: the children start warm
-            __import__(module)
+def _isolated(blob, deadline, proto_in, proto_out):
+    """Fork a child for one isolated call; relay its progress; kill it :data:`KILL_AFTER`
+    past ``deadline`` or past its start, whichever is later (its own checks first)."""
+    # unpickled here, not in the child: the modules it needs are imported and its rings
+    # made once, and the children of later calls in the same rings start warm
+    try:
+        request = pickle.loads(blob)
+    except Exception as exc:
+        _write_tagged(proto_out, b"R", _child_exception(IsolationError(
+            f"the call could not be unpickled in the point server "
+            f"({type(exc).__name__}: {exc})")))
+        return True
     pid, fd = _fork((proto_in, proto_out))
     if pid == 0:
         code = 0
         try:
-            _run_isolated(blob, fd)
+            _run_isolated(request, fd)
         except BaseException:
             code = 1
         os._exit(code)
+    kill_at = None if deadline is None else max(deadline, time.monotonic()) + KILL_AFTER
     steps, last, answer = [], "", None
     try:
         while answer is None:

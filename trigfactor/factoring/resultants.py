@@ -17,7 +17,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from trigfactor.errors import TrigFactorError, TrigParseError
+import time
+
+from trigfactor.errors import (TimeoutExceeded, TrigFactorError, TrigParseError, deadline_for,
+                               timeout_step)
+from trigfactor.isolation import hard_limit
 from trigfactor.core.element import TrigPoly
 from trigfactor.core.cs_form import coefficient_of
 from trigfactor.core.half_tangent import numerator, numerator_to_full_angles, tangent_context
@@ -50,7 +54,15 @@ class Resultant:
     chart: object = None
 
 
-def resultant(p: TrigPoly, q: TrigPoly, name: str) -> TrigPoly:
+def check_deadline(deadline, what):
+    # in the process the limit is checked once the (uninterruptible) FLINT call returns
+    if deadline is not None and time.monotonic() > deadline:
+        raise TimeoutExceeded(f"{what} ran past its deadline")
+
+
+@hard_limit()
+@timeout_step("resultant", limit="timeout")
+def resultant(p: TrigPoly, q: TrigPoly, name: str, *, timeout: float | None = None) -> TrigPoly:
     """Resultant of ``p`` and ``q`` with respect to a variable or an angle.
 
     Parameters
@@ -60,6 +72,10 @@ def resultant(p: TrigPoly, q: TrigPoly, name: str) -> TrigPoly:
     name : str
         An ordinary variable (result in the same ring) or an angle (result in
         the ring of the other angles and the variables, via ``t = tan(name/2)``).
+    timeout : float, optional
+        Seconds; a hard limit (:mod:`trigfactor.isolation`: the resultant is one FLINT
+        call, which only an isolated process can stop), past them
+        :class:`~trigfactor.errors.TimeoutExceeded` is raised.
 
     Returns
     -------
@@ -85,18 +101,26 @@ def resultant(p: TrigPoly, q: TrigPoly, name: str) -> TrigPoly:
             raise TrigFactorError(f"resultant expects TrigPoly arguments, not {type(x).__name__}", x)
     p.ring.check_same(q.ring)
     ring = p.ring
+    deadline = deadline_for(timeout)
     if name in ring.variables:
         j = ring.variable_index(name)
         var = ring.generator_names[j]
-        return ring.from_flint(p._poly.resultant(q._poly, var))
+        res = p._poly.resultant(q._poly, var)
+        check_deadline(deadline, "resultant")
+        return ring.from_flint(res)
     if name in ring.angles:
-        return _angle_resultant(p, q, name).value
+        return _angle_resultant(p, q, name, deadline).value
     raise TrigParseError(f"unknown name {name!r}; the ring has angles {list(ring.angles)} "
                          f"and variables {list(ring.variables)}", name)
 
 
-def angle_resultant(p: TrigPoly, q: TrigPoly, name: str) -> Resultant:
+@hard_limit()
+@timeout_step("angle_resultant", limit="timeout")
+def angle_resultant(p: TrigPoly, q: TrigPoly, name: str, *,
+                    timeout: float | None = None) -> Resultant:
     """Like :func:`resultant` for an angle, returning a :class:`Resultant` with the chart's resultant too.
+
+    ``timeout`` (seconds) as for :func:`resultant`.
 
     Examples
     --------
@@ -112,10 +136,10 @@ def angle_resultant(p: TrigPoly, q: TrigPoly, name: str) -> Resultant:
     >>> r.misses_pi, str(r.value), str(r.chart)
     (True, '0', '2')
     """
-    return _angle_resultant(p, q, name)
+    return _angle_resultant(p, q, name, deadline_for(timeout))
 
 
-def _angle_resultant(p, q, name):
+def _angle_resultant(p, q, name, deadline=None):
     ring = p.ring
     k = ring.angle_index(name)
     Np, dp = numerator(p)
@@ -123,6 +147,7 @@ def _angle_resultant(p, q, name):
     tctx = tangent_context(ring)
     t = tctx.names()[k]
     res = Np.resultant(Nq, t)
+    check_deadline(deadline, "resultant")
     drop_p = 2 * dp[k] - int(Np.degrees()[k])
     drop_q = 2 * dq[k] - int(Nq.degrees()[k])
     misses = bool(drop_p and drop_q)

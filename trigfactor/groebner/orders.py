@@ -95,6 +95,10 @@ class MonomialOrder:
     def __setattr__(self, name, value):
         raise AttributeError("MonomialOrder is immutable")
 
+    def __reduce__(self):
+        # rebuilt from its blocks (the per-context cache is derived data)
+        return (MonomialOrder, (self._blocks,))
+
     @classmethod
     def lex(cls, variables: Sequence[str]) -> MonomialOrder:
         """Lexicographic order, ``variables[0]`` most significant.
