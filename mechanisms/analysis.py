@@ -52,7 +52,7 @@ import time
 from dataclasses import replace
 
 import numpy as np
-from trigfactor.isolation import hard_limit
+from trigfactor import hard_limit
 
 from .conditions import RingConditions
 from .deadline import Deadline

@@ -37,7 +37,7 @@ from trigfactor.ideal.solve import RealPoint, real_solutions
 from trigfactor.ideal.trig_ideal import ComponentList, CSPolynomial, TrigIdeal
 from trigfactor.progress import ProgressPrinter
 from trigfactor.timelimit import CommandTimeLimit
-from trigfactor.isolation import in_process
+from trigfactor.isolation import PointServer, hard_limit, in_process, thread_server
 
 __all__ = [
     # the ring, its elements and their representations
@@ -56,8 +56,9 @@ __all__ = [
     "ProgressPrinter",
     # the hard --timeout of both command lines (library checks + SIGALRM + watchdog)
     "CommandTimeLimit",
-    # timeout= of the library is a hard limit (an isolated process); this opts out
-    "in_process",
+    # timeout= of the library is a hard limit (a call in an isolated process, killed at
+    # its limit); in_process opts out; the point server also runs the sweeps' points
+    "in_process", "hard_limit", "PointServer", "thread_server",
 ]
 
 _moved.register()

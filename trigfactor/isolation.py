@@ -41,11 +41,8 @@ Examples
 
 from __future__ import annotations
 
-import collections
 import contextlib
-import copyreg
 import functools
-import io
 import json
 import os
 import pickle
@@ -58,12 +55,15 @@ import threading
 import time
 import traceback
 import weakref
+from collections.abc import Callable, Hashable, Iterator
+from typing import Any
 
+from trigfactor.pickling import dumps
 from trigfactor.errors import (IsolationError, TimeoutExceeded, TrigFactorError,
                                deadline_for, report_steps_to)
 
 __all__ = ["PointServer", "ServerDied", "thread_server", "start", "hard_limit", "in_process",
-           "isolating", "dumps", "main", "KILL_AFTER", "CAN_ISOLATE"]
+           "isolating", "main", "KILL_AFTER", "CAN_ISOLATE"]
 
 #: Seconds a new server may take to import and warm up before it is called dead.
 START_SECONDS = 120.0
@@ -81,72 +81,6 @@ _TAG = struct.Struct(">cQ")
 
 class ServerDied(RuntimeError):
     """The point server stopped answering (it is killed and restarted on the next call)."""
-
-
-# ---------------------------------------------------------------------------- pickling
-
-def _flint_table():
-    # python-flint's polynomials and balls have no pickling of their own: exact
-    # reductions (terms with fmpq coefficients; an arb as mantissa-exponent pairs)
-    import flint
-    table = {flint.fmpq_mpoly: _reduce_mpoly, flint.fmpz_mpoly: _reduce_mpoly,
-             flint.arb: _reduce_arb,
-             flint.acb: lambda z: (flint.acb, (z.real, z.imag)),
-             flint.fmpz_poly: lambda p: (flint.fmpz_poly, ([int(c) for c in p.coeffs()],)),
-             flint.fmpq_poly: lambda p: (flint.fmpq_poly, (p.coeffs(),))}
-    for mat in (flint.fmpz_mat, flint.fmpq_mat):
-        table[mat] = lambda m: (type(m), (m.nrows(), m.ncols(), m.entries()))
-    return table
-
-
-def _reduce_mpoly(p):
-    ctx = p.context()
-    return (_rebuild_mpoly, (type(p).__name__, ctx.names(), ctx.ordering().value,
-                             tuple(p.to_dict().items())))
-
-
-def _rebuild_mpoly(kind, names, ordering, terms):
-    import flint
-    ctx = getattr(flint, kind + "_ctx").get(names, ordering)   # contexts are interned
-    return ctx.from_dict(dict(terms))
-
-
-def _reduce_arb(x):
-    if not x.is_finite():
-        return (_rebuild_arb, (x.str(radius=True),))
-    return (_rebuild_arb, (x.mid().man_exp(), x.rad().man_exp()))
-
-
-def _rebuild_arb(mid, rad=None):
-    import flint
-    return flint.arb(mid) if rad is None else flint.arb(mid, rad)
-
-
-@functools.lru_cache(maxsize=1)
-def _pickler_class():
-    try:
-        import cloudpickle
-        base = cloudpickle.Pickler
-    except ImportError:  # pragma: no cover - the [sweep] extra brings it
-        base = pickle.Pickler
-    # a class attribute: the C pickler reads its table when it is made
-    table = collections.ChainMap(_flint_table(),
-                                 getattr(base, "dispatch_table", copyreg.dispatch_table))
-    return type("_Pickler", (base,), {"dispatch_table": table})
-
-
-def dumps(obj):
-    """Pickle ``obj`` for the point server: cloudpickle (functions of ``__main__`` by value)
-    when installed, and python-flint's polynomials, balls and matrices exactly.
-
-    >>> import flint, pickle
-    >>> p = flint.fmpq_mpoly_ctx.get(("a", "b"), "lex").gens()[0] / 3 + 1
-    >>> pickle.loads(dumps([p, flint.arb(1) / 3]))[0] == p
-    True
-    """
-    out = io.BytesIO()
-    _pickler_class()(out, protocol=pickle.HIGHEST_PROTOCOL).dump(obj)
-    return out.getvalue()
 
 
 def _write_all(fd, data):
@@ -215,7 +149,7 @@ class PointServer:
         Run once in each new server before its first call (importable by name).
     """
 
-    def __init__(self, warm=None):
+    def __init__(self, warm: Callable[[], object] | None = None) -> None:
         self._warm = warm
         self._proc = None
         self._finalizer = None
@@ -246,7 +180,8 @@ class PointServer:
             self._start(deadline)
         return self._proc
 
-    def run(self, func, args, timeout=None, key=None):
+    def run(self, func: Callable[..., Any], args: tuple, timeout: float | None = None,
+            key: Hashable = None) -> tuple[Any, str | None]:
         """``(func(*args), None)`` or ``(None, "timeout" | why the call failed)``.
 
         The first call of each ``key`` runs in the server itself (its caches stay warm for
@@ -266,7 +201,9 @@ class PointServer:
                     return None, f"the point server died ({exc})"
         raise AssertionError("unreachable")  # pragma: no cover
 
-    def call(self, func, args, kwargs, deadline, *, progress=None, limit=None, name=None):
+    def call(self, func: Callable[..., Any], args: tuple, kwargs: dict[str, Any],
+             deadline: float | None, *, progress: Callable[[str], object] | None = None,
+             limit: float | None = None, name: str | None = None) -> Any:
         """``func(*args, **kwargs)`` in a child forked from the server, killed at ``deadline``.
 
         ``deadline`` is a :func:`time.monotonic` value (one clock for both processes) or
@@ -313,7 +250,7 @@ class PointServer:
         raise IsolationError(f"the isolated process of {getattr(func, '__name__', func)} "
                              f"died ({payload.decode()}) without an answer", func)
 
-    def close(self):
+    def close(self) -> None:
         """Stop the server (idempotent)."""
         if self._finalizer is not None:
             self._finalizer()
@@ -344,13 +281,13 @@ def _stop(proc):
 _local = threading.local()
 
 
-def start():
+def start() -> None:
     """Start this thread's point server now (it starts on the first isolated call
     otherwise, which then waits for it: about a second)."""
     thread_server()._ready()
 
 
-def thread_server(warm=None):
+def thread_server(warm: Callable[[], object] | None = None) -> PointServer:
     """This thread's :class:`PointServer` (one per thread: a server runs one call at a time).
 
     ``warm`` is used when the thread's server is first made.
@@ -367,7 +304,7 @@ def thread_server(warm=None):
 _IN_SERVER = False
 
 
-def isolating():
+def isolating() -> bool:
     """True when a call given ``timeout=`` here would run isolated (see the module doc).
 
     >>> isolating() == CAN_ISOLATE
@@ -380,7 +317,7 @@ def isolating():
 
 
 @contextlib.contextmanager
-def in_process():
+def in_process() -> Iterator[None]:
     """Within it, calls of this thread given ``timeout=`` run in the process, with the
     cooperative checks only (the command lines, which have their own hard limit, use it)."""
     _local.depth = getattr(_local, "depth", 0) + 1
@@ -390,7 +327,8 @@ def in_process():
         _local.depth -= 1
 
 
-def hard_limit(quick=None, name=None):
+def hard_limit(quick: Callable[..., bool] | None = None,
+               name: str | None = None) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Decorator of a public entry point taking ``timeout=`` (and maybe ``progress=``):
     given a timeout, the call runs isolated when :func:`isolating` (see the module doc).
 
@@ -590,7 +528,7 @@ def _alarm(signum, frame):
     raise _WarmTimeout
 
 
-def main():
+def main() -> None:
     """The server's loop (run by :class:`PointServer` in a fresh interpreter)."""
     global _IN_SERVER
     _IN_SERVER = True
@@ -601,7 +539,6 @@ def main():
     os.dup2(2, 1)                   # stray prints of a call never enter the protocol
     _die_with_parent()
     warm = _read_frame(proto_in)
-    import trigfactor  # noqa: F401  (the engine, imported once for every child)
     if warm is not None:
         warm()
     _write_frame(proto_out, ("ready", os.getpid()))

@@ -31,6 +31,6 @@ Examples
 
 from __future__ import annotations
 
-from trigfactor.isolation import PointServer, ServerDied, main, thread_server
+from trigfactor import PointServer, thread_server
 
-__all__ = ["PointServer", "ServerDied", "thread_server", "main"]
+__all__ = ["PointServer", "thread_server"]

@@ -14,7 +14,8 @@ import time
 import pytest
 
 from trigfactor import TimeoutExceeded, TrigRing, factor, in_process, resultant
-from trigfactor.isolation import CAN_ISOLATE, PointServer, dumps, isolating, start
+from trigfactor.isolation import CAN_ISOLATE, PointServer, isolating, start
+from trigfactor.pickling import dumps
 
 pytestmark = pytest.mark.skipif(not CAN_ISOLATE, reason="no os.fork: calls run in the process")
 
