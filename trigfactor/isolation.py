@@ -260,7 +260,10 @@ class PointServer:
 def _killed(steps, last, limit):
     exc = TimeoutExceeded("stopped inside one uninterruptible computation (its isolated "
                           "process was killed)")
-    exc.steps = list(steps) + ([last] if last and last not in steps else [])
+    # a recursive step (or one entry point calling its namesake) is named once, as in
+    # the process (timeout_step)
+    named = [s for k, s in enumerate(steps) if not k or steps[k - 1] != s]
+    exc.steps = named + ([last] if last and last not in named else [])
     exc.limit = limit
     return exc
 
