@@ -227,6 +227,7 @@ class PointServer:
                 if tag == b"P":
                     if progress is not None:
                         progress(payload.decode())
+                    _write_tagged(proc.stdin.fileno(), b"A", b"")     # go on
                     continue
                 break
         except BaseException:
@@ -243,9 +244,10 @@ class PointServer:
             raise exc
         if tag == b"K":
             steps, last = json.loads(payload)
-            name = name or getattr(func, "__name__", None)
             if name and steps[:1] != [name]:
                 steps.insert(0, name)
+            elif not steps:             # killed before its first step: the call's name
+                steps = [getattr(func, "__name__", str(func))]
             raise _killed(steps, last, limit)
         raise IsolationError(f"the isolated process of {getattr(func, '__name__', func)} "
                              f"died ({payload.decode()}) without an answer", func)
@@ -284,10 +286,20 @@ def _stop(proc):
 _local = threading.local()
 
 
+def _call_by_name(module, name):
+    import importlib
+    return getattr(importlib.import_module(module), name)()
+
+
+#: The warm-up of the servers of isolated calls (:mod:`trigfactor._warm`, named, not
+#: imported: the engine's layers import this module).
+WARM = functools.partial(_call_by_name, "trigfactor._warm", "run")
+
+
 def start() -> None:
     """Start this thread's point server now (it starts on the first isolated call
     otherwise, which then waits for it: about a second)."""
-    thread_server()._ready()
+    thread_server(WARM)._ready()
 
 
 def thread_server(warm: Callable[[], object] | None = None) -> PointServer:
@@ -348,7 +360,7 @@ def hard_limit(quick: Callable[..., bool] | None = None,
                 deadline = deadline_for(timeout)           # checks the value, here
                 progress = kwargs.get("progress")
                 kwargs = dict(kwargs, progress=None) if progress is not None else kwargs
-                return thread_server().call(run, args, kwargs, deadline, progress=progress,
+                return thread_server(WARM).call(run, args, kwargs, deadline, progress=progress,
                                             limit=timeout, name=name)
             with in_process():
                 return fn(*args, **kwargs)
@@ -425,8 +437,12 @@ def _child_exception(exc):
         return dumps(IsolationError(f"{type(exc).__name__}: {exc}"))
 
 
-def _run_isolated(request, out):
-    """In the forked child: run the call, stream its steps and progress, answer."""
+def _run_isolated(request, out, ack):
+    """In the forked child: run the call, stream its steps and progress, answer.
+
+    A progress line waits for the caller's ``progress`` to return (its acknowledgement on
+    ``ack``), as in the process: a callback that waits holds the computation, one that
+    raises ends it (the caller then closes the server, which kills this child)."""
     func, args, kwargs, deadline, streamed = request
     stack = []
 
@@ -438,8 +454,13 @@ def _run_isolated(request, out):
         _write_tagged(out, b"S", json.dumps(stack).encode())
 
     report_steps_to(step)
+    def progress(message):
+        _write_tagged(out, b"P", str(message).encode())
+        if not os.read(ack, 1):
+            os._exit(1)                      # the server is gone
+
     if streamed:
-        kwargs["progress"] = lambda message: _write_tagged(out, b"P", str(message).encode())
+        kwargs["progress"] = progress
     if deadline is not None:
         kwargs["timeout"] = max(0.0, deadline - time.monotonic())
     try:
@@ -462,23 +483,31 @@ def _isolated(blob, deadline, proto_in, proto_out):
             f"the call could not be unpickled in the point server "
             f"({type(exc).__name__}: {exc})")))
         return True
-    pid, fd = _fork((proto_in, proto_out))
+    ack_r, ack_w = os.pipe()
+    pid, fd = _fork((proto_in, proto_out, ack_w))
     if pid == 0:
         code = 0
         try:
-            _run_isolated(request, fd)
+            _run_isolated(request, fd, ack_r)
         except BaseException:
             code = 1
         os._exit(code)
+    os.close(ack_r)
     kill_at = None if deadline is None else max(deadline, time.monotonic()) + KILL_AFTER
-    steps, last, answer = [], "", None
+    steps, last, answer, pending = [], "", None, False
     try:
         while answer is None:
             wait = None if kill_at is None else max(0.0, kill_at - time.monotonic())
             ready = select.select([fd, proto_in], [], [], wait)[0]
-            if proto_in in ready:           # the caller closed the pipe (or sent more)
-                os.kill(pid, signal.SIGKILL)
-                return False
+            if proto_in in ready:           # the caller's progress returned, or it left
+                try:
+                    _read_tagged(proto_in)
+                    pending = False
+                    os.write(ack_w, b"a")
+                    continue
+                except (ServerDied, OSError):
+                    os.kill(pid, signal.SIGKILL)
+                    return False
             if not ready:
                 os.kill(pid, signal.SIGKILL)
                 answer = (b"K", json.dumps([steps, last]).encode())
@@ -492,11 +521,18 @@ def _isolated(blob, deadline, proto_in, proto_out):
             elif tag == b"P":
                 last = " ".join(payload.decode().split())
                 _write_tagged(proto_out, tag, payload)
+                pending = True              # the caller acknowledges once it returns
             else:
                 answer = (tag, payload)
     finally:
         os.close(fd)
+        os.close(ack_w)
         _, status = os.waitpid(pid, 0)
+    if pending:                     # the child was killed while the caller's progress ran
+        try:
+            _read_tagged(proto_in)
+        except ServerDied:
+            return False
     _write_tagged(proto_out, *(answer or (b"X", _status(status).encode())))
     return True
 

@@ -67,7 +67,16 @@ def _pickler_class():
     # a class attribute: the C pickler reads its table when it is made
     table = collections.ChainMap(_flint_table(),
                                  getattr(base, "dispatch_table", copyreg.dispatch_table))
-    return type("_Pickler", (base,), {"dispatch_table": table})
+    inherited = getattr(base, "reducer_override", None)
+
+    def reducer_override(self, obj):
+        # a type's own exact reduction for these pickles (TrigPoly: its flint polynomial)
+        own = getattr(type(obj), "__reduce_flint__", None)
+        if own is not None:
+            return own(obj)
+        return NotImplemented if inherited is None else inherited(self, obj)
+    return type("_Pickler", (base,), {"dispatch_table": table,
+                                      "reducer_override": reducer_override})
 
 
 def dumps(obj):

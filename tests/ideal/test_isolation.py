@@ -13,7 +13,8 @@ import time
 
 import pytest
 
-from trigfactor import TimeoutExceeded, TrigRing, factor, in_process, resultant
+from trigfactor import TimeoutExceeded, TrigRing, factor, hard_limit, in_process, resultant
+from trigfactor.errors import timeout_step
 from trigfactor.isolation import CAN_ISOLATE, PointServer, isolating, start
 from trigfactor.pickling import dumps
 
@@ -56,15 +57,26 @@ def test_one_long_flint_call_is_stopped_at_its_limit_naming_the_step():
     assert "time limit of 1 s exceeded in resultant" in str(info.value)
 
 
+@hard_limit()
+@timeout_step("outer", limit="timeout")
+def _nested_long_call(p, q, *, timeout=None, progress=None):
+    progress("the big resultant")
+    return _inner(p, q)
+
+
+@timeout_step("inner")
+def _inner(p, q):
+    return p._poly.resultant(q._poly, "a")
+
+
 def test_the_kill_names_the_steps_and_the_last_progress_line():
-    # minimal_primes of a principal ideal: the factor strategy, whose FLINT factorization
-    # of the large product is the long call; the step stack and progress lines are streamed
-    I = R.ideal([P * Q])
+    # the steps entered in the child and its progress lines are streamed to the server,
+    # which names them when it kills the child inside the FLINT call
     messages = []
     with pytest.raises(TimeoutExceeded) as info:
-        I.minimal_primes(timeout=0.5, progress=messages.append)
-    assert info.value.steps[0] == "minimal_primes"
-    assert info.value.limit == 0.5
+        _nested_long_call(P, Q, timeout=0.5, progress=messages.append)
+    assert info.value.steps == ["outer", "inner", "the big resultant"]
+    assert info.value.limit == 0.5 and messages == ["the big resultant"]
 
 
 def test_isolated_results_are_those_of_the_process():
@@ -161,3 +173,18 @@ def test_flint_objects_round_trip_exactly():
     assert back[0].mid() == ball.mid() and back[0].rad() == ball.rad()
     assert back[1].imag.rad() == ball.rad() and back[2] == P._poly
     assert back[2].context() is P._poly.context()
+
+
+def test_progress_holds_the_call_as_in_the_process():
+    # the child waits for each progress line's callback: one that waits past the kill
+    # leaves the server in step for the next call; one that raises ends the call
+    def slow(message):
+        time.sleep(1.5)
+    with pytest.raises(TimeoutExceeded):
+        _nested_long_call(P, Q, timeout=0.2, progress=slow)
+
+    def stop(message):
+        raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt):
+        _nested_long_call(P, Q, timeout=30, progress=stop)
+    assert factor(R("cos(x)**2 - a**2"), timeout=30) == factor(R("cos(x)**2 - a**2"))

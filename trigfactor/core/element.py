@@ -15,7 +15,7 @@ from numbers import Integral
 from typing import TYPE_CHECKING, Any
 
 from trigfactor.core.scalars import as_fmpq
-from trigfactor.errors import IncompatibleRingError, TrigParseError
+from trigfactor.errors import IncompatibleRingError, TrigParseError, VerificationError
 
 if TYPE_CHECKING:  # annotations only: the ring imports this module
     from collections.abc import Mapping
@@ -275,6 +275,11 @@ class TrigPoly:
     def __reduce__(self):
         return (_rebuild_element, (self._ring, self.to_cs_text()))
 
+    def __reduce_flint__(self):
+        # the reduction of trigfactor.pickling (isolated calls), which pickles flint
+        # polynomials exactly: the canonical polynomial itself, no printing and parsing
+        return (_element_from_flint, (self._ring, self._poly))
+
     # -- substitution and evaluation ---------------------------------------------
     def subs(self, values: Mapping[str, object] | None = None, **kwargs: object) -> TrigPoly:
         """Substitute exact values (or elements of the ring) for ordinary variables.
@@ -390,3 +395,10 @@ class TrigPoly:
 
 def _rebuild_element(ring, cs_text):
     return ring.from_cs(cs_text)
+
+
+def _element_from_flint(ring, poly):
+    if poly.context() is not ring.ctx:
+        raise VerificationError("a pickled element's polynomial is not in its ring's context",
+                                poly)
+    return TrigPoly._new(ring, poly)
