@@ -42,3 +42,22 @@ def test_timeout_names_the_step_inside_the_stage(message, step):
     assert exc.limit == LIMIT and f"time limit of {LIMIT:g} s exceeded in analyze > {step}" in str(exc)
     assert elapsed < LIMIT + 3.0
 
+
+
+def test_isolated_analysis_gives_the_in_process_report():
+    # analyze(timeout=) runs in an isolated process (trigfactor.isolation); the paper's
+    # 8-link result must come back the same as in the process, timings aside
+    import json
+
+    def strip(report):
+        data = json.loads(report.to_json())
+        data.pop("timings", None)
+        return data
+    system = EightLink().build()
+    messages = []
+    there = analyze(system, timeout=300, progress=messages.append)
+    with trigfactor.in_process():
+        here = analyze(system, timeout=300)
+    assert strip(there) == strip(here)
+    assert [m.dof for m in there.modes] == [2, 1, 1, 1, 1] and len(there.transitions) == 8
+    assert any("motion modes" in m for m in messages)
