@@ -152,6 +152,7 @@ class PointServer:
     def __init__(self, warm: Callable[[], object] | None = None) -> None:
         self._warm = warm
         self._proc = None
+        self._pid = os.getpid()
         self._finalizer = None
 
     def _start(self, deadline=None):
@@ -165,7 +166,7 @@ class PointServer:
         flags = subprocess._args_from_interpreter_flags()
         proc = subprocess.Popen([sys.executable, *flags, "-c", boot], stdin=subprocess.PIPE,
                                 stdout=subprocess.PIPE, env=env, close_fds=True)
-        self._proc = proc
+        self._proc, self._pid = proc, os.getpid()
         self._finalizer = weakref.finalize(self, _stop, proc)
         limit = time.monotonic() + START_SECONDS
         try:
@@ -176,6 +177,11 @@ class PointServer:
             raise ServerDied("the point server did not start") from None
 
     def _ready(self, deadline=None):
+        if self._proc is not None and self._pid != os.getpid():
+            # a forked copy of the caller (multiprocessing): the server is its parent's
+            if self._finalizer is not None:
+                self._finalizer.detach()
+            self._proc = self._finalizer = None
         if self._proc is None or self._proc.poll() is not None:
             self._start(deadline)
         return self._proc

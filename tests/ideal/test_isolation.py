@@ -188,3 +188,4 @@ def test_progress_holds_the_call_as_in_the_process():
     with pytest.raises(KeyboardInterrupt):
         _nested_long_call(P, Q, timeout=30, progress=stop)
     assert factor(R("cos(x)**2 - a**2"), timeout=30) == factor(R("cos(x)**2 - a**2"))
+
