@@ -10,17 +10,17 @@ from any thread; the caller's own flags such as ``-O`` passed on) that imports t
 engine and then only ever has one thread, so forking it is safe (a fork of the caller,
 whose other threads may hold locks, is never made).  For each call it forks a child that
 unpickles the call, runs it with the time left, and streams back what it does: the
-``progress=`` lines (given to the caller's ``progress`` in the calling thread) and the
-steps it enters (:func:`~trigfactor.errors.timeout_step`); then its result or its
-exception, pickled (flint polynomials and balls exactly, :func:`dumps`).  Half a second
+``progress=`` lines (given to the caller's ``progress`` in the calling thread; the child
+waits for it to return, as in the process) and the steps it enters
+(:func:`~trigfactor.errors.timeout_step`); then its result or its exception, pickled
+(flint polynomials and balls exactly, :func:`trigfactor.pickling.dumps`).  Half a second
 past the limit (:data:`KILL_AFTER`: the child's own checks, which name their steps,
 have the first word) the server kills the child and the caller gets
 :class:`~trigfactor.errors.TimeoutExceeded` naming the steps the child was in and its last
 progress line.  Inside a child (or a point server, or :func:`in_process`, or a call made
 by another decorated call) calls run in the process: limits never nest.
 
-The server speaks length-prefixed pickles on its stdin and stdout (stray output goes to
-stderr) and exits when its caller closes the pipe or dies.  It also runs the sweep
+The server's side and the protocol are :mod:`trigfactor.isolation_server`.  It also runs the sweep
 points of :mod:`mechanisms.families` (:meth:`PointServer.run`: the first call of a key in
 the server itself, to keep its caches warm, later ones in forked children; JSON results).
 
