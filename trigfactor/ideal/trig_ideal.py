@@ -14,7 +14,6 @@ from __future__ import annotations
 import warnings
 from typing import TYPE_CHECKING, Any
 
-from trigfactor.core.cs_form import flint_to_sympy
 from trigfactor.core.element import TrigPoly
 from trigfactor.core.ring import TrigRing
 from trigfactor.decompose.dispatch import minimal_primes, primary_decomposition
@@ -22,9 +21,11 @@ from trigfactor.errors import IdealError, TrigParseError, deadline_for, timeout_
 from trigfactor.groebner.bases import MonomialOrder, groebner, reduce
 from trigfactor.groebner.ideal_ops import (BasisMembership, dimension_of, eliminate, intersect,
                                            quotient, radical_contains, saturate)
+from trigfactor.ideal.cs_polynomial import CSPolynomial
 from trigfactor.ideal.generators import GeneratorChoice, _monic_image
 from trigfactor.ideal.principal import principal_primes
 from trigfactor.ideal.solve import real_solutions
+from trigfactor.isolation import hard_limit
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Iterable, Sequence
@@ -35,53 +36,6 @@ if TYPE_CHECKING:
     from trigfactor.ideal.solve import RealPoint
 
 __all__ = ["TrigIdeal", "CSPolynomial", "ComponentList"]
-
-
-class CSPolynomial:
-    """A polynomial in the ``(c, s)`` generators and variables, kept as written.
-
-    Gröbner-basis elements are polynomials of ``Q[c, s, variables]`` that need
-    not be in the canonical form of the trig ring (the circle relation itself
-    is one, and is zero as a trig polynomial); this class keeps them intact.
-
-    Attributes
-    ----------
-    ring : TrigRing
-    poly : flint.fmpq_mpoly
-        The polynomial, in ``ring.ctx``.
-    """
-
-    __slots__ = ("ring", "poly")
-
-    def __init__(self, ring: TrigRing, poly: flint.fmpq_mpoly) -> None:
-        self.ring = ring
-        self.poly = poly
-
-    def to_cs(self) -> sympy.Expr:
-        """The polynomial as a sympy expression in ``c_*``, ``s_*`` and the variables."""
-        return flint_to_sympy(self.poly, self.ring.generator_names)
-
-    def to_trig(self) -> TrigPoly:
-        """The trig polynomial it defines (canonical form; zero for a circle relation)."""
-        return self.ring.from_flint(self.poly)
-
-    def to_sympy(self) -> sympy.Expr:
-        """Multiple-angle form of :meth:`to_trig`."""
-        return self.to_trig().to_sympy()
-
-    def __eq__(self, other):
-        if isinstance(other, CSPolynomial):
-            return self.ring is other.ring and self.poly == other.poly
-        return NotImplemented
-
-    def __hash__(self):
-        return hash((self.ring, str(self.poly)))
-
-    def __str__(self):
-        return str(self.to_cs())
-
-    def __repr__(self):
-        return f"CSPolynomial({str(self)!r})"
 
 
 def _order(ring, order, variables):
@@ -104,6 +58,15 @@ def _order(ring, order, variables):
     if order == "deglex":
         return MonomialOrder.deglex(names)
     raise IdealError(f"order must be 'lex', 'grevlex' ('tdeg'), 'deglex' or a MonomialOrder, not {order!r}", order)
+
+
+def _basis_cached(ideal, order="grevlex", variables=None, **kwargs):
+    # groebner(timeout=) with the basis already computed: no process to start for it
+    return variables is None and isinstance(order, str) and order in ideal._gb_cache
+
+
+def _dimension_known(ideal, **kwargs):
+    return ideal._dimension is not None or "grevlex" in ideal._gb_cache
 
 
 class TrigIdeal(GeneratorChoice):
@@ -148,6 +111,14 @@ class TrigIdeal(GeneratorChoice):
         self._peers = ()            # ideals whose trig generators' choice may carry over
         self._projections: dict[Any, Any] = {}  # dropped names -> (kept basis, projection), per object
         self._member: BasisMembership | None = None  # the BasisMembership of contains(), built on first use
+
+    def __getstate__(self):
+        # pickled with its caches (an isolated call's answer is the same object as the
+        # one computed in the process), but not the membership tester: FLINT integer
+        # polynomials of a private context, rebuilt on first use
+        state = dict(self.__dict__)
+        state["_member"] = None
+        return state
 
     # -- basic data --------------------------------------------------------------
     @property
@@ -205,6 +176,7 @@ class TrigIdeal(GeneratorChoice):
             self._gb_cache[key] = basis
         return basis
 
+    @hard_limit(quick=_basis_cached)
     @timeout_step("groebner", limit="timeout")
     def groebner(self, order: str | MonomialOrder = "grevlex", variables: Sequence[str] | None = None,
                  *, timeout: float | None = None, deadline: float | None = None) -> list[CSPolynomial]:
@@ -311,6 +283,7 @@ class TrigIdeal(GeneratorChoice):
         return all(other.contains(g) for g in self._gens)
 
     # -- dimension and structure ---------------------------------------------------
+    @hard_limit(quick=_dimension_known)
     @timeout_step("dimension", limit="timeout")
     def dimension(self, *, timeout: float | None = None) -> int:
         """Krull dimension over Q (``-1`` for the unit ideal): the DOF of a motion mode.
@@ -323,6 +296,7 @@ class TrigIdeal(GeneratorChoice):
                                            self._ring.ctx)
         return self._dimension
 
+    @hard_limit()
     @timeout_step("intersect", limit="timeout")
     def intersect(self, other: TrigIdeal, *, timeout: float | None = None) -> TrigIdeal:
         """Intersection of two ideals of the same ring."""
@@ -331,6 +305,7 @@ class TrigIdeal(GeneratorChoice):
         return self._new(intersect(self._basis(deadline=d), other._basis(deadline=d),
                                    self._ring.ctx, d))
 
+    @hard_limit()
     @timeout_step("saturate", limit="timeout")
     def saturate(self, p: object, *, timeout: float | None = None) -> TrigIdeal:
         """The saturation ``I : p**oo``."""
@@ -338,6 +313,7 @@ class TrigIdeal(GeneratorChoice):
         return self._new(saturate(self._basis(deadline=d), self._coerce(p)._poly,
                                   self._ring.ctx, d))
 
+    @hard_limit()
     @timeout_step("quotient", limit="timeout")
     def quotient(self, p: object, *, timeout: float | None = None) -> TrigIdeal:
         """The ideal quotient ``I : p``."""
@@ -345,6 +321,7 @@ class TrigIdeal(GeneratorChoice):
         return self._new(quotient(self._basis(deadline=d), self._coerce(p)._poly,
                                   self._ring.ctx, d))
 
+    @hard_limit()
     @timeout_step("radical_contains", limit="timeout")
     def radical_contains(self, p: object, *, timeout: float | None = None) -> bool:
         """True when some power of ``p`` lies in the ideal."""
@@ -352,6 +329,7 @@ class TrigIdeal(GeneratorChoice):
         return radical_contains(self._basis(deadline=d), self._coerce(p)._poly,
                                 self._ring.ctx, d)
 
+    @hard_limit()
     @timeout_step("eliminate", limit="timeout")
     def eliminate(self, names: str | Sequence[str], *, timeout: float | None = None) -> TrigIdeal:
         """Elimination ideal: drop the given angles (their ``c``, ``s``) and variables.
@@ -367,6 +345,7 @@ class TrigIdeal(GeneratorChoice):
             raise TrigParseError(f"unknown names {sorted(unknown)} to eliminate", unknown)
         return self.projection(keep_angles + keep_vars, timeout=timeout)
 
+    @hard_limit()
     @timeout_step("projection", limit="timeout")
     def projection(self, names: str | Sequence[str], *, timeout: float | None = None) -> TrigIdeal:
         """The elimination ideal onto the given angles and variables, in the ring of those names.
@@ -445,6 +424,7 @@ class TrigIdeal(GeneratorChoice):
         return list(self._trig_gens)
 
     # -- decomposition ------------------------------------------------------------------
+    @hard_limit()
     @timeout_step("minimal_primes", limit="timeout")
     def minimal_primes(self, *, strategy: str = "auto", timeout: float | None = None,
                        progress: Callable[[str], None] | None = None) -> ComponentList:
@@ -492,6 +472,7 @@ class TrigIdeal(GeneratorChoice):
         return ComponentList([self._component(c) for c in dec.components], dec.strategy,
                               dec.stats)
 
+    @hard_limit()
     @timeout_step("primary_decomposition", limit="timeout")
     def primary_decomposition(self, *, strategy: str = "auto", timeout: float | None = None,
                               progress: Callable[[str], None] | None = None) -> ComponentList:
@@ -524,6 +505,7 @@ class TrigIdeal(GeneratorChoice):
         return self._from_basis(basis, prime=True)
 
     # -- real points ----------------------------------------------------------------------
+    @hard_limit()
     @timeout_step("real_solutions", limit="timeout")
     def real_solutions(self, inequalities: Iterable[object] = (), *, digits: int = 10,
                        strict: bool = True, timeout: float | None = None,
