@@ -264,14 +264,18 @@ class TrigFunctions:
         self.polys = tuple(polys)          # the elements compiled, for exact use elsewhere
         flint_polys = [p.poly for p in polys]
         self._values = _MonomialTable(flint_polys, len(names))
-        # stacked derivatives: for each angle d/ds then d/dc, then each variable
-        blocks = []
-        for _, i_s, i_c in self._units:
-            blocks += [[q.derivative(i_s) for q in flint_polys],
-                       [q.derivative(i_c) for q in flint_polys]]
-        blocks += [[q.derivative(i) for q in flint_polys] for i in self._vars]
-        self._derivs = _MonomialTable([q for b in blocks for q in b], len(names))
+        # the derivatives from the same table: d/dx_i of c x^e is (c e_i) x^(e - e_i), for
+        # each angle d/ds then d/dc, then each variable (no flint derivative, no second
+        # table: the Jacobian is one power, one product and one matrix product)
+        cols = [i for _, i_s, i_c in self._units for i in (i_s, i_c)] + self._vars
+        E = self._values.exponents
+        shift = np.eye(len(names), dtype=np.int64)[cols]
+        self._dexp = np.maximum(E[None, :, :] - shift[:, None, :], 0)     # (cols, monomials, vars)
+        self._dweight = E[:, cols].T.astype(float)                        # e_i of each monomial
         self._shape = (len(flint_polys), len(R.angles) + len(R.variables))
+        self._denominators = np.array([d for d, _, _ in self._units], float)
+        self._s_index = np.array([i_s for _, i_s, _ in self._units], dtype=np.int64)
+        self._c_index = np.array([i_c for _, _, i_c in self._units], dtype=np.int64)
 
     def _bases(self, x):
         x = np.asarray(x, float)
@@ -306,15 +310,17 @@ class TrigFunctions:
     def jacobian(self, x):
         """Jacobian at ``x``: shape ``(len(polys), len(angles) + len(variables))``."""
         bases = self._bases(x)
-        m, n = self._shape
-        flat = self._derivs(bases)
-        J = np.empty((m, n))
-        for k, (d, i_s, i_c) in enumerate(self._units):
-            ds, dc = flat[2 * k * m:(2 * k + 1) * m], flat[(2 * k + 1) * m:(2 * k + 2) * m]
-            J[:, k] = (ds * bases[i_c] - dc * bases[i_s]) / d
-        base = 2 * len(self._units) * m
-        for k in range(len(self._vars)):
-            J[:, len(self._units) + k] = flat[base + k * m:base + (k + 1) * m]
+        m, _ = self._shape
+        k = len(self._units)
+        if not m:
+            return np.empty(self._shape)
+        monomials = np.prod(np.power(bases, self._dexp), axis=2) * self._dweight
+        grads = self._values.coefficients @ monomials.T        # (polys, cols): d/ds, d/dc, d/dv
+        J = np.empty(self._shape)
+        # d/da p(s, c) = (c dp/ds - s dp/dc) / d for the unit a / d
+        J[:, :k] = (grads[:, 0:2 * k:2] * bases[self._c_index]
+                    - grads[:, 1:2 * k:2] * bases[self._s_index]) / self._denominators
+        J[:, k:] = grads[:, 2 * k:]
         return J
 
 
