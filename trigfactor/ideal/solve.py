@@ -34,7 +34,7 @@ from trigfactor.groebner.bases import MonomialOrder
 if TYPE_CHECKING:
     from collections.abc import Callable, Mapping
 
-__all__ = ["real_solutions", "RealPoint"]
+__all__ = ["real_solutions", "RealPoint", "grevlex_key"]
 
 
 class RealPoint(dict):
@@ -60,7 +60,7 @@ def _shape_position(ring, basis, rng, attempts=12, deadline=None, progress=None)
     names = tuple(ring.generator_names)
     n = len(names)
     order = MonomialOrder.grevlex(list(names))
-    key = order.sort_key(names)
+    key = grevlex_key      # the order's own sort key, without its general realisation
     std = standard_monomials([max(g.monoms(), key=key) for g in basis], n)
     dim = len(std)
     one = std.index((0,) * n)
@@ -88,6 +88,28 @@ def _shape_position(ring, basis, rng, attempts=12, deadline=None, progress=None)
         sols = [flint.fmpq_poly([sol[k, i + 1] for k in range(dim)]) for i in range(n)]
         return q, sols
     raise VerificationError("could not put a zero-dimensional prime in shape position", basis)
+
+
+def grevlex_key(e):
+    """Sort key of the exponent tuple ``e`` in grevlex with the variables in tuple order.
+
+    The same order as ``MonomialOrder.grevlex(names).sort_key(names)`` (total degree,
+    then the smaller exponent of the last variable that differs is the larger monomial),
+    computed directly: the order's key goes through its general realisation (variable
+    permutation, blocks, checks of unlisted generators), a third of the time of solving
+    the small systems of a linkage's slices and transitions, where every generator is
+    listed in ring order.
+
+    >>> names = ("x", "y", "z")
+    >>> general = MonomialOrder.grevlex(list(names)).sort_key(names)
+    >>> import itertools
+    >>> es = list(itertools.product(range(3), repeat=3))
+    >>> sorted(es, key=grevlex_key) == sorted(es, key=general)
+    True
+    """
+    # exponents from flint come as fmpz: one conversion to int, then int arithmetic
+    t = [-int(x) for x in reversed(e)]
+    return (-sum(t), tuple(t))
 
 
 def _reduced_multiplication_maps(basis, key, std):
