@@ -35,7 +35,7 @@ from .model import JointSpec, Linkage, exact_number
 from .errors import LinkageError
 
 __all__ = ["MechanismSystem", "LinkagePlugin", "JointSpec", "system_from_linkage",
-           "numeric_function", "numeric_jacobian"]
+           "numeric_function", "compiled_function", "numeric_jacobian"]
 
 
 def numeric_function(exprs, angles, variables):
@@ -73,6 +73,84 @@ def numeric_function(exprs, angles, variables):
         return np.array(fn(*[float(v) for v in values]), dtype=float)
 
     return call
+
+
+def compiled_function(exprs, angles, variables):
+    """:func:`numeric_function` compiled by a direct walk of the trees, without lambdify.
+
+    For the expressions a linkage's geometry is made of (sums, products, integer powers,
+    rationals, ``cos``/``sin`` of the angles, ``pi``): each node is printed once (shared
+    subexpressions are one text) in the order of its arguments, and the whole list is
+    compiled as one function, a small fraction of lambdify's printing (which sorts every
+    sum's terms and every product's factors for display).  The values agree with
+    :func:`numeric_function`'s to rounding, not bit for bit (the operations come in the
+    order of the trees, not of the printed form): used where only tolerance tests read
+    them (positions for the characteristics and the length scale, the inequalities'
+    signs), never for a printed number.  Any other node falls back to
+    :func:`numeric_function`.
+
+    Examples
+    --------
+    >>> t, L = sp.symbols("t L")
+    >>> f = compiled_function([L * sp.cos(t) + sp.Rational(1, 2), L**2 * sp.sin(2 * t)],
+    ...                       ["t"], ["L"])
+    >>> [round(float(v), 12) for v in f([0.0, 2.0])]
+    [2.5, 0.0]
+    """
+    names = list(angles) + list(variables)
+    memo = {}
+    try:
+        texts = [_source(sp.sympify(e), memo) for e in exprs]
+    except _Unsupported:
+        return numeric_function(exprs, angles, variables)
+    args = [f"_{i}" for i in range(len(names))]
+    rename = {n: a for n, a in zip(names, args)}
+    try:
+        body = ", ".join(texts).format(**rename)
+    except KeyError:              # a symbol that is not a coordinate: lambdify's message
+        return numeric_function(exprs, angles, variables)
+    code = f"def _compiled({', '.join(args)}):\n    return [{body}]\n"
+    space = {"cos": np.cos, "sin": np.sin}
+    exec(compile(code, "<compiled_function>", "exec"), space)     # our own text only
+    fn = space["_compiled"]
+
+    def call(values):
+        return np.array(fn(*[float(v) for v in values]), dtype=float)
+
+    return call
+
+
+class _Unsupported(Exception):
+    pass
+
+
+def _source(e, memo):
+    """Python text of ``e`` (symbols as ``{name}`` fields), or :class:`_Unsupported`."""
+    hit = memo.get(e)
+    if hit is not None:
+        return hit
+    if e.is_Integer:
+        text = f"({int(e)})"
+    elif e.is_Rational:
+        text = f"({int(e.p)}/{int(e.q)})"
+    elif e is sp.pi:
+        text = repr(float(sp.pi))
+    elif isinstance(e, sp.Symbol):
+        if not e.name.isidentifier():
+            raise _Unsupported(e)
+        text = "{" + e.name + "}"
+    elif isinstance(e, sp.Add):
+        text = "(" + " + ".join(_source(a, memo) for a in e.args) + ")"
+    elif isinstance(e, sp.Mul):
+        text = "(" + "*".join(_source(a, memo) for a in e.args) + ")"
+    elif isinstance(e, sp.Pow) and e.args[1].is_Integer and int(e.args[1]) >= 0:
+        text = f"({_source(e.args[0], memo)}**{int(e.args[1])})"
+    elif isinstance(e, (sp.cos, sp.sin)):
+        text = f"{type(e).__name__}({_source(e.args[0], memo)})"
+    else:
+        raise _Unsupported(e)
+    memo[e] = text
+    return text
 
 
 def numeric_jacobian(exprs, angles, variables):
@@ -184,8 +262,9 @@ class MechanismSystem:
 
     @cached_property
     def _position_fn(self):
+        # read by tolerance tests only (characteristics, length scales): compiled directly
         exprs = [c for _, xy in self.points for c in xy]
-        return numeric_function(exprs, self.angles, self.variables)
+        return compiled_function(exprs, self.angles, self.variables)
 
     @cached_property
     def _joint_fn(self):

@@ -21,7 +21,7 @@ from fractions import Fraction
 import numpy as np
 import sympy as sp
 
-from .base import numeric_function
+from .base import compiled_function
 from .deadline import as_deadline
 from .errors import NumericsError
 from .numerics import (DEFAULT_RTOL, TrigFunctions, coordinate_scales, length_scale,
@@ -489,7 +489,8 @@ def admissible_fn(system):
     """``f(x) -> bool``: every inequality of the system positive at the vector ``x``."""
     if not system.inequalities:
         return lambda x: True
-    f = numeric_function(system.inequalities, system.angles, system.variables)
+    # signs only: compiled directly (base.compiled_function), not by lambdify
+    f = compiled_function(system.inequalities, system.angles, system.variables)
     return lambda x: bool(np.all(f(x) > 0))
 
 
