@@ -29,6 +29,7 @@ from trigfactor.core.multiple_angle import cis, coarsen
 __all__ = ["FloatLiteral", "parse", "parse_all", "to_expr"]
 
 _TRIG = (sympy.cos, sympy.sin)
+_FORMS, _UNITS = "linear forms", "multiples of the units"     # keys of parse_all's memos
 
 # cos(m*u) is expanded by the addition theorem into a polynomial of degree m:
 # about 0.3 s at m = 1000, and quadratic beyond.  Larger multiples (such as the
@@ -114,9 +115,11 @@ def parse(ring, x, *, floats="error", _memos=None):
         raise TrigParseError(f"cannot read an object of type {type(expr).__name__} as a trig polynomial", x)
     if not isinstance(expr, sympy.Expr):
         raise TrigParseError(f"{_short(expr)} is not an expression (an equation or a boolean?)", expr)
-    forms = {}
     memos = _memos if _memos is not None else {}
-    extra = _extra_denominators(ring, expr, floats, forms)
+    # the cos/sin nodes' linear forms and their multiples of the ring's units, shared by
+    # the expressions of one parse_all (a joint's cos(phi_a) is read once, not per joint)
+    forms = memos.setdefault(_FORMS, {})
+    extra = _extra_denominators(ring, expr, floats, forms, memos.setdefault((_UNITS, ring), {}))
     if all(e == 1 for e in extra):
         return ring._element(_Walker(ring, floats, forms, memos.setdefault(ring, {})).walk(expr))
     fine = ring.with_denominators(extra)
@@ -240,6 +243,7 @@ def _plain_linear_form(ring, arg):
     """
     terms = arg.args if isinstance(arg, sympy.Add) else (arg,)
     coeffs = {}
+    angles = ring.angles
     for term in terms:
         if type(term) is sympy.Symbol:
             coeff, rest = sympy.S.One, term
@@ -248,36 +252,49 @@ def _plain_linear_form(ring, arg):
             coeff, rest = term.args
         else:
             return None
-        if rest.name not in ring.angles:
+        name = rest.name
+        if name not in angles:
             return None
-        coeffs[rest.name] = coeffs.get(rest.name, 0) + coeff
+        # a sympy sum only for a repeated angle (sympy's flattened Add has none)
+        coeffs[name] = coeffs[name] + coeff if name in coeffs else coeff
     return coeffs
 
 
-def _extra_denominators(ring, expr, floats="error", memo=None):
+def _extra_denominators(ring, expr, floats="error", memo=None, units=None):
     """Further division of each angle unit that the cos/sin arguments of ``expr`` need.
 
     Refuses a multiple of the resulting unit above :data:`MAX_MULTIPLE`
     before any ring with that unit is made.  ``memo``, a dict, receives the
-    :func:`_linear_form` of every cos/sin node, for the walker.
+    :func:`_linear_form` of every cos/sin node, for the walker (a node already in it
+    is not read again); ``units``, a dict for ``ring`` only, the coefficients of each
+    node's form in the ring's angle units (exact Fractions), so that a node shared by
+    several expressions is converted once.
     """
+    memo = memo if memo is not None else {}
+    units = units if units is not None else {}
     extra = {a: 1 for a in ring.angles}
     forms = []
     for func in expr.atoms(*_TRIG):
-        coeffs, quarter = _linear_form(ring, func, floats)
-        if memo is not None:
-            memo[func] = (coeffs, quarter)
-        forms.append((func, coeffs))
-        for name, r in coeffs.items():
-            d = ring.denominators[ring.angle_index(name)]
-            q = Fraction(int((r * d).p), int((r * d).q))
-            extra[name] = extra[name] * q.denominator // _gcd(extra[name], q.denominator)
+        scaled = units.get(func)
+        if scaled is None:
+            form = memo.get(func)
+            if form is None:
+                form = memo[func] = _linear_form(ring, func, floats)
+            scaled = units[func] = []
+            for name, r in form[0].items():
+                rd = r * ring.denominators[ring.angle_index(name)]
+                scaled.append((name, Fraction(int(rd.p), int(rd.q))))
+        forms.append((func, scaled))
+        for name, q in scaled:
+            if q.denominator != 1:
+                extra[name] = extra[name] * q.denominator // _gcd(extra[name], q.denominator)
     limits = ring.limits
-    for func, coeffs in forms:
+    for func, scaled in forms:
         terms = 1
-        for name, r in coeffs.items():
-            unit = ring.denominators[ring.angle_index(name)] * extra[name]
-            m = abs(r * unit)
+        for name, q in scaled:
+            e = extra[name]
+            unit = ring.denominators[ring.angle_index(name)] * e
+            m = abs(q * e)                  # the multiple of the unit: |r| * d * e
             if m > limits.max_multiple:
                 hint = ""
                 if floats == "exact" and func.has(FloatLiteral, sympy.Float):
