@@ -37,7 +37,9 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import itertools
+from collections.abc import Mapping
 
 import numpy as np
 import sympy as sp
@@ -206,8 +208,11 @@ def _apply(m, v, p):
     return (m[0][0] * p[0] + m[0][1] * p[1] + v[0], m[1][0] * p[0] + m[1][1] * p[1] + v[1])
 
 
-def find_symmetries(system, positions, rtol=1e-7, *, scale=None):
+def find_symmetries(system, positions, rtol=1e-7, *, scale=None, points=None):
     """Symmetries of a configuration relative to the frame points.
+
+    ``points``, optional: the positions as an array (rows in the order of
+    :attr:`MechanismSystem.points`), when the caller has it.
 
     Returns
     -------
@@ -221,9 +226,9 @@ def find_symmetries(system, positions, rtol=1e-7, *, scale=None):
     if np.hypot(*(x - o)) < rtol * scale:
         return {}
     names = [p for p, _ in system.points]
-    arr = np.array([positions[n] for n in names])
+    arr = np.array([positions[n] for n in names]) if points is None else points
     tol = rtol * scale
-    link_sets = {frozenset(pts) for _, pts in system.links}
+    link_sets = None
     out = {}
     for kind in SYMMETRY_KINDS:
         m, v = _isometry(kind, o, x)
@@ -233,6 +238,10 @@ def find_symmetries(system, positions, rtol=1e-7, *, scale=None):
         # elementwise the same differences and hypot as one image at a time
         near = np.hypot(arr[None, :, 0] - images[:, None, 0],
                         arr[None, :, 1] - images[:, None, 1]) < tol
+        if not near.any(axis=1).all():
+            continue           # a point with no image near it: _match would find no candidate
+        if link_sets is None:
+            link_sets = {frozenset(pts) for _, pts in system.links}
         cands = [[] for _ in names]
         for r, c in zip(*(k.tolist() for k in np.nonzero(near))):   # row-major: c ascending
             cands[r].append(c)
@@ -271,15 +280,17 @@ def symmetry_conditions(system, kind, perm):
     return out
 
 
-def coincident_pairs(system, positions, rtol=1e-7, *, scale=None):
-    """Pairs of distinct points at the same position, in point order."""
+def coincident_pairs(system, positions, rtol=1e-7, *, scale=None, points=None):
+    """Pairs of distinct points at the same position, in point order.
+
+    ``points`` as in :func:`find_symmetries`."""
     names = [p for p, _ in system.points]
     tol = rtol * (_scale(positions) if scale is None else scale)
     if len(names) < 2:
         return []
-    arr = np.array([positions[n] for n in names], float)
+    arr = np.array([positions[n] for n in names], float) if points is None else points
     # all pairs i < j in the order of itertools.combinations, in one hypot call
-    i, j = np.triu_indices(len(names), 1)
+    i, j = _pairs(len(names))
     close = np.hypot(arr[i, 0] - arr[j, 0], arr[i, 1] - arr[j, 1]) < tol
     return [(names[a], names[b]) for a, b in zip(i[close].tolist(), j[close].tolist())]
 
@@ -357,8 +368,16 @@ def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None, scaled=Fal
     return out
 
 
-def _all_collinear(pos, rtol):
-    pts = np.array(list(pos.values()))
+@functools.lru_cache(maxsize=64)
+def _pairs(n):
+    """``np.triu_indices(n, 1)`` (a pure function of ``n``, memoised; read-only arrays)."""
+    i, j = np.triu_indices(n, 1)
+    i.flags.writeable = j.flags.writeable = False
+    return i, j
+
+
+def _all_collinear(pos, rtol, points=None):
+    pts = np.array(list(pos.values())) if points is None else points
     sv = np.linalg.svd(pts - pts.mean(axis=0), compute_uv=False)
     return bool(sv[0] > 0 and sv[-1] < rtol * sv[0])
 
@@ -370,15 +389,17 @@ def parallel_links(system, positions, rtol=1e-7):
     """
     o, x = (positions[n] for n in system.frame_points[:2])
     d = x - o
-    out = []
-    for name, pts in system.links:
-        if len(pts) != 2 or set(system.frame_points[:2]) <= set(pts):
-            continue
-        v = positions[pts[1]] - positions[pts[0]]
-        # relative to both lengths (not at least 1): the same answer in any unit
-        if abs(d[0] * v[1] - d[1] * v[0]) < rtol * np.hypot(*d) * np.hypot(*v):
-            out.append(name)
-    return out
+    frame = set(system.frame_points[:2])
+    links = [(name, pts) for name, pts in system.links if len(pts) == 2 and not frame <= set(pts)]
+    if not links:
+        return []
+    # every link at once: elementwise the same products, differences and hypot as one
+    # link at a time
+    v = np.array([positions[b] - positions[a] for _, (a, b) in links], float)
+    cross = np.abs(d[0] * v[:, 1] - d[1] * v[:, 0])
+    # relative to both lengths (not at least 1): the same answer in any unit
+    near = cross < rtol * np.hypot(*d) * np.hypot(v[:, 0], v[:, 1])
+    return [name for (name, _), ok in zip(links, near.tolist()) if ok]
 
 
 def configuration_characteristics(system, coords, rtol=1e-7):
@@ -390,15 +411,18 @@ def configuration_characteristics(system, coords, rtol=1e-7):
         ``{"chains": {"A11-B11-B12-A12": shape, ...}, "symmetries": {kind: perm},
         "coincident": [(a, b), ...]}`` plus whatever the system's characteristic hook adds.
     """
-    pos = system.positions(coords)
+    x = system.vector(coords) if isinstance(coords, Mapping) else coords
+    # the positions once, as one array (rows in point order) and as the dict of its rows
+    arr = np.asarray(system._position_fn(x), float).reshape(-1, 2)
+    pos = {name: arr[i] for i, (name, _) in enumerate(system.points)}
     scale = _scale(pos)          # the configuration's size, computed once for every test
     out = {
         "chains": {"-".join(c): chain_shape(pos, c, rtol, scale=scale)
                    for c in four_bar_loops(system)},
-        "symmetries": find_symmetries(system, pos, rtol, scale=scale),
-        "coincident": coincident_pairs(system, pos, rtol, scale=scale),
+        "symmetries": find_symmetries(system, pos, rtol, scale=scale, points=arr),
+        "coincident": coincident_pairs(system, pos, rtol, scale=scale, points=arr),
     }
-    collinear = _all_collinear(pos, rtol)
+    collinear = _all_collinear(pos, rtol, points=arr)
     if collinear:
         out["collinear"] = True
     elif len(system.frame_points) >= 2:
