@@ -40,14 +40,18 @@ class GeneratorChoice:
         for p in list(self._basis()) + [g._poly for g in self._gens]:
             t = ring.from_flint(p)
             # a component's generators are its basis in canonical form: normalising
-            # (a Fourier conversion) once per distinct element gives the same list
-            if t.is_zero or t in raw:
+            # (a Fourier conversion) once per distinct element gives the same list.
+            # Distinct by flint's text of the canonical polynomial (one context: equal
+            # texts, equal elements), not by the elements' hash (a text per coefficient)
+            key = str(t._poly)
+            if t.is_zero or key in raw:
                 continue
-            raw.add(t)
+            raw.add(key)
             _, t = normalize(t)
-            if t in seen:
+            key = str(t._poly)
+            if key in seen:
                 continue
-            seen.add(t)
+            seen.add(key)
             cands.append(t)
         cands.sort(key=lambda t: (len(t.fourier()), sum(t.degrees()), str(t._poly)))
         chosen = self._mirrored_choice(cands)
