@@ -264,14 +264,11 @@ class TrigFunctions:
         self.polys = tuple(polys)          # the elements compiled, for exact use elsewhere
         flint_polys = [p.poly for p in polys]
         self._values = _MonomialTable(flint_polys, len(names))
-        # the derivatives from the same table: d/dx_i of c x^e is (c e_i) x^(e - e_i), for
-        # each angle d/ds then d/dc, then each variable (no flint derivative, no second
-        # table: the Jacobian is one power, one product and one matrix product)
+        # the derivatives, for each angle d/ds then d/dc, then each variable, as a second
+        # table made from the first: d/dx_i of c x^e is (c e_i) x^(e - e_i) (no flint
+        # derivative, no second walk over the terms)
         cols = [i for _, i_s, i_c in self._units for i in (i_s, i_c)] + self._vars
-        E = self._values.exponents
-        shift = np.eye(len(names), dtype=np.int64)[cols]
-        self._dexp = np.maximum(E[None, :, :] - shift[:, None, :], 0)     # (cols, monomials, vars)
-        self._dweight = E[:, cols].T.astype(float)                        # e_i of each monomial
+        self._derivs = _MonomialTable.derivatives(self._values, cols)
         self._shape = (len(flint_polys), len(R.angles) + len(R.variables))
         self._denominators = np.array([d for d, _, _ in self._units], float)
         self._s_index = np.array([i_s for _, i_s, _ in self._units], dtype=np.int64)
@@ -314,8 +311,8 @@ class TrigFunctions:
         k = len(self._units)
         if not m:
             return np.empty(self._shape)
-        monomials = np.prod(np.power(bases, self._dexp), axis=2) * self._dweight
-        grads = self._values.coefficients @ monomials.T        # (polys, cols): d/ds, d/dc, d/dv
+        # (cols, polys): d/ds, d/dc of each angle, then d/dv of each variable
+        grads = self._derivs(bases).reshape(-1, m).T
         J = np.empty(self._shape)
         # d/da p(s, c) = (c dp/ds - s dp/dc) / d for the unit a / d
         J[:, :k] = (grads[:, 0:2 * k:2] * bases[self._c_index]
@@ -325,7 +322,14 @@ class TrigFunctions:
 
 
 class _MonomialTable:
-    """Polynomials as a coefficient matrix (floats) times the monomials they use."""
+    """Polynomials as a coefficient matrix (floats) times the monomials they use.
+
+    The monomials are products of entries of a table of powers (``bases[i]**k`` by
+    repeated multiplication, ``k`` up to the largest exponent), gathered by one flat
+    index: a generic ``pow`` per entry is most of the cost of evaluating a few dozen
+    monomials.  Up to the square the powers are the correctly rounded ones ``pow``
+    gives; higher ones agree to rounding.
+    """
 
     def __init__(self, polys, nvars):
         self.nvars = nvars
@@ -343,14 +347,67 @@ class _MonomialTable:
         for r, row in enumerate(rows):
             for j, c in row.items():
                 self.coefficients[r, j] = c
+        self.top = int(self.exponents.max()) if self.exponents.size else 0
+        self._index = self.gather(self.exponents)
+
+    @classmethod
+    def derivatives(cls, table, cols):
+        """The table of the derivatives of ``table``'s polynomials by the generators
+        ``cols``, stacked (all polynomials by ``cols[0]``, then by ``cols[1]``...).
+
+        ``d/dx_i`` of ``c x^e`` is ``(c e_i) x^(e - e_i)``; within one generator the
+        shifted monomials stay distinct, so each block is an assignment.
+        """
+        E, C = table.exponents, table.coefficients
+        m = C.shape[0]
+        blocks = []
+        for i in cols:
+            used = np.flatnonzero(E[:, i])
+            shifted = E[used].copy()
+            shifted[:, i] -= 1
+            blocks.append((used, shifted, E[used, i]))
+        shifted = np.concatenate([b[1] for b in blocks]) if blocks else np.zeros((0, table.nvars))
+        shifted = shifted.astype(np.int64).reshape(-1, table.nvars)
+        if len(shifted):
+            monoms, inverse = np.unique(shifted, axis=0, return_inverse=True)
+            inverse = np.asarray(inverse).reshape(-1)
+        else:
+            monoms, inverse = shifted, np.zeros(0, dtype=np.int64)
+        out = cls.__new__(cls)
+        out.nvars = table.nvars
+        out.exponents = monoms.reshape(-1, table.nvars)
+        out.coefficients = np.zeros((m * len(cols), len(out.exponents)))
+        start = 0
+        for k, (used, _, e) in enumerate(blocks):
+            where = inverse[start:start + len(used)]
+            start += len(used)
+            # exact rational c times the integer e_i: the float product rounds once more
+            # than the exact derivative's coefficient (rank tests only read these values)
+            out.coefficients[k * m:(k + 1) * m, where] = C[:, used] * e
+        out.top = int(out.exponents.max()) if out.exponents.size else 0
+        out._index = out.gather(out.exponents)
+        return out
+
+    def gather(self, exponents):
+        """Flat indices into :meth:`powers` of the entries of an array of exponents."""
+        return np.arange(self.nvars, dtype=np.int64) * (self.top + 1) + exponents
+
+    def powers(self, bases):
+        """``table[i, k] = bases[i]**k`` (flattened), ``k`` up to the largest exponent."""
+        table = np.empty((self.nvars, self.top + 1))
+        table[:, 0] = 1.0
+        for k in range(1, self.top + 1):
+            table[:, k] = table[:, k - 1] * bases
+        return table.ravel()
+
+    def monomials(self, bases):
+        return np.prod(self.powers(bases)[self._index], axis=1)
 
     def __call__(self, bases):
-        monomials = np.prod(np.power(bases, self.exponents), axis=1)
-        return self.coefficients @ monomials
+        return self.coefficients @ self.monomials(bases)
 
     def magnitudes(self, bases):
-        monomials = np.prod(np.power(bases, self.exponents), axis=1)
-        return np.abs(self.coefficients) @ np.abs(monomials)
+        return np.abs(self.coefficients) @ np.abs(self.monomials(bases))
 
 
 def _row_scales(jac, x, unit_free=False):
