@@ -352,18 +352,24 @@ def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None, scaled=Fal
         return [j.name for j in system.joints]
     if not scaled:
         t = t / np.linalg.norm(t, axis=0)
+    # every joint's derivatives along every tangent at once: rows of d(cos), d(sin)
+    g = np.asarray(grads, float) @ t
+    vals = np.asarray(vals, float)
+    # d(theta) = c ds - s dc for theta = atan2(s, c), c^2 + s^2 = 1
+    dtheta = vals[0::2, None] * g[1::2] - vals[1::2, None] * g[0::2]
+    length = None
     out = []
     for i, j in enumerate(system.joints):
-        c, s = vals[2 * i], vals[2 * i + 1]
         if getattr(j, "kind", "R") == "P":
-            dtheta = grads[2 * i] @ t       # a slider: its displacement is stationary
+            row = g[2 * i]                  # a slider: its displacement is stationary
             if scaled:                      # a length: relative to the configuration's size
-                from .numerics import length_scale
-                dtheta = dtheta / length_scale(system, x)
+                if length is None:
+                    from .numerics import length_scale
+                    length = length_scale(system, x)
+                row = row / length
         else:
-            # d(theta) = c ds - s dc for theta = atan2(s, c), c^2 + s^2 = 1
-            dtheta = c * (grads[2 * i + 1] @ t) - s * (grads[2 * i] @ t)
-        if np.max(np.abs(dtheta)) < rtol:
+            row = dtheta[i]
+        if np.max(np.abs(row)) < rtol:
             out.append(j.name)
     return out
 
