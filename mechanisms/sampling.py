@@ -510,10 +510,12 @@ def more_samples(system, gens_fn, gens_jac, x0, dof, admissible, count, rng, sca
     jac = lambda y: np.atleast_2d(gens_jac(y * D)) * D[None, :] / w[:, None]
     y0 = np.asarray(x0, float) / D
     out = []
+    T = None
     for k in range(count * 4):
         if len(out) >= count:
             break
-        T = tangent_space(jac, y0, dim=dof)
+        if T is None:           # the tangent space at y0: the same for every step
+            T = tangent_space(jac, y0, dim=dof)
         step = T @ rng.normal(size=dof)
         step *= (0.25 + 0.25 * k) / max(1e-12, np.linalg.norm(step))
         try:
