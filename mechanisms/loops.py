@@ -411,25 +411,30 @@ def _substituted(c, subs):
 
 
 def _reduce_circle(expr, angles):
-    """Replace ``sin(a)**2`` by ``1 - cos(a)**2`` for every angle symbol ``a``."""
+    """Replace ``sin(a)**2`` by ``1 - cos(a)**2`` for every angle symbol ``a``.
+
+    Each power ``sin(a)**k`` (``k >= 2``) of the expanded expression becomes
+    ``sin(a)**(k % 2) * (1 - cos(a)**2)**(k // 2)`` and the result is expanded again:
+    the canonical expanded form of the same polynomial as reading it term by term in
+    the generators ``cos(a), sin(a)`` (a sympy ``Poly``, whose domain construction was
+    most of the cost of building a linkage), so the same expression.
+
+    >>> a, L = sp.symbols("a L")
+    >>> _reduce_circle(L * sp.sin(a)**3 + sp.sin(a)**2 * sp.cos(a) + sp.sin(2 * a)**2, {a})
+    -L*sin(a)*cos(a)**2 + L*sin(a) + sin(2*a)**2 - cos(a)**3 + cos(a)
+    """
     expr = sp.expand(expr)
-    if not any(isinstance(p.base, sp.sin) for p in expr.atoms(sp.Pow)):
+    names = set(angles)
+    powers = {}
+    for p in expr.atoms(sp.Pow):
+        base, k = p.args
+        if (isinstance(base, sp.sin) and base.args[0] in names and k.is_Integer
+                and int(k) >= 2):
+            a = base.args[0]
+            powers[p] = base ** (int(k) % 2) * (1 - sp.cos(a) ** 2) ** (int(k) // 2)
+    if not powers:
         return expr        # no power of a sine: the expanded polynomial is already the answer
-    gens = [f(a) for a in angles for f in (sp.cos, sp.sin)]
-    gens = [g for g in gens if expr.has(g)]
-    if not gens:
-        return expr
-    poly = sp.Poly(expr, *gens)
-    out = sp.Integer(0)
-    for monom, coeff in poly.terms():
-        term = coeff
-        for g, k in zip(gens, monom):
-            if isinstance(g, sp.sin) and k >= 2:
-                term *= g ** (k % 2) * (1 - sp.cos(g.args[0]) ** 2) ** (k // 2)
-            else:
-                term *= g ** k
-        out += term
-    return sp.expand(out)
+    return sp.expand(expr.xreplace(powers))
 
 
 def _unique_points(lk, pos):
