@@ -407,7 +407,9 @@ def _dir(theta):
 
 def _substituted(c, subs):
     c = sp.sympify(c, strict=True)      # numbers and sympy objects only: never text
-    return c.subs(subs) if subs and c.free_symbols else c
+    # parameter symbols -> exact numbers: replaced all at once and the tree rebuilt
+    # (xreplace), the expression subs gives without its per-key search and sorting
+    return c.xreplace(subs) if subs and c.free_symbols else c
 
 
 def _reduce_circle(expr, angles):
