@@ -211,9 +211,10 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
             generic = lambda p, dof=dof: instantaneous_dof(system, p, jacobian=loops.jacobian,
                                                           sizes=loops.sizes) == dof
             gfun = TrigFunctions(R, gens)   # for the smoothness test and the mode's samples
+            dims = {}           # the slices' dimensions, for the mode's projection test
             found = real_points(system, R, P, dof, ineqs, slice_budget, digits, gens=gens,
                                 relations=[r for _, r in rels], accept=generic, functions=gfun,
-                                deadline=dl)
+                                deadline=dl, dimensions=dims)
             if not found.points:
                 others.append((dof, [r for _, r in rels]))
                 entry = {"dof": dof, "generators": list(_strs(gens)),
@@ -224,7 +225,8 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
                 else:
                     discarded.append({**entry, "proof": found.proof})
                 continue
-            raw.append((P, dof, gens, rels, found.points[0], member, found.real_dimension, gfun))
+            raw.append((P, dof, gens, rels, found.points[0], member, found.real_dimension, gfun,
+                        dims))
     timings["real points"] = time.perf_counter() - t1
     check("real points")
     say(f"{len(raw)} motion modes; computing characteristics")
@@ -232,12 +234,13 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     joints = joint_functions(system, R)       # compiled once for every mode
     conditions = RingConditions(system, R, joints.polys)   # parsed once for every mode
     modes = []
-    for n, (P, dof, gens, rels, sol, member, rdim, gfun) in enumerate(raw, 1):
+    for n, (P, dof, gens, rels, sol, member, rdim, gfun, dims) in enumerate(raw, 1):
         with dl.step("analyze"), dl.step(f"characteristics of mode {n} of {len(raw)}"):
             dl.check()
             modes.append(mode_data(system, R, P, dof, gens, rels, sol, admissible, samples,
                                    rng, joints, contains=member, conditions=conditions,
-                                   real_dimension=rdim, functions=gfun))
+                                   real_dimension=rdim, functions=gfun,
+                                   slice_dimensions=dims))
     modes = assign_ids(modes)
     timings["characteristics"] = time.perf_counter() - t2
     check("characteristics")

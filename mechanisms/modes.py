@@ -32,7 +32,8 @@ def _strs(polys):
 
 
 def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng, joints=None,
-              *, contains=None, conditions=None, real_dimension=None, functions=None):
+              *, contains=None, conditions=None, real_dimension=None, functions=None,
+              slice_dimensions=None):
     """The fields of a :class:`~mechanisms.report.Mode` (``id`` None unless the system names it).
 
     ``relations`` are the component's linear angle relations
@@ -45,7 +46,9 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     local dimension of the real locus (:class:`~mechanisms.sampling.RealSearch`): 0 for a
     component whose real points are isolated (a rigid configuration, nothing moves: no
     tangent directions, every joint inactive), ``None`` when undecided.  ``functions`` are
-    ``gens`` compiled (``TrigFunctions(R, gens)``) when the caller has them.
+    ``gens`` compiled (``TrigFunctions(R, gens)``) when the caller has them;
+    ``slice_dimensions`` the dimensions of the slices of ``gens`` the search for real
+    points solved (:func:`~mechanisms.sampling.real_points`), reused by the projection test.
     """
     if joints is None:
         joints = joint_functions(system, R)
@@ -69,7 +72,7 @@ def mode_data(system, R, P, dof, gens, relations, sol, admissible, samples, rng,
     inactive, inactive_exact = _inactive(system, pts, tangents, joints, contains, conditions)
     chars["exact"].update({f"inactive {k}": v for k, v in inactive_exact.items()})
     generators = _strs(gens)        # printed once: the concise equations reuse the texts
-    equations = (_plane_equations(system, P, dof, relations, gens)
+    equations = (_plane_equations(system, P, dof, relations, gens, slice_dimensions)
                  or _concise(R, gens, relations, generators))
     info = {"dof": dof, "characteristics": chars, "inactive_joints": list(inactive),
             "equations": list(equations), "relations": [r for _, r in relations],
@@ -166,16 +169,17 @@ def _inactive(system, samples, tangents, joints, contains, conditions):
     return [j.name for j in system.joints if j.name in names], exact
 
 
-def _plane_equations(system, P, dof, relations, gens=None):
+def _plane_equations(system, P, dof, relations, gens=None, known=None):
     """Generators of the projection onto the system's plane (its linear relations if enough).
 
-    ``gens`` are generators of ``P`` (its trig generators), for :func:`_relation_is_projection`.
+    ``gens`` are generators of ``P`` (its trig generators), for :func:`_relation_is_projection`
+    (``known``: slice dimensions already computed, as there).
     """
     if not system.plane or dof >= len(system.plane):
         return ()
     mine = [(t, r) for t, r in relations if set(r[0]) <= set(system.plane)]
     if mine and gens is not None and _relation_is_projection(system, P, dof, gens, relations,
-                                                              mine):
+                                                              mine, known):
         return tuple(t for t, _ in mine)
     Pp = P.projection(list(system.plane))
     if mine:
@@ -188,7 +192,7 @@ def _plane_equations(system, P, dof, relations, gens=None):
     return ()
 
 
-def _relation_is_projection(system, P, dof, gens, relations, mine):
+def _relation_is_projection(system, P, dof, gens, relations, mine, known=None):
     """True when one linear relation of the plane generates the projection ``Pp`` (proved).
 
     For a curve (``dof`` 1) in a plane of two angles and one relation ``u = c`` of the
@@ -199,7 +203,10 @@ def _relation_is_projection(system, P, dof, gens, relations, mine):
     cut by ``a = pi/2`` is zero-dimensional: a constant angle gives either the empty set
     or all of ``P`` (dimension 1).  The slice is solved with the component's relations
     substituted (:class:`~mechanisms.relations.Reduced`, the same dimension), much cheaper
-    than the elimination; False (the caller eliminates) when no slice decides.
+    than the elimination; False (the caller eliminates) when no slice decides.  ``known``
+    holds dimensions of slices of ``gens`` with the same relations already solved
+    (``{((angle,), (t,)): dimension}``, ``t`` the half-tangent: ``a = pi/2`` is ``t = 1``,
+    the real-points search's first slice of a plane angle), reused instead of solved again.
     """
     plane = list(system.plane)
     R = P.ring
@@ -208,9 +215,12 @@ def _relation_is_projection(system, P, dof, gens, relations, mine):
     from .relations import Reduced
     from .sampling import base_substitution
     for a in plane:
-        sub = base_substitution(R, [r for _, r in relations])
-        sub.add_point(a, 0, 1)
-        if Reduced(R, list(gens), sub).dimension() == 0:
+        dim = (known or {}).get(((a,), (Fraction(1),)))
+        if dim is None:
+            sub = base_substitution(R, [r for _, r in relations])
+            sub.add_point(a, 0, 1)
+            dim = Reduced(R, list(gens), sub).dimension()
+        if dim == 0:
             return True
     return False
 

@@ -68,7 +68,7 @@ class RealSearch:
 
 
 def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
-                accept=None, functions=None, deadline=None):
+                accept=None, functions=None, deadline=None, dimensions=None):
     """Admissible real points of ``P``, their real dimension, or a proof that there are none.
 
     0. An inequality constant and ``<= 0`` on ``P`` (``L + 25`` in ``P`` against
@@ -86,7 +86,8 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
     ``functions`` are the generators compiled (``TrigFunctions(R, gens)``) when the caller
     has them (the analysis builds them once per component, for the mode's samples too).
     ``deadline`` (a :class:`~mechanisms.deadline.Deadline`) is checked at every slice and
-    its remaining time passed to the engine calls.
+    its remaining time passed to the engine calls.  ``dimensions`` (a dict, optional)
+    receives the dimension of every angle slice solved (:func:`slice_points`).
     """
     dl = as_deadline(deadline)
     gens = list(gens if gens is not None else P.trig_generators())
@@ -96,7 +97,7 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
     if proof:
         return RealSearch([], None, proof)
     pts = slice_points(system, R, P, dof, ineqs, budget, digits, gens=gens,
-                       relations=relations, accept=accept, deadline=dl)
+                       relations=relations, accept=accept, deadline=dl, dimensions=dimensions)
     compact = not system.variables and not ineqs
     if pts:
         if dof == 0 or any(is_smooth(system, R, gens, dof, p, functions=functions)
@@ -242,7 +243,7 @@ def base_substitution(R, relations):
 
 
 def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
-                 accept=None, deadline=None):
+                 accept=None, deadline=None, dimensions=None):
     """Admissible real points of ``P`` on rational slices; ``[]`` if none within budget.
 
     ``gens`` are trig generators of ``P`` and ``relations`` its linear angle relations
@@ -257,6 +258,8 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     a transition); a slice whose points it all rejects does not end the search, and when
     no slice in the budget has an accepted point the first points found are returned.
     ``deadline`` (:class:`~mechanisms.deadline.Deadline`) is checked at every slice.
+    ``dimensions`` (a dict, optional) receives ``{(angles, half-tangents): dimension}``
+    of every slice of ``polys`` (with the relations) whose dimension was computed.
     """
     dl = as_deadline(deadline)
     polys = list(gens if gens is not None else P.trig_generators())
@@ -285,6 +288,8 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
                 sub.add_point(a, (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t))
             S = Reduced(R, polys, sub)
             dim = S.dimension(timeout=dl.remaining())
+            if dimensions is not None:
+                dimensions[(tuple(combo), tuple(ts))] = dim
             if dim > 0:
                 break          # these angles do not cut the component: try others
             if dim < 0 and (any(is_constant(P, a, constant, dl) for a in combo)
