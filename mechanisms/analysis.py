@@ -251,7 +251,7 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     with dl.step("analyze"):
         transitions, none, posdim = find_transitions(
             system, R, modes, ineqs, digits, {m.id: by_ideal[id(m.ideal)] for m in modes},
-            equations=eqs, others=others, stats=stats, deadline=dl)
+            equations=eqs, others=others, stats=stats, deadline=dl, functions=loops)
     timings["transitions"] = time.perf_counter() - t3
     # part of the transitions: finding and verifying the symmetries, the orbits of pairs
     timings["transitions: symmetries"] = stats.get("symmetry seconds", 0.0)

@@ -38,7 +38,7 @@ __all__ = ["transitions", "order_key"]
 
 
 def transitions(system, R, modes, ineqs, digits, known=None, equations=None, others=None,
-                stats=None, deadline=None):
+                stats=None, deadline=None, functions=None):
     """``(transitions, pairs without transition, positive-dimensional intersections)``.
 
     Parameters
@@ -68,6 +68,9 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
         Checked at every pair of modes (and symmetry, and transition described), its
         remaining time passed to the engine; a timeout names the pair
         (``transitions between modes 3 and 7``).
+    functions : TrigFunctions, optional
+        ``equations`` compiled (:class:`~mechanisms.numerics.TrigFunctions`), when the
+        caller has them (the analysis compiles the loop equations once).
     """
     dl = as_deadline(deadline)
     from .relations import linear_relations
@@ -79,7 +82,8 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
     if equations is None:
         equations = [R.parse(e) for e in system.equations]
     # compiled from the ring: no sympy differentiation and printing of the equations
-    functions = TrigFunctions(R, equations)
+    if functions is None:
+        functions = TrigFunctions(R, equations)
     jacobian, sizes = functions.jacobian, functions.sizes
     found = []                 # (vector, set of mode ids)
     # configurations are compared in scaled coordinates (variables divided by the
