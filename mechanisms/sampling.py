@@ -21,7 +21,7 @@ from fractions import Fraction
 import numpy as np
 import sympy as sp
 
-from .base import numeric_function
+from .base import compiled_function
 from .deadline import as_deadline
 from .errors import NumericsError
 from .numerics import (DEFAULT_RTOL, TrigFunctions, coordinate_scales, length_scale,
@@ -69,7 +69,7 @@ class RealSearch:
 
 
 def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
-                accept=None, functions=None, deadline=None):
+                accept=None, functions=None, deadline=None, dimensions=None):
     """Admissible real points of ``P``, their real dimension, or a proof that there are none.
 
     0. An inequality constant and ``<= 0`` on ``P`` (``L + 25`` in ``P`` against
@@ -89,7 +89,8 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
     ``functions`` are the generators compiled (``TrigFunctions(R, gens)``) when the caller
     has them (the analysis builds them once per component, for the mode's samples too).
     ``deadline`` (a :class:`~mechanisms.deadline.Deadline`) is checked at every slice and
-    its remaining time passed to the engine calls.
+    its remaining time passed to the engine calls.  ``dimensions`` (a dict, optional)
+    receives the dimension of every angle slice solved (:func:`slice_points`).
     """
     dl = as_deadline(deadline)
     gens = list(gens if gens is not None else P.trig_generators())
@@ -99,7 +100,7 @@ def real_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(
     if proof:
         return RealSearch([], None, proof)
     pts = slice_points(system, R, P, dof, ineqs, budget, digits, gens=gens,
-                       relations=relations, accept=accept, deadline=dl)
+                       relations=relations, accept=accept, deadline=dl, dimensions=dimensions)
     compact = not system.variables and not ineqs
     if pts:
         if dof == 0 or any(is_smooth(system, R, gens, dof, p, functions=functions)
@@ -276,7 +277,7 @@ def base_substitution(R, relations):
 
 
 def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=(),
-                 accept=None, deadline=None):
+                 accept=None, deadline=None, dimensions=None):
     """Admissible real points of ``P`` on rational slices; ``[]`` if none within budget.
 
     ``gens`` are trig generators of ``P`` and ``relations`` its linear angle relations
@@ -291,6 +292,8 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
     a transition); a slice whose points it all rejects does not end the search, and when
     no slice in the budget has an accepted point the first points found are returned.
     ``deadline`` (:class:`~mechanisms.deadline.Deadline`) is checked at every slice.
+    ``dimensions`` (a dict, optional) receives ``{(angles, half-tangents): dimension}``
+    of every slice of ``polys`` (with the relations) whose dimension was computed.
     """
     dl = as_deadline(deadline)
     polys = list(gens if gens is not None else P.trig_generators())
@@ -319,6 +322,8 @@ def slice_points(system, R, P, dof, ineqs, budget, digits, gens=None, relations=
                 sub.add_point(a, (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t))
             S = Reduced(R, polys, sub)
             dim = S.dimension(timeout=dl.remaining())
+            if dimensions is not None:
+                dimensions[(tuple(combo), tuple(ts))] = dim
             if dim > 0:
                 break          # these angles do not cut the component: try others
             if dim < 0 and (any(is_constant(P, a, constant, dl) for a in combo)
@@ -523,7 +528,8 @@ def admissible_fn(system):
     """``f(x) -> bool``: every inequality of the system positive at the vector ``x``."""
     if not system.inequalities:
         return lambda x: True
-    f = numeric_function(system.inequalities, system.angles, system.variables)
+    # signs only: compiled directly (base.compiled_function), not by lambdify
+    f = compiled_function(system.inequalities, system.angles, system.variables)
     return lambda x: bool(np.all(f(x) > 0))
 
 
@@ -543,10 +549,12 @@ def more_samples(system, gens_fn, gens_jac, x0, dof, admissible, count, rng, sca
     jac = lambda y: np.atleast_2d(gens_jac(y * D)) * D[None, :] / w[:, None]
     y0 = np.asarray(x0, float) / D
     out = []
+    T = None
     for k in range(count * 4):
         if len(out) >= count:
             break
-        T = tangent_space(jac, y0, dim=dof)
+        if T is None:           # the tangent space at y0: the same for every step
+            T = tangent_space(jac, y0, dim=dof)
         step = T @ rng.normal(size=dof)
         step *= (0.25 + 0.25 * k) / max(1e-12, np.linalg.norm(step))
         try:
