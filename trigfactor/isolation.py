@@ -145,18 +145,22 @@ class PointServer:
         """``func(*args, **kwargs)`` in a child forked from the server, killed at ``deadline``.
 
         ``deadline`` is a :func:`time.monotonic` value (one clock for both processes) or
-        None; the call gets ``timeout=`` the time left when the child starts, and
+        None (moved on by the server's start-up, when this call starts it); the call gets
+        ``timeout=`` the time left when the child starts, and
         ``progress=`` a callable streaming to ``progress`` when that is given.  Returns
         the result or raises the call's exception; :data:`KILL_AFTER` past ``deadline``
         (past the child's start if that is later) the child is killed and :class:`TimeoutExceeded` raised
         naming its steps and last progress line (``limit``: the seconds it records;
         ``name``: a first step).
         """
-        blob = dumps((func, args, kwargs, deadline, progress is not None))
         try:
-            # a first call waits for the start-up (about a second) even past its limit:
-            # the child then stops at its own first check, which names its step
+            # a first call waits for the start-up (about a second), which its limit does
+            # not count: the call gets the time it would have in the process
+            started = time.monotonic()
             proc = self._ready()
+            if deadline is not None:
+                deadline += time.monotonic() - started
+            blob = dumps((func, args, kwargs, deadline, progress is not None))
             _write_frame(proc.stdin.fileno(), ("isolated", blob, deadline))
             wait = None if deadline is None else (
                 max(deadline, time.monotonic()) + KILL_AFTER + GRACE_SECONDS)
