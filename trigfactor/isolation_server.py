@@ -323,7 +323,8 @@ def main() -> None:
                                            f"server ({type(exc).__name__}: {exc})"))
             continue
         if kind == "isolated":
-            if not _isolated(*request, proto_in, proto_out):
+            blob, deadline = request
+            if not _isolated(blob, deadline, proto_in, proto_out):
                 return
             continue
         func, args, timeout, key = request
