@@ -571,9 +571,10 @@ def test_buchberger_is_pair_for_pair_the_tuple_engine(min_bits, system, order):
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 10**6), ordering=st.sampled_from(["degrevlex", "deglex", "lex"]))
 def test_naive_basis_reduction_equals_flint_autoreduction(seed, ordering):
-    """``groebner_pairs.naive_reduced_basis`` (FLINT's naive basis reduced by
-    :func:`~trigfactor.groebner.buchberger.interreduce`) gives FLINT's ``autoreduction`` of the
-    same naive basis, element for element up to sign."""
+    """``groebner_pairs.naive_reduced_basis`` (FLINT's naive basis and its ``autoreduction``)
+    gives FLINT's ``autoreduction(groebner=True)`` of the same naive basis (the variant that
+    first drops the elements whose leading monomial another one divides), element for
+    element up to sign."""
     import random
     from trigfactor.groebner.orders import _Realisation
     from trigfactor.groebner.buchberger import naive_reduced_basis
