@@ -377,16 +377,25 @@ class _Realisation:
                         f"{self.order!r} does not list it", p)
 
     @staticmethod
-    def _integer_terms(p):
-        """``(monoms, coeffs, den)``: ``den * p`` has the integer ``coeffs``."""
+    def _integer_form(p, zctx):
+        """``(w, den)``: the ``fmpz_mpoly`` ``w = den * p`` of ``zctx`` for the
+        ``fmpq_mpoly`` ``p``, generators matched by name (``p``'s must all be in ``zctx``).
+
+        Through FLINT's own printer and parser, both in C and exact: the exponent
+        tuples and coefficients of the terms, built as Python objects and handed to
+        ``from_dict``, cost 2.8x as much (376 against 135 us on a 74-term
+        polynomial in 9 variables), and this conversion runs hundreds of times in a
+        small decomposition.
+
+        >>> import flint
+        >>> q = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+        >>> x, y = q.gens()
+        >>> _Realisation._integer_form(x / 2 - y / 3, flint.fmpz_mpoly_ctx.get(("y", "x"), "lex"))
+        (-2*y + 3*x, 6)
+        """
         coeffs = p.coeffs()
-        den = flint.fmpz(1)
-        if isinstance(p, flint.fmpq_mpoly) and coeffs:
-            # an fmpq_poly keeps its coefficients over their least common denominator:
-            # FLINT finds it in C (a quarter of this conversion's time in Python)
-            line = flint.fmpq_poly(coeffs)
-            den, coeffs = line.denom(), line.numer().coeffs()
-        return p.monoms(), coeffs, den
+        den = flint.fmpq_poly(coeffs).denom() if coeffs else flint.fmpz(1)
+        return flint.fmpz_mpoly((p * den).str() if den != 1 else p.str(), zctx), den
 
     def to_work_scaled(self, p):
         """``(w, s)``: the primitive working ``fmpz_mpoly`` ``w = s * p`` of the
@@ -396,12 +405,12 @@ class _Realisation:
         self._check_listed(p)
         den = flint.fmpz(1)
         if isinstance(p, flint.fmpq_mpoly):
-            monoms, coeffs, den = self._integer_terms(p)
             if self.identity:
-                w = self.ctx.from_dict(dict(zip(monoms, coeffs)))
+                w, den = self._integer_form(p, self.ctx)
             else:
                 zctx = flint.fmpz_mpoly_ctx.get(self.names, "lex")
-                w = zctx.from_dict(dict(zip(monoms, coeffs))).compose(*self.uimages, ctx=self.ctx)
+                w, den = self._integer_form(p, zctx)
+                w = w.compose(*self.uimages, ctx=self.ctx)
         elif p.context() is self.ctx:
             w = p
         else:

@@ -52,8 +52,7 @@ def integer_multiple(p, zctx):
     hit = _INTEGERS.get(id(p))
     if hit is not None and hit[0] is p and hit[1].context() is zctx:
         return hit[1]
-    monoms, coeffs, _ = _Realisation._integer_terms(p)
-    w = zctx.from_dict(dict(zip(monoms, coeffs))).primitive()[1]
+    w = _Realisation._integer_form(p, zctx)[0].primitive()[1]
     _remember_integer(p, w)
     return w
 
