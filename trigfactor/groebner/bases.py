@@ -174,8 +174,6 @@ def _groebner_work(polys, order, ctx, deadline, method="auto"):
             work = [real.to_work(p) for p in polys]
         # graded: the first term has the largest degree, the last the smallest
         homogeneous = all(sum(w.monomial(0)) == sum(w.monomial(len(w) - 1)) for w in work)
-        if not homogeneous:
-            terms = [(w.monoms(), w.coeffs()) for w in work]
         if method == "auto":
             # FLINT runs on the inputs as they are: its size limits, not a
             # homogenisation, keep the coefficient growth in check.
@@ -188,7 +186,8 @@ def _groebner_work(polys, order, ctx, deadline, method="auto"):
             # Homogeneous computations keep every reduction inside one degree;
             # run directly, sugar or not, small random 4-variable ideals went
             # through 10**5-bit coefficients (and past any deadline) to 100-bit
-            # answers.
+            # answers.  (The terms are read only here: most bases come from FLINT above.)
+            terms = [(w.monoms(), w.coeffs()) for w in work]
             real, work = _homogenised_basis(terms, order, names, deadline)
             if any(w.is_constant() for w in work):
                 return real, None

@@ -23,7 +23,8 @@ def leading_exponents(basis, ctx, order=None):
     [(0, 2), (0, 1)]
     """
     if order is None and ctx.ordering() == flint.Ordering.degrevlex:
-        return [p.monoms()[0] for p in basis if not p.is_zero()]
+        # (the first term FLINT stores; ``monoms()`` would build every exponent tuple)
+        return [p.monomial(0) for p in basis if not p.is_zero()]
     order = order if order is not None else grevlex_of(ctx)
     return [leading_monomial(p, order) for p in basis if not p.is_zero()]
 

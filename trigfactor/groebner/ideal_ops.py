@@ -202,16 +202,17 @@ def _saturate_linear(basis, h, ctx, deadline=None):
         homog.append(hctx.from_dict({e[:wi] + (d - sum(e),) + e[wi + 1:]: c
                                      for e, c in zip(g.monoms(), g.coeffs())}))
     H = gb(homog, hctx, deadline=deadline)        # hctx is grevlex with v last
-    if not any(p.degrees()[vi] and all(e[vi] for e in p.monoms()) for p in H):
+    # the power of v dividing each element: the monomial gcd of its terms (one C call)
+    powers = [p.term_content().degrees()[vi] for p in H]
+    if not any(powers):
         return G                                   # J : v^oo = J, so I : h^oo = I
     # divide out v, dehomogenise and undo the change of coordinates
     out = []
     back = [ctx.gens()[names.index(n)] if n != w else ctx.constant(1) for n in hnames]
     back[vi] = h
-    for p in H:
-        k = min(e[vi] for e in p.monoms())
-        q = hctx.from_dict({tuple(c - (k if j == vi else 0) for j, c in enumerate(e)): a
-                            for e, a in zip(p.monoms(), p.coeffs())})
+    v = hctx.gens()[vi]
+    for p, k in zip(H, powers):
+        q = p // v**k if k else p                  # exact: v**k divides every term
         out.append(q.compose(*back, ctx=ctx))
     return gb(out, ctx, deadline=deadline)
 

@@ -49,6 +49,8 @@ def integer_multiple(p, zctx):
     >>> integer_multiple(x / 2 - y / 3, flint.fmpz_mpoly_ctx.get(("x", "y"), "degrevlex"))
     3*x - 2*y
     """
+    if isinstance(p, flint.fmpz_mpoly) and p.context() is zctx:
+        return p.primitive()[1]
     hit = _INTEGERS.get(id(p))
     if hit is not None and hit[0] is p and hit[1].context() is zctx:
         return hit[1]
