@@ -111,11 +111,15 @@ def groebner(polys, order, *, deadline=None, method="auto", timeout=None):
     return _groebner_pair(polys, order, ctx, deadline, method)[0]
 
 
-def _groebner_pair(polys, order, ctx, deadline, method="auto"):
+def _groebner_pair(polys, order, ctx, deadline, method="auto", direct=False):
     """``(basis, integer)``: the reduced basis of nonzero ``polys`` in ``ctx`` and, when
     the computation ran in FLINT's own order on ``ctx``'s generators, the same
-    elements as primitive ``fmpz_mpoly`` of that working context (else ``None``)."""
-    real, work = _groebner_work(polys, order, ctx, deadline, method)
+    elements as primitive ``fmpz_mpoly`` of that working context (else ``None``).
+
+    ``direct`` (for a lex or block order): when FLINT's naive run cannot give the
+    grevlex basis within its limits, complete the homogenised inputs themselves rather
+    than the homogenised grevlex basis (:func:`_groebner_work`)."""
+    real, work = _groebner_work(polys, order, ctx, deadline, method, direct)
     if real is None:
         return work, None        # FGLM's answer, already in ctx
     if work is None:
@@ -129,13 +133,21 @@ def _groebner_pair(polys, order, ctx, deadline, method="auto"):
     return basis, None
 
 
-def _groebner_work(polys, order, ctx, deadline, method="auto"):
+def _groebner_work(polys, order, ctx, deadline, method="auto", direct=False):
     """The reduced basis of nonzero ``polys`` (of ``ctx``'s generators) for ``order``.
 
     Returns ``(real, work)``: the realisation and the reduced basis as primitive
     working polynomials sorted by leading monomial, ``work`` being ``None`` for
     the unit ideal; or ``(None, basis)`` with FGLM's answer in ``ctx``.
     Conversions out of the working context happen once, in the caller.
+
+    ``direct``: see :func:`_groebner_pair`.  Dehomogenising a basis of the
+    homogenisations of *any* generators gives a basis of their ideal (see
+    :func:`_homogenised_basis`); homogenising a grevlex basis first only keeps the
+    degrees down.  For generators that are already close to bases (the
+    ``t a_i, (1 - t) b_j`` of an intersection of two reduced bases) the grevlex
+    basis costs about as much as the basis wanted, so it is skipped when FLINT
+    cannot give it at once.
     """
     names = tuple(ctx.names())
     if order.kind in ("lex", "block") and len(order.variables) > 1:
@@ -146,7 +158,22 @@ def _groebner_work(polys, order, ctx, deadline, method="auto"):
         # first; for a zero-dimensional ideal FGLM converts it, otherwise the
         # homogenised basis is completed, where every step keeps its degree.
         source = MonomialOrder.grevlex(order.variables)
-        sreal, swork = _groebner_work(polys, source, ctx, deadline, method)
+        if direct and method == "auto":
+            sreal = _Realisation.get(source, names)
+            inputs = [sreal.to_work(p) for p in polys]
+            naive = _naive_reduced_basis(sreal, inputs)
+            if naive is None:
+                # (the source realisation is native on the order's variables: its
+                # exponents are order coordinates)
+                terms = [(w.monoms(), w.coeffs()) for w in inputs]
+                real, work = _homogenised_basis(terms, order, names, deadline)
+                if any(w.is_constant() for w in work):
+                    return real, None
+                return real, _reduced_sorted(real, work, deadline)
+            swork = (None if naive[0].is_constant()
+                     else sorted(naive, key=lambda w: sreal.work_key(w.monomial(0))))
+        else:
+            sreal, swork = _groebner_work(polys, source, ctx, deadline, method)
         if swork is None:
             return sreal, None
         # The signs of the monic basis; the source context is native, its
@@ -196,9 +223,14 @@ def _groebner_work(polys, order, ctx, deadline, method="auto"):
                                homogeneous=True)
             if work is None:
                 return real, None
+    return real, _reduced_sorted(real, work, deadline)
+
+
+def _reduced_sorted(real, work, deadline):
+    """The reduced basis of the Gröbner basis ``work``, sorted by leading monomial."""
     if deadline is not None and time.monotonic() > deadline:
         raise TimeoutExceeded("Gröbner basis computation ran past its deadline")
-    return real, sorted(_interreduce(real, work), key=lambda w: real.work_key(w.monomial(0)))
+    return sorted(_interreduce(real, work), key=lambda w: real.work_key(w.monomial(0)))
 
 
 def _homogenised_basis(terms, order, names, deadline):

@@ -233,7 +233,11 @@ def intersect(a, b, ctx, deadline=None):
     tv = big.gens()[0]
     polys = [tv * to_context(p, big) for p in a] + [(1 - tv) * to_context(p, big) for p in b]
     order = block_order([[t], list(ctx.names())])
-    G = groebner(polys, order, deadline=deadline)
+    # the homogenised generators completed directly when FLINT cannot give their grevlex
+    # basis at once (see bases._groebner_work): on the triangular 8-link's larger
+    # intersections 93 -> 65 ms, 320 -> 140 ms, 1350 -> 880 ms (one, 630 -> 800 ms)
+    check_deadline(deadline, "Gröbner basis computation")
+    G = _groebner_pair(polys, order, big, deadline, direct=True)[0]
     return [to_context(g, ctx) for g in G if g.degrees()[0] == 0]
 
 
