@@ -615,3 +615,35 @@ def test_naive_basis_reduction_equals_flint_autoreduction(seed, ordering):
         assert any(p.is_constant() for p in basis.autoreduction(groebner=True))
         return
     assert norm(ours) == norm(basis.autoreduction(groebner=True))
+
+
+@settings(max_examples=60, deadline=None)
+@given(names=st.sampled_from([("x", "y", "x1"), ("x", "xx", "_h"), ("x+y", "z", "w"),
+                              ("a.b", "c", "d")]),
+       terms=st.lists(st.tuples(st.tuples(*[st.integers(0, 3)] * 3),
+                                st.integers(-50, 50), st.integers(1, 12)),
+                      min_size=1, max_size=6))
+def test_integer_multiple_matches_term_arithmetic(names, terms):
+    """``integer_multiple`` (FLINT's printer and parser for identifier names, the terms
+    otherwise, a name like ``x+y`` included) is the primitive positive multiple obtained
+    from the terms by hand: clear the denominators with their lcm, divide by the gcd of
+    the numerators."""
+    import math
+    from fractions import Fraction
+    from trigfactor.groebner.reduction import integer_multiple
+    qctx = flint.fmpq_mpoly_ctx.get(names, "degrevlex")
+    zctx = flint.fmpz_mpoly_ctx.get(names, "degrevlex")
+    rational = {}
+    for e, a, b in terms:
+        rational[e] = rational.get(e, Fraction(0)) + Fraction(a, b)
+    rational = {e: c for e, c in rational.items() if c}
+    if not rational:
+        return
+    p = qctx.from_dict({e: flint.fmpq(c.numerator, c.denominator) for e, c in rational.items()})
+    den = math.lcm(*(c.denominator for c in rational.values()))
+    ints = {e: int(c * den) for e, c in rational.items()}
+    g = math.gcd(*ints.values())
+    expected = {e: c // g for e, c in ints.items()}
+    got = integer_multiple(p, zctx)
+    assert got.context() is zctx
+    assert {tuple(int(x) for x in e): int(c) for e, c in zip(got.monoms(), got.coeffs())} == expected

@@ -15,8 +15,10 @@ correction, since FLINT's lcm of two images is not the image of the lcm.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import operator
+import re
 from typing import TYPE_CHECKING
 
 import flint
@@ -395,7 +397,16 @@ class _Realisation:
         """
         coeffs = p.coeffs()
         den = flint.fmpq_poly(coeffs).denom() if coeffs else flint.fmpz(1)
-        return flint.fmpz_mpoly((p * den).str() if den != 1 else p.str(), zctx), den
+        q = p * den if den != 1 else p
+        if _plain_names(p.context()) and _plain_names(zctx):
+            w = flint.fmpz_mpoly(q.str(), zctx)
+            if len(w) == len(q):
+                return w, den
+        # A name that is not an identifier (``x+y``) would be read as an expression.
+        names = tuple(p.context().names())
+        own = zctx if tuple(zctx.names()) == names else flint.fmpz_mpoly_ctx.get(names, "lex")
+        w = own.from_dict(dict(zip(q.monoms(), [int(c) for c in q.coeffs()])))
+        return (w if own is zctx else w.project_to_context(zctx)), den
 
     def to_work_scaled(self, p):
         """``(w, s)``: the primitive working ``fmpz_mpoly`` ``w = s * p`` of the
@@ -437,6 +448,16 @@ class _Realisation:
 
 
 _REALISATIONS: dict = {}   # (order, names) -> _Realisation, shared by equal orders
+
+
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+
+@functools.lru_cache(maxsize=1024)
+def _plain_names(ctx):
+    """Whether every generator name of the (interned, hashable) context ``ctx`` is an
+    identifier, so that FLINT's printer and parser round-trip its polynomials."""
+    return all(_IDENTIFIER.match(n) for n in ctx.names())
 
 
 def context_of(polys):
