@@ -26,7 +26,7 @@ from trigfactor.groebner.buchberger import interreduce as _interreduce
 from trigfactor.groebner.buchberger import naive_reduced_basis as _naive_reduced_basis
 from trigfactor.groebner.fglm import fglm, is_zero_dimensional
 from trigfactor.groebner.orders import MonomialOrder, _Realisation, as_order, context_of
-from trigfactor.groebner.reduction import (_remember_integer, integer_multiple, is_groebner,
+from trigfactor.groebner.reduction import (_remember_integers, integer_multiple, is_groebner,
                                            leading_monomial, leading_term, reduce)
 
 __all__ = [
@@ -124,11 +124,17 @@ def _groebner_pair(polys, order, ctx, deadline, method="auto", direct=False):
         return work, None        # FGLM's answer, already in ctx
     if work is None:
         return [ctx.constant(1)], None
-    basis = [real.from_work(w, ctx) for w in work]
     # (a homogenised computation's context has one generator more: not ctx's)
-    if real.identity and real.ctx.nvars() == ctx.nvars():
-        for q, w in zip(basis, work):
-            _remember_integer(q, w)
+    own = real.identity and real.ctx.nvars() == ctx.nvars()
+    if own and real.user_images(ctx)[0] is real.ctx:
+        # the working context is ctx's integer twin: a change of coefficients only
+        basis = [flint.fmpq_mpoly(w) / flint.fmpq(w.leading_coefficient()) for w in work]
+        if basis[0].context() is not ctx:
+            basis = [real.from_work(w, ctx) for w in work]
+    else:
+        basis = [real.from_work(w, ctx) for w in work]
+    if own:
+        _remember_integers(list(zip(basis, work)))
         return basis, work
     return basis, None
 

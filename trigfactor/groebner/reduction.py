@@ -60,10 +60,17 @@ def integer_multiple(p, zctx):
 
 
 def _remember_integer(p, w):
+    _remember_integers([(p, w)])
+
+
+def _remember_integers(pairs):
+    """Remember ``(p, w)`` pairs (``w`` the integer form of ``p``) under one lock: a
+    basis is stored at once, not element by element."""
     with _INTEGERS_LOCK:
-        if len(_INTEGERS) >= 4096:
+        if len(_INTEGERS) + len(pairs) > 4096:
             _INTEGERS.clear()
-        _INTEGERS[id(p)] = (p, w)
+        for p, w in pairs:
+            _INTEGERS[id(p)] = (p, w)
 
 def reduce(p, basis, order):
     """Normal form of ``p`` modulo the Gröbner basis ``basis``, exactly over Q.
