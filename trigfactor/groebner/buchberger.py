@@ -43,10 +43,10 @@ _MIN_BITS = 16   # field width to start from (tests lower it to exercise repacki
 # 12-generator system) 2-3x slower, and on katsura6 6x slower.  These limits
 # keep the first kind and stop the others early (the decomposition of Eq. (1)
 # went 211-299 ms -> 180-244 ms; limits of (40, 400, 512) gave 177-265 ms).
-# Those measurements paid for FLINT's ``autoreduction`` of the answer, which is
-# slow on long bases (8.5 ms for the 26 elements of the full Eq. (1), whose naive
-# basis took 2 ms); reduced by :func:`interreduce` instead, larger limits are worth
-# it.  (40, 40, 400): Eq. (1) 64 -> 60 ms, the 530 fuzzed circle ideals
+# Those measurements paid for FLINT's ``autoreduction(groebner=True)`` of the answer,
+# which is slow on long bases (8.5 ms for the 26 elements of the full Eq. (1), whose
+# naive basis took 2 ms); reduced otherwise (now by the plain ``autoreduction``, see
+# :func:`naive_reduced_basis`), larger limits are worth it.  (40, 40, 400): Eq. (1) 64 -> 60 ms, the 530 fuzzed circle ideals
 # 0.86 of the time (geometric mean).  (60, 60, 800) on top: the same there, katsura6
 # 100 -> 71 ms, and the full Eq. (1) with ``L`` first in the order (whose naive
 # basis passes 40 elements on the way) 13 ms -> 4 ms.
