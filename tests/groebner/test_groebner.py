@@ -571,9 +571,10 @@ def test_buchberger_is_pair_for_pair_the_tuple_engine(min_bits, system, order):
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 10**6), ordering=st.sampled_from(["degrevlex", "deglex", "lex"]))
 def test_naive_basis_reduction_equals_flint_autoreduction(seed, ordering):
-    """``groebner_pairs.naive_reduced_basis`` (FLINT's naive basis reduced by
-    :func:`~trigfactor.groebner.buchberger.interreduce`) gives FLINT's ``autoreduction`` of the
-    same naive basis, element for element up to sign."""
+    """``groebner_pairs.naive_reduced_basis`` (FLINT's naive basis and its ``autoreduction``)
+    gives FLINT's ``autoreduction(groebner=True)`` of the same naive basis (the variant that
+    first drops the elements whose leading monomial another one divides), element for
+    element up to sign."""
     import random
     from trigfactor.groebner.orders import _Realisation
     from trigfactor.groebner.buchberger import naive_reduced_basis
@@ -614,3 +615,35 @@ def test_naive_basis_reduction_equals_flint_autoreduction(seed, ordering):
         assert any(p.is_constant() for p in basis.autoreduction(groebner=True))
         return
     assert norm(ours) == norm(basis.autoreduction(groebner=True))
+
+
+@settings(max_examples=60, deadline=None)
+@given(names=st.sampled_from([("x", "y", "x1"), ("x", "xx", "_h"), ("x+y", "z", "w"),
+                              ("a.b", "c", "d")]),
+       terms=st.lists(st.tuples(st.tuples(*[st.integers(0, 3)] * 3),
+                                st.integers(-50, 50), st.integers(1, 12)),
+                      min_size=1, max_size=6))
+def test_integer_multiple_matches_term_arithmetic(names, terms):
+    """``integer_multiple`` (FLINT's printer and parser for identifier names, the terms
+    otherwise, a name like ``x+y`` included) is the primitive positive multiple obtained
+    from the terms by hand: clear the denominators with their lcm, divide by the gcd of
+    the numerators."""
+    import math
+    from fractions import Fraction
+    from trigfactor.groebner.reduction import integer_multiple
+    qctx = flint.fmpq_mpoly_ctx.get(names, "degrevlex")
+    zctx = flint.fmpz_mpoly_ctx.get(names, "degrevlex")
+    rational = {}
+    for e, a, b in terms:
+        rational[e] = rational.get(e, Fraction(0)) + Fraction(a, b)
+    rational = {e: c for e, c in rational.items() if c}
+    if not rational:
+        return
+    p = qctx.from_dict({e: flint.fmpq(c.numerator, c.denominator) for e, c in rational.items()})
+    den = math.lcm(*(c.denominator for c in rational.values()))
+    ints = {e: int(c * den) for e, c in rational.items()}
+    g = math.gcd(*ints.values())
+    expected = {e: c // g for e, c in ints.items()}
+    got = integer_multiple(p, zctx)
+    assert got.context() is zctx
+    assert {tuple(int(x) for x in e): int(c) for e, c in zip(got.monoms(), got.coeffs())} == expected

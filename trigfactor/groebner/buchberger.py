@@ -43,10 +43,10 @@ _MIN_BITS = 16   # field width to start from (tests lower it to exercise repacki
 # 12-generator system) 2-3x slower, and on katsura6 6x slower.  These limits
 # keep the first kind and stop the others early (the decomposition of Eq. (1)
 # went 211-299 ms -> 180-244 ms; limits of (40, 400, 512) gave 177-265 ms).
-# Those measurements paid for FLINT's ``autoreduction`` of the answer, which is
-# slow on long bases (8.5 ms for the 26 elements of the full Eq. (1), whose naive
-# basis took 2 ms); reduced by :func:`interreduce` instead, larger limits are worth
-# it.  (40, 40, 400): Eq. (1) 64 -> 60 ms, the 530 fuzzed circle ideals
+# Those measurements paid for FLINT's ``autoreduction(groebner=True)`` of the answer,
+# which is slow on long bases (8.5 ms for the 26 elements of the full Eq. (1), whose
+# naive basis took 2 ms); reduced otherwise (now by the plain ``autoreduction``, see
+# :func:`naive_reduced_basis`), larger limits are worth it.  (40, 40, 400): Eq. (1) 64 -> 60 ms, the 530 fuzzed circle ideals
 # 0.86 of the time (geometric mean).  (60, 60, 800) on top: the same there, katsura6
 # 100 -> 71 ms, and the full Eq. (1) with ``L`` first in the order (whose naive
 # basis passes 40 elements on the way) 13 ms -> 4 ms.
@@ -351,50 +351,30 @@ def naive_reduced_basis(real, work_polys, limits=NAIVE_LIMITS):
     basis, done = flint.fmpz_mpoly_vec(work_polys, real.ctx).buchberger_naive(limits=limits)
     if not done:
         return None
-    out = []
-    # (FLINT's own ``autoreduction`` gives the same basis, but took 8.5 ms against
-    # 0.4 ms here on the 26 elements of the paper's full Eq. (1))
-    for g in interreduce(real, list(basis)):
-        if g.is_constant():
-            return [real.ctx.constant(1)]
-        g = g.primitive()[1]
-        out.append(-g if g.leading_coefficient() < 0 else g)
+    # FLINT's ``autoreduction`` (not its ``groebner=True`` variant, 40x slower on the
+    # 24-element bases of Eq. (1)) makes every element primitive with a positive
+    # leading coefficient and reduces it by the others until nothing changes: the
+    # reduced basis, in C.  On the 64 naive bases of one decomposition of Eq. (1) it
+    # took 1.5 ms against 7 ms for :func:`interreduce` plus the sign loop in Python.
+    out = list(basis.autoreduction())
+    if any(g.is_constant() for g in out):
+        return [real.ctx.constant(1)]
     return out
 
 
 def interreduce(real, basis):
-    """The reduced basis (primitive, not monic) from a Gröbner basis ``basis``.
+    """The reduced basis (primitive, positive leading coefficients) from a Gröbner basis.
 
-    Elements whose leading monomial another one divides are dropped (of equal
-    ones the first stays), then each is reduced by the others.  ``real`` is the
-    realisation whose working context holds ``basis``.
+    FLINT's ``autoreduction`` on the working context of ``real``, which holds
+    ``basis``: every element made primitive, duplicates and zeros dropped, each reduced
+    by the others until nothing changes (an element whose leading monomial another one
+    divides reduces to zero and goes).  On the 59 bases the Gebauer–Möller engine
+    returns for Eq. (1) and the triangular 8-link it took 21-34 ms against 45-74 ms for
+    the packed-monomial divisibility tests and per-element reductions of Python that it
+    replaced, with the same answers; FLINT's order on the working context *is* the
+    order realised (a block order's lex context too).
     """
-    lmt = [g.monomial(0) for g in basis]
-    if not real.native:
-        lmt = [real.xpart(w) for w in lmt]
-    largest = max((max(t, default=0) for t in lmt), default=0)
-    pk = _Packing.get(len(real.xpos), largest)
-    guard = pk.guard
-    lmp = [pk.pack(t) for t in lmt]
-    first = {}
-    for i, a in enumerate(lmp):
-        first.setdefault(a, i)
-    keep_lms = set(_minimal(first, guard))
-    keep = [i for i in range(len(basis)) if lmp[i] in keep_lms and first[lmp[i]] == i]
-    if len(keep) == 1:
-        return [basis[keep[0]]]
-    # Reduce g only if some other leading monomial divides g's degree vector:
-    # otherwise no term of g is reducible and FLINT would return g itself,
-    # made positive.  (A basis fresh from Buchberger is mostly reduced already.)
-    out = []
-    for i in keep:
-        g = basis[i]
-        d = g.degrees()
-        dp = pk.pack_clamped(d if real.native else [d[p] for p in real.xpos])
-        if any(not (dp - lmp[j]) & guard for j in keep if j != i):
-            others = [basis[j] for j in keep if j != i]
-            g = g.reduction_primitive_part(flint.fmpz_mpoly_vec(others, real.ctx))
-        elif g.leading_coefficient() < 0:
-            g = -g
-        out.append(g)
-    return out
+    if len(basis) == 1:
+        g = basis[0].primitive()[1]
+        return [-g if g.leading_coefficient() < 0 else g]
+    return list(flint.fmpz_mpoly_vec(basis, real.ctx).autoreduction())

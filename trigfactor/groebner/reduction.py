@@ -49,20 +49,28 @@ def integer_multiple(p, zctx):
     >>> integer_multiple(x / 2 - y / 3, flint.fmpz_mpoly_ctx.get(("x", "y"), "degrevlex"))
     3*x - 2*y
     """
+    if isinstance(p, flint.fmpz_mpoly) and p.context() is zctx:
+        return p.primitive()[1]
     hit = _INTEGERS.get(id(p))
     if hit is not None and hit[0] is p and hit[1].context() is zctx:
         return hit[1]
-    monoms, coeffs, _ = _Realisation._integer_terms(p)
-    w = zctx.from_dict(dict(zip(monoms, coeffs))).primitive()[1]
+    w = _Realisation._integer_form(p, zctx)[0].primitive()[1]
     _remember_integer(p, w)
     return w
 
 
 def _remember_integer(p, w):
+    _remember_integers([(p, w)])
+
+
+def _remember_integers(pairs):
+    """Remember ``(p, w)`` pairs (``w`` the integer form of ``p``) under one lock: a
+    basis is stored at once, not element by element."""
     with _INTEGERS_LOCK:
-        if len(_INTEGERS) >= 4096:
+        if len(_INTEGERS) + len(pairs) > 4096:
             _INTEGERS.clear()
-        _INTEGERS[id(p)] = (p, w)
+        for p, w in pairs:
+            _INTEGERS[id(p)] = (p, w)
 
 def reduce(p, basis, order):
     """Normal form of ``p`` modulo the Gröbner basis ``basis``, exactly over Q.
