@@ -272,3 +272,40 @@ def test_outside_by_support_agrees_with_rabinowitsch(seed):
         return
     if _outside_by_support(G, f, w):
         assert not radical_contains(G, f, w)
+
+
+@needs_singular
+def test_family_count_with_a_member_that_is_no_graph():
+    """The cubic cover's fiber product: two graphs (degree 6 each over ``Q(L)``) and the
+    component of degree 24 from Singular (``minAssChar``) add up to ``6 * 6``; the count
+    holds only with all three, each once, and the verification with "fiber" certificates
+    still raises when the third is missing."""
+    from trigfactor.decompose.graphs import check_family
+    ctx = working_context(("c1", "s1", "c2", "s2", "L"))
+    c1, s1, c2, s2, L = ctx.gens()
+    pn, qn = ("c1", "s1", "L"), ("c2", "s2", "L")
+    P = gb([to_context(p, working_context(pn)) for p in [c1**3 - L*c1 - 1, c1**2 + s1**2 - 1]],
+           working_context(pn))
+    Q = gb([to_context(p, working_context(qn)) for p in [c2**3 - L*c2 - 1, c2**2 + s2**2 - 1]],
+           working_context(qn))
+    found, complete = graph_components(ctx, P, Q, pn, qn, [(0, 1)], [(2, 3)], "L")
+    assert not complete and len(found) == 2
+    names = ctx.names()
+    gens = [c1**3 - L*c1 - 1, c2**3 - L*c2 - 1, c1**2 + s1**2 - 1, c2**2 + s2**2 - 1]
+    ref = [gb(R, ctx) for R in singular_primes(gens, names, ("L",) + names[:4], method="Char")]
+    graphs = [G for G, _ in found]
+    (third,) = [R for R in ref if not any(same(R, G, ctx) for G in graphs)]
+    family = {"P": P, "pnames": pn, "Q": Q, "qnames": qn, "v": "L"}
+    S = check_family(graphs, family, ctx, others=[third])
+    assert S is not None and all(contains_all(M, S, ctx) for M in graphs + [third])
+    assert check_family(graphs, family, ctx) is None                       # 12 of 36
+    assert check_family(graphs[:1], family, ctx, others=[third]) is None    # 30 of 36
+    assert check_family(graphs, family, ctx, others=[third, third]) is None
+    # a prime curve of the right kind that is no component: it does not contain S
+    wrong = gb([c1 - c2, s1 - s2, c1**3 - L*c1 - 1, c1**2 + s1**2 - 1, L - c1**2 - c2], ctx)
+    assert check_family(graphs, family, ctx, others=[wrong]) is None
+    certs = [{"graph": {"base": P, "names": pn, "maps": maps, "family": None}, "fiber": family}
+             for _, maps in found] + [{"fiber": family}]
+    verify_minimal_primes(gens, graphs + [third], ctx, certificates=certs)
+    with pytest.raises(VerificationError):
+        verify_minimal_primes(gens, graphs, ctx, certificates=certs[:2])

@@ -78,10 +78,11 @@ from trigfactor.decompose.curves import curve_from_fibers
 from trigfactor.decompose.lifted import (dominant_over, fixes_shared, keep_minimal_primes,
                                          lifted_graphs)
 from trigfactor.decompose.graphs import curve_degree, graph_components
-from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of,
+from trigfactor.groebner.ideal_ops import (basis_key, block_order, check_deadline, contains_all, dimension_of,
                                       keep_minimal,
                                       fresh_name, gb, is_unit, leading_exponents, radical_contains,
                                       to_context, working_context)
+from trigfactor.decompose.short_generators import short_generators
 from trigfactor.decompose.split import SplitEngine
 from trigfactor.errors import TimeoutExceeded, timeout_step
 
@@ -249,8 +250,11 @@ def _to_full(ctx, comps, certificates):
         if cert is not None and "graph" in cert:
             g = cert["graph"]
             c["graph"] = dict(g, maps=[to_context(q, ctx) for q in g["maps"]])
-        elif certificates and cert is not None and cert["chart"].ctx is ctx:
-            c.update(cert)
+        elif certificates and cert is not None and cert.get("chart") is not None \
+                and cert["chart"].ctx is ctx:
+            c.update(chart=cert["chart"], tbasis=cert["tbasis"])
+        if cert is not None and cert.get("fiber") is not None:
+            c["fiber"] = cert["fiber"]
         out.append(c)
     # the verification intersects neighbours first: components of like dimension together
     out.sort(key=lambda c: c["dim"])
@@ -270,7 +274,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     sums = []
     memo = {}
     images = {} if images is None else images
-    short = lambda B, names: [to_context(p, uctx) for p in _short_generators(B, names, memo)]
+    short = lambda B, names: [to_context(p, uctx) for p in short_generators(B, names, memo)]
     qshort = [short(Q, qnames) for Q, *_ in comps]
     # curves over the one shared variable v (a graph through its base; memoised)
     dom = lambda B, cert, bnames: len(shared) == 1 and dominant_over(
@@ -330,15 +334,15 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
                 gens=None, *, circle_factors, pcert=None):
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G`` (``None``:
     not computed yet, from ``gens`` when needed); ``shorts`` is the memo of
-    :func:`_short_generators`; ``pcert`` is ``P``'s certificate (for lifted_graphs)."""
+    :func:`short_generators`; ``pcert`` is ``P``'s certificate (for lifted_graphs)."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
     graphs = []
-    lifted = None
+    lifted = incomplete = None
     if fiber and e <= 1 and use_graphs and pcert is not None:
         lifted = lifted_graphs(uctx, P, pcert, Q, qnames,
                                [(names[pairs[a][0]], names[pairs[a][1]]) for a in side["q"][1]],
                                [(names[c], names[s]) for c, s in pairs], shared[0], deadline,
-                               images, _short_generators(Q, qnames, shorts))
+                               images, short_generators(Q, qnames, shorts))
     if lifted is not None:
         graphs, complete = lifted
         stats["lifted_graphs"] = stats.get("lifted_graphs", 0) + len(graphs)
@@ -356,11 +360,15 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         # the verification proves a graph prime through its base, and a complete family's
         # intersection by its count (decompose_graphs)
         # (with short generators of P and Q: the verification multiplies those of P + Q)
+        # the same family when the graphs are not all of it: the verification counts the
+        # other members' degrees with the graphs' (check_family), a "fiber" certificate
         family = {"P": P, "pnames": tuple(pnames), "Q": Q, "qnames": tuple(qnames),
-                  "v": shared[0], "pshort": _short_generators(P, pnames, shorts),
-                  "qshort": _short_generators(Q, qnames, shorts)} if complete else None
+                  "v": shared[0], "pshort": short_generators(P, pnames, shorts),
+                  "qshort": short_generators(Q, qnames, shorts)} if graphs else None
+        incomplete = None if complete else family
         graphs = [(Gr, 1, {"graph": {"base": P, "names": tuple(pnames), "maps": maps,
-                                     "family": family}})
+                                     "family": family if complete else None},
+                           "fiber": incomplete})
                   for Gr, maps in graphs]
         if complete:
             return graphs
@@ -380,8 +388,16 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         # two curves over v (the graph test checked it) whose fiber product is not all
         # graphs: the rest is what the split by a resultant and the curves from fibres
         # are for (on the triangular 8-link the chart search used up its budget, 1 s)
+        count = None
+        if incomplete is not None:
+            # the degrees over Q(v) of the members found, against D_P D_Q (check_family)
+            DP, DQ = (curve_degree(B, tuple(n), shared[0], deadline, images)
+                      for B, n in ((P, pnames), (Q, qnames)))
+            count = {"total": DP * DQ, "have": DP * len(graphs),
+                     "keys": {basis_key(Gr) for Gr, *_ in graphs}}
         rest = _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
-                            pairs, names, deadline, stats, images, circle_factors)
+                            pairs, names, deadline, stats, images, circle_factors, count)
+        rest = [(B, d, dict(cert or {}, fiber=incomplete)) for B, d, cert in rest]
         return keep_minimal(graphs + rest, uctx)
     budget = time.monotonic() + fiber_budget
     try:
@@ -491,58 +507,21 @@ def _chart_image(chart, K, images=None):
     return img
 
 
-def _short_generators(basis, names, memo=None):
-    """A few elements of the reduced grevlex ``basis`` (context of ``names``) generating it.
-
-    The search engine splits on factors of its generators, so a sum is searched from
-    short generator lists: the sparsest elements first, each kept only when the ones
-    kept before do not generate it, until they generate the whole basis.
-
-    ``memo`` (a dict) remembers the choice by the basis' exponents and coefficients,
-    which a positional renaming keeps: the second chain of a symmetric linkage is the
-    first one renamed, and its components need no bases of their own.
-    """
-    ctx = working_context(names)
-    basis = [to_context(p, ctx) for p in basis]
-    if memo is None:
-        return [basis[k] for k in _short_indices(basis, ctx)]
-    key = (len(names),) + tuple(tuple((e, str(c)) for e, c in zip(p.monoms(), p.coeffs()))
-                                for p in basis)
-    if key not in memo:
-        memo[key] = _short_indices(basis, ctx)
-    return [basis[k] for k in memo[key]]
-
-
-def _short_indices(basis, ctx):
-    """Positions in ``basis`` of the elements :func:`_short_generators` keeps."""
-    # fewer elements than the height generate no ideal of that height (Krull): the first
-    # ones are kept without a basis each
-    height = ctx.nvars() - dimension_of(basis, ctx) if basis else 0
-    if len(basis) <= height:
-        return list(range(len(basis)))  # a complete intersection: none is redundant
-    kept, current = [], []
-    order = sorted(range(len(basis)),
-                   key=lambda k: (len(basis[k]), basis[k].total_degree(), str(basis[k])))
-    for k in order:
-        p = basis[k]
-        if current and contains_all(current, [p], ctx):
-            continue
-        kept.append(k)
-        if len(kept) < height:
-            continue
-        current = gb([basis[j] for j in kept], ctx)
-        if len(current) == len(basis) and contains_all(current, basis, ctx):
-            break
-    return kept
-
-
 # --------------------------------------------------------------------------- fiber split
 
 
 def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs, names,
-                 deadline, stats, images, circle_factors):
+                 deadline, stats, images, circle_factors, count=None):
     """Minimal primes of the fiber product ``P + Q`` over ``v``, split by ``Res_v`` and its
-    trig factors (``circle_factors``, see :func:`blocks_minimal_primes`)."""
+    trig factors (``circle_factors``, see :func:`blocks_minimal_primes`).
+
+    ``count`` (two prime curves over ``v`` with graphs found: ``total`` = ``D_P D_Q``,
+    ``have`` = the degrees over ``Q(v)`` of the distinct primes found, by ``keys``) stops
+    the split once the curves proved prime here fill the degree: they and the graphs are
+    then all the minimal primes (:func:`~trigfactor.decompose.graphs.check_family`).  The
+    factors that vanish on no component known yet come first: the triangular 8-link's
+    first two factors gave its two graphs again (0.5 s), the third the curve missing.
+    """
     a, b = side["p"][1][0], side["q"][1][0]           # the first angle of each side
     hp = _projection_element(P, pnames, [names[i] for i in pairs[a]] + [v], v, deadline)
     hq = _projection_element(Q, qnames, [names[i] for i in pairs[b]] + [v], v, deadline)
@@ -555,7 +534,12 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
         return []
     stats["fiber_splits"] += 1
     out = []
-    for extra in circle_factors(r, uctx, [pairs[a], pairs[b]], names):
+    factors = list(circle_factors(r, uctx, [pairs[a], pairs[b]], names))
+    if count is not None:
+        factors.sort(key=lambda extra: any(contains_all(K, extra, uctx) for K, *_ in known))
+    for extra in factors:
+        if count is not None and count["have"] == count["total"]:
+            break                          # all found: the degrees add up
         check_deadline(deadline)
         H = gb(list(G) + extra, uctx, deadline=deadline)
         if is_unit(H) or dimension_of(H, uctx) < e:
@@ -569,6 +553,13 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
             if C is not None and certify_prime(C, uctx, deadline):
                 stats["fiber_curves"] = stats.get("fiber_curves", 0) + 1
                 out.append((C, 1, None))
+                if count is not None and basis_key(C) not in count["keys"]:
+                    dC = curve_degree(C, tuple(uctx.names()), v, deadline, images)
+                    if dC is None:
+                        count = None       # (not a curve over v: no count)
+                    else:
+                        count["keys"].add(basis_key(C))
+                        count["have"] += dC
                 continue
         out += _chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats, images)
     return keep_minimal(out, uctx)

@@ -313,16 +313,24 @@ def _shape(base, n):
                                      for p in base))
 
 
-def check_family(members, family, ctx, deadline=None, proved=None):
+def check_family(members, family, ctx, deadline=None, proved=None, others=()):
     """The generators (in ``ctx``) of ``S = P + Q`` if ``sqrt(S)`` is proved to be the
-    intersection of ``members``, else ``None``.
+    intersection of ``members`` and ``others``, else ``None``.
 
     ``family`` holds ``P``, ``Q`` (reduced bases in the contexts of ``pnames``,
     ``qnames``) and the shared generator ``v``; ``members`` are reduced bases in ``ctx``,
-    each already proved a graph over ``P`` (:func:`check_graph`).  The proof is the
-    count of the module docstring: ``P`` and ``Q`` prime curves over ``v``, as many
-    distinct members as the degree of ``Q`` over ``Q(v)``, each containing ``S``.  The
-    verification then needs no intersection of the members: ``S`` stands for it.
+    each already proved a graph over ``P`` (:func:`check_graph`), and ``others`` reduced
+    bases in ``ctx`` already proved prime some other way.  The proof is the count of the
+    module docstring: ``P`` and ``Q`` prime curves over ``v``, distinct members, each
+    containing ``S``, whose degrees over ``K = Q(v)`` add up to ``D_P D_Q``.  A graph's
+    degree is ``D_P`` (so ``D_Q`` graphs are all of it); another member's is read off
+    its own block basis (:func:`degree_over`: it must be a curve with ``v``
+    independent).  A prime containing ``S`` with ``v`` independent is a prime of the
+    reduced algebra ``K[x]/P^e ⊗ K[y]/Q^e``, whose residue field has that degree; the
+    degrees of distinct primes add up to at most ``D_P D_Q``, with equality only when
+    they are all of its primes (a product of fields), i.e. all the minimal primes of
+    ``S`` (each is a curve over ``v``: lifted, item 3).  The verification then needs no
+    intersection of the members: ``S`` stands for it.
 
     >>> ctx = working_context(("c1", "s1", "c2", "s2", "v"))
     >>> def curve(names):
@@ -346,23 +354,31 @@ def check_family(members, family, ctx, deadline=None, proved=None):
     blocks = [(P, pn, family.get("pshort"))] + [(family["Q"], family["qnames"],
                                                  family.get("qshort"))]
     blocks += [tuple(b) for b in family.get("more", ())]
-    count = 1
+    total, DP = 1, None
     for n, (B, bn, _) in enumerate(blocks):
         D = curve_degree(B, tuple(bn), v, deadline, proved)
         if D is None or v not in bn or any(set(bn) & set(blocks[m][1]) != {v}
                                            for m in range(n)):
             return None
-        count *= D if n else 1
-    if len(members) != count:
+        total *= D
+        DP = D if n == 0 else DP
+    others = list(others)
+    if len(members) * DP > total or (not others and len(members) * DP != total):
         return None
     if not all(_proved_prime(B, bn, deadline, proved) for B, bn, _ in blocks):
         return None
     S = [to_context(p, ctx) for B, _, _ in blocks for p in B]
-    if not all(contains_all(M, S, ctx) for M in members):
+    everyone = list(members) + others
+    if not all(contains_all(M, S, ctx) for M in everyone):
         return None
     # distinct: reduced bases of one order are equal iff the ideals are
-    if len({basis_key(M) for M in members}) != len(members):
+    if len({basis_key(M) for M in everyone}) != len(everyone):
         return None
+    if others:
+        names = tuple(ctx.names())
+        degrees = [curve_degree(M, names, v, deadline, proved) for M in others]
+        if any(d is None for d in degrees) or len(members) * DP + sum(degrees) != total:
+            return None
     # fewer generators of S when the family has some that generate P and Q (the
     # verification multiplies them with the other components': 20 x 7 products on the
     # paper's Eq. (1), 8 x 7 so)

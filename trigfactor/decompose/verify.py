@@ -159,23 +159,29 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None, m
         raise VerificationError("a proper ideal has at least one minimal prime", gens)
     certificates = certificates or [None] * len(primes)
     proved = {} if memo is None else memo        # graph bases proved prime, by identity
-    families = {}                                # id -> (family, indices of proved graphs)
+    # id -> (family, indices of proved graphs over its P, indices of other proved primes)
+    families = {}
     for index, (P, cert) in enumerate(zip(primes, certificates)):
         check_deadline(deadline, "verification")
         if not contains_all(P, gens, ctx):
             raise VerificationError(f"component {P} does not contain the input", P)
+        graph = cert.get("graph") if cert is not None else None
+        # a member of a fiber product whose graphs are not all of it (the curves of the
+        # triangular 8-link's chains): counted with the others by check_family
+        fiber = cert.get("fiber") if cert is not None else None
         if cert is not None and cert.get("chart") is not None and cert["basis"] is P \
                 and check_lift_certificate(cert, ctx, deadline):
-            continue
-        graph = cert.get("graph") if cert is not None else None
-        if graph is not None and check_graph(P, graph["base"], graph["names"], graph["maps"],
-                                             ctx, deadline, proved):
-            fam = graph.get("family")
+            pass
+        elif graph is not None and check_graph(P, graph["base"], graph["names"], graph["maps"],
+                                               ctx, deadline, proved):
+            fam = graph.get("family") or fiber
             if fam is not None and fam["P"] is graph["base"]:
-                families.setdefault(id(fam), (fam, []))[1].append(index)
-            continue
-        if not certify_prime(P, ctx, deadline):
+                families.setdefault(id(fam), (fam, [], []))[1].append(index)
+                continue
+        elif not certify_prime(P, ctx, deadline):
             raise VerificationError(f"component {P} could not be proved prime", P)
+        if fiber is not None:
+            families.setdefault(id(fiber), (fiber, [], []))[2].append(index)
     # all proved prime now: a prime P containing a prime Q has dim P <= dim Q, with
     # equality only for P = Q (equal reduced bases), so only Q of larger dimension are
     # tested (258 components of the 5-chain: 512 tests instead of 66,000)
@@ -194,11 +200,12 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None, m
     # a complete family of graphs has the radical of its fiber product S: S stands for
     # the intersection of its members (no elimination; decompose_graphs.check_family)
     sums, covered = [], set()
-    for fam, members in families.values():
-        S = check_family([primes[i] for i in members], fam, ctx, deadline, proved)
+    for fam, members, others in families.values():
+        S = check_family([primes[i] for i in members], fam, ctx, deadline, proved,
+                         others=[primes[i] for i in others])
         if S is not None:
             sums.append(S)
-            covered.update(members)
+            covered.update(members + others)
     if sums:
         rest = [P for i, P in enumerate(primes) if i not in covered]
         q = _outside_radical(primes, G, ctx, deadline, split=(sums, rest))
