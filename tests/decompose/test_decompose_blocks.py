@@ -207,3 +207,13 @@ def test_chart_search_with_and_without_resultants_agree(a1, a2, L1):
     assert runs["auto"] == runs[False] and runs["auto"][1] == 0
     assert runs[True][0] == runs["auto"][0] and runs[True][1] > 0
     assert len(runs["auto"][0]) == 3          # L = 25, L = -25 and the curve
+
+
+def test_sum_over_fixed_values_of_the_shared_variable():
+    """Block 1 fixes ``L`` (``L = ±1`` with ``sin x = 0``), block 2 is a curve over ``L``:
+    its sums come from the curve's points over ``L = ±1`` (``fixed_value_sums``), and the
+    whole equals the direct search and Singular's."""
+    R = TrigRing(["x", "y", "z"], ["L"])
+    polys = ["cos(x)*L - 1", "sin(x)", "cos(y)**2 + cos(y) - L + sin(z)*cos(y)", "cos(z) - L/2"]
+    dec = compare_all(R, polys)
+    assert dec.stats.get("fixed_value_sums", 0) >= 1

@@ -73,7 +73,7 @@ import time
 
 from trigfactor.decompose.block_plan import plan_blocks
 from trigfactor.decompose.certify import certify_prime
-from trigfactor.decompose.charts import charts
+from trigfactor.decompose.chart_search import chart_primes
 from trigfactor.decompose.curves import curve_from_fibers
 from trigfactor.decompose.lifted import (dominant_over, fixes_shared, keep_minimal_primes,
                                          lifted_graphs)
@@ -83,7 +83,6 @@ from trigfactor.groebner.ideal_ops import (basis_key, block_order, check_deadlin
                                       fresh_name, gb, is_unit, leading_exponents, radical_contains,
                                       to_context, working_context)
 from trigfactor.decompose.short_generators import short_generators
-from trigfactor.decompose.split import SplitEngine
 from trigfactor.errors import TimeoutExceeded, timeout_step
 
 __all__ = ["FIBER_BUDGET", "blocks_minimal_primes"]
@@ -373,6 +372,11 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         if complete:
             return graphs
         known = list(known) + graphs
+    fixed = None if graphs or not fiber else _over_fixed_values(
+        uctx, upairs, P, Q, pnames, qnames, shared[0], e, known, side, pairs, names, deadline,
+        stats, images)
+    if fixed is not None:
+        return fixed
     if G is None:
         G = gb(gens, uctx, deadline=deadline)
     if not graphs and G and certify_prime(G, uctx, deadline, max_sets=1, fiber_tries=3,
@@ -383,7 +387,7 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         stats["prime_sums"] = stats.get("prime_sums", 0) + 1
         return [(G, dimension_of(G, uctx), None)]
     if not fiber:
-        return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
+        return chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
     if graphs:
         # two curves over v (the graph test checked it) whose fiber product is not all
         # graphs: the rest is what the split by a resultant and the curves from fibres
@@ -401,13 +405,56 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         return keep_minimal(graphs + rest, uctx)
     budget = time.monotonic() + fiber_budget
     try:
-        return _chart_primes(uctx, upairs, G, e, known,
+        return chart_primes(uctx, upairs, G, e, known,
                              budget if deadline is None else min(budget, deadline), stats, images)
     except TimeoutExceeded:
         if deadline is not None and time.monotonic() >= deadline:
             raise
     return _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
                         pairs, names, deadline, stats, images, circle_factors)
+
+
+def _over_fixed_values(uctx, upairs, P, Q, pnames, qnames, v, e, known, side, pairs, names,
+                       deadline, stats, images):
+    """Minimal primes of ``P + Q`` when exactly one side holds an element ``m(v)`` of the
+    shared variable alone (``L - 25``), from the points of the other side over ``m = 0``;
+    ``None`` otherwise.
+
+    With ``m`` in ``P``, ``P + Q = P + (Q + <m>)`` and ``V(Q + <m>)`` is the union of the
+    ``V(R)`` over the minimal primes ``R`` of ``Q + <m>`` (in ``Q``'s own ring, where they
+    are points of a curve over ``v``): the minimal primes of ``P + Q`` are the minimal
+    ones among those of the ``P + R``, each usually prime at once (one fibre,
+    :func:`~trigfactor.decompose.certify.certify_prime`).  On the triangular 8-link the
+    four sums of a chain's ``L = ±25`` component with the other chain's curve, not
+    radical, took 85 ms each by the chart search (495 nodes).
+    """
+    fixed = [fixes_shared(B, v, n) for B, n in ((P, pnames), (Q, qnames))]
+    if fixed[0] == fixed[1]:
+        return None
+    A, anames, B, bnames, bside = (P, pnames, Q, qnames, "q") if fixed[0] else \
+        (Q, qnames, P, pnames, "p")
+    vi = list(anames).index(v)
+    m = next(a for a in A if not a.is_constant()
+             and all(d == 0 for i, d in enumerate(a.degrees()) if i != vi))
+    bctx = working_context(bnames)
+    bpairs = [(bnames.index(names[pairs[a][0]]), bnames.index(names[pairs[a][1]]))
+              for a in side[bside][1]]
+    BR = gb([to_context(b, bctx) for b in B] + [to_context(m, bctx)], bctx, deadline=deadline)
+    if is_unit(BR):
+        return []
+    stats["fixed_value_sums"] = stats.get("fixed_value_sums", 0) + 1
+    Au = [to_context(a, uctx) for a in A]
+    out = []
+    for R, _, _ in chart_primes(bctx, bpairs, BR, 0, [], deadline, stats):
+        T = gb(Au + [to_context(r, uctx) for r in R], uctx, deadline=deadline)
+        d = -1 if is_unit(T) else dimension_of(T, uctx)
+        if d < e or any(dK >= d and contains_all(T, K, uctx) for K, dK, *_ in list(known) + out):
+            continue                       # below Krull's bound, or on a component known
+        if certify_prime(T, uctx, deadline, max_sets=1, fiber_tries=3, minimal_polynomials=False):
+            out.append((T, d, None))
+        else:
+            out += chart_primes(uctx, upairs, T, e, list(known) + out, deadline, stats, images)
+    return keep_minimal(out, uctx)
 
 
 def _on_variety(G, K, ctx, deadline):
@@ -424,14 +471,18 @@ def _on_variety(G, K, ctx, deadline):
     (:func:`_outside_by_support`; the big sum of Eq. (1) against ``L = 25`` took two
     Rabinowitsch bases, 9 ms, for ``L + 25`` and ``L - 25``).
     """
-    if any(_outside_by_support(G, k, ctx) for k in K):
-        return False
+    if G and not is_unit(G):
+        # (the supports of G's leading monomials once, not once per element of K)
+        leads = [{i for i, d in enumerate(e) if d} for e in leading_exponents(G, ctx)]
+        if any(_outside_by_support(G, k, ctx, leads) for k in K):
+            return False
     return all(radical_contains(G, k, ctx, deadline) for k in K)
 
 
-def _outside_by_support(G, f, ctx):
+def _outside_by_support(G, f, ctx, leads=None):
     """True when the nonzero ``f`` is provably outside the radical of the proper ideal with
-    Gröbner basis ``G``: its variables ``U`` support no leading monomial of ``G``.
+    Gröbner basis ``G``: its variables ``U`` support no leading monomial of ``G``
+    (``leads``: the supports of those, when the caller has them).
 
     Then ``<G> ∩ Q[U] = 0`` (the leading monomial of a nonzero element of it would be a
     multiple of a leading monomial of ``G``, hence in ``Q[U]``), so no power of ``f`` in
@@ -445,66 +496,9 @@ def _outside_by_support(G, f, ctx):
     if f.is_zero() or not G or is_unit(G):
         return False
     support = {i for i, d in enumerate(f.degrees()) if d}
-    return all(not {i for i, d in enumerate(e) if d} <= support
-               for e in leading_exponents(G, ctx))
-
-
-def _chart_primes(ctx, pairs, gens, e, known, deadline, stats, images=None):
-    """Minimal primes of dimension ``>= e`` of ``<gens>`` by half-tangent charts.
-
-    As the ``"halftangent"`` strategy, with the dimension bound ``e`` of the whole
-    problem (stronger than the sum's own Krull bound) and the components ``known``
-    from other sums as filters.  ``images`` memoises the chart images of the filters
-    (:func:`_chart_image`) across the sums of one combination step.
-    """
-    found = []
-    for chart in charts(ctx, pairs):
-        check_deadline(deadline)
-        if chart.tctx.nvars() < e:
-            continue
-        T = [q for q in (chart.forward(p) for p in gens) if not q.is_zero()]
-        if any(q.is_constant() for q in T):
-            continue
-        if chart.at_pi and T and e > 0 and dimension_of(gb(T, chart.tctx, deadline=deadline),
-                                                        chart.tctx) < e:
-            # V(T) holds the chart's points: no prime of dimension >= e here.  The search
-            # would find that out too, but only after splitting (on the paper's Eq. (1)
-            # the seven charts of the largest sum took 70 ms, their bases 10 ms)
-            stats["charts_skipped"] = stats.get("charts_skipped", 0) + 1
-            continue
-        filters = []
-        for K in [K for K, *_ in known] + [K for K, *_ in found]:
-            img = _chart_image(chart, K, images)
-            if img is not None:
-                filters.append(img)
-        eng = SplitEngine(chart.tctx, chart.inequations(), filters, deadline, min_dim=e)
-        for Pt, d in eng.run(T) if T else [([], chart.tctx.nvars())]:
-            B, _ = chart.lift(Pt, d, deadline)
-            if not is_unit(B):
-                # the chart data let the verification prove B prime without certify_prime
-                found.append((B, d, {"chart": chart, "tbasis": Pt}))
-        for k, v in eng.stats.items():
-            stats[k] = stats.get(k, 0) + v
-    return keep_minimal(found, ctx)
-
-
-def _chart_image(chart, K, images=None):
-    """The nonzero chart images of the basis ``K`` (a filter of the search), ``None`` when
-    one is a nonzero constant (``K`` does not meet the chart).
-
-    Every sum of a combination step filters by the components found so far, in each of
-    the same charts: ``images`` (a dict, keyed by chart and basis identity) memoises the
-    images; an entry keeps its basis alive, so the identity cannot be reused.
-    """
-    key = (chart.circles, chart.at_pi, id(K))
-    hit = images.get(key) if images is not None else None
-    if hit is not None and hit[0] is K and hit[1] is chart.ctx:
-        return hit[2]
-    img = [q for q in (chart.forward(p) for p in K) if not q.is_zero()]
-    img = img if img and not any(q.is_constant() for q in img) else None
-    if images is not None:
-        images[key] = (K, chart.ctx, img)
-    return img
+    if leads is None:
+        leads = [{i for i, d in enumerate(e) if d} for e in leading_exponents(G, ctx)]
+    return all(not lead <= support for lead in leads)
 
 
 # --------------------------------------------------------------------------- fiber split
@@ -526,10 +520,10 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
     hp = _projection_element(P, pnames, [names[i] for i in pairs[a]] + [v], v, deadline)
     hq = _projection_element(Q, qnames, [names[i] for i in pairs[b]] + [v], v, deadline)
     if hp is None or hq is None:
-        return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
+        return chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
     r = to_context(hp, uctx).resultant(to_context(hq, uctx), v)
     if r.is_zero():
-        return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
+        return chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
     if r.is_constant():
         return []
     stats["fiber_splits"] += 1
@@ -561,7 +555,7 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
                         count["keys"].add(basis_key(C))
                         count["have"] += dC
                 continue
-        out += _chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats, images)
+        out += chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats, images)
     return keep_minimal(out, uctx)
 
 
