@@ -248,6 +248,32 @@ def test_graph_basis_without_groebner_equals_the_basis(f, choice, swap, order):
         assert _graph_basis(Pw, maps, signed, w) == gb(Pw + maps, w)
 
 
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(f=st.tuples(*[st.integers(-4, 4)] * 4),
+       choice=st.tuples(*[st.integers(0, 7)] * 4),
+       order=st.permutations(("c1", "s1", "c2", "s2", "d1", "t1", "d2", "t2", "e1", "u1",
+                              "e2", "u2", "L")))
+def test_graph_basis_with_two_copies_equals_the_basis(f, choice, order):
+    """The lifted graphs' bases (two copies of each angle: ``d = rho(c)``, ``e = sigma(c)``)
+    built by ``graph_basis`` equal ``gb`` of the curve and the maps in any variable order."""
+    from trigfactor.decompose.graphs import graph_basis
+    a, b, c, d = f
+
+    def polys(c1, s1, c2, s2, L):
+        return [c1 + c2 - (a * L + b) / 5, c1 * c2 - s1 * s2 - (c * L + d) / 7]
+    w = working_context(order)
+    g = dict(zip(w.names(), w.gens()))
+    xs = [("c1", "s1"), ("c2", "s2")]
+    copies = [("d1", "t1"), ("d2", "t2"), ("e1", "u1"), ("e2", "u2")]
+    for P in chain_curves(polys):
+        Pw = gb([to_context(p, w) for p in P], w)
+        maps = []
+        for (cy, sy), (cx, sx), k in zip(copies, xs + xs, choice):
+            (sa, i), (sb, j) = CIRCLE_ISOMETRIES[k]
+            maps += [g[cy] - sa * g[(cx, sx)[i]], g[sy] - sb * g[(cx, sx)[j]]]
+        assert graph_basis(Pw, maps, w, PN, memo={}) == gb(Pw + maps, w)
+
+
 @settings(max_examples=60, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_outside_by_support_agrees_with_rabinowitsch(seed):

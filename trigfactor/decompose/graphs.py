@@ -47,7 +47,8 @@ from trigfactor.groebner.fglm import is_zero_dimensional, standard_monomials
 from trigfactor.groebner.bases import integer_multiple, leading_monomial
 from trigfactor.decompose.certify import certify_prime
 
-__all__ = ["graph_components", "check_graph", "check_family", "degree_over", "curve_degree",
+__all__ = ["graph_components", "graph_basis", "check_graph", "check_family", "degree_over",
+           "curve_degree",
            "CIRCLE_ISOMETRIES", "MAX_MAPS"]
 
 #: ``(c', s')`` as ``((sign, 0 or 1), (sign, 0 or 1))``: ``c' = sign * (c, s)[index]``; the
@@ -109,17 +110,19 @@ def _signed_images(x_pairs):
     return out
 
 
-def _graph_basis(P, maps, signed, ctx, deadline=None):
+def _graph_basis(P, maps, signed, ctx, deadline=None, memo=None):
     """Reduced grevlex basis of ``<P> + <maps>``, the graph ``y = rho(x)`` over the reduced
     basis ``P`` (in ``ctx``), ``signed[y] = (sign, x)`` for ``y - sign * x`` in ``maps``.
 
-    When every ``x`` comes before its ``y`` in the order and ``rho`` is a bijection, the
-    basis is ``{x - sign y}`` together with the reduced basis ``B`` of ``P`` written in
-    ``y`` (``x = sign y`` substituted): their leading monomials are coprime, so the
-    S-pairs between them reduce to zero, and no term of one is divisible by a leading
-    monomial of another when ``B`` has none of degree one.  When the renaming of ``P``'s
-    variables is order-preserving, ``P`` written in ``y`` is already ``B`` (up to signs
-    that leave the leading monomials in place), and so it is when the renamed ``P`` is the
+    Each ``x`` and its copies ``y`` (one for a pair sum, one per further block for the
+    lifted graphs of :mod:`trigfactor.decompose.lifted`) form a group; ``w`` is the group's
+    last variable in the order.  The basis is ``{u - sign w}`` for the others ``u`` of each
+    group together with the reduced basis ``B`` of ``P`` written in the ``w``
+    (``x = sign w`` substituted): their leading monomials are coprime, so the S-pairs
+    between them reduce to zero, and no term of one is divisible by a leading monomial of
+    another when ``B`` has none of degree one.  When the renaming of ``P``'s variables is
+    order-preserving, ``P`` written in the ``w`` is already ``B`` (up to signs that leave
+    the leading monomials in place), and so it is when the renamed ``P`` is the
     order-preserving renaming of ``P`` (a symmetric ``P``).  On the paper's Eq. (1): 4
     bases in 9 variables (6 ms) replaced by renamings.  Otherwise (or when a check
     fails) the basis is computed.
@@ -129,34 +132,78 @@ def _graph_basis(P, maps, signed, ctx, deadline=None):
     >>> maps = [c2 - c1, s2 + s1]
     >>> _graph_basis(P, maps, {2: (1, 0), 3: (-1, 1)}, ctx) == gb(P + maps, ctx)
     True
+    >>> ctx = working_context(("c1", "s1", "c2", "s2", "c3", "s3", "v"))
+    >>> c1, s1, c2, s2, c3, s3, v = ctx.gens()
+    >>> P = gb([c1 - v, c1**2 + s1**2 - 1], ctx)
+    >>> maps = [c2 - c1, s2 + s1, c3 + c1, s3 - s1]          # two copies of each
+    >>> _graph_basis(P, maps, {2: (1, 0), 3: (-1, 1), 4: (-1, 0), 5: (1, 1)},
+    ...              ctx) == gb(P + maps, ctx)
+    True
     """
-    xs = {x: (sign, y) for y, (sign, x) in signed.items()}
+    groups = {}
+    for y, (sign, x) in signed.items():
+        groups.setdefault(x, [(1, x)]).append((sign, y))
     used = sorted({i for p in P for i, d in enumerate(p.degrees()) if d})
-    if len(xs) != len(signed) or any(x >= y for x, (_, y) in xs.items()) \
-            or any(i in signed for i in used):
+    if any(i in signed for i in used) or any(x in signed for x in groups):
         return gb(list(P) + list(maps), ctx, deadline=deadline)
     g = ctx.gens()
-    back = list(g)
-    for x, (sign, y) in xs.items():
-        back[x] = sign * g[y]
+    back, last, linear = list(g), {}, []
+    for x, members in groups.items():
+        sw, w = max(members, key=lambda m: m[1])      # x = sw * w
+        last[x] = w
+        back[x] = sw * g[w]
+        linear += [g[u] - su * sw * g[w] for su, u in members if u != w]
     moved = [p.compose(*back) for p in P]
     moved = [p / p.leading_coefficient() for p in moved]
-    image = [xs[i][1] if i in xs else i for i in used]
+    image = [last.get(i, i) for i in used]
     if image != sorted(image) or len(set(image)) != len(image):
         # not order-preserving; but when P is symmetric (the two joints of a 4R chain
         # swapped) its renamed basis is the order-preserving renaming of P, reduced
         straight = list(g)
-        for x, y in zip(sorted(xs), sorted(y for _, y in xs.values())):
-            straight[x] = g[y]
+        for x, w in zip(sorted(last), sorted(last.values())):
+            straight[x] = g[w]
         keys = {str(p.compose(*straight)) for p in P}
         if len(keys) != len(moved) or any(str(p) not in keys for p in moved):
-            moved = gb(moved, ctx, deadline=deadline)
+            # (memo: the lifted graphs over P with the same last block share this basis)
+            key = ("renamed basis", tuple(ctx.names())) + tuple(sorted(str(p) for p in moved))
+            hit = memo.get(key) if memo is not None else None
+            if hit is None:
+                hit = gb(moved, ctx, deadline=deadline)
+                if memo is not None:
+                    memo[key] = hit
+            moved = list(hit)
     if any(p.total_degree() <= 1 for p in moved):
         return gb(list(P) + list(maps), ctx, deadline=deadline)
-    linear = [g[x] - sign * g[y] for x, (sign, y) in xs.items()]
     # sorted as gb() sorts: by leading monomial, ascending in grevlex
     key = grevlex_of(ctx).sort_key(ctx.names())
     return sorted(moved + linear, key=lambda p: key(p.monoms()[0]))
+
+
+def graph_basis(base, maps, ctx, base_names, deadline=None, memo=None):
+    """Reduced grevlex basis (in ``ctx``) of ``<base> + <maps>`` for maps ``y - sign * x``
+    (``x`` a generator of ``base_names``, ``y`` one outside), built from ``base`` (a
+    reduced basis in ``ctx``) as :func:`_graph_basis` builds it; other maps: computed.
+    ``memo`` (a dict) keeps the bases of renamed ``base`` by their generators.
+
+    >>> ctx = working_context(("c1", "s1", "c2", "s2", "v")); c1, s1, c2, s2, v = ctx.gens()
+    >>> P = gb([c1 - v, c1**2 + s1**2 - 1], ctx)
+    >>> graph_basis(P, [c2 - c1, s2 + s1], ctx, ("c1", "s1", "v")) == gb(P + [c2 - c1, s2 + s1], ctx)
+    True
+    """
+    names = ctx.names()
+    inside = {names.index(n) for n in base_names}
+    signed = {}
+    for q in maps:
+        monoms, coeffs = q.monoms(), q.coeffs()
+        if len(monoms) != 2 or any(sum(e) != 1 for e in monoms):
+            return gb(list(base) + list(maps), ctx, deadline=deadline)
+        (i, a), (j, b) = ((e.index(1), c) for e, c in zip(monoms, coeffs))
+        if i in inside:
+            (i, a), (j, b) = (j, b), (i, a)
+        if i in inside or j not in inside or i in signed or a * a != 1 or b * b != 1:
+            return gb(list(base) + list(maps), ctx, deadline=deadline)
+        signed[i] = (-int(b / a), j)                 # y - sign x, up to the factor a
+    return _graph_basis(list(base), maps, signed, ctx, deadline, memo)
 
 
 def curve_degree(P, names, v, deadline=None, memo=None):

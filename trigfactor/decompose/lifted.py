@@ -49,7 +49,7 @@ Examples
 
 from __future__ import annotations
 
-from trigfactor.decompose.graphs import graph_components
+from trigfactor.decompose.graphs import graph_basis, graph_components
 from trigfactor.groebner.ideal_ops import gb, keep_minimal, to_context, working_context
 
 __all__ = ["graph_base", "lifted_graphs", "lifted_family", "dominant_over", "fixes_shared",
@@ -188,12 +188,14 @@ def lifted_graphs(uctx, K, kcert, Q, qnames, qpairs, circles, v, deadline=None, 
     _, _, found, complete = hit
     fam = lifted_family(old, Q, qnames, qshort, memo) if complete and old is not None \
         and old.get("P") is B else None
-    Ku = [to_context(p, uctx) for p in K]
+    # K is <B> + <kmaps> (a graph over B): the lifted graph's basis is built from B's by
+    # renaming (graph_basis), not computed (16 bases in 13 variables on the 3-chain)
+    Bu = [to_context(p, uctx) for p in B]
     kmaps = [to_context(m, uctx) for m in kmaps]
     out = []
     for _, maps in found:
         mR = [to_context(m, uctx) for m in maps]
-        G = gb(Ku + mR, uctx, deadline=deadline)
+        G = graph_basis(Bu, kmaps + mR, uctx, bnames, deadline, memo)
         out.append((G, 1, {"graph": {"base": B, "names": bnames, "maps": kmaps + mR,
                                      "family": fam}}))
     return out, complete
