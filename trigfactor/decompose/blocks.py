@@ -72,7 +72,7 @@ from __future__ import annotations
 import time
 
 from trigfactor.decompose.block_plan import plan_blocks
-from trigfactor.decompose.certify import certify_prime
+from trigfactor.decompose.certify import certified_prime
 from trigfactor.decompose.chart_search import chart_primes
 from trigfactor.decompose.curves import curve_from_fibers
 from trigfactor.decompose.lifted import (dominant_over, fixes_shared, keep_minimal_primes,
@@ -379,8 +379,8 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         return fixed
     if G is None:
         G = gb(gens, uctx, deadline=deadline)
-    if not graphs and G and certify_prime(G, uctx, deadline, max_sets=1, fiber_tries=3,
-                                          minimal_polynomials=False):
+    if not graphs and G and certified_prime(G, uctx, deadline, images, max_sets=1,
+                                            fiber_tries=3, minimal_polynomials=False):
         # one fibre that is a field and the saturations: the sum is prime (the two L = 25
         # components of Eq. (1): 30-50 ms each by the chart search, ~5 ms so); no minimal
         # polynomials over Q(U), which may cost far more than the search
@@ -450,7 +450,8 @@ def _over_fixed_values(uctx, upairs, P, Q, pnames, qnames, v, e, known, side, pa
         d = -1 if is_unit(T) else dimension_of(T, uctx)
         if d < e or any(dK >= d and contains_all(T, K, uctx) for K, dK, *_ in list(known) + out):
             continue                       # below Krull's bound, or on a component known
-        if certify_prime(T, uctx, deadline, max_sets=1, fiber_tries=3, minimal_polynomials=False):
+        if certified_prime(T, uctx, deadline, images, max_sets=1, fiber_tries=3,
+                           minimal_polynomials=False):
             out.append((T, d, None))
         else:
             out += chart_primes(uctx, upairs, T, e, list(known) + out, deadline, stats, images)
@@ -544,7 +545,7 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
             # Only curves are wanted: if H has one, of multiplicity one, its fibres give it
             # (decompose_curves; 0.3 s where the chart search took minutes to hours)
             C = curve_from_fibers(H, uctx, deadline)
-            if C is not None and certify_prime(C, uctx, deadline):
+            if C is not None and certified_prime(C, uctx, deadline, images):
                 stats["fiber_curves"] = stats.get("fiber_curves", 0) + 1
                 out.append((C, 1, None))
                 if count is not None and basis_key(C) not in count["keys"]:

@@ -34,7 +34,8 @@ import time
 
 import flint
 
-from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, fresh_name, gb,
+from trigfactor.groebner.ideal_ops import (basis_key, block_order, check_deadline, contains_all,
+                                           fresh_name, gb,
                                       grevlex_of, independent_set, is_unit, leading_exponents,
                                       to_context, working_context)
 from trigfactor.errors import IdealError, TimeoutExceeded, timeout_step
@@ -43,7 +44,7 @@ from trigfactor.groebner.hilbert import saturation
 from trigfactor.groebner.reduction import leading_monomial, reduce_many
 from trigfactor.factoring.flint_factor import factor as flint_factor
 
-__all__ = ["certify_prime", "is_graph_over_circles", "zero_dim_data", "field_by_fiber",
+__all__ = ["certify_prime", "certified_prime", "is_graph_over_circles", "zero_dim_data", "field_by_fiber",
            "minimal_polynomial", "irreducible_z_factors", "independent_sets", "normalize",
            "poly_key"]
 
@@ -434,3 +435,32 @@ def certify_prime(P, ctx, deadline=None, tries=6, rng=None, max_sets=4, fiber_tr
         if S is not P and not contains_all(P, S, ctx):
             return False
     return True
+
+
+def certified_prime(P, ctx, deadline=None, memo=None, **options):
+    """:func:`certify_prime` of the reduced grevlex basis ``P`` (``options`` passed on),
+    remembering each proof in the dict ``memo`` by the ring's names and the basis.
+
+    A ``True`` of :func:`certify_prime`, with any options, is a proof that the ideal is
+    prime; the reduced basis and the ring determine the ideal.  So a prime the search
+    proved (the blocks strategy's prime sums and curves from fibres) is not proved again
+    by the verification, which is handed the run's memo (the triangular 8-link's curve of
+    degree 8: 40 ms).  ``False`` is not remembered (other options may still succeed).
+
+    >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
+    >>> memo = {}
+    >>> certified_prime(gb([x**2 - 2, y], ctx), ctx, memo=memo), len(memo)
+    (True, 1)
+    >>> certified_prime(gb([x**2 - 2, y], ctx), ctx, memo=memo, max_sets=0)   # remembered
+    True
+    """
+    if memo is None:
+        return certify_prime(P, ctx, deadline, **options)
+    key = ("certified prime", tuple(ctx.names()), basis_key(P))
+    if memo.get(key) is True:
+        return True
+    # (the memo also keeps the block basis: a curve's degree over v computes the same one)
+    ok = certify_prime(P, ctx, deadline, **dict({"memo": memo}, **options))
+    if ok:
+        memo[key] = True
+    return ok

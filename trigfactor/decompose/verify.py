@@ -9,7 +9,7 @@ the product of the primes' separators lies in the radical), :func:`verify_primar
 
 from __future__ import annotations
 
-from trigfactor.decompose.certify import certify_prime, normalize
+from trigfactor.decompose.certify import certified_prime, certify_prime, normalize
 from trigfactor.decompose.graphs import check_family, check_graph
 from trigfactor.decompose.primary import is_primary_to
 from trigfactor.factoring.flint_factor import factor as flint_factor
@@ -134,7 +134,9 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None, m
     memo : dict, optional
         The search's memo of values that depend only on their arguments (degrees and
         block bases of curves): those are not computed twice.  It holds no claim of the
-        search's, only function values, so the proof is the same.
+        search's, only function values and the primality proofs the search made with
+        :func:`~trigfactor.decompose.certify.certify_prime` (by ring and reduced basis:
+        :func:`~trigfactor.decompose.certify.certified_prime`), so the proof is the same.
 
     Raises
     ------
@@ -178,7 +180,7 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None, m
             if fam is not None and fam["P"] is graph["base"]:
                 families.setdefault(id(fam), (fam, [], []))[1].append(index)
                 continue
-        elif not certify_prime(P, ctx, deadline):
+        elif not certified_prime(P, ctx, deadline, memo):
             raise VerificationError(f"component {P} could not be proved prime", P)
         if fiber is not None:
             families.setdefault(id(fiber), (fiber, [], []))[2].append(index)
