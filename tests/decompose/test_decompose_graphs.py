@@ -276,11 +276,11 @@ def test_graph_basis_with_two_copies_equals_the_basis(f, choice, order):
 
 @settings(max_examples=60, deadline=None)
 @given(seed=st.integers(0, 10**6))
-def test_outside_by_support_agrees_with_rabinowitsch(seed):
-    """``_outside_by_support`` says "outside the radical" only where Rabinowitsch's test
+def testoutside_by_support_agrees_with_rabinowitsch(seed):
+    """``outside_by_support`` says "outside the radical" only where Rabinowitsch's test
     (one more variable, a Gröbner basis) says so too."""
     import random
-    from trigfactor.decompose.blocks import _outside_by_support
+    from trigfactor.decompose.sum_tests import outside_by_support
     from trigfactor.groebner.ideal_ops import is_unit, radical_contains
     rng = random.Random(seed)
     w = working_context(("x", "y", "z", "L"))
@@ -296,7 +296,7 @@ def test_outside_by_support_agrees_with_rabinowitsch(seed):
     f = poly(2)
     if not G or is_unit(G) or f.is_zero():
         return
-    if _outside_by_support(G, f, w):
+    if outside_by_support(G, f, w):
         assert not radical_contains(G, f, w)
 
 
@@ -335,3 +335,23 @@ def test_family_count_with_a_member_that_is_no_graph():
     verify_minimal_primes(gens, graphs + [third], ctx, certificates=certs)
     with pytest.raises(VerificationError):
         verify_minimal_primes(gens, graphs, ctx, certificates=certs[:2])
+
+
+def test_points_of_a_curve_over_a_fixed_value_lie_on_the_fixed_component():
+    """Eq. (1)'s chain: its curve's points over ``L = 25`` lie on its ``L = 25``
+    component (hand-derived: at ``L = 25`` the chain is the kite, ``cos x2 = -cos x1``),
+    so the curve's sum with the other chain's ``L = 25`` component is skipped; with no
+    such component among the others, or over ``L = 30``, it is not."""
+    from trigfactor.decompose.sum_tests import points_on_fixed
+    (P,) = chain_curves(eq1_chain(45, 75, 25))
+    pctx = working_context(PN)
+    c1, s1, c2, s2, L = pctx.gens()
+    line = gb([L - 25, c1 + c2, s1 - s2, c2**2 + s2**2 - 1], pctx)
+    qctx = working_context(QN)
+    d1, t1, d2, t2, Lq = qctx.gens()
+    Q = gb([Lq - 25, d1 + d2, t1 - t2, d2**2 + t2**2 - 1], qctx)
+    Q30 = gb([Lq - 30, d1 + d2, t1 - t2, d2**2 + t2**2 - 1], qctx)
+    cur = [(P, 1, None), (line, 1, None)]
+    assert points_on_fixed(P, PN, Q, QN, cur, "L", None, {})
+    assert not points_on_fixed(P, PN, Q, QN, cur[:1], "L", None, {})
+    assert not points_on_fixed(P, PN, Q30, QN, cur, "L", None, {})

@@ -28,10 +28,14 @@ Algorithm
    * a sum whose variety lies on a component already found adds nothing: it contains
      the component's ideal, or (not radical) the component's generators are in its
      radical; found components prune the search of the next sums;
-   * sums are taken in order of decreasing dimension, so large components come first.
+   * sums are taken in order of decreasing dimension, so large components come first;
+   * a curve's sum with a component over a fixed value ``m(v) = 0`` lies on another
+     sum when the curve's points over it lie on a component fixing ``v``
+     (:func:`~trigfactor.decompose.sum_tests.points_on_fixed`).
 
    A sum that one fibre proves prime (:mod:`trigfactor.decompose.certify`, no
-   saturation needed) is its own minimal prime, without a search.
+   saturation needed) is its own minimal prime, without a search.  A sum of which one
+   side fixes ``v`` is decomposed from the other side's points over that value.
 4. **Fiber products.**  A sum of two components that share exactly one variable
    ``v`` is a fiber product over ``v``.  When both are curves over ``v``, its
    components that are graphs of circle isometries (``psi_a = -phi_a``, ...) come
@@ -80,9 +84,10 @@ from trigfactor.decompose.lifted import (dominant_over, fixes_shared, keep_minim
 from trigfactor.decompose.graphs import curve_degree, graph_components
 from trigfactor.groebner.ideal_ops import (basis_key, block_order, check_deadline, contains_all, dimension_of,
                                       keep_minimal,
-                                      fresh_name, gb, is_unit, leading_exponents, radical_contains,
+                                      fresh_name, gb, is_unit,
                                       to_context, working_context)
 from trigfactor.decompose.short_generators import short_generators
+from trigfactor.decompose.sum_tests import on_variety, points_on_fixed
 from trigfactor.errors import TimeoutExceeded, timeout_step
 
 __all__ = ["FIBER_BUDGET", "blocks_minimal_primes"]
@@ -288,6 +293,11 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
                 # finitely many points of a curve over the v-line times V(Q): below Krull
                 stats["sums_skipped"] += 1
                 continue
+            if (pdom and points_on_fixed(P, pnames, Q, qnames, cur, shared[0], deadline, memo)) \
+                    or (qdom and points_on_fixed(Q, qnames, P, pnames, comps, shared[0],
+                                                  deadline, memo)):
+                stats["sums_skipped"] += 1
+                continue
             if pdom and qdom:
                 # a fiber product of two curves over the line of v: finite fibres and
                 # cofinite images make it a curve; its basis waits until it is needed
@@ -310,7 +320,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # it); a fiber product of two dominant curves (G not computed) lies on none found
         # from another sum: no test (proof in trigfactor.decompose.lifted, item 3)
         if G is not None and any(dK >= d and (contains_all(G, K, uctx)
-                                              or _on_variety(G, K, uctx, deadline))
+                                              or on_variety(G, K, uctx, deadline))
                                  for K, dK, *_ in found):
             stats["sums_skipped"] += 1
             continue
@@ -456,50 +466,6 @@ def _over_fixed_values(uctx, upairs, P, Q, pnames, qnames, v, e, known, side, pa
         else:
             out += chart_primes(uctx, upairs, T, e, list(known) + out, deadline, stats, images)
     return keep_minimal(out, uctx)
-
-
-def _on_variety(G, K, ctx, deadline):
-    """Whether ``V(G)`` lies in ``V(K)``: every element of ``K`` in the radical of ``G``
-    (``G`` a reduced grevlex basis).
-
-    On the paper's Eq. (1) the sums of a chain's curve with the other chain's ``L = 25``
-    component lie on the component ``L = 25`` of both chains, but are not radical: the
-    ideal containment that comes first does not see it.  A small power of each generator
-    in the sum usually shows it (0.1 ms); Rabinowitsch's test decides otherwise (5 ms).
-
-    Most answers are no, and most of those are seen first without a basis: an element of
-    ``K`` whose variables hold no leading monomial of ``G`` is outside the radical
-    (:func:`_outside_by_support`; the big sum of Eq. (1) against ``L = 25`` took two
-    Rabinowitsch bases, 9 ms, for ``L + 25`` and ``L - 25``).
-    """
-    if G and not is_unit(G):
-        # (the supports of G's leading monomials once, not once per element of K)
-        leads = [{i for i, d in enumerate(e) if d} for e in leading_exponents(G, ctx)]
-        if any(_outside_by_support(G, k, ctx, leads) for k in K):
-            return False
-    return all(radical_contains(G, k, ctx, deadline) for k in K)
-
-
-def _outside_by_support(G, f, ctx, leads=None):
-    """True when the nonzero ``f`` is provably outside the radical of the proper ideal with
-    Gröbner basis ``G``: its variables ``U`` support no leading monomial of ``G``
-    (``leads``: the supports of those, when the caller has them).
-
-    Then ``<G> ∩ Q[U] = 0`` (the leading monomial of a nonzero element of it would be a
-    multiple of a leading monomial of ``G``, hence in ``Q[U]``), so no power of ``f`` in
-    ``Q[U]`` lies in ``<G>``.  A constant ``f`` is the case ``U = {}``.
-
-    >>> ctx = working_context(["x", "y", "L"]); x, y, L = ctx.gens()
-    >>> G = gb([x**2 - L, y - x], ctx)
-    >>> _outside_by_support(G, L + 1, ctx), _outside_by_support(G, x*L, ctx)
-    (True, False)
-    """
-    if f.is_zero() or not G or is_unit(G):
-        return False
-    support = {i for i, d in enumerate(f.degrees()) if d}
-    if leads is None:
-        leads = [{i for i, d in enumerate(e) if d} for e in leading_exponents(G, ctx)]
-    return all(not lead <= support for lead in leads)
 
 
 # --------------------------------------------------------------------------- fiber split

@@ -1,0 +1,89 @@
+"""Tests on a sum of block components that need no decomposition of it (the ``"blocks"``
+strategy, :mod:`trigfactor.decompose.blocks`): whether its variety lies on a component
+found (:func:`on_variety`, with the cheap negative :func:`outside_by_support` first), and
+whether a curve's sum with a component over a fixed value of the shared variable lies on
+another sum (:func:`points_on_fixed`).
+"""
+
+from trigfactor.decompose.lifted import fixes_shared
+from trigfactor.groebner.ideal_ops import (contains_all, gb, is_unit, leading_exponents,
+                                           radical_contains, to_context, working_context)
+
+__all__ = ["on_variety", "outside_by_support", "points_on_fixed"]
+
+
+def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo):
+    """Whether the sum of the dominant curve ``P`` with ``Q``, which holds an element
+    ``m(v)`` of the shared variable alone, lies on the sum of another ``P'`` of ``others``
+    (same ring as ``P``, holding an element of ``v`` alone) with ``Q``: then it adds no
+    minimal prime, and needs no basis.
+
+    ``V(P + Q) = V(P + <m>) x V(Q)`` over the points ``m = 0``; if ``V(P + <m>)`` lies
+    on ``V(P')`` (a test in ``P``'s ring), ``V(P + Q)`` lies on ``V(P' + Q)``, another sum,
+    whose components are found or proved not minimal (below Krull's bound, or on a
+    component found) -- never by this test, as ``P'`` is no dominant curve.  On the
+    paper's Eq. (1): a chain's curve over ``L = ±25`` lies on its ``L = ±25`` component
+    (4 sums with bases and radical tests in 9 variables before).
+    """
+    vi = list(qnames).index(v)
+    m = next((q for q in Q if not q.is_constant()
+              and all(d == 0 for i, d in enumerate(q.degrees()) if i != vi)), None)
+    if m is None:
+        return False
+    key = ("points on fixed", id(P), str(m))
+    hit = memo.get(key)
+    if hit is not None and hit[0] is P:
+        return hit[1]
+    pctx = working_context(pnames)
+    H = gb([to_context(p, pctx) for p in P] + [to_context(m, pctx)], pctx, deadline=deadline)
+    found = is_unit(H) or any(
+        fixes_shared(K, v, pnames) and (contains_all(H, Ku, pctx) or on_variety(H, Ku, pctx,
+                                                                              deadline))
+        for K, *_ in others if K is not P
+        for Ku in [[to_context(k, pctx) for k in K]])
+    memo[key] = (P, found)
+    return found
+
+
+def on_variety(G, K, ctx, deadline):
+    """Whether ``V(G)`` lies in ``V(K)``: every element of ``K`` in the radical of ``G``
+    (``G`` a reduced grevlex basis).
+
+    On the paper's Eq. (1) the sums of a chain's curve with the other chain's ``L = 25``
+    component lie on the component ``L = 25`` of both chains, but are not radical: the
+    ideal containment that comes first does not see it.  A small power of each generator
+    in the sum usually shows it (0.1 ms); Rabinowitsch's test decides otherwise (5 ms).
+
+    Most answers are no, and most of those are seen first without a basis: an element of
+    ``K`` whose variables hold no leading monomial of ``G`` is outside the radical
+    (:func:`outside_by_support`; the big sum of Eq. (1) against ``L = 25`` took two
+    Rabinowitsch bases, 9 ms, for ``L + 25`` and ``L - 25``).
+    """
+    if G and not is_unit(G):
+        # (the supports of G's leading monomials once, not once per element of K)
+        leads = [{i for i, d in enumerate(e) if d} for e in leading_exponents(G, ctx)]
+        if any(outside_by_support(G, k, ctx, leads) for k in K):
+            return False
+    return all(radical_contains(G, k, ctx, deadline) for k in K)
+
+
+def outside_by_support(G, f, ctx, leads=None):
+    """True when the nonzero ``f`` is provably outside the radical of the proper ideal with
+    Gröbner basis ``G``: its variables ``U`` support no leading monomial of ``G``
+    (``leads``: the supports of those, when the caller has them).
+
+    Then ``<G> ∩ Q[U] = 0`` (the leading monomial of a nonzero element of it would be a
+    multiple of a leading monomial of ``G``, hence in ``Q[U]``), so no power of ``f`` in
+    ``Q[U]`` lies in ``<G>``.  A constant ``f`` is the case ``U = {}``.
+
+    >>> ctx = working_context(["x", "y", "L"]); x, y, L = ctx.gens()
+    >>> G = gb([x**2 - L, y - x], ctx)
+    >>> outside_by_support(G, L + 1, ctx), outside_by_support(G, x*L, ctx)
+    (True, False)
+    """
+    if f.is_zero() or not G or is_unit(G):
+        return False
+    support = {i for i, d in enumerate(f.degrees()) if d}
+    if leads is None:
+        leads = [{i for i, d in enumerate(e) if d} for e in leading_exponents(G, ctx)]
+    return all(not lead <= support for lead in leads)
