@@ -248,13 +248,39 @@ def test_graph_basis_without_groebner_equals_the_basis(f, choice, swap, order):
         assert _graph_basis(Pw, maps, signed, w) == gb(Pw + maps, w)
 
 
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(f=st.tuples(*[st.integers(-4, 4)] * 4),
+       choice=st.tuples(*[st.integers(0, 7)] * 4),
+       order=st.permutations(("c1", "s1", "c2", "s2", "d1", "t1", "d2", "t2", "e1", "u1",
+                              "e2", "u2", "L")))
+def test_graph_basis_with_two_copies_equals_the_basis(f, choice, order):
+    """The lifted graphs' bases (two copies of each angle: ``d = rho(c)``, ``e = sigma(c)``)
+    built by ``graph_basis`` equal ``gb`` of the curve and the maps in any variable order."""
+    from trigfactor.decompose.graphs import graph_basis
+    a, b, c, d = f
+
+    def polys(c1, s1, c2, s2, L):
+        return [c1 + c2 - (a * L + b) / 5, c1 * c2 - s1 * s2 - (c * L + d) / 7]
+    w = working_context(order)
+    g = dict(zip(w.names(), w.gens()))
+    xs = [("c1", "s1"), ("c2", "s2")]
+    copies = [("d1", "t1"), ("d2", "t2"), ("e1", "u1"), ("e2", "u2")]
+    for P in chain_curves(polys):
+        Pw = gb([to_context(p, w) for p in P], w)
+        maps = []
+        for (cy, sy), (cx, sx), k in zip(copies, xs + xs, choice):
+            (sa, i), (sb, j) = CIRCLE_ISOMETRIES[k]
+            maps += [g[cy] - sa * g[(cx, sx)[i]], g[sy] - sb * g[(cx, sx)[j]]]
+        assert graph_basis(Pw, maps, w, PN, memo={}) == gb(Pw + maps, w)
+
+
 @settings(max_examples=60, deadline=None)
 @given(seed=st.integers(0, 10**6))
-def test_outside_by_support_agrees_with_rabinowitsch(seed):
-    """``_outside_by_support`` says "outside the radical" only where Rabinowitsch's test
+def testoutside_by_support_agrees_with_rabinowitsch(seed):
+    """``outside_by_support`` says "outside the radical" only where Rabinowitsch's test
     (one more variable, a Gröbner basis) says so too."""
     import random
-    from trigfactor.decompose.blocks import _outside_by_support
+    from trigfactor.decompose.sum_tests import outside_by_support
     from trigfactor.groebner.ideal_ops import is_unit, radical_contains
     rng = random.Random(seed)
     w = working_context(("x", "y", "z", "L"))
@@ -270,5 +296,62 @@ def test_outside_by_support_agrees_with_rabinowitsch(seed):
     f = poly(2)
     if not G or is_unit(G) or f.is_zero():
         return
-    if _outside_by_support(G, f, w):
+    if outside_by_support(G, f, w):
         assert not radical_contains(G, f, w)
+
+
+@needs_singular
+def test_family_count_with_a_member_that_is_no_graph():
+    """The cubic cover's fiber product: two graphs (degree 6 each over ``Q(L)``) and the
+    component of degree 24 from Singular (``minAssChar``) add up to ``6 * 6``; the count
+    holds only with all three, each once, and the verification with "fiber" certificates
+    still raises when the third is missing."""
+    from trigfactor.decompose.graphs import check_family
+    ctx = working_context(("c1", "s1", "c2", "s2", "L"))
+    c1, s1, c2, s2, L = ctx.gens()
+    pn, qn = ("c1", "s1", "L"), ("c2", "s2", "L")
+    P = gb([to_context(p, working_context(pn)) for p in [c1**3 - L*c1 - 1, c1**2 + s1**2 - 1]],
+           working_context(pn))
+    Q = gb([to_context(p, working_context(qn)) for p in [c2**3 - L*c2 - 1, c2**2 + s2**2 - 1]],
+           working_context(qn))
+    found, complete = graph_components(ctx, P, Q, pn, qn, [(0, 1)], [(2, 3)], "L")
+    assert not complete and len(found) == 2
+    names = ctx.names()
+    gens = [c1**3 - L*c1 - 1, c2**3 - L*c2 - 1, c1**2 + s1**2 - 1, c2**2 + s2**2 - 1]
+    ref = [gb(R, ctx) for R in singular_primes(gens, names, ("L",) + names[:4], method="Char")]
+    graphs = [G for G, _ in found]
+    (third,) = [R for R in ref if not any(same(R, G, ctx) for G in graphs)]
+    family = {"P": P, "pnames": pn, "Q": Q, "qnames": qn, "v": "L"}
+    S = check_family(graphs, family, ctx, others=[third])
+    assert S is not None and all(contains_all(M, S, ctx) for M in graphs + [third])
+    assert check_family(graphs, family, ctx) is None                       # 12 of 36
+    assert check_family(graphs[:1], family, ctx, others=[third]) is None    # 30 of 36
+    assert check_family(graphs, family, ctx, others=[third, third]) is None
+    # a prime curve of the right kind that is no component: it does not contain S
+    wrong = gb([c1 - c2, s1 - s2, c1**3 - L*c1 - 1, c1**2 + s1**2 - 1, L - c1**2 - c2], ctx)
+    assert check_family(graphs, family, ctx, others=[wrong]) is None
+    certs = [{"graph": {"base": P, "names": pn, "maps": maps, "family": None}, "fiber": family}
+             for _, maps in found] + [{"fiber": family}]
+    verify_minimal_primes(gens, graphs + [third], ctx, certificates=certs)
+    with pytest.raises(VerificationError):
+        verify_minimal_primes(gens, graphs, ctx, certificates=certs[:2])
+
+
+def test_points_of_a_curve_over_a_fixed_value_lie_on_the_fixed_component():
+    """Eq. (1)'s chain: its curve's points over ``L = 25`` lie on its ``L = 25``
+    component (hand-derived: at ``L = 25`` the chain is the kite, ``cos x2 = -cos x1``),
+    so the curve's sum with the other chain's ``L = 25`` component is skipped; with no
+    such component among the others, or over ``L = 30``, it is not."""
+    from trigfactor.decompose.sum_tests import points_on_fixed
+    (P,) = chain_curves(eq1_chain(45, 75, 25))
+    pctx = working_context(PN)
+    c1, s1, c2, s2, L = pctx.gens()
+    line = gb([L - 25, c1 + c2, s1 - s2, c2**2 + s2**2 - 1], pctx)
+    qctx = working_context(QN)
+    d1, t1, d2, t2, Lq = qctx.gens()
+    Q = gb([Lq - 25, d1 + d2, t1 - t2, d2**2 + t2**2 - 1], qctx)
+    Q30 = gb([Lq - 30, d1 + d2, t1 - t2, d2**2 + t2**2 - 1], qctx)
+    cur = [(P, 1, None), (line, 1, None)]
+    assert points_on_fixed(P, PN, Q, QN, cur, "L", None, {})
+    assert not points_on_fixed(P, PN, Q, QN, cur[:1], "L", None, {})
+    assert not points_on_fixed(P, PN, Q30, QN, cur, "L", None, {})

@@ -28,10 +28,14 @@ Algorithm
    * a sum whose variety lies on a component already found adds nothing: it contains
      the component's ideal, or (not radical) the component's generators are in its
      radical; found components prune the search of the next sums;
-   * sums are taken in order of decreasing dimension, so large components come first.
+   * sums are taken in order of decreasing dimension, so large components come first;
+   * a curve's sum with a component over a fixed value ``m(v) = 0`` lies on another
+     sum when the curve's points over it lie on a component fixing ``v``
+     (:func:`~trigfactor.decompose.sum_tests.points_on_fixed`).
 
    A sum that one fibre proves prime (:mod:`trigfactor.decompose.certify`, no
-   saturation needed) is its own minimal prime, without a search.
+   saturation needed) is its own minimal prime, without a search.  A sum of which one
+   side fixes ``v`` is decomposed from the other side's points over that value.
 4. **Fiber products.**  A sum of two components that share exactly one variable
    ``v`` is a fiber product over ``v``.  When both are curves over ``v``, its
    components that are graphs of circle isometries (``psi_a = -phi_a``, ...) come
@@ -72,17 +76,18 @@ from __future__ import annotations
 import time
 
 from trigfactor.decompose.block_plan import plan_blocks
-from trigfactor.decompose.certify import certify_prime
-from trigfactor.decompose.charts import charts
+from trigfactor.decompose.certify import certified_prime
+from trigfactor.decompose.chart_search import chart_primes
 from trigfactor.decompose.curves import curve_from_fibers
 from trigfactor.decompose.lifted import (dominant_over, fixes_shared, keep_minimal_primes,
                                          lifted_graphs)
 from trigfactor.decompose.graphs import curve_degree, graph_components
-from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of,
+from trigfactor.groebner.ideal_ops import (basis_key, block_order, check_deadline, contains_all, dimension_of,
                                       keep_minimal,
-                                      fresh_name, gb, is_unit, leading_exponents, radical_contains,
+                                      fresh_name, gb, is_unit,
                                       to_context, working_context)
-from trigfactor.decompose.split import SplitEngine
+from trigfactor.decompose.short_generators import short_generators
+from trigfactor.decompose.sum_tests import on_variety, points_on_fixed
 from trigfactor.errors import TimeoutExceeded, timeout_step
 
 __all__ = ["FIBER_BUDGET", "blocks_minimal_primes"]
@@ -249,8 +254,11 @@ def _to_full(ctx, comps, certificates):
         if cert is not None and "graph" in cert:
             g = cert["graph"]
             c["graph"] = dict(g, maps=[to_context(q, ctx) for q in g["maps"]])
-        elif certificates and cert is not None and cert["chart"].ctx is ctx:
-            c.update(cert)
+        elif certificates and cert is not None and cert.get("chart") is not None \
+                and cert["chart"].ctx is ctx:
+            c.update(chart=cert["chart"], tbasis=cert["tbasis"])
+        if cert is not None and cert.get("fiber") is not None:
+            c["fiber"] = cert["fiber"]
         out.append(c)
     # the verification intersects neighbours first: components of like dimension together
     out.sort(key=lambda c: c["dim"])
@@ -270,7 +278,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     sums = []
     memo = {}
     images = {} if images is None else images
-    short = lambda B, names: [to_context(p, uctx) for p in _short_generators(B, names, memo)]
+    short = lambda B, names: [to_context(p, uctx) for p in short_generators(B, names, memo)]
     qshort = [short(Q, qnames) for Q, *_ in comps]
     # curves over the one shared variable v (a graph through its base; memoised)
     dom = lambda B, cert, bnames: len(shared) == 1 and dominant_over(
@@ -283,6 +291,11 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
             if (pdom and fixes_shared(Q, shared[0], qnames) and dQ < e) \
                     or (qdom and fixes_shared(P, shared[0], pnames) and dP < e):
                 # finitely many points of a curve over the v-line times V(Q): below Krull
+                stats["sums_skipped"] += 1
+                continue
+            if (pdom and points_on_fixed(P, pnames, Q, qnames, cur, shared[0], deadline, memo)) \
+                    or (qdom and points_on_fixed(Q, qnames, P, pnames, comps, shared[0],
+                                                  deadline, memo)):
                 stats["sums_skipped"] += 1
                 continue
             if pdom and qdom:
@@ -307,7 +320,7 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # it); a fiber product of two dominant curves (G not computed) lies on none found
         # from another sum: no test (proof in trigfactor.decompose.lifted, item 3)
         if G is not None and any(dK >= d and (contains_all(G, K, uctx)
-                                              or _on_variety(G, K, uctx, deadline))
+                                              or on_variety(G, K, uctx, deadline))
                                  for K, dK, *_ in found):
             stats["sums_skipped"] += 1
             continue
@@ -330,15 +343,15 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
                 gens=None, *, circle_factors, pcert=None):
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G`` (``None``:
     not computed yet, from ``gens`` when needed); ``shorts`` is the memo of
-    :func:`_short_generators`; ``pcert`` is ``P``'s certificate (for lifted_graphs)."""
+    :func:`short_generators`; ``pcert`` is ``P``'s certificate (for lifted_graphs)."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
     graphs = []
-    lifted = None
+    lifted = incomplete = None
     if fiber and e <= 1 and use_graphs and pcert is not None:
         lifted = lifted_graphs(uctx, P, pcert, Q, qnames,
                                [(names[pairs[a][0]], names[pairs[a][1]]) for a in side["q"][1]],
                                [(names[c], names[s]) for c, s in pairs], shared[0], deadline,
-                               images, _short_generators(Q, qnames, shorts))
+                               images, short_generators(Q, qnames, shorts))
     if lifted is not None:
         graphs, complete = lifted
         stats["lifted_graphs"] = stats.get("lifted_graphs", 0) + len(graphs)
@@ -356,36 +369,53 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
         # the verification proves a graph prime through its base, and a complete family's
         # intersection by its count (decompose_graphs)
         # (with short generators of P and Q: the verification multiplies those of P + Q)
+        # the same family when the graphs are not all of it: the verification counts the
+        # other members' degrees with the graphs' (check_family), a "fiber" certificate
         family = {"P": P, "pnames": tuple(pnames), "Q": Q, "qnames": tuple(qnames),
-                  "v": shared[0], "pshort": _short_generators(P, pnames, shorts),
-                  "qshort": _short_generators(Q, qnames, shorts)} if complete else None
+                  "v": shared[0], "pshort": short_generators(P, pnames, shorts),
+                  "qshort": short_generators(Q, qnames, shorts)} if graphs else None
+        incomplete = None if complete else family
         graphs = [(Gr, 1, {"graph": {"base": P, "names": tuple(pnames), "maps": maps,
-                                     "family": family}})
+                                     "family": family if complete else None},
+                           "fiber": incomplete})
                   for Gr, maps in graphs]
         if complete:
             return graphs
         known = list(known) + graphs
+    fixed = None if graphs or not fiber else _over_fixed_values(
+        uctx, upairs, P, Q, pnames, qnames, shared[0], e, known, side, pairs, names, deadline,
+        stats, images)
+    if fixed is not None:
+        return fixed
     if G is None:
         G = gb(gens, uctx, deadline=deadline)
-    if not graphs and G and certify_prime(G, uctx, deadline, max_sets=1, fiber_tries=3,
-                                          minimal_polynomials=False):
+    if not graphs and G and certified_prime(G, uctx, deadline, images, max_sets=1,
+                                            fiber_tries=3, minimal_polynomials=False):
         # one fibre that is a field and the saturations: the sum is prime (the two L = 25
         # components of Eq. (1): 30-50 ms each by the chart search, ~5 ms so); no minimal
         # polynomials over Q(U), which may cost far more than the search
         stats["prime_sums"] = stats.get("prime_sums", 0) + 1
         return [(G, dimension_of(G, uctx), None)]
     if not fiber:
-        return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
+        return chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
     if graphs:
         # two curves over v (the graph test checked it) whose fiber product is not all
         # graphs: the rest is what the split by a resultant and the curves from fibres
         # are for (on the triangular 8-link the chart search used up its budget, 1 s)
+        count = None
+        if incomplete is not None:
+            # the degrees over Q(v) of the members found, against D_P D_Q (check_family)
+            DP, DQ = (curve_degree(B, tuple(n), shared[0], deadline, images)
+                      for B, n in ((P, pnames), (Q, qnames)))
+            count = {"total": DP * DQ, "have": DP * len(graphs),
+                     "keys": {basis_key(Gr) for Gr, *_ in graphs}}
         rest = _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, shared[0], e, known, side,
-                            pairs, names, deadline, stats, images, circle_factors)
+                            pairs, names, deadline, stats, images, circle_factors, count)
+        rest = [(B, d, dict(cert or {}, fiber=incomplete)) for B, d, cert in rest]
         return keep_minimal(graphs + rest, uctx)
     budget = time.monotonic() + fiber_budget
     try:
-        return _chart_primes(uctx, upairs, G, e, known,
+        return chart_primes(uctx, upairs, G, e, known,
                              budget if deadline is None else min(budget, deadline), stats, images)
     except TimeoutExceeded:
         if deadline is not None and time.monotonic() >= deadline:
@@ -394,168 +424,83 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
                         pairs, names, deadline, stats, images, circle_factors)
 
 
-def _on_variety(G, K, ctx, deadline):
-    """Whether ``V(G)`` lies in ``V(K)``: every element of ``K`` in the radical of ``G``
-    (``G`` a reduced grevlex basis).
+def _over_fixed_values(uctx, upairs, P, Q, pnames, qnames, v, e, known, side, pairs, names,
+                       deadline, stats, images):
+    """Minimal primes of ``P + Q`` when exactly one side holds an element ``m(v)`` of the
+    shared variable alone (``L - 25``), from the points of the other side over ``m = 0``;
+    ``None`` otherwise.
 
-    On the paper's Eq. (1) the sums of a chain's curve with the other chain's ``L = 25``
-    component lie on the component ``L = 25`` of both chains, but are not radical: the
-    ideal containment that comes first does not see it.  A small power of each generator
-    in the sum usually shows it (0.1 ms); Rabinowitsch's test decides otherwise (5 ms).
-
-    Most answers are no, and most of those are seen first without a basis: an element of
-    ``K`` whose variables hold no leading monomial of ``G`` is outside the radical
-    (:func:`_outside_by_support`; the big sum of Eq. (1) against ``L = 25`` took two
-    Rabinowitsch bases, 9 ms, for ``L + 25`` and ``L - 25``).
+    With ``m`` in ``P``, ``P + Q = P + (Q + <m>)`` and ``V(Q + <m>)`` is the union of the
+    ``V(R)`` over the minimal primes ``R`` of ``Q + <m>`` (in ``Q``'s own ring, where they
+    are points of a curve over ``v``): the minimal primes of ``P + Q`` are the minimal
+    ones among those of the ``P + R``, each usually prime at once (one fibre,
+    :func:`~trigfactor.decompose.certify.certify_prime`).  On the triangular 8-link the
+    four sums of a chain's ``L = ±25`` component with the other chain's curve, not
+    radical, took 85 ms each by the chart search (495 nodes).
     """
-    if any(_outside_by_support(G, k, ctx) for k in K):
-        return False
-    return all(radical_contains(G, k, ctx, deadline) for k in K)
-
-
-def _outside_by_support(G, f, ctx):
-    """True when the nonzero ``f`` is provably outside the radical of the proper ideal with
-    Gröbner basis ``G``: its variables ``U`` support no leading monomial of ``G``.
-
-    Then ``<G> ∩ Q[U] = 0`` (the leading monomial of a nonzero element of it would be a
-    multiple of a leading monomial of ``G``, hence in ``Q[U]``), so no power of ``f`` in
-    ``Q[U]`` lies in ``<G>``.  A constant ``f`` is the case ``U = {}``.
-
-    >>> ctx = working_context(["x", "y", "L"]); x, y, L = ctx.gens()
-    >>> G = gb([x**2 - L, y - x], ctx)
-    >>> _outside_by_support(G, L + 1, ctx), _outside_by_support(G, x*L, ctx)
-    (True, False)
-    """
-    if f.is_zero() or not G or is_unit(G):
-        return False
-    support = {i for i, d in enumerate(f.degrees()) if d}
-    return all(not {i for i, d in enumerate(e) if d} <= support
-               for e in leading_exponents(G, ctx))
-
-
-def _chart_primes(ctx, pairs, gens, e, known, deadline, stats, images=None):
-    """Minimal primes of dimension ``>= e`` of ``<gens>`` by half-tangent charts.
-
-    As the ``"halftangent"`` strategy, with the dimension bound ``e`` of the whole
-    problem (stronger than the sum's own Krull bound) and the components ``known``
-    from other sums as filters.  ``images`` memoises the chart images of the filters
-    (:func:`_chart_image`) across the sums of one combination step.
-    """
-    found = []
-    for chart in charts(ctx, pairs):
-        check_deadline(deadline)
-        if chart.tctx.nvars() < e:
-            continue
-        T = [q for q in (chart.forward(p) for p in gens) if not q.is_zero()]
-        if any(q.is_constant() for q in T):
-            continue
-        if chart.at_pi and T and e > 0 and dimension_of(gb(T, chart.tctx, deadline=deadline),
-                                                        chart.tctx) < e:
-            # V(T) holds the chart's points: no prime of dimension >= e here.  The search
-            # would find that out too, but only after splitting (on the paper's Eq. (1)
-            # the seven charts of the largest sum took 70 ms, their bases 10 ms)
-            stats["charts_skipped"] = stats.get("charts_skipped", 0) + 1
-            continue
-        filters = []
-        for K in [K for K, *_ in known] + [K for K, *_ in found]:
-            img = _chart_image(chart, K, images)
-            if img is not None:
-                filters.append(img)
-        eng = SplitEngine(chart.tctx, chart.inequations(), filters, deadline, min_dim=e)
-        for Pt, d in eng.run(T) if T else [([], chart.tctx.nvars())]:
-            B, _ = chart.lift(Pt, d, deadline)
-            if not is_unit(B):
-                # the chart data let the verification prove B prime without certify_prime
-                found.append((B, d, {"chart": chart, "tbasis": Pt}))
-        for k, v in eng.stats.items():
-            stats[k] = stats.get(k, 0) + v
-    return keep_minimal(found, ctx)
-
-
-def _chart_image(chart, K, images=None):
-    """The nonzero chart images of the basis ``K`` (a filter of the search), ``None`` when
-    one is a nonzero constant (``K`` does not meet the chart).
-
-    Every sum of a combination step filters by the components found so far, in each of
-    the same charts: ``images`` (a dict, keyed by chart and basis identity) memoises the
-    images; an entry keeps its basis alive, so the identity cannot be reused.
-    """
-    key = (chart.circles, chart.at_pi, id(K))
-    hit = images.get(key) if images is not None else None
-    if hit is not None and hit[0] is K and hit[1] is chart.ctx:
-        return hit[2]
-    img = [q for q in (chart.forward(p) for p in K) if not q.is_zero()]
-    img = img if img and not any(q.is_constant() for q in img) else None
-    if images is not None:
-        images[key] = (K, chart.ctx, img)
-    return img
-
-
-def _short_generators(basis, names, memo=None):
-    """A few elements of the reduced grevlex ``basis`` (context of ``names``) generating it.
-
-    The search engine splits on factors of its generators, so a sum is searched from
-    short generator lists: the sparsest elements first, each kept only when the ones
-    kept before do not generate it, until they generate the whole basis.
-
-    ``memo`` (a dict) remembers the choice by the basis' exponents and coefficients,
-    which a positional renaming keeps: the second chain of a symmetric linkage is the
-    first one renamed, and its components need no bases of their own.
-    """
-    ctx = working_context(names)
-    basis = [to_context(p, ctx) for p in basis]
-    if memo is None:
-        return [basis[k] for k in _short_indices(basis, ctx)]
-    key = (len(names),) + tuple(tuple((e, str(c)) for e, c in zip(p.monoms(), p.coeffs()))
-                                for p in basis)
-    if key not in memo:
-        memo[key] = _short_indices(basis, ctx)
-    return [basis[k] for k in memo[key]]
-
-
-def _short_indices(basis, ctx):
-    """Positions in ``basis`` of the elements :func:`_short_generators` keeps."""
-    # fewer elements than the height generate no ideal of that height (Krull): the first
-    # ones are kept without a basis each
-    height = ctx.nvars() - dimension_of(basis, ctx) if basis else 0
-    if len(basis) <= height:
-        return list(range(len(basis)))  # a complete intersection: none is redundant
-    kept, current = [], []
-    order = sorted(range(len(basis)),
-                   key=lambda k: (len(basis[k]), basis[k].total_degree(), str(basis[k])))
-    for k in order:
-        p = basis[k]
-        if current and contains_all(current, [p], ctx):
-            continue
-        kept.append(k)
-        if len(kept) < height:
-            continue
-        current = gb([basis[j] for j in kept], ctx)
-        if len(current) == len(basis) and contains_all(current, basis, ctx):
-            break
-    return kept
+    fixed = [fixes_shared(B, v, n) for B, n in ((P, pnames), (Q, qnames))]
+    if fixed[0] == fixed[1]:
+        return None
+    A, anames, B, bnames, bside = (P, pnames, Q, qnames, "q") if fixed[0] else \
+        (Q, qnames, P, pnames, "p")
+    vi = list(anames).index(v)
+    m = next(a for a in A if not a.is_constant()
+             and all(d == 0 for i, d in enumerate(a.degrees()) if i != vi))
+    bctx = working_context(bnames)
+    bpairs = [(bnames.index(names[pairs[a][0]]), bnames.index(names[pairs[a][1]]))
+              for a in side[bside][1]]
+    BR = gb([to_context(b, bctx) for b in B] + [to_context(m, bctx)], bctx, deadline=deadline)
+    if is_unit(BR):
+        return []
+    stats["fixed_value_sums"] = stats.get("fixed_value_sums", 0) + 1
+    Au = [to_context(a, uctx) for a in A]
+    out = []
+    for R, _, _ in chart_primes(bctx, bpairs, BR, 0, [], deadline, stats):
+        T = gb(Au + [to_context(r, uctx) for r in R], uctx, deadline=deadline)
+        d = -1 if is_unit(T) else dimension_of(T, uctx)
+        if d < e or any(dK >= d and contains_all(T, K, uctx) for K, dK, *_ in list(known) + out):
+            continue                       # below Krull's bound, or on a component known
+        if certified_prime(T, uctx, deadline, images, max_sets=1, fiber_tries=3,
+                           minimal_polynomials=False):
+            out.append((T, d, None))
+        else:
+            out += chart_primes(uctx, upairs, T, e, list(known) + out, deadline, stats, images)
+    return keep_minimal(out, uctx)
 
 
 # --------------------------------------------------------------------------- fiber split
 
 
 def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs, names,
-                 deadline, stats, images, circle_factors):
+                 deadline, stats, images, circle_factors, count=None):
     """Minimal primes of the fiber product ``P + Q`` over ``v``, split by ``Res_v`` and its
-    trig factors (``circle_factors``, see :func:`blocks_minimal_primes`)."""
+    trig factors (``circle_factors``, see :func:`blocks_minimal_primes`).
+
+    ``count`` (two prime curves over ``v`` with graphs found: ``total`` = ``D_P D_Q``,
+    ``have`` = the degrees over ``Q(v)`` of the distinct primes found, by ``keys``) stops
+    the split once the curves proved prime here fill the degree: they and the graphs are
+    then all the minimal primes (:func:`~trigfactor.decompose.graphs.check_family`).  The
+    factors that vanish on no component known yet come first: the triangular 8-link's
+    first two factors gave its two graphs again (0.5 s), the third the curve missing.
+    """
     a, b = side["p"][1][0], side["q"][1][0]           # the first angle of each side
     hp = _projection_element(P, pnames, [names[i] for i in pairs[a]] + [v], v, deadline)
     hq = _projection_element(Q, qnames, [names[i] for i in pairs[b]] + [v], v, deadline)
     if hp is None or hq is None:
-        return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
+        return chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
     r = to_context(hp, uctx).resultant(to_context(hq, uctx), v)
     if r.is_zero():
-        return _chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
+        return chart_primes(uctx, upairs, G, e, known, deadline, stats, images)
     if r.is_constant():
         return []
     stats["fiber_splits"] += 1
     out = []
-    for extra in circle_factors(r, uctx, [pairs[a], pairs[b]], names):
+    factors = list(circle_factors(r, uctx, [pairs[a], pairs[b]], names))
+    if count is not None:
+        factors.sort(key=lambda extra: any(contains_all(K, extra, uctx) for K, *_ in known))
+    for extra in factors:
+        if count is not None and count["have"] == count["total"]:
+            break                          # all found: the degrees add up
         check_deadline(deadline)
         H = gb(list(G) + extra, uctx, deadline=deadline)
         if is_unit(H) or dimension_of(H, uctx) < e:
@@ -566,11 +511,18 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
             # Only curves are wanted: if H has one, of multiplicity one, its fibres give it
             # (decompose_curves; 0.3 s where the chart search took minutes to hours)
             C = curve_from_fibers(H, uctx, deadline)
-            if C is not None and certify_prime(C, uctx, deadline):
+            if C is not None and certified_prime(C, uctx, deadline, images):
                 stats["fiber_curves"] = stats.get("fiber_curves", 0) + 1
                 out.append((C, 1, None))
+                if count is not None and basis_key(C) not in count["keys"]:
+                    dC = curve_degree(C, tuple(uctx.names()), v, deadline, images)
+                    if dC is None:
+                        count = None       # (not a curve over v: no count)
+                    else:
+                        count["keys"].add(basis_key(C))
+                        count["have"] += dC
                 continue
-        out += _chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats, images)
+        out += chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats, images)
     return keep_minimal(out, uctx)
 
 
