@@ -449,8 +449,10 @@ def certified_prime(P, ctx, deadline=None, memo=None, **options):
 
     >>> ctx = working_context(["x", "y"]); x, y = ctx.gens()
     >>> memo = {}
-    >>> certified_prime(gb([x**2 - 2, y], ctx), ctx, memo=memo), len(memo)
-    (True, 1)
+    >>> certified_prime(gb([x**2 - 2, y], ctx), ctx, memo=memo)
+    True
+    >>> sum(key[0] == "certified prime" for key in memo)       # the proof, remembered
+    1
     >>> certified_prime(gb([x**2 - 2, y], ctx), ctx, memo=memo, max_sets=0)   # remembered
     True
     """
