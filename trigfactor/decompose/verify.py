@@ -94,6 +94,13 @@ def check_lift_certificate(cert, ctx, deadline=None):
     if not contains_all(P, lin, ctx):
         return False
     Pr = gb([p.compose(*subs) for p in P], ctx, deadline=deadline) if rel else P
+    # Pr lives in the N - 2 len(rel) variables the relations keep: with that many minus
+    # its dimension generators it is a complete intersection, unmixed (Macaulay), and an
+    # h with dim(Pr + h) < dim Pr lies in none of its associated primes, a nonzerodivisor
+    # (the line components of Eq. (1)'s chain blocks: three saturations saved)
+    kept = N - 2 * len(rel)
+    dim_r = dimension_of(Pr, ctx) - 2 * len(rel)
+    ci_r = len(Pr) == kept - dim_r
     for k in chart.free:
         check_deadline(deadline, "verification")
         h = g[chart.circles[k][0]] + 1
@@ -105,8 +112,11 @@ def check_lift_certificate(cert, ctx, deadline=None):
             # <f> : h^oo = <f> when f and h are coprime (Q[x] is a UFD: f | h g gives
             # f | g), a gcd instead of a saturation basis (the four-bars' lines)
             continue
-        if is_unit(gb(list(Pr) + [h], ctx, deadline=deadline)):
+        Ph = gb(list(Pr) + [h], ctx, deadline=deadline)
+        if is_unit(Ph):
             continue                        # h is a unit modulo P
+        if ci_r and dimension_of(Ph, ctx) - 2 * len(rel) < dim_r:
+            continue                        # h a nonzerodivisor modulo the complete intersection
         if not contains_all(Pr, saturate(Pr, h, ctx, deadline), ctx):
             return False
     return True
