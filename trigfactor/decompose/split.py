@@ -42,6 +42,7 @@ from trigfactor.decompose.certify import (field_by_fiber, irreducible_z_factors,
 from trigfactor.factoring.flint_factor import factor as flint_factor
 from trigfactor.errors import IdealError, timeout_step
 from trigfactor.groebner.hilbert import saturation
+from trigfactor.groebner.membership import small_power_in
 
 __all__ = ["RESULTANT_MIN_VARS", "SplitEngine", "variables_of"]
 
@@ -416,6 +417,13 @@ class SplitEngine:
     def _gtz(self, G, local, tried):
         ctx, n = self.ctx, self.ctx.nvars()
         self.stats["gtz_leaves"] += 1
+        for q in list(self.ineqs.values()) + list(local.values()):
+            if small_power_in(q, G, ctx):
+                # q**k in <G>: V(G) lies in V(q), where no wanted point is (on the paper's
+                # Eq. (1) the main chart meets <t0 t1 - 1, t0^2 + t1^2 + 2, ...> inside
+                # 1 + t1^2 = 0: one GTZ leaf of 40% of the chart's search, spared)
+                self.stats["pruned"] += 1
+                return
         for F in self._leaf_filters:
             if all(radical_contains(G, f, ctx, self.deadline) for f in F):
                 self.stats["pruned"] += 1
