@@ -47,7 +47,12 @@ class GeneratorChoice:
             if t.is_zero or key in raw:
                 continue
             raw.add(key)
-            _, t = normalize(t)
+            # the components of one decomposition share this table (equal texts, equal
+            # elements of the one ring): a basis element common to several is normalised once
+            known = self._normal.get(key)
+            if known is None:
+                known = self._normal[key] = normalize(t)[1]
+            t = known
             key = str(t._poly)
             if key in seen:
                 continue

@@ -111,6 +111,7 @@ class TrigIdeal(GeneratorChoice):
         self._peers = ()            # ideals whose trig generators' choice may carry over
         self._projections: dict[Any, Any] = {}  # dropped names -> (kept basis, projection), per object
         self._member: BasisMembership | None = None  # the BasisMembership of contains(), built on first use
+        self._normal: dict[str, TrigPoly] = {}   # text -> normalised element, shared by one decomposition's components
 
     def __getstate__(self):
         # pickled with its caches (an isolated call's answer is the same object as the
@@ -469,8 +470,11 @@ class TrigIdeal(GeneratorChoice):
                                  "full-angle trig polynomials", self)
         dec = minimal_primes(self.flint_generators(), self.circles(), strategy=strategy,
                              deadline=deadline, progress=progress)
-        return ComponentList([self._component(c) for c in dec.components], dec.strategy,
-                              dec.stats)
+        comps = [self._component(c) for c in dec.components]
+        shared: dict[str, TrigPoly] = {}    # the components share basis elements: normalised once
+        for c in comps:
+            c._normal = shared
+        return ComponentList(comps, dec.strategy, dec.stats)
 
     @hard_limit()
     @timeout_step("primary_decomposition", limit="timeout")
