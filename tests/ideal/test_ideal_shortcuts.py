@@ -139,3 +139,30 @@ def test_degrees_match_the_term_loop():
         monoms = p.poly.monoms()
         assert p.degrees() == tuple(int(max(e[2 * k] + e[2 * k + 1] for e in monoms))
                                     for k in range(3))
+
+
+def test_shared_normalisation_gives_the_unshared_generators(eq1):
+    R, primes = eq1
+    assert len({id(P._normal) for P in primes}) == 1      # one table for the decomposition
+    for P in primes:
+        assert [str(g) for g in P.trig_generators()] == [str(g) for g in _fresh(R, P).trig_generators()]
+
+
+def test_reduce_matches_the_engine_and_known_remainders(eq1):
+    """TrigIdeal.reduce (a basis kept in FLINT's integers) against the engine's reduction,
+    and against remainders known by construction: ``g*h + c`` with ``g`` in the ideal."""
+    from fractions import Fraction
+
+    from trigfactor.groebner.reduction import reduce
+    R, primes = eq1
+    rng = random.Random(3)
+    pool = [R(t) for t in ("L", "cos(phi_a)", "sin(psi_b) - L/3", "cos(phi_a - psi_a)", "7/5")]
+    for P in primes:
+        gens = list(P.generators)
+        order = MonomialOrder.grevlex(list(R.generator_names))
+        for _ in range(6):
+            q = rng.choice(pool) * rng.choice(pool + gens) + rng.choice(pool)
+            assert P.reduce(q) == R.from_flint(reduce(q._poly, P._basis(), order))
+            c = Fraction(rng.randint(-9, 9), rng.randint(1, 9))
+            assert P.reduce(rng.choice(gens) * rng.choice(pool) + R.constant(c)) == R.constant(c)
+        assert P.reduce(R.constant(0)).is_zero and P.reduce(R.constant(2)) == R.constant(2)

@@ -18,11 +18,12 @@ from trigfactor.core.element import TrigPoly
 from trigfactor.core.ring import TrigRing
 from trigfactor.decompose.dispatch import minimal_primes, primary_decomposition
 from trigfactor.errors import IdealError, TrigParseError, deadline_for, timeout_step
-from trigfactor.groebner.bases import MonomialOrder, groebner, reduce
+from trigfactor.groebner.bases import MonomialOrder, groebner
 from trigfactor.groebner.ideal_ops import (BasisMembership, dimension_of, eliminate, intersect,
                                            quotient, radical_contains, saturate)
 from trigfactor.ideal.cs_polynomial import CSPolynomial
 from trigfactor.ideal.generators import GeneratorChoice, _monic_image
+from trigfactor.ideal.normal_form import BasisReducer
 from trigfactor.ideal.principal import principal_primes
 from trigfactor.ideal.solve import real_solutions
 from trigfactor.isolation import hard_limit
@@ -111,6 +112,7 @@ class TrigIdeal(GeneratorChoice):
         self._peers = ()            # ideals whose trig generators' choice may carry over
         self._projections: dict[Any, Any] = {}  # dropped names -> (kept basis, projection), per object
         self._member: BasisMembership | None = None  # the BasisMembership of contains(), built on first use
+        self._reducer: BasisReducer | None = None    # the BasisReducer of reduce(), built on first use
         self._normal: dict[str, TrigPoly] = {}   # text -> normalised element, shared by one decomposition's components
 
     def __getstate__(self):
@@ -118,7 +120,7 @@ class TrigIdeal(GeneratorChoice):
         # one computed in the process), but not the membership tester: FLINT integer
         # polynomials of a private context, rebuilt on first use
         state = dict(self.__dict__)
-        state["_member"] = None
+        state["_member"] = state["_reducer"] = None
         return state
 
     # -- basic data --------------------------------------------------------------
@@ -247,7 +249,9 @@ class TrigIdeal(GeneratorChoice):
     def reduce(self, p: object) -> TrigPoly:
         """Normal form of ``p`` modulo the grevlex basis, as a ring element."""
         q = self._coerce(p)
-        return self._ring.from_flint(reduce(q._poly, self._basis(), _order(self._ring, "grevlex", None)))
+        if self._reducer is None:       # the basis in FLINT's integers once per ideal
+            self._reducer = BasisReducer(self._basis(), self._ring.ctx)
+        return self._ring.from_flint(self._reducer(q._poly))
 
     def __eq__(self, other):
         """Mathematical equality: the same ideal of the same ring (compares reduced bases).
