@@ -86,7 +86,8 @@ class GeneratorChoice:
                 grown = [work.integral(g) for g in groebner(
                     [k._poly for k in kept] + circles, MonomialOrder.grevlex(list(ring.generator_names)))]
             current = grown
-            if work.leading_monomials(current) == target:
+            # minimal bases: one element per leading monomial, so equal sets need equal sizes
+            if len(current) == len(target) and work.leading_monomials(current) == target:
                 break
         self._trig_work = (cands, tuple(chosen))
         return kept
