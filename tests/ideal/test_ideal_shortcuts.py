@@ -166,3 +166,30 @@ def test_reduce_matches_the_engine_and_known_remainders(eq1):
             c = Fraction(rng.randint(-9, 9), rng.randint(1, 9))
             assert P.reduce(rng.choice(gens) * rng.choice(pool) + R.constant(c)) == R.constant(c)
         assert P.reduce(R.constant(0)).is_zero and P.reduce(R.constant(2)) == R.constant(2)
+
+
+def test_reflected_normal_forms_are_the_converted_ones(eq1):
+    """A mirrored ideal's normalised candidates (from its mirror's, no Fourier conversion)
+    against the conversion itself: the same element, the same multiple-angle terms in order."""
+    from trigfactor.core.multiple_angle import fourier_terms
+    from trigfactor.factoring.factorization import normalize
+    R, primes = eq1
+    fresh = [_fresh(R, P) for P in primes]
+    used = 0
+    for k, P in enumerate(fresh):
+        P.reflection_of(fresh[:k])
+        P.trig_generators()
+        if P._mirror is None:
+            continue
+        for g in P._basis():
+            t = R.from_flint(g)
+            if t.is_zero:
+                continue
+            mine = P._reflected_normal(t)
+            if mine is None:
+                continue
+            used += 1
+            ref = normalize(t)[1]
+            assert mine._poly == ref._poly
+            assert list(mine.fourier().items()) == list(fourier_terms(ref).items())
+    assert used >= 10          # the phi- and the L-reflected curves

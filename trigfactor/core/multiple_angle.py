@@ -20,7 +20,7 @@ import flint
 from trigfactor.core.scalars import as_fmpq
 from trigfactor.errors import TrigParseError
 
-__all__ = ["fourier_terms", "to_sympy", "from_fourier", "coarsen", "refine", "variable_context"]
+__all__ = ["fourier_terms", "to_sympy", "from_fourier", "coarsen", "refine", "variable_context", "term_key"]
 
 
 def variable_context(ring):
@@ -191,7 +191,7 @@ def collect_fourier(ring, series, shift, step, scale, normalise=False):
             grouped.setdefault(key, {})[tuple(map(int, e[n:-1]))] = value
         else:
             grouped[key] = value
-    keys = sorted(grouped, key=_term_key, reverse=True)
+    keys = sorted(grouped, key=term_key, reverse=True)
     lam = None
     if normalise and keys:
         lam = _normaliser(grouped, keys[0], nv)
@@ -224,7 +224,14 @@ def _normaliser(grouped, lead, nv):
     return -lam if first < 0 else lam
 
 
-def _term_key(key):
+def term_key(key):
+    """Sort key of a multiple-angle term ``(m, "cos"|"sin")``: :meth:`TrigPoly.fourier
+    <trigfactor.TrigPoly.fourier>` lists its terms by this key, largest first.
+
+    >>> sorted([((1, 0), "sin"), ((0, 0), "cos"), ((1, 0), "cos"), ((1, -1), "cos")],
+    ...        key=term_key, reverse=True)[0]
+    ((1, -1), 'cos')
+    """
     m, which = key
     return (sum(map(abs, m)), m, which == "cos")
 

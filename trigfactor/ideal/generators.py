@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import itertools
 
+from trigfactor.core.element import TrigPoly
+from trigfactor.core.multiple_angle import term_key, variable_context
 from trigfactor.factoring.factorization import normalize
 from trigfactor.groebner.bases import MonomialOrder, groebner
 from trigfactor.groebner.ideal_ops import IntegerGrevlex
@@ -51,7 +53,10 @@ class GeneratorChoice:
             # elements of the one ring): a basis element common to several is normalised once
             known = self._normal.get(key)
             if known is None:
-                known = self._normal[key] = normalize(t)[1]
+                known = self._reflected_normal(t) if self._mirror is not None else None
+                if known is None:
+                    known = normalize(t)[1]
+                self._normal[key] = known
             t = known
             key = str(t._poly)
             if key in seen:
@@ -91,6 +96,53 @@ class GeneratorChoice:
                 break
         self._trig_work = (cands, tuple(chosen))
         return kept
+
+    def _reflected_normal(self, t):
+        """``normalize(t)[1]`` from the mirror's normalised element, or None.
+
+        The mirror ``other = sigma(self)`` (``sigma`` negates some ``s_a`` and variables)
+        normalised ``n = lam * sigma(t)`` already (looked up by text, up to sign):
+        ``sigma`` maps ``cos(m.u)``, ``sin(m.u)`` to ``cos(m'.u)``, ``sin(m'.u)`` (``m'``
+        with the reflected angles negated; made canonical, a sine changes sign) and the
+        coefficients' variables to their images, so ``sigma(n)`` has the same integer
+        coefficients up to sign, and is the normal form once its leading term is made
+        positive: no Fourier conversion.  Checked to be a multiple of ``t`` (else None).
+        """
+        other, flips = self._mirror
+        image = reflect(t._poly, flips)
+        theirs = other._normal.get(str(image)) or other._normal.get(str(-image))
+        if theirs is None or theirs._fourier is None:
+            return None
+        ring = self._ring
+        names = ring.generator_names
+        angles = {names.index(s): k for k, (_, s) in enumerate(ring.cs_pairs)}
+        variables = {names.index(v): j for j, v in enumerate(ring.variables)}
+        fa = {angles[i] for i in flips if i in angles}
+        fv = [variables[i] for i in flips if i in variables]
+        vctx = variable_context(ring)
+        vgens = list(vctx.gens())
+        for j in fv:
+            vgens[j] = -vgens[j]
+        out = {}
+        for (m, which), coef in theirs._fourier.items():
+            m2 = tuple(-x if k in fa else x for k, x in enumerate(m))
+            negate = False
+            if next((x for x in m2 if x), 0) < 0:
+                m2 = tuple(-x for x in m2)
+                negate = which == "sin"
+            if fv:
+                coef = coef.compose(*vgens, ctx=vctx)
+            out[(m2, which)] = -coef if negate else coef
+        keys = sorted(out, key=term_key, reverse=True)
+        poly = reflect(theirs._poly, flips)
+        if out[keys[0]].leading_coefficient() < 0:
+            terms = {k: -out[k] for k in keys}
+            poly = -poly
+        else:
+            terms = {k: out[k] for k in keys}
+        if poly * t._poly.leading_coefficient() != t._poly * poly.leading_coefficient():
+            return None
+        return TrigPoly._new(ring, poly, terms)
 
     def _mirrored_choice(self, cands):
         """The indices the greedy choice keeps, taken from a related ideal's, or None.
