@@ -16,17 +16,10 @@ an analysis inside a point runs in the process (limits never nest).
 
 The server knows nothing of linkages: it runs the functions it is sent (pickled by
 reference), a warm-up once at its start and then one call per point, whose result must be
-JSON-ready.
+JSON-ready (examples: :mod:`trigfactor.isolation`).
 
-Examples
---------
->>> import math
->>> server = PointServer()
->>> server.run(math.gcd, (12, 18), key="gcd")      # the first call of a key: in the server
-(6, None)
->>> server.run(math.gcd, (12, 20), key="gcd")      # later ones: in a forked child
-(4, None)
->>> server.close()
+>>> PointServer is __import__("trigfactor.isolation").isolation.PointServer
+True
 """
 
 from __future__ import annotations
