@@ -13,8 +13,8 @@ import flint
 from trigfactor.errors import IdealError
 from trigfactor.groebner.orders import MonomialOrder, _Realisation, as_order, context_of  # noqa: F401 (doctests)
 
-__all__ = ["reduce", "reduce_many", "leading_monomial", "leading_term", "is_groebner",
-           "integer_multiple"]
+__all__ = ["reduce", "reduce_many", "BasisReducer", "leading_monomial", "leading_term",
+           "is_groebner", "integer_multiple"]
 
 
 
@@ -102,40 +102,68 @@ def reduce_many(ps, basis, order, ctx):
     >>> reduce_many([x**2, x*y], [x - y, y**2 - 1], MonomialOrder.lex(["x", "y"]), ctx)
     [1, 1]
     """
-    basis = [g for g in basis if not g.is_zero()]
-    if not basis:
-        return list(ps)
-    if any(g.is_constant() for g in basis):
-        return [ctx.from_dict({}) for _ in ps]
-    real = _Realisation.get(order, tuple(ctx.names()))
-    # FLINT's remainder is a primitive part, so known only up to a scalar.
-    # Reducing w - u for a fresh variable u fixes the scalar: the term u is
-    # irreducible (no leading monomial divides it) and keeps coefficient -1
-    # times the scale FLINT applied.
-    wctx = real.ctx
-    n = wctx.nvars()
-    u = "_u"
-    while u in wctx.names():
-        u = "_" + u
-    ectx = flint.fmpz_mpoly_ctx.get(tuple(wctx.names()) + (u,), wctx.ordering())
-    up = [ectx.gen(i) for i in range(n)]
-    # straight from the extended working context to the caller's (u is gone)
-    zctx, images = real.user_images(ctx)
-    down = list(images) + [zctx.constant(0)]
-    vec = flint.fmpz_mpoly_vec([real.to_work(g).compose(*up, ctx=ectx) for g in basis], ectx)
-    ugen = ectx.gen(n)
-    uexp = (0,) * n + (1,)
-    out = []
-    for p in ps:
-        if p.is_zero():
-            out.append(p)
-            continue
+    nf = BasisReducer(basis, order, ctx)
+    return [nf(p) for p in ps]
+
+
+class BasisReducer:
+    """Exact normal forms of polynomials of ``ctx`` modulo one basis, its conversion to
+    FLINT's integers made once (an ideal keeps one for all its normal forms).
+
+    If ``basis`` is not a Gröbner basis for ``order`` the results are remainders of
+    multivariate division, which need not be unique.
+
+    >>> import flint
+    >>> ctx = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
+    >>> x, y = ctx.gens()
+    >>> from trigfactor.groebner.bases import groebner
+    >>> nf = BasisReducer(groebner([x**2 + y**2 - 1, x - y], "grevlex"),
+    ...                   MonomialOrder.grevlex(["x", "y"]), ctx)
+    >>> nf(3*x**2 + x), nf(x - y), nf(ctx.constant(5))
+    (y + 3/2, 0, 5)
+    """
+
+    __slots__ = ("_ctx", "_state")
+
+    def __init__(self, basis, order, ctx):
+        self._ctx = ctx
+        basis = [g for g in basis if not g.is_zero()]
+        if not basis or any(g.is_constant() for g in basis):
+            # nothing to reduce by, or the unit ideal (every normal form zero)
+            self._state = bool(basis)
+            return
+        real = _Realisation.get(order, tuple(ctx.names()))
+        # FLINT's remainder is a primitive part, so known only up to a scalar.
+        # Reducing w - u for a fresh variable u fixes the scalar: the term u is
+        # irreducible (no leading monomial divides it) and keeps coefficient -1
+        # times the scale FLINT applied.
+        wctx = real.ctx
+        n = wctx.nvars()
+        u = "_u"
+        while u in wctx.names():
+            u = "_" + u
+        ectx = flint.fmpz_mpoly_ctx.get(tuple(wctx.names()) + (u,), wctx.ordering())
+        up = [ectx.gen(i) for i in range(n)]
+        # straight from the extended working context to the caller's (u is gone)
+        zctx, images = real.user_images(ctx)
+        down = list(images) + [zctx.constant(0)]
+        vec = flint.fmpz_mpoly_vec([real.to_work(g).compose(*up, ctx=ectx) for g in basis],
+                                   ectx)
+        self._state = (real, up, ectx, vec, ectx.gen(n), (0,) * n + (1,), down)
+
+    def __call__(self, p):
+        """The normal form of ``p``."""
+        state = self._state
+        if state is True:
+            return self._ctx.from_dict({})
+        if state is False or p.is_zero():
+            return p
+        real, up, ectx, vec, ugen, uexp, down = state
         w, lam = real.to_work_scaled(p)          # w = lam * p
         r = (w.compose(*up, ctx=ectx) - ugen).reduction_primitive_part(vec)
         kappa = r[uexp]                          # r = (lam*NF(p) - u) * (-kappa)
-        nf = real.to_user(r - kappa * ugen, ctx, down)
-        out.append(nf / (-flint.fmpq(kappa) * lam))
-    return out
+        nf = real.to_user(r - kappa * ugen, self._ctx, down)
+        return nf / (-flint.fmpq(kappa) * lam)
 
 
 def leading_monomial(p, order):

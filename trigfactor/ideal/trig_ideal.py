@@ -21,9 +21,9 @@ from trigfactor.errors import IdealError, TrigParseError, deadline_for, timeout_
 from trigfactor.groebner.bases import MonomialOrder, groebner
 from trigfactor.groebner.ideal_ops import (BasisMembership, dimension_of, eliminate, intersect,
                                            quotient, radical_contains, saturate)
+from trigfactor.groebner.reduction import BasisReducer
 from trigfactor.ideal.cs_polynomial import CSPolynomial
 from trigfactor.ideal.generators import GeneratorChoice, _monic_image
-from trigfactor.ideal.normal_form import BasisReducer
 from trigfactor.ideal.principal import principal_primes
 from trigfactor.ideal.solve import real_solutions
 from trigfactor.isolation import hard_limit
@@ -250,7 +250,8 @@ class TrigIdeal(GeneratorChoice):
         """Normal form of ``p`` modulo the grevlex basis, as a ring element."""
         q = self._coerce(p)
         if self._reducer is None:       # the basis in FLINT's integers once per ideal
-            self._reducer = BasisReducer(self._basis(), self._ring.ctx)
+            self._reducer = BasisReducer(self._basis(), _order(self._ring, "grevlex", None),
+                                         self._ring.ctx)
         return self._ring.from_flint(self._reducer(q._poly))
 
     def __eq__(self, other):
