@@ -100,7 +100,8 @@ def compiled_function(exprs, angles, variables):
     names = list(angles) + list(variables)
     memo = {}
     try:
-        texts = [_source(sp.sympify(e), memo) for e in exprs]
+        # strict: sympy objects and numbers only, never a string (which sympify evaluates)
+        texts = [_source(sp.sympify(e, strict=True), memo) for e in exprs]
     except _Unsupported:
         return numeric_function(exprs, angles, variables)
     args = [f"_{i}" for i in range(len(names))]
