@@ -51,6 +51,26 @@ def image(P, choice, swap):
     return gb([p.compose(*subs, L, ctx=qctx) for p in P], qctx)
 
 
+def linear_chain(a, b, c, d):
+    """A chain whose cos x1 + cos x2 and cos(x1 + x2) are linear in L, as in a 4R chain."""
+    def polys(c1, s1, c2, s2, L):
+        return [c1 + c2 - (a * L + b) / 5, c1 * c2 - s1 * s2 - (c * L + d) / 7]
+    return polys
+
+
+def cubic_cover():
+    """``(ctx, P, Q, pn, qn)``: the curve ``c^3 - L c - 1 = 0`` (with its circle) on each
+    side, ``P`` in ``c1, s1, L`` and ``Q`` in ``c2, s2, L``, and the ring of both."""
+    ctx = working_context(("c1", "s1", "c2", "s2", "L"))
+    c1, s1, c2, s2, L = ctx.gens()
+    pn, qn = ("c1", "s1", "L"), ("c2", "s2", "L")
+    P = gb([to_context(p, working_context(pn)) for p in [c1**3 - L*c1 - 1, c1**2 + s1**2 - 1]],
+           working_context(pn))
+    Q = gb([to_context(p, working_context(qn)) for p in [c2**3 - L*c2 - 1, c2**2 + s2**2 - 1]],
+           working_context(qn))
+    return ctx, P, Q, pn, qn
+
+
 def eq1_chain(a1, a2, L1):
     def polys(c1, s1, c2, s2, L):
         cos12 = c1 * c2 - s1 * s2
@@ -79,13 +99,8 @@ def test_cubic_cover_two_graphs_and_one_more_component():
     so two graphs (degree 6 each, of 36) and one component of degree 24 that the fiber
     split finds; the whole decomposition equals Singular's (``minAssChar``: its
     ``minAssGTZ`` did not finish in 30 s, ours takes 0.5 s)."""
-    ctx = working_context(("c1", "s1", "c2", "s2", "L"))
+    ctx, P, Q, pn, qn = cubic_cover()
     c1, s1, c2, s2, L = ctx.gens()
-    pn, qn = ("c1", "s1", "L"), ("c2", "s2", "L")
-    P = gb([to_context(p, working_context(pn)) for p in [c1**3 - L*c1 - 1, c1**2 + s1**2 - 1]],
-           working_context(pn))
-    Q = gb([to_context(p, working_context(qn)) for p in [c2**3 - L*c2 - 1, c2**2 + s2**2 - 1]],
-           working_context(qn))
     assert degree_over(P, working_context(pn), "L") == 6
     found, complete = graph_components(ctx, P, Q, pn, qn, [(0, 1)], [(2, 3)], "L")
     assert not complete and len(found) == 2
@@ -106,11 +121,7 @@ def test_cubic_cover_two_graphs_and_one_more_component():
 def test_graph_of_the_isometry_is_found(f, choice, swap):
     """``Q = P o sigma``: the graph of ``sigma`` is among the components found, every one
     contains ``P + Q`` and is certified; a complete answer is Singular's."""
-    a, b, c, d = f
-
-    def polys(c1, s1, c2, s2, L):
-        # cos x1 + cos x2 and cos(x1 + x2) linear in L, as in a 4R chain
-        return [c1 + c2 - (a * L + b) / 5, c1 * c2 - s1 * s2 - (c * L + d) / 7]
+    polys = linear_chain(*f)
     w = working_context(NAMES)
     for P in chain_curves(polys):
         Q = image(P, choice, swap)
@@ -227,10 +238,7 @@ def test_graph_basis_without_groebner_equals_the_basis(f, choice, swap, order):
     grevlex basis that ``gb`` computes from ``P`` and the maps, whatever the variable order
     (``x`` before or after ``y``, renamings that keep or break the order)."""
     from trigfactor.decompose.graphs import _graph_basis
-    a, b, c, d = f
-
-    def polys(c1, s1, c2, s2, L):
-        return [c1 + c2 - (a * L + b) / 5, c1 * c2 - s1 * s2 - (c * L + d) / 7]
+    polys = linear_chain(*f)
     w = working_context(order)
     g = dict(zip(w.names(), w.gens()))
     ys = [("d1", "t1"), ("d2", "t2")]
@@ -257,10 +265,7 @@ def test_graph_basis_with_two_copies_equals_the_basis(f, choice, order):
     """The lifted graphs' bases (two copies of each angle: ``d = rho(c)``, ``e = sigma(c)``)
     built by ``graph_basis`` equal ``gb`` of the curve and the maps in any variable order."""
     from trigfactor.decompose.graphs import graph_basis
-    a, b, c, d = f
-
-    def polys(c1, s1, c2, s2, L):
-        return [c1 + c2 - (a * L + b) / 5, c1 * c2 - s1 * s2 - (c * L + d) / 7]
+    polys = linear_chain(*f)
     w = working_context(order)
     g = dict(zip(w.names(), w.gens()))
     xs = [("c1", "s1"), ("c2", "s2")]
@@ -307,13 +312,8 @@ def test_family_count_with_a_member_that_is_no_graph():
     holds only with all three, each once, and the verification with "fiber" certificates
     still raises when the third is missing."""
     from trigfactor.decompose.graphs import check_family
-    ctx = working_context(("c1", "s1", "c2", "s2", "L"))
+    ctx, P, Q, pn, qn = cubic_cover()
     c1, s1, c2, s2, L = ctx.gens()
-    pn, qn = ("c1", "s1", "L"), ("c2", "s2", "L")
-    P = gb([to_context(p, working_context(pn)) for p in [c1**3 - L*c1 - 1, c1**2 + s1**2 - 1]],
-           working_context(pn))
-    Q = gb([to_context(p, working_context(qn)) for p in [c2**3 - L*c2 - 1, c2**2 + s2**2 - 1]],
-           working_context(qn))
     found, complete = graph_components(ctx, P, Q, pn, qn, [(0, 1)], [(2, 3)], "L")
     assert not complete and len(found) == 2
     names = ctx.names()
