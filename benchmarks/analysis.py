@@ -2,7 +2,8 @@
 
 Issue 5's target: the whole analysis faster than Singular's decomposition alone.
 Both sides are timed in one run: ours in this process (CPU time, median), Singular by
-its own clock around ``minAssGTZ`` (start-up excluded).  Ours twice: building the
+its own clock around ``minAssGTZ`` (start-up excluded), in the best of the variable orders
+of :func:`benchmarks.decompose.peer_orders`.  Ours twice: building the
 system (sympy loop equations) included, and with each run's system built before the
 clock starts, as Singular reads its input before its ``timer`` starts.  Below the table, the median
 wall-clock seconds of each step of our analysis (``Report.timings`` of the timed runs):
@@ -25,8 +26,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))   # run from a checkout
 
-from benchmarks._peers import Case, peer, print_table, run_cases  # noqa: E402
-from benchmarks.decompose import _peer_input, eq1  # noqa: E402
+from benchmarks._peers import Case, best_order, print_table, run_cases  # noqa: E402
+from benchmarks.decompose import _peer_input, eq1, peer_orders  # noqa: E402
 
 
 def whole_analysis(params, steps=None):
@@ -126,14 +127,15 @@ def main(argv=None):
         label = f"8-link analysis a1={a1} a2={a2} L1={L1}"
         runs = steps[label] = []
         params = {"a1": a1, "a2": a2, "L1": L1}
-        sing = peer("singular", "minimal_primes", text, names, "GTZ", inner=3,
-                    timeout=args.timeout)
+        # Singular in the best of its variable orders, or the ratio flatters us
+        sing = best_order("singular", "minimal_primes", text, peer_orders(names), "GTZ",
+                          inner=3, timeout=args.timeout)
         cases.append(Case(label + ", build included",
                           ours=lambda p=params, r=runs: whole_analysis(p, r),
-                          peers={"Sing minAssGTZ(Eq. 1)": sing}))
+                          peers={"Sing minAssGTZ(Eq. 1) best order": sing}))
         cases.append(Case(label + ", system built before the clock",
                           ours=prebuilt_analysis(params, args.repeat + 1),
-                          peers={"Sing minAssGTZ(Eq. 1)": sing}))
+                          peers={"Sing minAssGTZ(Eq. 1) best order": sing}))
     # Singular's clock moves in 10 ms steps and this machine's speed drifts: the mean of
     # three runs in a process, the median of three processes
     print("ours: CPU time in this process (median after a warm-up); Singular: its own CPU clock "
