@@ -278,16 +278,23 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
     sums = []
     memo = {}
     images = {} if images is None else images
-    short = lambda B, names: [to_context(p, uctx) for p in short_generators(B, names, memo)]
-    qshort = [short(Q, qnames) for Q, *_ in comps]
+    # short generators of a summand, only for the sums that need a basis (the curves'
+    # fiber products over v need none: 21 lists on the 3-chain, 9 of them used)
+    shorts = {}
+
+    def short(B, names):
+        hit = shorts.get(id(B))
+        if hit is None or hit[0] is not B:
+            hit = shorts[id(B)] = (B, [to_context(p, uctx)
+                                       for p in short_generators(B, names, memo)])
+        return hit[1]
     # curves over the one shared variable v (a graph through its base; memoised)
     dom = lambda B, cert, bnames: len(shared) == 1 and dominant_over(
         B, cert, bnames, shared[0], curve_degree, deadline, images)
     qdoms = [dom(Q, None, qnames) for Q, *_ in comps]
     for P, dP, pcert in cur:
-        Pu = short(P, pnames)
         pdom = dom(P, pcert, pnames)
-        for (Q, dQ, *_), Qu, qdom in zip(comps, qshort, qdoms):
+        for (Q, dQ, *_), qdom in zip(comps, qdoms):
             if (pdom and fixes_shared(Q, shared[0], qnames) and dQ < e) \
                     or (qdom and fixes_shared(P, shared[0], pnames) and dP < e):
                 # finitely many points of a curve over the v-line times V(Q): below Krull
@@ -304,17 +311,17 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
                 # (graphs that are all of it need none: 3.4 ms on the paper's Eq. (1))
                 d, G = 1, None
             else:
-                G = gb(Pu + Qu, uctx, deadline=deadline)
+                G = gb(short(P, pnames) + short(Q, qnames), uctx, deadline=deadline)
                 if is_unit(G):
                     continue
                 d = dimension_of(G, uctx)
             if d < e:
                 stats["sums_skipped"] += 1          # below Krull's bound: no minimal prime
                 continue
-            sums.append((d, G, P, Q, Pu + Qu, pcert))
+            sums.append((d, G, P, Q, pcert))
     sums.sort(key=lambda x: -x[0])
     found = []
-    for k, (d, G, P, Q, gens, pcert) in enumerate(sums, 1):
+    for k, (d, G, P, Q, pcert) in enumerate(sums, 1):
         check_deadline(deadline)
         # V(P + Q) lies on a component found (only one of at least its dimension can hold
         # it); a fiber product of two dominant curves (G not computed) lies on none found
@@ -330,7 +337,8 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
         # tried (both bases, short ones) the least sensitive to the variable order
         new = _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, found, side,
                           pairs, names, deadline, stats, fiber_budget, images, graphs, memo,
-                          gens, circle_factors=circle_factors, pcert=pcert)
+                          lambda P=P, Q=Q: short(P, pnames) + short(Q, qnames),
+                          circle_factors=circle_factors, pcert=pcert)
         found += new
         how = ", fiber product split by a resultant" if stats["fiber_splits"] > splits else ""
         say(f"    sum {k}/{len(sums)} (dimension {d}): {len(new)} "
@@ -342,7 +350,7 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
                 deadline, stats, fiber_budget, images=None, use_graphs=True, shorts=None,
                 gens=None, *, circle_factors, pcert=None):
     """Minimal primes (of dimension >= e) of the sum with reduced basis ``G`` (``None``:
-    not computed yet, from ``gens`` when needed); ``shorts`` is the memo of
+    not computed yet, from ``gens()``, its generators, when needed); ``shorts`` is the memo of
     :func:`short_generators`; ``pcert`` is ``P``'s certificate (for lifted_graphs)."""
     fiber = len(shared) == 1 and side["p"][1] and side["q"][1]
     graphs = []
@@ -388,7 +396,7 @@ def _sum_primes(uctx, upairs, G, P, Q, pnames, qnames, shared, e, known, side, p
     if fixed is not None:
         return fixed
     if G is None:
-        G = gb(gens, uctx, deadline=deadline)
+        G = gb(gens(), uctx, deadline=deadline)
     if not graphs and G and certified_prime(G, uctx, deadline, images, max_sets=1,
                                             fiber_tries=3, minimal_polynomials=False):
         # one fibre that is a field and the saturations: the sum is prime (the two L = 25

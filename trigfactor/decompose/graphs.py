@@ -38,17 +38,19 @@ Examples
 (True, ['[c2 - v, s1 - s2]', '[c2 - v, s1 + s2]'])
 """
 
+from functools import lru_cache
 from itertools import product
 
 from trigfactor.groebner.ideal_ops import (block_order, check_deadline, contains_all, dimension_of, gb,
-                                      grevlex_of, integer_basis, is_unit, reduces_to_zero,
+                                      integer_basis, is_unit, reduces_to_zero,
                                       same_ideal, basis_key, to_context, working_context)
+from trigfactor.groebner.dimension import independent_set, leading_exponents
 from trigfactor.groebner.fglm import is_zero_dimensional, standard_monomials
 from trigfactor.groebner.bases import integer_multiple, leading_monomial
 from trigfactor.decompose.certify import certify_prime
 
 __all__ = ["graph_components", "graph_basis", "check_graph", "check_family", "degree_over",
-           "curve_degree",
+           "curve_degree", "candidate_order",
            "CIRCLE_ISOMETRIES", "MAX_MAPS"]
 
 #: ``(c', s')`` as ``((sign, 0 or 1), (sign, 0 or 1))``: ``c' = sign * (c, s)[index]``; the
@@ -110,7 +112,7 @@ def _signed_images(x_pairs):
     return out
 
 
-def _graph_basis(P, maps, signed, ctx, deadline=None, memo=None):
+def _graph_basis(P, maps, signed, ctx, deadline=None, memo=None, target=None):
     """Reduced grevlex basis of ``<P> + <maps>``, the graph ``y = rho(x)`` over the reduced
     basis ``P`` (in ``ctx``), ``signed[y] = (sign, x)`` for ``y - sign * x`` in ``maps``.
 
@@ -125,7 +127,13 @@ def _graph_basis(P, maps, signed, ctx, deadline=None, memo=None):
     the leading monomials in place), and so it is when the renamed ``P`` is the
     order-preserving renaming of ``P`` (a symmetric ``P``).  On the paper's Eq. (1): 4
     bases in 9 variables (6 ms) replaced by renamings.  Otherwise (or when a check
-    fails) the basis is computed.
+    fails) the basis is computed -- unless ``target`` (a reduced basis in ``ctx`` of a prime
+    of the same dimension as ``P``: the other block's prime ``Q`` of a fiber product
+    ``P + Q`` whose graph this is) contains the renamed ``P``.  The renamed ``P`` is the
+    image of ``P`` under the automorphism swapping each ``x`` with its ``w``, a prime of
+    the dimension of ``P``; a prime inside a prime of the same dimension is that prime, so
+    the reduced basis is ``target``'s (the graphs of Eq. (1) and of the k-chains: the
+    renamed basis is the new block's curve, ``Q = Gamma ∩ Q[y, v]``).
 
     >>> ctx = working_context(("c1", "s1", "c2", "s2", "v")); c1, s1, c2, s2, v = ctx.gens()
     >>> P = gb([c1 - v, c1**2 + s1**2 - 1], ctx)
@@ -164,26 +172,61 @@ def _graph_basis(P, maps, signed, ctx, deadline=None, memo=None):
             straight[x] = g[w]
         keys = {str(p.compose(*straight)) for p in P}
         if len(keys) != len(moved) or any(str(p) not in keys for p in moved):
-            # (memo: the lifted graphs over P with the same last block share this basis)
-            key = ("renamed basis", tuple(ctx.names())) + tuple(sorted(str(p) for p in moved))
-            hit = memo.get(key) if memo is not None else None
-            if hit is None:
-                hit = gb(moved, ctx, deadline=deadline)
-                if memo is not None:
-                    memo[key] = hit
-            moved = list(hit)
+            moved = _renamed_basis(moved, P, ctx, deadline, memo, target)
     if any(p.total_degree() <= 1 for p in moved):
         return gb(list(P) + list(maps), ctx, deadline=deadline)
-    # sorted as gb() sorts: by leading monomial, ascending in grevlex
-    key = grevlex_of(ctx).sort_key(ctx.names())
-    return sorted(moved + linear, key=lambda p: key(p.monoms()[0]))
+    # sorted as gb() sorts: by leading monomial (FLINT's first term in the degrevlex
+    # context), ascending in grevlex
+    return sorted(moved + linear, key=lambda p: _grevlex_key(p.monomial(0)))
 
 
-def graph_basis(base, maps, ctx, base_names, deadline=None, memo=None):
+def _grevlex_key(e):
+    """Sort key of an exponent tuple, ascending in grevlex on the context's order: the
+    total degree, then the smaller exponent of the last variable where they differ.
+
+    >>> sorted([(1, 0), (0, 2), (0, 1), (1, 1)], key=_grevlex_key)
+    [(0, 1), (1, 0), (0, 2), (1, 1)]
+    """
+    return (sum(e), tuple(-d for d in reversed(e)))
+
+
+def _renamed_basis(moved, P, ctx, deadline, memo, target):
+    """The reduced basis of ``<moved>``, the renamed prime ``P`` (:func:`_graph_basis`):
+    ``target`` when it holds ``moved`` and has the dimension of ``P``, else computed
+    (``memo``: the lifted graphs over ``P`` with the same last block share it)."""
+    if target is not None:
+        used = {i for p in moved for i, d in enumerate(p.degrees()) if d}
+        inside = {i for p in target for i, d in enumerate(p.degrees()) if d}
+        on = inside | {i for p in P for i, d in enumerate(p.degrees()) if d}
+        if used <= inside and _dimension_on(P, ctx, on) == _dimension_on(target, ctx, on) \
+                and contains_all(target, moved, ctx):
+            return list(target)
+    key = ("renamed basis", tuple(ctx.names())) + tuple(sorted(str(p) for p in moved))
+    hit = memo.get(key) if memo is not None else None
+    if hit is None:
+        hit = gb(moved, ctx, deadline=deadline)
+        if memo is not None:
+            memo[key] = hit
+    return list(hit)
+
+
+def _dimension_on(B, ctx, on):
+    """The dimension of the ideal of the grevlex basis ``B`` (in ``ctx``) in the ring of the
+    variables ``on`` (indices, a superset of those ``B`` uses): the variables in no leading
+    monomial are independent, the others are searched (the search over all of them is
+    exponential: 4 ms in the 13 variables of the 3-chain, 0.1 ms so)."""
+    leads = leading_exponents(B, ctx)
+    held = sorted({i for e in leads for i, d in enumerate(e) if d})
+    found = independent_set([tuple(e[i] for i in held) for e in leads], len(held))
+    return -1 if found is None else len(on) - len(held) + len(found)
+
+
+def graph_basis(base, maps, ctx, base_names, deadline=None, memo=None, target=None):
     """Reduced grevlex basis (in ``ctx``) of ``<base> + <maps>`` for maps ``y - sign * x``
     (``x`` a generator of ``base_names``, ``y`` one outside), built from ``base`` (a
     reduced basis in ``ctx``) as :func:`_graph_basis` builds it; other maps: computed.
-    ``memo`` (a dict) keeps the bases of renamed ``base`` by their generators.
+    ``memo`` (a dict) keeps the bases of renamed ``base`` by their generators; ``target``
+    is a prime the renamed ``base`` may be (:func:`_graph_basis`).
 
     >>> ctx = working_context(("c1", "s1", "c2", "s2", "v")); c1, s1, c2, s2, v = ctx.gens()
     >>> P = gb([c1 - v, c1**2 + s1**2 - 1], ctx)
@@ -203,7 +246,29 @@ def graph_basis(base, maps, ctx, base_names, deadline=None, memo=None):
         if i in inside or j not in inside or i in signed or a * a != 1 or b * b != 1:
             return gb(list(base) + list(maps), ctx, deadline=deadline)
         signed[i] = (-int(b / a), j)                 # y - sign x, up to the factor a
-    return _graph_basis(list(base), maps, signed, ctx, deadline, memo)
+    return _graph_basis(list(base), maps, signed, ctx, deadline, memo, target)
+
+
+@lru_cache(maxsize=64)
+def candidate_order(nx, ny):
+    """The candidate maps of :func:`graph_components` for ``nx`` angles of ``P`` and ``ny``
+    of ``Q``, as tuples ``(8 a + k, ...)`` (one per angle of ``Q``: angle ``a`` of ``P``
+    under the isometry ``k`` of :data:`CIRCLE_ISOMETRIES`), the likely ones first: those
+    sending distinct angles to distinct angles, then by their largest and their total
+    isometry index (the identity and the reflection ``s -> -s`` are 0 and 1).
+
+    The graphs found are the same in any order; the search stops once they are all the
+    minimal primes.  On the paper's Eq. (1) the four graphs (two permutations, each with
+    the identity or both reflections) are the 1st, 2nd, 7th and 8th of this order, the
+    9th, 26th, 129th and 146th of the plain product.
+
+    >>> candidate_order(2, 2)[:4]          # y0 -> x0, y1 -> x1 and swapped, then reflections
+    ((0, 8), (8, 0), (0, 9), (1, 8))
+    """
+    def key(choice):
+        angles, isometries = [k // 8 for k in choice], [k % 8 for k in choice]
+        return (len(angles) - len(set(angles)), max(isometries), sum(isometries), choice)
+    return tuple(sorted(product(range(8 * nx), repeat=ny), key=key))
 
 
 def curve_degree(P, names, v, deadline=None, memo=None):
@@ -211,9 +276,15 @@ def curve_degree(P, names, v, deadline=None, memo=None):
     shape (positional renamings keep it: the second chain of a symmetric linkage)."""
     if memo is None:
         return degree_over(P, working_context(names), v, deadline)
+    # by identity first: the shape is a renaming and a printout of the whole basis
+    fast = ("degree of", id(P), names, v)
+    hit = memo.get(fast)
+    if hit is not None and hit[0] is P:
+        return hit[1]
     key = ("degree", names.index(v)) + _shape(P, len(names))
     if key not in memo:
         memo[key] = degree_over(P, working_context(names), v, deadline, memo)
+    memo[fast] = (P, memo[key])
     return memo[key]
 
 
@@ -252,7 +323,8 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
     g = ctx.gens()
     circles = {str(g[c] ** 2 + g[s] ** 2 - 1) for c, s in y_pairs}
     # cheapest test first; the circles of y map to circles of x (in P): no test
-    Qu = sorted((q for q in (to_context(q, ctx) for q in Q) if str(q) not in circles), key=len)
+    Qfull = [to_context(q, ctx) for q in Q]
+    Qu = sorted((q for q in Qfull if str(q) not in circles), key=len)
     signs = _signed_images(x_pairs)
     gens = ctx.gens()
     images = [tuple(sign * gens[i] for sign, i in pair) for pair in signs]
@@ -262,9 +334,10 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
     vec = integer_basis(Pu, ctx)
     zctx = vec[0].context()
     Qz = [integer_multiple(q, zctx) for q in Qu]
-    zimages = [tuple(integer_multiple(a, zctx) for a in pair) for pair in images]
-    found = []
-    for choice in product(range(len(images)), repeat=len(y_pairs)):
+    zg = zctx.gens()                   # (the working context's names, in its order)
+    zimages = [tuple(sign * zg[i] for sign, i in pair) for pair in signs]
+    found, keys = [], set()
+    for choice in candidate_order(len(x_pairs), len(y_pairs)):
         check_deadline(deadline)
         zsubs = list(zctx.gens())
         for (c, s), k in zip(y_pairs, choice):
@@ -278,9 +351,10 @@ def graph_components(ctx, P, Q, pnames, qnames, x_pairs, y_pairs, v, deadline=No
             subs[c], subs[s] = images[k]
             signed[c], signed[s] = signs[k]
         maps = [ctx.gens()[i] - subs[i] for i in ycoords]
-        G = _graph_basis(Pu, maps, signed, ctx, deadline)
-        if is_unit(G) or any(same_ideal(G, H) for H, _ in found):
+        G = _graph_basis(Pu, maps, signed, ctx, deadline, target=Qfull)
+        if is_unit(G) or basis_key(G) in keys:
             continue                   # two maps that agree on V(P)
+        keys.add(basis_key(G))
         found.append((G, maps))
         if len(found) == DQ:
             return found, True

@@ -191,11 +191,12 @@ def lifted_graphs(uctx, K, kcert, Q, qnames, qpairs, circles, v, deadline=None, 
     # K is <B> + <kmaps> (a graph over B): the lifted graph's basis is built from B's by
     # renaming (graph_basis), not computed (16 bases in 13 variables on the 3-chain)
     Bu = [to_context(p, uctx) for p in B]
+    Qimage = [to_context(q, uctx) for q in Q]        # the renamed B, when the maps fit
     kmaps = [to_context(m, uctx) for m in kmaps]
     out = []
     for _, maps in found:
         mR = [to_context(m, uctx) for m in maps]
-        G = graph_basis(Bu, kmaps + mR, uctx, bnames, deadline, memo)
+        G = graph_basis(Bu, kmaps + mR, uctx, bnames, deadline, memo, target=Qimage)
         out.append((G, 1, {"graph": {"base": B, "names": bnames, "maps": kmaps + mR,
                                      "family": fam}}))
     return out, complete
