@@ -158,9 +158,31 @@ def _graph_basis(P, maps, signed, ctx, deadline=None, memo=None, target=None):
     back, last, linear = list(g), {}, []
     for x, members in groups.items():
         sw, w = max(members, key=lambda m: m[1])      # x = sw * w
-        last[x] = w
+        last[x] = (sw, w)
         back[x] = sw * g[w]
         linear += [g[u] - su * sw * g[w] for su, u in members if u != w]
+    # the renamed P depends on P and the renaming alone: the lifted graphs over P share
+    # it (16 graphs of the 3-chain, 4 renamings)
+    key = ("renamed", id(P), id(target), tuple(sorted(last.items())))
+    hit = memo.get(key) if memo is not None else None
+    if hit is not None and hit[0] is P and hit[1] is target:
+        moved = hit[2]
+    else:
+        moved = _renamed(P, back, used, {x: w for x, (_, w) in last.items()}, ctx, deadline,
+                         memo, target)
+        if memo is not None:
+            memo[key] = (P, target, moved)
+    if any(p.total_degree() <= 1 for p in moved):
+        return gb(list(P) + list(maps), ctx, deadline=deadline)
+    # sorted as gb() sorts: by leading monomial (FLINT's first term in the degrevlex
+    # context), ascending in grevlex
+    return sorted(moved + linear, key=lambda p: _grevlex_key(p.monomial(0)))
+
+
+def _renamed(P, back, used, last, ctx, deadline, memo, target):
+    """The reduced basis of ``P`` with ``x = back[x]`` substituted (:func:`_graph_basis`;
+    ``last[x]`` is the variable ``x`` goes to, ``used`` the variables of ``P``)."""
+    g = ctx.gens()
     moved = [p.compose(*back) for p in P]
     moved = [p / p.leading_coefficient() for p in moved]
     image = [last.get(i, i) for i in used]
@@ -173,11 +195,7 @@ def _graph_basis(P, maps, signed, ctx, deadline=None, memo=None, target=None):
         keys = {str(p.compose(*straight)) for p in P}
         if len(keys) != len(moved) or any(str(p) not in keys for p in moved):
             moved = _renamed_basis(moved, P, ctx, deadline, memo, target)
-    if any(p.total_degree() <= 1 for p in moved):
-        return gb(list(P) + list(maps), ctx, deadline=deadline)
-    # sorted as gb() sorts: by leading monomial (FLINT's first term in the degrevlex
-    # context), ascending in grevlex
-    return sorted(moved + linear, key=lambda p: _grevlex_key(p.monomial(0)))
+    return moved
 
 
 def _grevlex_key(e):
@@ -246,7 +264,7 @@ def graph_basis(base, maps, ctx, base_names, deadline=None, memo=None, target=No
         if i in inside or j not in inside or i in signed or a * a != 1 or b * b != 1:
             return gb(list(base) + list(maps), ctx, deadline=deadline)
         signed[i] = (-int(b / a), j)                 # y - sign x, up to the factor a
-    return _graph_basis(list(base), maps, signed, ctx, deadline, memo, target)
+    return _graph_basis(base, maps, signed, ctx, deadline, memo, target)
 
 
 @lru_cache(maxsize=64)

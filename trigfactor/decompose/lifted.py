@@ -190,8 +190,8 @@ def lifted_graphs(uctx, K, kcert, Q, qnames, qpairs, circles, v, deadline=None, 
         and old.get("P") is B else None
     # K is <B> + <kmaps> (a graph over B): the lifted graph's basis is built from B's by
     # renaming (graph_basis), not computed (16 bases in 13 variables on the 3-chain)
-    Bu = [to_context(p, uctx) for p in B]
-    Qimage = [to_context(q, uctx) for q in Q]        # the renamed B, when the maps fit
+    # (one list each per ring: the renamings of B are memoised by its identity)
+    Bu, Qimage = (_in_ring(X, uctx, memo) for X in (B, Q))   # Q: the renamed B
     kmaps = [to_context(m, uctx) for m in kmaps]
     out = []
     for _, maps in found:
@@ -200,6 +200,15 @@ def lifted_graphs(uctx, K, kcert, Q, qnames, qpairs, circles, v, deadline=None, 
         out.append((G, 1, {"graph": {"base": B, "names": bnames, "maps": kmaps + mR,
                                      "family": fam}}))
     return out, complete
+
+
+def _in_ring(B, ctx, memo):
+    """``B`` converted to ``ctx``, one list per basis and ring (memoised in ``memo``)."""
+    key = ("in ring", id(B), ctx.names())
+    hit = memo.get(key)
+    if hit is None or hit[0] is not B:
+        hit = memo[key] = (B, [to_context(p, ctx) for p in B])
+    return hit[1]
 
 
 def keep_minimal_primes(items, ctx):
