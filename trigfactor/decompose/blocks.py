@@ -228,12 +228,35 @@ def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose):
     if key in cache:
         stats["same_blocks"] += 1
     else:
-        dec = decompose(polys, gpairs, deadline=deadline, verify=False)
-        for name, value in dec.stats.items():
-            if isinstance(value, (int, float)) and not name.endswith("seconds"):
-                stats[name] = stats.get(name, 0) + value
-        cache[key] = [(c.prime, c.dimension) for c in dec.components]
+        cache[key] = _decompose_block(polys, gpairs, gctx, deadline, stats, decompose)
     return [([sub.from_dict(p.to_dict()) for p in P], d, None) for P, d in cache[key]]
+
+
+def _decompose_block(polys, gpairs, gctx, deadline, stats, decompose):
+    """``[(prime, dim)]`` of a block (generators ``polys`` in ``gctx``, circles ``gpairs``),
+    in the order the dispatcher sorts them, decomposed with the ordinary variables first.
+
+    The search's cost depends on the variable order, the minimal primes do not: each is
+    brought back to ``gctx`` by its reduced basis there, and sorted as
+    :func:`~trigfactor.decompose.dispatch.minimal_primes` sorts.  A 4R chain's block of
+    the k-chains and of Eq. (1) through the public API (``L`` last): 31 ms, 18 ms with
+    ``L`` first; the triangular 8-link's block takes 47 ms against 31, one step of a
+    decomposition that takes seconds.
+    """
+    angles = {n for pair in gpairs for n in pair}
+    names = gctx.names()
+    order = [n for n in names if n not in angles] + [n for n in names if n in angles]
+    fctx = working_context(order) if list(names) != order else gctx
+    dec = decompose([to_context(p, fctx) for p in polys], gpairs, deadline=deadline,
+                    verify=False)
+    for name, value in dec.stats.items():
+        if isinstance(value, (int, float)) and not name.endswith("seconds"):
+            stats[name] = stats.get(name, 0) + value
+    if fctx is gctx:
+        return [(c.prime, c.dimension) for c in dec.components]
+    comps = [(gb([to_context(p, gctx) for p in c.prime], gctx, deadline=deadline), c.dimension)
+             for c in dec.components]
+    return sorted(comps, key=lambda c: (-c[1], len(c[0]), [str(p) for p in c[0]]))
 
 
 def _to_full(ctx, comps, certificates):
