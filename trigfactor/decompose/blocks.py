@@ -170,7 +170,8 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, decomp
     t0 = time.perf_counter()
     cache, parts = {}, []
     for blk in plan.blocks:
-        comps = _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose)
+        comps = _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose,
+                              {} if memo is None else memo)
         parts.append(comps)
         say(f"  equations {[i + 1 for i in blk.equations]}: {len(comps)} components")
         if not comps:
@@ -205,12 +206,14 @@ def blocks_minimal_primes(ctx, pairs, gens, deadline=None, stats=None, *, decomp
 # --------------------------------------------------------------------------- blocks
 
 
-def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose):
+def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose, memo):
     """Minimal primes of one block, as ``(basis in the block's context, dim)``, by the
     dispatcher ``decompose`` (:func:`~trigfactor.decompose.dispatch.minimal_primes`).
 
     The block is rewritten with its angles renamed by position (``_c0, _s0, ...``), so
-    that blocks equal up to renaming share one decomposition (``cache``).
+    that blocks equal up to renaming share one decomposition (``cache``).  The run's
+    ``memo`` records each prime's origin (:func:`~trigfactor.decompose.sum_tests.block_origin`):
+    the tests on one block's primes hold for their renamings in the others.
     """
     names = ctx.names()
     taken = set(names)
@@ -228,8 +231,14 @@ def _block_primes(ctx, pairs, plan, blk, cache, deadline, stats, decompose):
     if key in cache:
         stats["same_blocks"] += 1
     else:
-        cache[key] = _decompose_block(polys, gpairs, gctx, deadline, stats, decompose)
-    return [([sub.from_dict(p.to_dict()) for p in P], d, None) for P, d in cache[key]]
+        cache[key] = (len(cache), _decompose_block(polys, gpairs, gctx, deadline, stats,
+                                                   decompose))
+    number, primes = cache[key]
+    out = [([sub.from_dict(p.to_dict()) for p in P], d, None) for P, d in primes]
+    for i, (P, *_) in enumerate(out):
+        # (the renaming keeps the position of every name, the shared variables' included)
+        memo[("block origin", id(P))] = (P, (number, i))
+    return out
 
 
 def _decompose_block(polys, gpairs, gctx, deadline, stats, decompose):
@@ -323,9 +332,9 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
                 # finitely many points of a curve over the v-line times V(Q): below Krull
                 stats["sums_skipped"] += 1
                 continue
-            if (pdom and points_on_fixed(P, pnames, Q, qnames, cur, shared[0], deadline, memo)) \
+            if (pdom and points_on_fixed(P, pnames, Q, qnames, cur, shared[0], deadline, images)) \
                     or (qdom and points_on_fixed(Q, qnames, P, pnames, comps, shared[0],
-                                                  deadline, memo)):
+                                                  deadline, images)):
                 stats["sums_skipped"] += 1
                 continue
             if pdom and qdom:

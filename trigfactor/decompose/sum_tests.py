@@ -9,7 +9,7 @@ from trigfactor.decompose.lifted import fixes_shared
 from trigfactor.groebner.ideal_ops import (contains_all, gb, is_unit, leading_exponents,
                                            radical_contains, to_context, working_context)
 
-__all__ = ["on_variety", "outside_by_support", "points_on_fixed"]
+__all__ = ["on_variety", "outside_by_support", "points_on_fixed", "block_origin"]
 
 
 def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo):
@@ -34,15 +34,57 @@ def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo):
     hit = memo.get(key)
     if hit is not None and hit[0] is P:
         return hit[1]
+    # the same test on a renamed block prime against its own block's primes
+    origins = [block_origin(K, memo) for K in [P] + [K for K, *_ in others]]
+    shape = None if None in origins else ("points on fixed by origin", str(m), tuple(origins))
+    if shape is not None and shape in memo:
+        memo[key] = (P, memo[shape])
+        return memo[shape]
     pctx = working_context(pnames)
     H = gb([to_context(p, pctx) for p in P] + [to_context(m, pctx)], pctx, deadline=deadline)
+    # a K over other values of v (its element in v alone coprime to m) misses V(H)
+    # entirely: no radical membership test (Rabinowitsch's, 1 ms, for L + 25 against
+    # the points over L = 25 on Eq. (1))
     found = is_unit(H) or any(
-        fixes_shared(K, v, pnames) and (contains_all(H, Ku, pctx) or on_variety(H, Ku, pctx,
-                                                                              deadline))
+        fixes_shared(K, v, pnames) and not _apart(K, m, v, pnames)
+        and (contains_all(H, Ku, pctx) or on_variety(H, Ku, pctx, deadline))
         for K, *_ in others if K is not P
         for Ku in [[to_context(k, pctx) for k in K]])
     memo[key] = (P, found)
+    if shape is not None:
+        memo[shape] = found
     return found
+
+
+def block_origin(P, memo):
+    """``(block decomposition, position)`` of a block prime recorded in the run's ``memo``
+    (:mod:`trigfactor.decompose.blocks`), ``None`` for another basis.
+
+    Block primes of one origin are renamings of one another that keep the position of
+    every name (and the shared variables themselves), so a test on one block's primes
+    and a value of the shared variable holds for the other block's.
+
+    >>> block_origin([], {}) is None
+    True
+    """
+    hit = memo.get(("block origin", id(P)))
+    return hit[1] if hit is not None and hit[0] is P else None
+
+
+def _apart(K, m, v, names):
+    """Whether the basis ``K`` (context of ``names``) holds an element in ``v`` alone that
+    is coprime to ``m`` (in ``v`` alone too): then ``V(K)`` and ``V(m)`` are disjoint.
+
+    >>> ctx = working_context(["c", "L"]); c, L = ctx.gens()
+    >>> _apart([c, L + 25], L - 25, "L", ("c", "L")), _apart([c, L**2 - 625], L - 25, "L", ("c", "L"))
+    (True, False)
+    """
+    vi = list(names).index(v)
+    univariate = working_context([v])
+    mv = to_context(m, univariate)
+    return any(not k.is_constant()
+               and all(d == 0 for i, d in enumerate(k.degrees()) if i != vi)
+               and to_context(k, univariate).gcd(mv).is_constant() for k in K)
 
 
 def on_variety(G, K, ctx, deadline):
