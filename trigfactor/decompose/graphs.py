@@ -409,9 +409,17 @@ def check_graph(basis, base, base_names, maps, ctx, deadline=None, proved=None):
         ys.add(y[0])
         if (q - ctx.gens()[y[0]]).degrees()[y[0]] != 0:
             return False                   # y_i - r_i with r_i free of y_i (and of the others)
-    if not _proved_prime(base, base_names, deadline, {} if proved is None else proved):
+    proved = {} if proved is None else proved
+    if not _proved_prime(base, base_names, deadline, proved):
         return False
-    gens = [to_context(p, ctx) for p in base] + list(maps)
+    # (one list of base in ctx for all the graphs over it: FLINT's integer forms of its
+    # elements and of the basis they form are cached by identity)
+    key = ("base in", id(base), tuple(names))
+    hit = proved.get(key)
+    if hit is None or hit[0] is not base:
+        hit = proved[key] = (base, [to_context(p, ctx) for p in base])
+    based = hit[1]
+    gens = based + list(maps)
     # Equality by zero remainders, which prove membership whatever the divisors
     # are: <base> + <maps> in <basis>, and basis in it, because modulo the maps
     # b(x, y) is b(x, r(x)), which must lie in <base>.  (A Gröbner basis of the
@@ -420,10 +428,36 @@ def check_graph(basis, base, base_names, maps, ctx, deadline=None, proved=None):
     for q in maps:
         y = next(i for i, e in enumerate(q.degrees()) if e and i not in inside)
         images[y] = ctx.gens()[y] - q
-    if contains_all(basis, gens, ctx) and all(reduces_to_zero(b.compose(*images), gens[:len(base)],
-                                                               ctx) for b in basis):
+    if contains_all(basis, gens, ctx) and _composed_in(basis, images, based, ctx):
         return True
     return same_ideal(gb(gens, ctx, deadline=deadline), basis)
+
+
+def _composed_in(basis, images, base, ctx):
+    """Whether ``b(images)`` lies in the ideal of the grevlex basis ``base`` for every ``b``
+    of ``basis`` (all in ``ctx``).
+
+    With integer images the compositions run in FLINT's integers, on the integer
+    multiples of ``basis`` that the membership tests cache: no conversion of each
+    composed polynomial (a third of :func:`check_graph` on the 3-chain).
+
+    >>> ctx = working_context(("x", "y")); x, y = ctx.gens()
+    >>> base = gb([x**2 - 1], ctx)
+    >>> _composed_in([y**2 - 1, x - y], [x, x], base, ctx), _composed_in([y - 1], [x, x], base, ctx)
+    (True, False)
+    """
+    if not base or not basis or is_unit(base):
+        return all(reduces_to_zero(b.compose(*images), base, ctx) for b in basis)
+    vec = integer_basis(base, ctx)
+    zctx = vec[0].context()
+    zimages = []
+    for im in images:
+        terms = im.to_dict()
+        if any(c.q != 1 for c in terms.values()):
+            return all(reduces_to_zero(b.compose(*images), base, ctx) for b in basis)
+        zimages.append(zctx.from_dict({e: int(c.p) for e, c in terms.items()}))
+    return all(z.compose(*zimages, ctx=zctx).reduction_primitive_part(vec).is_zero()
+               for z in integer_basis(basis, ctx))
 
 
 def _proved_prime(base, names, deadline, proved):
