@@ -332,7 +332,8 @@ def _combine(uctx, upairs, cur, comps, pnames, qnames, shared, e, side, pairs, n
                 # finitely many points of a curve over the v-line times V(Q): below Krull
                 stats["sums_skipped"] += 1
                 continue
-            if (pdom and points_on_fixed(P, pnames, Q, qnames, cur, shared[0], deadline, images)) \
+            if (pdom and points_on_fixed(P, pnames, Q, qnames, cur, shared[0], deadline, images,
+                                         pcert)) \
                     or (qdom and points_on_fixed(Q, qnames, P, pnames, comps, shared[0],
                                                   deadline, images)):
                 stats["sums_skipped"] += 1

@@ -5,14 +5,14 @@ whether a curve's sum with a component over a fixed value of the shared variable
 another sum (:func:`points_on_fixed`).
 """
 
-from trigfactor.decompose.lifted import fixes_shared
+from trigfactor.decompose.lifted import fixes_shared, graph_base
 from trigfactor.groebner.ideal_ops import (contains_all, gb, is_unit, leading_exponents,
                                            radical_contains, to_context, working_context)
 
 __all__ = ["on_variety", "outside_by_support", "points_on_fixed", "block_origin"]
 
 
-def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo):
+def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo, pcert=None):
     """Whether the sum of the dominant curve ``P`` with ``Q``, which holds an element
     ``m(v)`` of the shared variable alone, lies on the sum of another ``P'`` of ``others``
     (same ring as ``P``, holding an element of ``v`` alone) with ``Q``: then it adds no
@@ -24,6 +24,12 @@ def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo):
     component found) -- never by this test, as ``P'`` is no dominant curve.  On the
     paper's Eq. (1): a chain's curve over ``L = ±25`` lies on its ``L = ±25`` component
     (4 sums with bases and radical tests in 9 variables before).
+
+    When ``P`` is a graph ``B + <y - r(x)>`` over a block prime ``B`` (its certificate
+    ``pcert``, :func:`~trigfactor.decompose.lifted.graph_base`), the test runs in ``B``'s
+    ring: ``y -> r(x)`` maps ``Q[x, y, v]/(P + <m>)`` onto ``Q[x, v]/(B + <m>)``, so
+    ``P'`` lies in the radical of ``P + <m>`` iff ``P'(x, r(x))`` lies in that of
+    ``B + <m>`` (the 3-chain's 8 tests of graphs: 0.8 ms each in 9 variables).
     """
     vi = list(qnames).index(v)
     m = next((q for q in Q if not q.is_constant()
@@ -40,16 +46,31 @@ def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo):
     if shape is not None and shape in memo:
         memo[key] = (P, memo[shape])
         return memo[shape]
-    pctx = working_context(pnames)
-    H = gb([to_context(p, pctx) for p in P] + [to_context(m, pctx)], pctx, deadline=deadline)
+    base = graph_base(pcert)
+    if base is not None and v in base[1]:
+        B, bnames, maps, _ = base
+        hctx = working_context(bnames)
+        images = _graph_images(maps, pnames, bnames)
+        into = lambda K: [to_context(k.compose(*images), hctx) for k in K]   # noqa: E731
+        # (B + <m> once per base and value: the graphs over B share it)
+        hkey = ("points over", id(B), str(m))
+        hit = memo.get(hkey)
+        if hit is None or hit[0] is not B:
+            hit = memo[hkey] = (B, gb([to_context(b, hctx) for b in B] + [to_context(m, hctx)],
+                                      hctx, deadline=deadline))
+        H = hit[1]
+    else:
+        hctx = working_context(pnames)
+        into = lambda K: [to_context(k, hctx) for k in K]                    # noqa: E731
+        H = gb([to_context(p, hctx) for p in P] + [to_context(m, hctx)], hctx, deadline=deadline)
     # a K over other values of v (its element in v alone coprime to m) misses V(H)
     # entirely: no radical membership test (Rabinowitsch's, 1 ms, for L + 25 against
     # the points over L = 25 on Eq. (1))
     found = is_unit(H) or any(
         fixes_shared(K, v, pnames) and not _apart(K, m, v, pnames)
-        and (contains_all(H, Ku, pctx) or on_variety(H, Ku, pctx, deadline))
+        and (contains_all(H, Ku, hctx) or on_variety(H, Ku, hctx, deadline))
         for K, *_ in others if K is not P
-        for Ku in [[to_context(k, pctx) for k in K]])
+        for Ku in [into(K)])
     memo[key] = (P, found)
     if shape is not None:
         memo[shape] = found
@@ -69,6 +90,19 @@ def block_origin(P, memo):
     """
     hit = memo.get(("block origin", id(P)))
     return hit[1] if hit is not None and hit[0] is P else None
+
+
+def _graph_images(maps, pnames, bnames):
+    """Images of the generators of ``pnames``'s ring under ``y -> r(x)`` for the maps
+    ``y - r(x)`` of a graph over a base in ``bnames`` (the others map to themselves)."""
+    pctx = working_context(pnames)
+    g = pctx.gens()
+    images = list(g)
+    for q in maps:
+        q = to_context(q, pctx)
+        y = next(i for i, d in enumerate(q.degrees()) if d and pnames[i] not in bnames)
+        images[y] = g[y] - q
+    return images
 
 
 def _apart(K, m, v, names):
