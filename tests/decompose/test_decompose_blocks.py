@@ -217,3 +217,24 @@ def test_sum_over_fixed_values_of_the_shared_variable():
     polys = ["cos(x)*L - 1", "sin(x)", "cos(y)**2 + cos(y) - L + sin(z)*cos(y)", "cos(z) - L/2"]
     dec = compare_all(R, polys)
     assert dec.stats.get("fixed_value_sums", 0) >= 1
+
+
+@pytest.mark.parametrize("order", [("_s0", "_c0", "_s1", "_c1", "L"),
+                                   ("_c0", "L", "_s0", "_c1", "_s1")])
+def test_block_decomposed_with_its_variables_first_is_the_direct_answer(order):
+    """A block is decomposed with its ordinary variables first and its primes brought back
+    (``_decompose_block``): the dispatcher's own answer in the block's order, bases and
+    order of the list alike (Eq. (1)'s 4R chain and the triangular 8-link's chain)."""
+    from trigfactor.decompose.blocks import _decompose_block
+    ctx = working_context(order)
+    g = dict(zip(order, ctx.gens()))
+    L, c0, s0, c1, s1 = (g[n] for n in ("L", "_c0", "_s0", "_c1", "_s1"))
+    pairs = [("_c0", "_s0"), ("_c1", "_s1")]
+    chains = [[2*a*(a*(c0*c1 - s0*s1) + L*(c0 + c1) + a) + L**2 - 625 for a in (45, 75)],
+              [-4050*s0*s1 + 4050*c0*c1 + 90*c0*L + 90*c1*L + L**2 + 3425,
+               -11250*s0*s1 + 11250*c0*c1 + 120*s0*L + 90*c0*L - 120*s1*L + 90*c1*L + L**2
+               + 10625]]
+    for polys in chains:
+        direct = minimal_primes(polys, pairs, verify=False)
+        got = _decompose_block(polys, pairs, ctx, None, {}, minimal_primes)
+        assert got == [(c.prime, c.dimension) for c in direct]

@@ -355,3 +355,80 @@ def test_points_of_a_curve_over_a_fixed_value_lie_on_the_fixed_component():
     assert points_on_fixed(P, PN, Q, QN, cur, "L", None, {})
     assert not points_on_fixed(P, PN, Q, QN, cur[:1], "L", None, {})
     assert not points_on_fixed(P, PN, Q30, QN, cur, "L", None, {})
+
+
+@pytest.mark.parametrize("nx, ny", [(1, 1), (2, 2), (1, 2), (2, 1)])
+def test_candidate_order_holds_every_map_once(nx, ny):
+    """The search order of the candidate maps is a permutation of all ``(8 nx) ** ny`` of
+    them, the maps sending distinct angles to distinct angles first."""
+    from itertools import product
+    from trigfactor.decompose.graphs import candidate_order
+    order = candidate_order(nx, ny)
+    assert sorted(order) == list(product(range(8 * nx), repeat=ny))
+    injective = [len({k // 8 for k in choice}) == ny for choice in order]
+    assert injective == sorted(injective, reverse=True)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(f=st.tuples(*[st.integers(-4, 4)] * 4),
+       choice=st.tuples(st.integers(0, 7), st.integers(0, 7)), swap=st.booleans(),
+       order=st.sampled_from([NAMES, ("d1", "t1", "d2", "t2") + NAMES[:4] + ("L",),
+                              ("c1", "s1", "d2", "t2", "c2", "s2", "d1", "t1", "L")]))
+def test_graph_bases_from_the_other_prime_are_the_bases(f, choice, swap, order):
+    """``graph_components`` takes a graph's renamed ``P`` from ``Q`` when ``Q`` holds it
+    (``_renamed_basis``): every basis it returns is the one ``gb`` computes from ``P`` and
+    the maps, in variable orders with ``x`` before or after ``y`` (``L`` last, as in the
+    rings of ``P`` and ``Q``)."""
+    polys = linear_chain(*f)
+    w = working_context(order)
+    ix = {n: i for i, n in enumerate(w.names())}
+    xp = [(ix["c1"], ix["s1"]), (ix["c2"], ix["s2"])]
+    yp = [(ix["d1"], ix["t1"]), (ix["d2"], ix["t2"])]
+    for P in chain_curves(polys):
+        Q = image(P, choice, swap)
+        found, _ = graph_components(w, P, Q, PN, QN, xp, yp, "L")
+        assert found
+        for G, maps in found:
+            assert G == gb([to_context(p, w) for p in P] + maps, w)
+
+
+def test_check_graph_with_rational_maps():
+    """A graph ``y = c / 2`` (no isometry: its compositions leave FLINT's integers) is
+    checked as one, and a basis of another ideal is rejected."""
+    bctx = working_context(("c", "s", "v"))
+    c, s, v = bctx.gens()
+    base = gb([c - v, c**2 + s**2 - 1], bctx)
+    ctx = working_context(("c", "s", "y", "v"))
+    c, s, y, v = ctx.gens()
+    G = gb([c - v, c**2 + s**2 - 1, 2*y - c], ctx)
+    assert check_graph(G, base, ("c", "s", "v"), [y - c / 2], ctx)
+    assert not check_graph(gb([c - v, c**2 + s**2 - 1, y - c], ctx), base, ("c", "s", "v"),
+                           [y - c / 2], ctx)
+
+
+def test_points_of_a_graph_over_a_fixed_value_are_tested_in_its_base():
+    """A graph over Eq. (1)'s chain curve (chain 2 the swapped and reflected chain 1):
+    its points over ``L = 25`` lie on the component of both chains at ``L = 25``
+    (hand-derived: the curve's points there are ``(c1, s1, c2, s2) = (±1, 0, ∓1, 0)``, on
+    the kite ``x2 = pi - x1``, and the map keeps the kite), over ``L = 30`` on none; the
+    test in the base's ring (certificate given) says what the test in the graph's says."""
+    from trigfactor.decompose.graphs import graph_basis
+    from trigfactor.decompose.sum_tests import points_on_fixed
+    (B,) = chain_curves(eq1_chain(45, 75, 25))
+    w = working_context(NAMES)
+    c1, s1, c2, s2, d1, t1, d2, t2, L = w.gens()
+    maps = [d1 - c2, t1 + s2, d2 - c1, t2 + s1]
+    P = graph_basis([to_context(b, w) for b in B], maps, w, PN)
+    cert = {"graph": {"base": B, "names": PN, "maps": maps, "family": None}}
+    kites = [gb([L - a, c1 + c2, s1 - s2, d1 + d2, t1 - t2, c2**2 + s2**2 - 1,
+                 d2**2 + t2**2 - 1], w) for a in (25, -25)]
+    rn = ("e1", "u1", "e2", "u2", "L")
+    r = working_context(rn)
+    e1, u1, e2, u2, Lr = r.gens()
+    for value, expected in ((25, True), (-25, True), (30, False)):
+        R = gb([Lr - value, e1 + e2, u1 - u2, e2**2 + u2**2 - 1], r)
+        for cur, holds in (([(P, 1, cert)] + [(K, 2, None) for K in kites], expected),
+                           ([(P, 1, cert)], False)):
+            plain = points_on_fixed(P, NAMES, R, rn, cur, "L", None, {})
+            assert plain == holds
+            assert points_on_fixed(P, NAMES, R, rn, cur, "L", None, {}, cert) == plain
