@@ -47,11 +47,15 @@ def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo, pcert=None)
         memo[key] = (P, memo[shape])
         return memo[shape]
     base = graph_base(pcert)
-    if base is not None and v in base[1]:
-        B, bnames, maps, _ = base
+    images = None if base is None or v not in base[1] else _graph_images(base[2], pnames,
+                                                                         base[1])
+    pctx = working_context(pnames)
+    if images is not None:
+        B, bnames, _, _ = base
         hctx = working_context(bnames)
-        images = _graph_images(maps, pnames, bnames)
-        into = lambda K: [to_context(k.compose(*images), hctx) for k in K]   # noqa: E731
+
+        def into(K):
+            return [to_context(to_context(k, pctx).compose(*images), hctx) for k in K]
         # (B + <m> once per base and value: the graphs over B share it)
         hkey = ("points over", id(B), str(m))
         hit = memo.get(hkey)
@@ -60,8 +64,10 @@ def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo, pcert=None)
                                       hctx, deadline=deadline))
         H = hit[1]
     else:
-        hctx = working_context(pnames)
-        into = lambda K: [to_context(k, hctx) for k in K]                    # noqa: E731
+        hctx = pctx
+
+        def into(K):
+            return [to_context(k, hctx) for k in K]
         H = gb([to_context(p, hctx) for p in P] + [to_context(m, hctx)], hctx, deadline=deadline)
     # a K over other values of v (its element in v alone coprime to m) misses V(H)
     # entirely: no radical membership test (Rabinowitsch's, 1 ms, for L + 25 against
@@ -94,15 +100,19 @@ def block_origin(P, memo):
 
 def _graph_images(maps, pnames, bnames):
     """Images of the generators of ``pnames``'s ring under ``y -> r(x)`` for the maps
-    ``y - r(x)`` of a graph over a base in ``bnames`` (the others map to themselves)."""
+    ``y - r(x)`` of a graph over a base in ``bnames`` (the others map to themselves);
+    ``None`` unless every generator outside ``bnames`` is such a ``y``."""
     pctx = working_context(pnames)
     g = pctx.gens()
-    images = list(g)
+    images, outside = list(g), {i for i, n in enumerate(pnames) if n not in bnames}
     for q in maps:
         q = to_context(q, pctx)
-        y = next(i for i, d in enumerate(q.degrees()) if d and pnames[i] not in bnames)
-        images[y] = g[y] - q
-    return images
+        ys = [i for i, d in enumerate(q.degrees()) if d and i in outside]
+        if len(ys) != 1 or (g[ys[0]] - q).degrees()[ys[0]] != 0:
+            return None
+        images[ys[0]] = g[ys[0]] - q
+        outside.discard(ys[0])
+    return None if outside else images
 
 
 def _apart(K, m, v, names):
