@@ -11,8 +11,11 @@ Algorithm
    grouped by shared angles (:func:`~trigfactor.decompose.block_plan.angle_blocks`); a generator in the ordinary variables alone (``L - 25``)
    joins every group.  Fewer than two groups: the strategy does not apply.
 2. **Each block in its own ring** ``Q[c, s of its angles, its variables]``, by the
-   default engine (half-tangent charts).  Blocks that are equal up to a renaming of
-   their angles (the two chains of a symmetric linkage) are decomposed once.  A prime
+   default engine (half-tangent charts), with the ordinary variables first (the search's
+   cost depends on the order, its primes do not: they are brought back by their reduced
+   bases).  Blocks that are equal up to a renaming of their angles (the two chains of a
+   symmetric linkage) are decomposed once, and the tests on one block's primes hold for
+   the others' (:func:`~trigfactor.decompose.sum_tests.block_origin`).  A prime
    of a block stays prime in the whole ring: adding the other circles and variables
    is a tensor product with a geometrically integral ring.
 3. **Sums.**  With ``I = I_1 + I_2`` and ``I_k`` in disjoint angles,

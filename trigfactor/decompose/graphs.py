@@ -21,8 +21,9 @@ primes are the (dominant, hence all) minimal primes of ``P + Q``.  A graph's fie
 fewer, the graphs found are still minimal primes and the caller searches for the rest.
 
 Measured on the paper's Eq. (1) (the sum of the two chains' curve components, four
-graphs): 0.33 s by the half-tangent chart search, about 10 ms here (one block basis for
-the degrees, 256 candidate maps, the graphs from renamings of ``P``: :func:`_graph_basis`).
+graphs): 0.33 s by the half-tangent chart search, about 3 ms here (one block basis for
+the degrees, 8 of the 256 candidate maps tried, likely ones first: :func:`candidate_order`,
+the graphs from renamings of ``P``: :func:`_graph_basis`).
 
 Examples
 --------
