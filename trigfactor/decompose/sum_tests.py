@@ -30,21 +30,25 @@ def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo, pcert=None)
     ring: ``y -> r(x)`` maps ``Q[x, y, v]/(P + <m>)`` onto ``Q[x, v]/(B + <m>)``, so
     ``P'`` lies in the radical of ``P + <m>`` iff ``P'(x, r(x))`` lies in that of
     ``B + <m>`` (the 3-chain's 8 tests of graphs: 0.8 ms each in 9 variables).
+    ``memo`` is the run's: answers by ``P``, ``m`` and ``others`` (identities), and by
+    the block origins of them all (:func:`block_origin`).
     """
     vi = list(qnames).index(v)
     m = next((q for q in Q if not q.is_constant()
               and all(d == 0 for i, d in enumerate(q.degrees()) if i != vi)), None)
     if m is None:
         return False
+    against = [K for K, *_ in others]
     key = ("points on fixed", id(P), str(m))
     hit = memo.get(key)
-    if hit is not None and hit[0] is P:
-        return hit[1]
+    if hit is not None and hit[0] is P and len(hit[1]) == len(against) \
+            and all(a is b for a, b in zip(hit[1], against)):
+        return hit[2]
     # the same test on a renamed block prime against its own block's primes
-    origins = [block_origin(K, memo) for K in [P] + [K for K, *_ in others]]
+    origins = [block_origin(K, memo) for K in [P] + against]
     shape = None if None in origins else ("points on fixed by origin", str(m), tuple(origins))
     if shape is not None and shape in memo:
-        memo[key] = (P, memo[shape])
+        memo[key] = (P, against, memo[shape])
         return memo[shape]
     base = graph_base(pcert)
     images = None if base is None or v not in base[1] else _graph_images(base[2], pnames,
@@ -77,7 +81,7 @@ def points_on_fixed(P, pnames, Q, qnames, others, v, deadline, memo, pcert=None)
         and (contains_all(H, Ku, hctx) or on_variety(H, Ku, hctx, deadline))
         for K, *_ in others if K is not P
         for Ku in [into(K)])
-    memo[key] = (P, found)
+    memo[key] = (P, against, found)
     if shape is not None:
         memo[shape] = found
     return found
