@@ -31,13 +31,13 @@ import flint
 import numpy as np
 
 from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb, grevlex_of,
-                                      is_unit, leading_exponents, working_context)
+                                      is_unit, leading_exponents, to_context, working_context)
 from trigfactor.decompose.certify import certify_prime, independent_sets  # noqa: F401 (doctests)
 from trigfactor.errors import IdealError, timeout_step
 from trigfactor.groebner.fglm import is_zero_dimensional, multiplication_maps, standard_monomials
 from trigfactor.groebner.hilbert import hilbert_numerator
 
-__all__ = ["curve_from_fibers", "degree", "hilbert_numerator"]
+__all__ = ["curve_from_fibers", "fiber_product_curve", "degree", "hilbert_numerator"]
 
 
 def degree(basis, ctx):
@@ -283,24 +283,43 @@ def curve_from_fibers(G, ctx, deadline=None, max_fibers=150):
     if best is None:
         return None
     _, ui, F = best
-    # the probe fibre of the chosen variable is the first fibre
-    alg = _fiber_algebra(*F)
-    fibers, sizes = [(probe, alg)], {len(alg[0]): 1}
+    C = _interpolated_curve(lambda u0: _fiber(G, ctx, ui, u0), ui, ctx, e, G,
+                            max(g.total_degree() for g in G) + 2, deadline, max_fibers,
+                            first=(probe, F))
+    if C is None:
+        return None
+    return C if degree(C, ctx)[0] == e else None
+
+
+def _interpolated_curve(fiber, ui, ctx, e, G, kcap, deadline, max_fibers, first=None,
+                        size=None):
+    """The reduced basis ``C`` of the polynomials of degree ``<= k`` (``k = 2 ..
+    kcap``) vanishing on the fibres ``fiber(u0)`` (``(basis, fctx)`` or ``None``) over
+    enough values ``u0`` of ``x_ui``, for a curve of degree at most ``e``: the first
+    with ``dim C = 1`` and ``G ⊆ C``, else ``None``.  ``size``: the fibre size the
+    curve must have (generic fibres of another size: ``None``).  Nothing is proved here."""
+    fibers, sizes = [], {}
+    if first is not None:
+        alg = _fiber_algebra(*first[1])
+        fibers.append((first[0], alg))
+        sizes[len(alg[0])] = 1
+    skip = None if first is None else first[0]
     u0s = (u0 for u0 in (k // 2 * (1 if k % 2 else -1) for k in range(2, 4 * max_fibers))
-           if u0 != probe)
-    kcap = max(g.total_degree() for g in G) + 2
+           if u0 != skip)
     for k in range(2, kcap + 1):
         while True:
             if sizes:
                 D = max(sizes, key=sizes.get)       # the generic fibre: the most common size
                 have = [f for f in fibers if len(f[1][0]) == D]
                 if len(fibers) >= 5 and D * len(have) > k * e + D:
+                    if size is not None and D != size:
+                        return None
                     break
             if len(fibers) >= max_fibers:
                 return None
             check_deadline(deadline)
             u0 = next(u0s)
-            F = _fiber(G, ctx, ui, u0)
+            F = fiber(u0)
             if F is None:
                 continue
             alg = _fiber_algebra(*F)
@@ -312,5 +331,57 @@ def curve_from_fibers(G, ctx, deadline=None, max_fibers=150):
         C = gb(polys, ctx, deadline=deadline)
         if is_unit(C) or dimension_of(C, ctx) != 1 or not contains_all(C, G, ctx):
             continue
-        return C if degree(C, ctx)[0] == e else None
+        return C
     return None
+
+
+@timeout_step("curve from fibres")
+def fiber_product_curve(G, blocks, extra, ctx, v, size, e, deadline=None, max_fibers=150):
+    """A candidate for the curve of the fiber product ``S = B_1 + ... + B_m`` over ``v``
+    on which the polynomials ``extra`` vanish: ``None`` or a reduced basis ``C`` with
+    ``dim C = 1`` and ``G ⊆ C`` (``G`` a reduced basis of ``S``).
+
+    ``blocks`` are ``(basis, names)``: curves over ``v`` in the rings of ``names``,
+    sharing only ``v``.  The fibre of ``S + <extra>`` over ``v = u0`` is the union of
+    the blocks' fibres (disjoint variables) plus ``extra``: small bases, where
+    :func:`curve_from_fibers` needs the basis of ``S + <extra>`` first (160 ms on the
+    triangular 8-link, its fibres 22 ms each against 12 ms here).  ``size`` is the
+    number of points the curve has over a generic ``u0`` (its degree over ``Q(v)``), ``e``
+    a bound on its degree (Bezout's bound on the points needed).  Nothing is proved:
+    the caller proves ``C`` prime and counts it (the fiber product's degrees).
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y", "v"]); x, y, v = ctx.gens()
+    >>> bx, by = working_context(["x", "v"]), working_context(["y", "v"])
+    >>> P, Q = gb([bx.gens()[0]**2 - bx.gens()[1]], bx), gb([by.gens()[0]**2 - by.gens()[1]], by)
+    >>> G = gb([x**2 - v, y**2 - v], ctx)          # y = x and y = -x over Q(v)
+    >>> fiber_product_curve(G, [(P, ("x", "v")), (Q, ("y", "v"))], [x + y], ctx, "v", 2, 2)
+    [x + y, y^2 - v]
+    """
+    names = ctx.names()
+    ui = names.index(v)
+    fctx = working_context([nm for nm in names if nm != v])
+    rings = []
+    for B, bn in blocks:
+        bctx = working_context(tuple(bn))
+        sub = working_context([nm for nm in bn if nm != v])
+        rings.append(([to_context(p, bctx) for p in B], sub))
+
+    def fiber(u0):
+        value = {v: flint.fmpq(u0)}
+        F = []
+        for B, sub in rings:
+            part = [p.subs(value) for p in B]
+            # (the union of reduced bases in disjoint variables is one: no pair to form)
+            F += [to_context(g, fctx) for g in
+                  gb([p.project_to_context(sub) for p in part if not p.is_zero()], sub)]
+        F += [p.subs(value).project_to_context(fctx) for p in extra]
+        B = gb([p for p in F if not p.is_zero()], fctx, deadline=deadline)
+        if not B or is_unit(B) or not is_zero_dimensional([g.monoms()[0] for g in B],
+                                                          range(fctx.nvars())):
+            return None
+        return B, fctx
+
+    return _interpolated_curve(fiber, ui, ctx, e, G, max(g.total_degree() for g in G) + 2,
+                               deadline, max_fibers, size=size)
