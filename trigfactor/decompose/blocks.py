@@ -78,7 +78,7 @@ import time
 from trigfactor.decompose.block_plan import plan_blocks
 from trigfactor.decompose.certify import certified_prime
 from trigfactor.decompose.chart_search import chart_primes
-from trigfactor.decompose.curves import curve_from_fibers, degree, fiber_product_curve
+from trigfactor.decompose.curves import curve_from_fibers, last_curve
 from trigfactor.decompose.lifted import (dominant_over, fixes_shared, keep_minimal_primes,
                                          lifted_graphs)
 from trigfactor.decompose.graphs import curve_degree, graph_components
@@ -502,10 +502,11 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
         if count is not None and count["have"] == count["total"]:
             break                          # all found: the degrees add up
         check_deadline(deadline)
-        if e == 1 and count is not None and _last_curve(uctx, G, P, Q, pnames, qnames, v,
-                                                        extra, known, out, count, deadline,
-                                                        stats, images):
-            continue
+        if e == 1 and count is not None and last_curve(uctx, G, [(P, pnames), (Q, qnames)], v,
+                                                       extra, known, out, count, deadline,
+                                                       images):
+            stats["fiber_curves"] = stats.get("fiber_curves", 0) + 1
+            continue                       # the count is full: the loop ends
         H = gb(list(G) + extra, uctx, deadline=deadline)
         if is_unit(H) or dimension_of(H, uctx) < e:
             continue
@@ -528,44 +529,6 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
                 continue
         out += chart_primes(uctx, upairs, H, e, list(known) + out, deadline, stats, images)
     return keep_minimal(out, uctx)
-
-
-def _last_curve(uctx, G, P, Q, pnames, qnames, v, extra, known, out, count, deadline, stats,
-                images):
-    """Whether the curve of ``P + Q + <extra>`` completes ``count`` (appended to ``out``).
-
-    The candidate comes from the fibres of ``P`` and ``Q`` over ``v`` with ``extra``
-    (:func:`~trigfactor.decompose.curves.fiber_product_curve`), no basis of ``P + Q +
-    <extra>``.  Why its acceptance is sound: ``C`` contains ``G`` (the sum), is proved
-    prime, is a curve over ``v`` (``v`` independent: a prime of ``K[x]/P^e ⊗ K[y]/Q^e``,
-    ``K = Q(v)``, hence a minimal prime of the sum), distinct from the members found, and
-    its degree over ``K`` fills ``D_P D_Q``: then the members are all the minimal primes
-    of the sum (:func:`~trigfactor.decompose.graphs.check_family`, which the verification
-    runs again).  Anything short of that: ``False``, and the factor is split the general
-    way.  ``e`` bounds the curve's degree for Bezout: ``degree(G)`` less the degrees of
-    the members found, each a component of the sum (on the triangular 8-link: 0.2 s
-    instead of 0.35 s for the basis of the sum with ``extra`` and its fibres).
-    """
-    missing = count["total"] - count["have"]
-    members = [K for K, *_ in known if basis_key(K) in count["keys"]]
-    if missing <= 0 or len(members) != len(count["keys"]):
-        return False
-    bound = degree(G, uctx)[0] - sum(degree(K, uctx)[0] for K in members)
-    if bound < 1:
-        return False
-    C = fiber_product_curve(G, [(P, pnames), (Q, qnames)], extra, uctx, v, missing, bound,
-                            deadline)
-    if C is None or basis_key(C) in count["keys"] \
-            or any(contains_all(C, K, uctx) for K, *_ in list(known) + out):
-        return False
-    if curve_degree(C, tuple(uctx.names()), v, deadline, images) != missing \
-            or not certified_prime(C, uctx, deadline, images):
-        return False
-    stats["fiber_curves"] = stats.get("fiber_curves", 0) + 1
-    out.append((C, 1, None))
-    count["keys"].add(basis_key(C))
-    count["have"] += missing
-    return True
 
 
 def _projection_element(P, pnames, keep, v, deadline):

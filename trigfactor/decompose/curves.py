@@ -30,14 +30,17 @@ import time
 import flint
 import numpy as np
 
-from trigfactor.groebner.ideal_ops import (check_deadline, contains_all, dimension_of, gb, grevlex_of,
-                                      is_unit, leading_exponents, to_context, working_context)
-from trigfactor.decompose.certify import certify_prime, independent_sets  # noqa: F401 (doctests)
+from trigfactor.groebner.ideal_ops import (basis_key, check_deadline, contains_all, dimension_of, gb,
+                                           grevlex_of, is_unit, leading_exponents, to_context,
+                                           working_context)
+from trigfactor.decompose.certify import (certified_prime, certify_prime,  # noqa: F401 (doctests)
+                                          independent_sets)
+from trigfactor.decompose.graphs import curve_degree
 from trigfactor.errors import IdealError, timeout_step
 from trigfactor.groebner.fglm import is_zero_dimensional, multiplication_maps, standard_monomials
 from trigfactor.groebner.hilbert import hilbert_numerator
 
-__all__ = ["curve_from_fibers", "fiber_product_curve", "degree", "hilbert_numerator"]
+__all__ = ["curve_from_fibers", "fiber_product_curve", "last_curve", "degree", "hilbert_numerator"]
 
 
 def degree(basis, ctx):
@@ -385,3 +388,56 @@ def fiber_product_curve(G, blocks, extra, ctx, v, size, e, deadline=None, max_fi
 
     return _interpolated_curve(fiber, ui, ctx, e, G, max(g.total_degree() for g in G) + 2,
                                deadline, max_fibers, size=size)
+
+
+def last_curve(ctx, G, blocks, v, extra, known, out, count, deadline=None, memo=None):
+    """Whether the curve of ``S + <extra>`` completes ``count`` (then appended to ``out``).
+
+    ``S = P + Q`` is a fiber product over ``v`` of the two prime curves ``blocks``
+    (``[(P, pnames), (Q, qnames)]``), ``G`` its reduced basis in ``ctx``; ``count`` is
+    :func:`~trigfactor.decompose.blocks._fiber_split`'s (``total = D_P D_Q``, ``have``
+    the degrees over ``Q(v)`` of the members ``keys`` found, which are among ``known``,
+    ``(basis, dim, ...)`` like ``out``), updated on success; ``memo`` the run's.
+
+    The candidate comes from the fibres of ``P`` and ``Q`` over ``v`` with ``extra``
+    (:func:`fiber_product_curve`), no basis of ``S + <extra>``.  Why its acceptance is sound: ``C`` contains ``G`` (the sum), is proved
+    prime, is a curve over ``v`` (``v`` independent: a prime of ``K[x]/P^e ⊗ K[y]/Q^e``,
+    ``K = Q(v)``, hence a minimal prime of the sum), distinct from the members found, and
+    its degree over ``K`` fills ``D_P D_Q``: then the members are all the minimal primes
+    of the sum (:func:`~trigfactor.decompose.graphs.check_family`, which the verification
+    runs again).  Anything short of that: ``False``, and the factor is split the general
+    way.  Bezout's bound on the points needed takes the curve's degree to be at most
+    ``degree(G)`` less the degrees of the members found, each a component of the sum
+    (on the triangular 8-link: 0.2 s instead of 0.35 s for the basis of the sum with
+    ``extra`` and its fibres).
+
+    Examples
+    --------
+    >>> ctx = working_context(["x", "y", "v"]); x, y, v = ctx.gens()
+    >>> bx, by = working_context(["x", "v"]), working_context(["y", "v"])
+    >>> P, Q = gb([bx.gens()[0]**2 - bx.gens()[1]], bx), gb([by.gens()[0]**4 - by.gens()[1]], by)
+    >>> G = gb([x**2 - v, y**4 - v], ctx)           # x = y^2 and x = -y^2, 4 points each
+    >>> C1 = gb([x - y**2, y**4 - v], ctx)
+    >>> count, out = {"total": 8, "have": 4, "keys": {basis_key(C1)}}, []
+    >>> last_curve(ctx, G, [(P, ("x", "v")), (Q, ("y", "v"))], "v", [x + y**2], [(C1, 1)],
+    ...            out, count), out[0][0], count["have"]
+    (True, [y^2 + x, x^2 - v], 8)
+    """
+    missing = count["total"] - count["have"]
+    members = [K for K, *_ in known if basis_key(K) in count["keys"]]
+    if missing <= 0 or len(members) != len(count["keys"]):
+        return False
+    bound = degree(G, ctx)[0] - sum(degree(K, ctx)[0] for K in members)
+    if bound < 1:
+        return False
+    C = fiber_product_curve(G, blocks, extra, ctx, v, missing, bound, deadline)
+    if C is None or basis_key(C) in count["keys"] \
+            or any(contains_all(C, K, ctx) for K, *_ in list(known) + out):
+        return False
+    if curve_degree(C, tuple(ctx.names()), v, deadline, memo) != missing \
+            or not certified_prime(C, ctx, deadline, memo):
+        return False
+    out.append((C, 1, None))
+    count["keys"].add(basis_key(C))
+    count["have"] += missing
+    return True
