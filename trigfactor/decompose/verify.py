@@ -17,7 +17,7 @@ from trigfactor.errors import VerificationError, timeout_step
 from trigfactor.groebner.ideal_ops import (basis_key, check_deadline, contains_all, dimension_of, gb,
                                            intersect, is_unit, radical_contains,
                                            reduces_to_zero, saturate, small_power_in,
-                                           working_context)  # noqa: F401 (doctests)
+                                           to_context, working_context)  # noqa: F401 (doctests)
 
 __all__ = ["verify_minimal_primes", "verify_primary", "check_lift_certificate", "intersect_all"]
 
@@ -184,8 +184,7 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None, m
         if cert is not None and cert.get("chart") is not None and cert["basis"] is P \
                 and check_lift_certificate(cert, ctx, deadline):
             pass
-        elif graph is not None and check_graph(P, graph["base"], graph["names"], graph["maps"],
-                                               ctx, deadline, proved):
+        elif graph is not None and _graph_proved(P, graph, ctx, deadline, proved):
             fam = graph.get("family") or fiber
             if fam is not None and fam["P"] is graph["base"]:
                 families.setdefault(id(fam), (fam, [], []))[1].append(index)
@@ -226,6 +225,139 @@ def verify_minimal_primes(gens, primes, ctx, deadline=None, certificates=None, m
     if q is not None:
         raise VerificationError(
             f"the intersection of the components is not in the radical of the input ({q})", q)
+
+
+def _graph_proved(P, graph, ctx, deadline=None, proved=None):
+    """:func:`~trigfactor.decompose.graphs.check_graph` of ``P`` with its graph certificate,
+    by substitution when :func:`_substituted_graph` proves ``<P> = <base> + <maps>``: then
+    only the base's primality is left, :func:`check_graph` of the base with no maps (the
+    same memo of proofs by shape as the families').  On 3 chains (16 graphs): 3 ms a
+    graph by division, a fraction of that so.
+
+    >>> ctx = working_context(("c", "s", "y", "v")); c, s, y, v = ctx.gens()
+    >>> bctx = working_context(("c", "s", "v")); bc, bs, bv = bctx.gens()
+    >>> base = gb([bc - bv, bc**2 + bs**2 - 1], bctx)
+    >>> P = gb([c - v, c**2 + s**2 - 1, y + s], ctx)
+    >>> _graph_proved(P, {"base": base, "names": ("c", "s", "v"), "maps": [y + s]}, ctx)
+    True
+    >>> _graph_proved(P, {"base": base, "names": ("c", "s", "v"), "maps": [y - s]}, ctx)
+    False
+    """
+    base, names, maps = graph["base"], graph["names"], graph["maps"]
+    proved = {} if proved is None else proved
+    if _substituted_graph(P, base, names, maps, ctx, proved):
+        # the base's primality, once per base: check_graph of the base itself, no maps
+        key = ("prime graph base", tuple(names), _base_key(base, proved))
+        if key not in proved:
+            proved[key] = check_graph([to_context(g, ctx) for g in base], base, names, [], ctx,
+                                      deadline, proved)
+        return proved[key]
+    return check_graph(P, base, names, maps, ctx, deadline, proved)
+
+
+def _substituted_graph(P, base, names, maps, ctx, memo):
+    """Whether ``<P> = <base> + <maps>`` is proved by substitutions (else ``False``: no
+    disproof).
+
+    ``maps`` must be ``y_i - s_i x_i`` (signs ``s_i``, distinct ``y_i`` outside ``names``,
+    ``x_i`` in ``names``: the circle isometries of :func:`check_graph`'s maps), ``phi``
+    the substitution ``y_i -> s_i x_i``, so ``b - phi(b)`` lies in ``<maps>`` for every
+    ``b``.  ``tau`` renames the variables of ``base`` that occur in it, in order, to the
+    last variables ``W`` (in order) of their groups (a variable and its copies), and
+    ``sigma = phi o tau`` must be a signed permutation of the base's variables (an
+    automorphism of finite order of ``Q[names]``).  The proof:
+
+    * every ``b`` of ``P`` has ``phi(b) = 0`` (then ``b`` is in ``<maps>``), or is a
+      nonzero multiple of some ``tau(g)``, ``g`` in ``base`` (then ``phi(b)`` is a
+      multiple of ``phi(tau(g)) = sigma(g)``), or ``phi(b)`` is a multiple of some
+      ``sigma(g)``; and every ``tau(g)`` is one of the ``b``;
+    * every ``sigma(g)`` lies in ``<base>`` (divisions in the ring of the base, once per
+      ``sigma``: ``memo``); for an automorphism of finite order ``sigma(I) ⊆ I`` gives
+      ``sigma(I) = I`` (``sigma^-1`` is a power of ``sigma``);
+    * so ``P ⊆ <base> + <maps>`` (``b ≡ phi(b)`` modulo the maps), and ``<base> =
+      <sigma(base)> ⊆ <P> + <maps>`` (``sigma(g) ≡ tau(g)``), which is ``<P>`` when every
+      map reduces to zero modulo ``P`` (checked).
+
+    The graph bases the search makes (the base renamed, with the linear relations;
+    ``sigma`` the identity or a symmetry of the base) pass it with no division of the
+    large generators in the whole ring (``check_graph`` divides every one both ways).
+    """
+    cnames = ctx.names()
+    if not base or tuple(base[0].context().names()) != tuple(names):
+        return False
+    bctx = base[0].context()
+    bvars = [cnames.index(n) for n in names]          # the base's variables, in ctx
+    inside = set(bvars)
+    gens = ctx.gens()
+    phi, images = {}, list(gens)
+    for q in maps:
+        terms = q.to_dict()
+        if len(terms) != 2 or any(sum(e) != 1 for e in terms):
+            return False
+        (ea, ca), (eb, cb) = terms.items()
+        ya, xb = ea.index(1), eb.index(1)
+        if ya in inside:
+            (ya, ca), (xb, cb) = (xb, cb), (ya, ca)
+        if ya in inside or xb not in inside or ya in phi or ca * ca != 1 or cb * cb != 1:
+            return False
+        phi[ya] = (xb, -int(cb / ca))                 # q = ca (y + (cb / ca) x)
+        images[ya] = phi[ya][1] * gens[xb]
+    monic = lambda f: f * (1 / f.leading_coefficient())
+    # tau: the base's variables that occur in it, in order, onto the last variables of
+    # their groups (a variable and its copies y_i = s_i x_i), in order
+    occurring = sorted({i for g in base for i, k in enumerate(g.degrees()) if k})
+    last = {x: x for x in bvars}
+    for y, (x, _) in phi.items():
+        last[x] = max(last[x], y)
+    W = sorted(last[bvars[x]] for x in occurring)
+    bkey = _base_key(base, memo)
+    memo_key = ("renamed base", tuple(names), bkey, tuple(W), cnames)
+    if memo_key not in memo:
+        renamed = list(gens[i] for i in bvars)
+        for x, w in zip(occurring, W):
+            renamed[x] = gens[w]
+        memo[memo_key] = [monic(g.compose(*renamed, ctx=ctx)) for g in base]
+    taus = memo[memo_key]
+    # sigma = phi o tau on the base's variables (positions in the base's ring)
+    sigma = list(bctx.gens())
+    for x, w in zip(occurring, W):
+        j, sign = phi.get(w, (w, 1))
+        if j not in inside:
+            return False
+        sigma[x] = sign * bctx.gens()[bvars.index(j)]
+    targets = [next(i for i, k in enumerate(t.degrees()) if k) for t in sigma]
+    if sorted(targets) != list(range(len(sigma))):
+        return False                       # not a permutation
+    sym_key = ("base symmetry", tuple(names), bkey, tuple(map(str, sigma)))
+    if sym_key not in memo:
+        moved = [g.compose(*sigma) for g in base]
+        memo[sym_key] = [monic(to_context(m, ctx)) for m in moved] if all(
+            reduces_to_zero(m, base, bctx) for m in moved) else None
+    sigmas = memo[sym_key]
+    if sigmas is None:
+        return False
+    # every b: phi(b) = 0, or b a multiple of some tau(g) (phi(b) one of sigma(g)), or
+    # phi(b) a multiple of some sigma(g); every tau(g) among the b
+    hit = set()
+    for b in P:
+        mb = monic(b)
+        k = next((k for k, t in enumerate(taus) if mb == t), None)
+        if k is not None:
+            hit.add(k)
+            continue
+        f = b.compose(*images)             # (the linear relations of the maps: zero)
+        if not f.is_zero() and not any(monic(f) == t for t in sigmas):
+            return False
+    return len(hit) == len(taus) and all(reduces_to_zero(q, P, ctx) for q in maps)
+
+
+def _base_key(base, memo):
+    """``basis_key(base)``, remembered in ``memo`` by identity (the basis kept with it, so
+    that the identity stays its own): the graphs of one family share their base."""
+    hit = memo.get(("graph base", id(base)))
+    if hit is None or hit[0] is not base:
+        hit = memo[("graph base", id(base))] = (base, basis_key(base))
+    return hit[1]
 
 
 def _outside_radical(primes, G, ctx, deadline=None, max_products=1000, split=None):
