@@ -392,7 +392,11 @@ def _outside_radical(primes, G, ctx, deadline=None, max_products=1000, split=Non
         B = intersect_all(split[1], ctx, deadline)
         if len(A) * len(B) <= max_products:
             check_deadline(deadline, "verification")
-            if all(small_power_in(a * b, G, ctx) for a in A for b in B):
+            # a generator in <G> itself (the circle relations) makes every product with
+            # it one of <G>: no test (Eq. (1): 40 products of 70)
+            A1 = [a for a in A if not reduces_to_zero(a, G, ctx)]
+            B1 = [b for b in B if not reduces_to_zero(b, G, ctx)]
+            if all(small_power_in(a * b, G, ctx) for a in A1 for b in B1):
                 return None
         inter = intersect(A, B, ctx, deadline)
     else:
