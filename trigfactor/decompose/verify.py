@@ -291,10 +291,11 @@ def _substituted_graph(P, base, names, maps, ctx, memo):
     gens = ctx.gens()
     phi, images = {}, list(gens)
     for q in maps:
-        terms = q.to_dict()
-        if len(terms) != 2 or any(sum(e) != 1 for e in terms):
+        if len(q) != 2:
             return False
-        (ea, ca), (eb, cb) = terms.items()
+        (ea, eb), (ca, cb) = q.monoms(), q.coeffs()
+        if sum(ea) != 1 or sum(eb) != 1:
+            return False
         ya, xb = ea.index(1), eb.index(1)
         if ya in inside:
             (ya, ca), (xb, cb) = (xb, cb), (ya, ca)
@@ -339,16 +340,49 @@ def _substituted_graph(P, base, names, maps, ctx, memo):
     # every b: phi(b) = 0, or b a multiple of some tau(g) (phi(b) one of sigma(g)), or
     # phi(b) a multiple of some sigma(g); every tau(g) among the b
     hit = set()
+    links = {}                             # signed union-find of P's linear binomials
+
+    def root(i):
+        sign = 1
+        while i in links:
+            i, s = links[i]
+            sign *= s
+        return i, sign
     for b in P:
+        # (a b with phi(b) = 0 is no multiple of a tau(g): phi(tau(g)) = sigma(g) != 0)
+        if len(b) == 2 and b.total_degree() == 1 and all(sum(e) == 1 for e in b.monoms()):
+            (e1, e2), (c1, c2) = b.monoms(), b.coeffs()
+            u, w = e1.index(1), e2.index(1)
+            (ru, su), (rw, sw) = root(u), root(w)
+            if ru != rw:                   # c1 u + c2 w: u = -(c2 / c1) w
+                links[ru] = (rw, su * sw * (-1 if c2 == c1 else 1)) if c1 * c1 == c2 * c2 \
+                    else (rw, 0)
+            (xu, tu), (xw, tw) = phi.get(u, (u, 1)), phi.get(w, (w, 1))
+            if xu == xw and c1 * tu + c2 * tw == 0:
+                continue                   # phi(b) = 0: b is a relation of the maps
         mb = monic(b)
         k = next((k for k, t in enumerate(taus) if mb == t), None)
         if k is not None:
             hit.add(k)
             continue
-        f = b.compose(*images)             # (the linear relations of the maps: zero)
-        if not f.is_zero() and not any(monic(f) == t for t in sigmas):
+        f = b.compose(*images)
+        if not f.is_zero():
+            mf = monic(f)
+            if not any(mf == t for t in sigmas):
+                return False
+    # (a map that is a generator of P up to a scalar needs no division)
+    if len(hit) != len(taus):
+        return False
+    # each map y - s x in P: y and x linked by P's binomials with the sign s (a chain
+    # of binomials sums to it), else by division
+    for y, (x, sign) in phi.items():
+        (ry, sy), (rx, sx) = root(y), root(x)
+        if ry == rx and sy * sx == sign and 0 not in (sy, sx):
+            continue
+        q = next(q for q in maps if q.degrees()[y])
+        if not reduces_to_zero(q, P, ctx):
             return False
-    return len(hit) == len(taus) and all(reduces_to_zero(q, P, ctx) for q in maps)
+    return True
 
 
 def _base_key(base, memo):
