@@ -83,3 +83,20 @@ def test_a_base_that_is_not_prime_fails_either_way():
     P = [y1 - x1, y2 + x2, 5 * y1 - 3, 25 * y2**2 - 16]
     assert _substituted_graph(P, base, NAMES[:2], maps, ctx, {})
     assert not _graph_proved(P, {"base": base, "names": NAMES[:2], "maps": maps}, ctx)
+
+
+def test_maps_linked_through_a_chain_of_binomials():
+    # x^2 = 2 with two copies y1 = x, y2 = -x: the graph written in the last copy y2 is
+    # <x + y2, y1 + y2, y2^2 - 2>; the map y1 - x is y1 + y2 less x + y2, no generator
+    ctx = working_context(("x", "y1", "y2"))
+    x, y1, y2 = ctx.gens()
+    bctx = working_context(("x",))
+    base = gb([bctx.gens()[0]**2 - 2], bctx)
+    maps = [y1 - x, y2 + x]
+    P = [x + y2, y1 + y2, y2**2 - 2]
+    assert _substituted_graph(P, base, ("x",), maps, ctx, {})
+    assert check_graph(P, base, ("x",), maps, ctx)
+    # with y2 = +x in the basis the maps are not in it (y1 = -x there): no proof
+    wrong = [x - y2, y1 + y2, y2**2 - 2]
+    assert not _substituted_graph(wrong, base, ("x",), maps, ctx, {})
+    assert not check_graph(wrong, base, ("x",), maps, ctx)

@@ -329,7 +329,7 @@ def _substituted_graph(P, base, names, maps, ctx, memo):
     targets = [next(i for i, k in enumerate(t.degrees()) if k) for t in sigma]
     if sorted(targets) != list(range(len(sigma))):
         return False                       # not a permutation
-    sym_key = ("base symmetry", tuple(names), bkey, tuple(map(str, sigma)))
+    sym_key = ("base symmetry", tuple(names), bkey, tuple(map(str, sigma)), cnames)
     if sym_key not in memo:
         moved = [g.compose(*sigma) for g in base]
         memo[sym_key] = [monic(to_context(m, ctx)) for m in moved] if all(
@@ -354,7 +354,8 @@ def _substituted_graph(P, base, names, maps, ctx, memo):
             (e1, e2), (c1, c2) = b.monoms(), b.coeffs()
             u, w = e1.index(1), e2.index(1)
             (ru, su), (rw, sw) = root(u), root(w)
-            if ru != rw:                   # c1 u + c2 w: u = -(c2 / c1) w
+            if ru != rw:                   # c1 u + c2 w: u = -(c2 / c1) w; sign 0 (never
+                # used) when that is no sign
                 links[ru] = (rw, su * sw * (-1 if c2 == c1 else 1)) if c1 * c1 == c2 * c2 \
                     else (rw, 0)
             (xu, tu), (xw, tw) = phi.get(u, (u, 1)), phi.get(w, (w, 1))
@@ -370,7 +371,6 @@ def _substituted_graph(P, base, names, maps, ctx, memo):
             mf = monic(f)
             if not any(mf == t for t in sigmas):
                 return False
-    # (a map that is a generator of P up to a scalar needs no division)
     if len(hit) != len(taus):
         return False
     # each map y - s x in P: y and x linked by P's binomials with the sign s (a chain
