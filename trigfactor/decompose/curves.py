@@ -430,7 +430,9 @@ def last_curve(ctx, G, blocks, v, extra, known, out, count, deadline=None, memo=
     bound = degree(G, ctx)[0] - sum(degree(K, ctx)[0] for K in members)
     if bound < 1:
         return False
-    C = fiber_product_curve(G, blocks, extra, ctx, v, missing, bound, deadline)
+    # (at most 60 fibres: on failure the general split runs after this, so a bound far
+    # above the curve's degree must not cost much first; the triangular 8-link needs 6)
+    C = fiber_product_curve(G, blocks, extra, ctx, v, missing, bound, deadline, max_fibers=60)
     if C is None or basis_key(C) in count["keys"] \
             or any(contains_all(C, K, ctx) for K, *_ in list(known) + out):
         return False
