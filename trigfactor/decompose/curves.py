@@ -14,6 +14,11 @@ proved ``C`` prime, ``C`` is the only one-dimensional minimal prime of ``G`` (a 
 between ``G`` and ``C`` is top-dimensional, and the degrees leave room for no other
 top-dimensional component, nor for a multiplicity above one).
 
+:func:`fiber_product_curve` does the same for the curve of a fibre product ``P + Q`` over
+``v`` on which extra polynomials vanish, from the fibres of ``P`` and ``Q`` alone, and
+:func:`last_curve` accepts it when it completes the count of the product's degree over
+``Q(v)`` (the members found so far, graphs, plus it: proved prime, a curve over ``v``).
+
 Measured on the fibre products of the triangular 8-link's two chains (9 variables,
 bases of 33-41 elements): 0.3-0.4 s per component, where the chart search took 71 s
 (half-turn image) and did not finish in 40 minutes (the "skew" component).
