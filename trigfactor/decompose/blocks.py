@@ -81,7 +81,7 @@ import time
 from trigfactor.decompose.block_plan import plan_blocks
 from trigfactor.decompose.certify import certified_prime
 from trigfactor.decompose.chart_search import chart_primes
-from trigfactor.decompose.curves import curve_from_fibers
+from trigfactor.decompose.curves import curve_from_fibers, last_curve
 from trigfactor.decompose.lifted import (dominant_over, fixes_shared, keep_minimal_primes,
                                          lifted_graphs)
 from trigfactor.decompose.graphs import curve_degree, graph_components
@@ -546,6 +546,11 @@ def _fiber_split(uctx, upairs, G, P, Q, pnames, qnames, v, e, known, side, pairs
         if count is not None and count["have"] == count["total"]:
             break                          # all found: the degrees add up
         check_deadline(deadline)
+        if e == 1 and count is not None and last_curve(uctx, G, [(P, pnames), (Q, qnames)], v,
+                                                       extra, known, out, count, deadline,
+                                                       images):
+            stats["fiber_curves"] = stats.get("fiber_curves", 0) + 1
+            continue                       # the count is full: the loop ends
         H = gb(list(G) + extra, uctx, deadline=deadline)
         if is_unit(H) or dimension_of(H, uctx) < e:
             continue
