@@ -119,6 +119,17 @@ def parse(ring, x, *, floats="error", _memos=None):
     # the cos/sin nodes' linear forms and their multiples of the ring's units, shared by
     # the expressions of one parse_all (a joint's cos(phi_a) is read once, not per joint)
     forms = memos.setdefault(_FORMS, {})
+    # Most inputs need no finer angle unit: one walk in the ring, each cos/sin node checked
+    # as it is met (integer multiples of the units, within the limits), spares the
+    # traversal of the whole tree that collects the nodes first (``atoms``, a sympy
+    # generator: most of the time of parsing a linkage's equations).  The walk returns
+    # only a success; anything else (a finer unit needed, an error) is redone by the
+    # general route below, so errors and their order are the general route's.
+    try:
+        return ring._element(_Walker(ring, floats, forms, memos.setdefault(ring, {}),
+                                     units_only=True).walk(expr))
+    except Exception:   # noqa: BLE001 - redone below, which raises what it raises
+        pass
     extra = _extra_denominators(ring, expr, floats, forms, memos.setdefault((_UNITS, ring), {}))
     if all(e == 1 for e in extra):
         return ring._element(_Walker(ring, floats, forms, memos.setdefault(ring, {})).walk(expr))
@@ -321,13 +332,20 @@ def _gcd(a, b):
     return a
 
 
+class _FinerUnits(Exception):
+    """A cos/sin node of the fast walk of :func:`parse` that the general route must read."""
+
+
 class _Walker:
     """One pass over a sympy tree, producing the canonical flint form."""
 
-    def __init__(self, ring, floats, forms=None, memo=None):
+    def __init__(self, ring, floats, forms=None, memo=None, units_only=False):
         self.ring = ring
         self.ctx = ring.ctx
         self.floats = floats
+        # units_only: the cos/sin nodes were not checked by _extra_denominators; a node
+        # that needs a finer unit or passes the limits raises _FinerUnits (see parse)
+        self.units_only = units_only
         # the linear forms of the cos/sin nodes, read once by _extra_denominators (they
         # do not depend on the angle units, so they serve a finer ring as well)
         self.forms = forms if forms is not None else {}
@@ -430,11 +448,26 @@ class _Walker:
     def _trig(self, e):
         ring = self.ring
         form = self.forms.get(e)
-        coeffs, quarter = form if form is not None else _linear_form(ring, e, self.floats)
+        if form is None:
+            form = self.forms[e] = _linear_form(ring, e, self.floats)
+        coeffs, quarter = form
         m = []
         for a, d in zip(ring.angles, ring.denominators):
             r = coeffs.get(a, 0) * d
             m.append(int(r))
+            if self.units_only and r != m[-1]:
+                raise _FinerUnits(e)
+        if self.units_only:
+            # the checks of _extra_denominators (every unit integral here): the general
+            # route raises their errors
+            limits = ring.limits
+            terms = 1
+            for mk in m:
+                if abs(mk) > limits.max_multiple:
+                    raise _FinerUnits(e)
+                terms *= abs(mk) + 1
+            if terms > limits.max_terms:
+                raise _FinerUnits(e)
         re, im = cis(ring, m)
         # cos(x + q*pi/2), sin(x + q*pi/2) for the constant part of the argument
         cos_v, sin_v = [(re, im), (-im, re), (-re, -im), (im, -re)][quarter]

@@ -511,7 +511,13 @@ class TrigIdeal(GeneratorChoice):
 
     def _component(self, comp):
         basis = _component_bases(comp)[1]
-        return self._from_basis(basis, prime=True)
+        out = self._from_basis(basis, prime=True)
+        # the decomposition knows each prime's dimension (Component.dimension): not read
+        # off the basis again
+        dim = getattr(comp, "dimension", None)
+        if isinstance(dim, int):
+            out._dimension = dim
+        return out
 
     # -- real points ----------------------------------------------------------------------
     @hard_limit()
