@@ -369,8 +369,7 @@ class _MonomialTable:
         shifted = np.concatenate([b[1] for b in blocks]) if blocks else np.zeros((0, table.nvars))
         shifted = shifted.astype(np.int64).reshape(-1, table.nvars)
         if len(shifted):
-            monoms, inverse = np.unique(shifted, axis=0, return_inverse=True)
-            inverse = np.asarray(inverse).reshape(-1)
+            monoms, inverse = _unique_rows(shifted)
         else:
             monoms, inverse = shifted, np.zeros(0, dtype=np.int64)
         out = cls.__new__(cls)
@@ -408,6 +407,31 @@ class _MonomialTable:
 
     def magnitudes(self, bases):
         return np.abs(self.coefficients) @ np.abs(self.monomials(bases))
+
+
+def _unique_rows(rows):
+    """``np.unique(rows, axis=0, return_inverse=True)`` for non-negative integer rows.
+
+    The same rows in the same (lexicographic) order and the same inverse, from one
+    integer per row (the exponents as digits of a number, the first most significant):
+    sorting a one-dimensional array, not rows of a structured view, most of the time of
+    compiling a mode's generators.  Falls back to ``np.unique`` when the numbers would
+    not fit in 63 bits.
+
+    >>> rows = np.array([[1, 0, 2], [0, 3, 1], [1, 0, 2], [0, 0, 0]])
+    >>> monoms, inverse = _unique_rows(rows)
+    >>> monoms.tolist(), inverse.tolist()
+    ([[0, 0, 0], [0, 3, 1], [1, 0, 2]], [2, 1, 2, 0])
+    """
+    rows = np.asarray(rows, dtype=np.int64)
+    width = rows.shape[1]
+    base = int(rows.max()) + 1 if rows.size else 1
+    if rows.size and int(rows.min()) >= 0 and width * math.log2(base) < 62:
+        weights = base ** np.arange(width - 1, -1, -1, dtype=np.int64)
+        _, first, inverse = np.unique(rows @ weights, return_index=True, return_inverse=True)
+        return rows[first], np.asarray(inverse).reshape(-1)
+    monoms, inverse = np.unique(rows, axis=0, return_inverse=True)
+    return monoms, np.asarray(inverse).reshape(-1)
 
 
 def _row_scales(jac, x, unit_free=False):

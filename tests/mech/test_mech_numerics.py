@@ -93,3 +93,19 @@ def test_open_curve_stops_at_inequality():
     pts, closed = tracer.trace(np.array([0.5, math.pi - 0.5]), step=0.05)
     assert not closed and np.all(np.cos(pts[:, 0]) > 0.5)
     assert pts[:, 0].max() > math.pi / 3 - 0.06 and pts[:, 0].min() < -math.pi / 3 + 0.06
+
+
+def test_unique_rows_is_numpy_unique():
+    # the compiled Jacobians' monomials: the rows and inverse of numpy's own np.unique(axis=0)
+    from mechanisms.numerics import _unique_rows
+    rng = np.random.default_rng(7)
+    shapes = [(1, 1), (5, 3), (40, 9), (60, 4)]
+    for rows, cols in shapes:
+        for top in (1, 2, 5, 40):
+            r = rng.integers(0, top, size=(rows, cols))
+            want, inverse = np.unique(r, axis=0, return_inverse=True)
+            got, got_inverse = _unique_rows(r)
+            assert got.tolist() == want.tolist()
+            assert got_inverse.tolist() == np.asarray(inverse).reshape(-1).tolist()
+    wide = np.array([[2 ** 40, 1], [0, 2 ** 40], [2 ** 40, 1]])    # past 63 bits: numpy's path
+    assert _unique_rows(wide)[0].tolist() == [[0, 2 ** 40], [2 ** 40, 1]]

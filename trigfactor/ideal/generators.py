@@ -39,7 +39,11 @@ class GeneratorChoice:
         cands = []
         seen = set()
         raw = set()
-        for p in list(self._basis()) + [g._poly for g in self._gens]:
+        basis = self._basis()
+        # a component's generators are its basis elements themselves (the same objects):
+        # they would give the same texts, dropped below, after a conversion each
+        own = {id(p) for p in basis}
+        for p in list(basis) + [g._poly for g in self._gens if id(g._poly) not in own]:
             t = ring.from_flint(p)
             # a component's generators are its basis in canonical form: normalising
             # (a Fourier conversion) once per distinct element gives the same list.
@@ -62,8 +66,10 @@ class GeneratorChoice:
             if key in seen:
                 continue
             seen.add(key)
-            cands.append(t)
-        cands.sort(key=lambda t: (len(t.fourier()), sum(t.degrees()), str(t._poly)))
+            cands.append((len(t.fourier()), sum(t.degrees()), key, t))
+        # sparsest first (the text, printed once above, breaks ties)
+        cands.sort(key=lambda entry: entry[:3])
+        cands = [entry[3] for entry in cands]
         chosen = self._mirrored_choice(cands)
         if chosen is not None:
             self._trig_work = (cands, chosen)
@@ -166,7 +172,7 @@ class GeneratorChoice:
             if other._trig_work is not None:
                 theirs, chosen = other._trig_work
                 if len(theirs) == len(cands) and all(
-                        p._poly == reflect(q._poly, flips) or p._poly == -reflect(q._poly, flips)
+                        _equal_up_to_sign(p._poly, reflect(q._poly, flips))
                         for p, q in zip(cands, theirs)):
                     return chosen
         ring = self._ring
@@ -207,8 +213,7 @@ class GeneratorChoice:
                 flips = reflection_between(moved, mine, s_indices)
                 if flips is None:
                     continue
-                if whole and all(p._poly == reflect(_permuted(q._poly, image), flips) or
-                                 p._poly == -reflect(_permuted(q._poly, image), flips)
+                if whole and all(_equal_up_to_sign(p._poly, reflect(_permuted(q._poly, image), flips))
                                  for p, q in zip(cands[m:], theirs[m:])):
                     return chosen
                 if self._is_image(peer, image, flips):
@@ -277,6 +282,11 @@ class GeneratorChoice:
                 self._mirror = (other, flips)
                 return other, tuple(s_index[i] for i in flips)
         return None
+
+
+def _equal_up_to_sign(p, q):
+    """True when ``p == q`` or ``p == -q`` (the image is negated only when needed)."""
+    return p == q or p == -q
 
 
 def _permuted(poly, image):
