@@ -127,9 +127,11 @@ def inequality_certificate(P, ineqs):
     """A reason why no point of ``P`` is admissible: an inequality ``q > 0`` with ``q``
     congruent to a constant ``<= 0`` modulo ``P``; ``None`` when there is none."""
     for q in ineqs:
-        r = P.reduce(q)
-        if r.is_constant and r.to_sympy() <= 0:
-            return f"{q} = {r} on the whole component, against the inequality {q} > 0"
+        # the normal form is computed only where it is a constant (constant_modulo decides
+        # that on the basis converted for the membership tests)
+        c = P.constant_modulo(q)
+        if c is not None and c <= 0:
+            return f"{q} = {P.reduce(q)} on the whole component, against the inequality {q} > 0"
     return None
 
 

@@ -168,6 +168,37 @@ def test_reduce_matches_the_engine_and_known_remainders(eq1):
         assert P.reduce(R.constant(0)).is_zero and P.reduce(R.constant(2)) == R.constant(2)
 
 
+def test_constant_modulo_against_known_constants_and_the_engine(eq1):
+    """constant_modulo: ``g*h + c`` (``g`` in the ideal) gives ``c``; on the 8-link's primes
+    it is a constant exactly when the engine's normal form is; hand-derived values."""
+    from fractions import Fraction
+
+    from trigfactor.groebner.reduction import reduce
+    R, primes = eq1
+    rng = random.Random(5)
+    pool = [R(t) for t in ("L", "cos(phi_a)", "sin(psi_b) - L/3", "cos(phi_a - psi_a)", "7/5")]
+    order = MonomialOrder.grevlex(list(R.generator_names))
+    for P in primes:
+        gens = list(P.generators)
+        for _ in range(6):
+            c = Fraction(rng.randint(-9, 9), rng.randint(1, 9))
+            assert P.constant_modulo(rng.choice(gens) * rng.choice(pool) + R.constant(c)) == c
+            q = rng.choice(pool) * rng.choice(pool + gens) + rng.choice(pool)
+            nf = reduce(q._poly, P._basis(), order)
+            want = None if not nf.is_constant() else (
+                Fraction(0) if nf.is_zero() else Fraction(int(nf.leading_coefficient().p),
+                                                          int(nf.leading_coefficient().q)))
+            assert P.constant_modulo(q) == want
+    # L = -25 and L = 25 on the double parallelograms (the paper's L1 = 25)
+    assert sorted(P.constant_modulo("L") for P in primes if P.dimension() == 2) == [-25, 25]
+    S = TrigRing(["x"], ["L"])
+    Q = S.ideal(["2*cos(x) - 1", "L - 3"])
+    assert Q.constant_modulo("L*cos(x)") == Fraction(3, 2)
+    assert Q.constant_modulo("sin(x)**2") == Fraction(3, 4)
+    assert Q.constant_modulo("sin(x)") is None            # sin(x) = +-sqrt(3)/2
+    assert S.ideal(["1"]).constant_modulo("sin(x)") == 0
+
+
 def test_reflected_normal_forms_are_the_converted_ones(eq1):
     """A mirrored ideal's normalised candidates (from its mirror's, no Fourier conversion)
     against the conversion itself: the same element, the same multiple-angle terms in order."""

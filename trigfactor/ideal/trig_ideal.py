@@ -6,7 +6,8 @@ the circle relations ``c_k**2 + s_k**2 - 1`` (always included).  The methods
 are thin wrappers over the polynomial engine (:mod:`trigfactor.groebner.bases`,
 :mod:`trigfactor.groebner.ideal_ops`, :mod:`trigfactor.decompose.dispatch`) and convert back to
 trig form: :meth:`TrigIdeal.trig_generators` gives a short list of
-multiple-angle generators of the same ideal.
+multiple-angle generators of the same ideal.  Membership tests and normal forms
+(``contains``, ``reduce``, ``constant_modulo``) live in :mod:`trigfactor.ideal.membership`.
 """
 
 from __future__ import annotations
@@ -21,9 +22,9 @@ from trigfactor.errors import IdealError, TrigParseError, deadline_for, timeout_
 from trigfactor.groebner.bases import MonomialOrder, groebner
 from trigfactor.groebner.ideal_ops import (BasisMembership, dimension_of, eliminate, intersect,
                                            quotient, radical_contains, saturate)
-from trigfactor.groebner.reduction import BasisReducer
 from trigfactor.ideal.cs_polynomial import CSPolynomial
 from trigfactor.ideal.generators import GeneratorChoice, _monic_image
+from trigfactor.ideal.membership import Membership
 from trigfactor.ideal.principal import principal_primes
 from trigfactor.ideal.solve import real_solutions
 from trigfactor.isolation import hard_limit
@@ -34,6 +35,7 @@ if TYPE_CHECKING:
     import flint
     import sympy
 
+    from trigfactor.groebner.reduction import BasisReducer
     from trigfactor.ideal.solve import RealPoint
 
 __all__ = ["TrigIdeal", "CSPolynomial", "ComponentList"]
@@ -70,7 +72,7 @@ def _dimension_known(ideal, **kwargs):
     return ideal._dimension is not None or "grevlex" in ideal._gb_cache
 
 
-class TrigIdeal(GeneratorChoice):
+class TrigIdeal(GeneratorChoice, Membership):
     """An ideal of trig polynomials (circle relations always included).
 
     Parameters
@@ -214,46 +216,6 @@ class TrigIdeal(GeneratorChoice):
         basis = self._basis()
         return len(basis) == 1 and basis[0].is_constant() and not basis[0].is_zero()
 
-    def contains(self, p: object) -> bool:
-        """True when ``p`` lies in the ideal.
-
-        The reduced basis is converted to FLINT's integer form once per ideal
-        (:class:`~trigfactor.groebner.membership.BasisMembership`); each test is then one
-        reduction in C, so many tests on one ideal are cheap.
-
-        Parameters
-        ----------
-        p : TrigPoly or anything ``ring.parse`` reads
-
-        Returns
-        -------
-        bool
-
-        Examples
-        --------
-        >>> from trigfactor import TrigRing
-        >>> R = TrigRing(["x", "y"])
-        >>> P = R.ideal(["cos(x) - cos(y)", "sin(x) + sin(y)"])
-        >>> P.contains(R("sin(x + y)")), P.contains("sin(x - y)"), "0" in P
-        (True, False, True)
-        """
-        q = p if isinstance(p, TrigPoly) and p._ring is self._ring else self._coerce(p)
-        member = self._member
-        if member is None:
-            member = self._member = BasisMembership(self._basis(), self._ring.generator_names)
-        return member(q._poly)
-
-    def __contains__(self, p):
-        return self.contains(p)
-
-    def reduce(self, p: object) -> TrigPoly:
-        """Normal form of ``p`` modulo the grevlex basis, as a ring element."""
-        q = self._coerce(p)
-        if self._reducer is None:       # the basis in FLINT's integers once per ideal
-            self._reducer = BasisReducer(self._basis(), _order(self._ring, "grevlex", None),
-                                         self._ring.ctx)
-        return self._ring.from_flint(self._reducer(q._poly))
-
     def __eq__(self, other):
         """Mathematical equality: the same ideal of the same ring (compares reduced bases).
 
@@ -282,11 +244,6 @@ class TrigIdeal(GeneratorChoice):
         if isinstance(other, (list, tuple)):
             return TrigIdeal(self._ring, self._gens + tuple(self._coerce(p) for p in other))
         return TrigIdeal(self._ring, self._gens + (self._coerce(other),))
-
-    def issubset(self, other: TrigIdeal) -> bool:
-        """True when every generator of ``self`` lies in ``other``."""
-        self._ring.check_same(other._ring)
-        return all(other.contains(g) for g in self._gens)
 
     # -- dimension and structure ---------------------------------------------------
     @hard_limit(quick=_dimension_known)
