@@ -434,8 +434,9 @@ def _unique_rows(rows):
     return monoms, np.asarray(inverse).reshape(-1)
 
 
-def _row_scales(jac, x, unit_free=False):
-    J = np.atleast_2d(jac(x))
+def _row_scales(jac, x, unit_free=False, J=None):
+    # J: jac(x) when the caller has it
+    J = np.atleast_2d(jac(x)) if J is None else J
     if not J.size:
         return np.ones(0)
     norms = np.linalg.norm(J, axis=1)
@@ -467,16 +468,25 @@ def newton_project(fun, jac, x0, tol=1e-11, maxit=30, unit_free=False):
         If Newton does not converge within ``maxit`` steps.
     """
     x = np.array(x0, float)
-    w = _row_scales(jac, x, unit_free)
+    # the values and the Jacobian at a point are computed once each: the Jacobian at x0
+    # gives the row scales and the first step, the values after a short step both the
+    # convergence test and the next residual (the same numbers as computed again)
+    J = np.atleast_2d(jac(x))
+    w = _row_scales(jac, x, unit_free, J=J)
+    f = None
     for _ in range(maxit):
-        r = fun(x) / w
+        r = (fun(x) if f is None else f) / w
         size = tol * (1 + np.max(np.abs(x)))
         if r.size == 0 or np.max(np.abs(r)) < size:
             return x
-        dx = np.linalg.lstsq(np.atleast_2d(jac(x)) / w[:, None], -r, rcond=None)[0]
+        J = np.atleast_2d(jac(x)) if J is None else J
+        dx = np.linalg.lstsq(J / w[:, None], -r, rcond=None)[0]
         x = x + dx
-        if np.linalg.norm(dx) < size and np.max(np.abs(fun(x) / w)) < 1e-6:
-            return x
+        J = f = None
+        if np.linalg.norm(dx) < size:
+            f = fun(x)
+            if np.max(np.abs(f / w)) < 1e-6:
+                return x
     raise NumericsError(f"Newton projection did not converge from {np.round(x0, 6).tolist()}",
                         piece=x0)
 
