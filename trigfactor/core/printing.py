@@ -128,8 +128,10 @@ def _terms(p):
     for (m, which), coef in p.fourier().items():
         monoms = coef.monoms()
         coeffs = coef.coeffs()
-        nonzero = [(a, Fraction(mk, dk)) for a, mk, dk in zip(ring.angles, m, ring.denominators)
-                   if mk]
+        # integers where they are integers (the usual unit 1): Python ints compare, print
+        # and negate as the Fractions would, without a gcd per number
+        nonzero = [(a, mk if dk == 1 else Fraction(mk, dk))
+                   for a, mk, dk in zip(ring.angles, m, ring.denominators) if mk]
         if nonzero and len(monoms) != 1:
             return None
         atom = None
@@ -142,8 +144,9 @@ def _terms(p):
                     sign = -1
             atom = (which, arg)
         for e, c in zip(monoms, coeffs):
-            powers = tuple(sorted((v, int(k)) for v, k in zip(variables, e) if k))
-            out.append((sign * Fraction(int(c.p), int(c.q)), powers, atom))
+            powers = tuple(sorted((v, int(k)) for v, k in zip(variables, e) if k)) if variables else ()
+            num, den = int(c.p), int(c.q)
+            out.append((sign * (num if den == 1 else Fraction(num, den)), powers, atom))
     return out
 
 
