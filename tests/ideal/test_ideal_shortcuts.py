@@ -7,7 +7,7 @@ import pytest
 
 from trigfactor import TrigRing
 from trigfactor.groebner.bases import MonomialOrder, groebner
-from trigfactor.ideal.trig_ideal import TrigIdeal
+from trigfactor.ideal.trig_ideal import TrigIdeal, _substituted
 from trigfactor.groebner.membership import IntegerGrevlex
 from trigfactor.groebner.reflections import reflect, reflection_between
 
@@ -60,6 +60,30 @@ def test_projection_basis_is_the_groebner_basis(eq1):
             Pp = _fresh(R, P).projection(names)
             again = TrigIdeal(Pp.ring, list(Pp.generators))
             assert Pp._basis() == again._basis()
+
+
+def test_projection_with_substituted_binomials_is_the_plain_elimination(eq1):
+    """Projections that first replace eliminated generators by their linear binomials of
+    the basis (``c_psi_b -> c_phi_a`` on a curve): the reduced elimination basis of the
+    unsubstituted generators, element for element, for every set of kept names."""
+    import itertools
+
+    from trigfactor.groebner.ideal_ops import eliminate
+    R, primes = eq1
+    names = list(R.angles) + list(R.variables)
+    substituted = 0
+    for P in primes:
+        for k in (1, 2, 3):
+            for keep in itertools.combinations(names, k):
+                Pp = _fresh(R, P).projection(list(keep))
+                drop = [g for a, (c, s) in zip(R.angles, R.cs_pairs) if a not in keep
+                        for g in (s, c)] + [v for v in R.variables if v not in keep]
+                plain = eliminate(P.flint_generators(), drop, R.ctx)
+                kept = [i for i, n in enumerate(R.generator_names) if n in Pp.ring.generator_names]
+                assert [{tuple(e[i] for i in kept): c for e, c in g.to_dict().items()}
+                        for g in plain] == [g.to_dict() for g in Pp._basis()]
+                substituted += _substituted(P._basis(), drop, R.ctx) is not None
+    assert substituted > 20          # the curves' binomials were used
 
 
 def _random_ideal(rng, R):
