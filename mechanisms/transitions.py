@@ -106,7 +106,10 @@ def transitions(system, R, modes, ineqs, digits, known=None, equations=None, oth
     def solve(a, b):
         solved[0] += 1
         (ga, ra), (gb, rb) = known[a.id], known[b.id]
-        S = Reduced(R, list(ga) + list(gb), base_substitution(R, list(ra) + list(rb)))
+        # a generator the two modes share (the same object: one decomposition normalises
+        # each basis element once) is substituted once; the ideal is the same
+        polys = list(ga) + [g for g in gb if not any(g is h for h in ga)]
+        S = Reduced(R, polys, base_substitution(R, list(ra) + list(rb)))
         d = S.dimension(timeout=dl.remaining())
         if d != 0:
             return d, []
