@@ -241,14 +241,19 @@ class Reduced:
         import flint
 
         import trigfactor as tf
-        R2 = self.ring = tf.TrigRing(free, variables=list(R.variables))
+        # one ring per set of free angles, kept on R: the slices and pairs of modes of an
+        # analysis share it, and with it its tables (powers of cos/sin, unit powers)
+        R2 = self.ring = R.memo(("mechanisms.relations", "ring", tuple(free)),
+                                lambda: tf.TrigRing(free, variables=list(R.variables)))
         gens2 = dict(zip(R2.generator_names, R2.ctx.gens()))
         images = {}
         for a, (c, s) in zip(R.angles, R.cs_pairs):
             if a not in sub.forms:
                 continue
             f, (zc, zs) = sub.forms[a]
-            C, S = _unit_power(R2, f)
+            # exact and canonical: the same polynomials whenever the form is the same
+            C, S = R2.memo(("mechanisms.relations", "unit power", tuple(f.items())),
+                           lambda f=f: _unit_power(R2, f))
             zc = flint.fmpq(zc.numerator, zc.denominator)
             zs = flint.fmpq(zs.numerator, zs.denominator)
             # products by constants and sums of canonical forms stay canonical: the
