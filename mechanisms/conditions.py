@@ -108,13 +108,12 @@ class RingConditions:
         o, x = (self._point(n) for n in self.system.frame_points[:2])
         half = Fraction(1, 2)
         anchor = o if kind == "line" else ((o[0] + x[0]) * half, (o[1] + x[1]) * half)
-        v = (anchor[0] - anchor[0] * m[0][0] - anchor[1] * m[0][1],
-             anchor[1] - anchor[0] * m[1][0] - anchor[1] * m[1][1])
+        v = (anchor[0] - _combination(anchor, m[0]), anchor[1] - _combination(anchor, m[1]))
         out = []
         for p, q in perm.items():
             (px, py), (qx, qy) = self._point(p), self._point(q)
-            for e in (px * m[0][0] + py * m[0][1] + v[0] - qx,
-                      px * m[1][0] + py * m[1][1] + v[1] - qy):
+            for e in (_combination((px, py), m[0]) + v[0] - qx,
+                      _combination((px, py), m[1]) + v[1] - qy):
                 if not e.is_zero:
                     out.append(e)
         return out
@@ -146,3 +145,19 @@ class RingConditions:
         if kind == "half-turn":
             return ((Fraction(-1), Fraction(0)), (Fraction(0), Fraction(-1)))
         raise ValueError(f"symmetry kind must be one of {ch.SYMMETRY_KINDS}, not {kind!r}")
+
+
+def _combination(point, row):
+    """``row[0] * x + row[1] * y`` of a point ``(x, y)`` of ring elements, exactly.
+
+    Zero coefficients are skipped and coefficients 1, -1 add or subtract the coordinate:
+    the same polynomial (exact arithmetic), without a product for each (the isometries'
+    matrices are mostly 0 and +-1).
+    """
+    total = None
+    for coord, r in zip(point, row):
+        if r == 0:
+            continue
+        term = coord if r == 1 else -coord if r == -1 else coord * r
+        total = term if total is None else total + term
+    return total if total is not None else point[0] * 0
