@@ -383,12 +383,13 @@ class _Walker:
                 acc = acc + self.walk(a)
             return acc
         if isinstance(e, sympy.Mul):
-            acc = ctx.constant(1)
+            one = acc = ctx.constant(1)
             limits = ring.limits
             for a in e.args:
                 x = self.walk(a)
                 check_product(limits, acc, x, e)
-                acc = ring._reduce(acc * x)
+                # the first factor is the product (1 times a canonical form is that form)
+                acc = x if acc is one else ring._reduce(acc * x)
             return acc
         if isinstance(e, sympy.Pow):
             return self._power(e)
