@@ -66,13 +66,15 @@ class GeneratorChoice:
             if key in seen:
                 continue
             seen.add(key)
-            cands.append((len(t.fourier()), sum(t.degrees()), key, t))
+            degrees = t.degrees()
+            cands.append((len(t.fourier()), sum(degrees), key, t, degrees))
         # sparsest first (the text, printed once above, breaks ties)
         cands.sort(key=lambda entry: entry[:3])
+        degrees = [entry[4] for entry in cands]     # read once, for _mirrored_choice too
         cands = [entry[3] for entry in cands]
-        chosen = self._mirrored_choice(cands)
+        chosen = self._mirrored_choice(cands, degrees)
         if chosen is not None:
-            self._trig_work = (cands, chosen)
+            self._trig_work = (cands, chosen, degrees)
             return [cands[i] for i in chosen]
         # The tests run in FLINT's integer grevlex context (ring generator order, the
         # order of the basis): a candidate is kept when it does not reduce to zero
@@ -100,7 +102,7 @@ class GeneratorChoice:
             # minimal bases: one element per leading monomial, so equal sets need equal sizes
             if len(current) == len(target) and work.leading_monomials(current) == target:
                 break
-        self._trig_work = (cands, tuple(chosen))
+        self._trig_work = (cands, tuple(chosen), degrees)
         return kept
 
     def _reflected_normal(self, t):
@@ -150,7 +152,7 @@ class GeneratorChoice:
             return None
         return TrigPoly._new(ring, poly, terms)
 
-    def _mirrored_choice(self, cands):
+    def _mirrored_choice(self, cands, degrees):
         """The indices the greedy choice keeps, taken from a related ideal's, or None.
 
         When each sorted candidate is ``cands[i] = lam_i sigma(theirs[i])`` (``lam_i`` a
@@ -164,13 +166,14 @@ class GeneratorChoice:
         is in: the same indices.  The other is the mirror of :meth:`reflection_of`
         (``sigma`` its reflection), else one of the peers given there whose choice is
         made, with ``sigma`` found from the candidates.  None (and the greedy choice is
-        made) when no such correspondence holds.
+        made) when no such correspondence holds.  ``degrees`` are the candidates' trig
+        degrees (``t.degrees()``, read once by the caller).
         """
         if self._mirror is not None:
             other, flips = self._mirror
             other.trig_generators()
             if other._trig_work is not None:
-                theirs, chosen = other._trig_work
+                theirs, chosen, _ = other._trig_work
                 if len(theirs) == len(cands) and all(
                         _equal_up_to_sign(p._poly, reflect(q._poly, flips))
                         for p, q in zip(cands, theirs)):
@@ -185,7 +188,7 @@ class GeneratorChoice:
         for peer in self._peers:
             if peer is self or peer._ring is not ring or peer._trig_work is None:
                 continue
-            theirs, chosen = peer._trig_work
+            theirs, chosen, their_degrees = peer._trig_work
             # the candidates up to the peer's last kept one must correspond; past it,
             # when the lists differ, sigma(peer) = self is checked (then every later
             # candidate is in the ideal of the kept ones, as in the peer)
@@ -194,9 +197,9 @@ class GeneratorChoice:
                 continue
             whole = len(theirs) == len(cands)
             mine = [p._poly for p in cands[:m]]
-            degs = [t.degrees() for t in cands[:m]]
+            degs = degrees[:m]
             profile = [tuple(d[k] for d in degs) for k in range(n)]
-            tdegs = [t.degrees() for t in theirs[:m]]
+            tdegs = their_degrees[:m]
             # sigma maps the degrees in angle k to those in angle perm[k]
             options = [[j for j in range(n) if ring.denominators[j] == ring.denominators[k]
                         and profile[j] == tuple(d[k] for d in tdegs)] for k in range(n)]

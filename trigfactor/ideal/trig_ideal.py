@@ -108,7 +108,7 @@ class TrigIdeal(GeneratorChoice, Membership):
             self._gb_cache["grevlex"] = _basis
         self._prime = _prime
         self._trig_gens: tuple[TrigPoly, ...] | None = None
-        self._trig_work = None      # (sorted candidates, indices kept) of trig_generators
+        self._trig_work = None      # (sorted candidates, indices kept, their degrees) of trig_generators
         self._dimension: int | None = None
         self._mirror = None         # (other, flips): this ideal is other reflected (see below)
         self._peers = ()            # ideals whose trig generators' choice may carry over
