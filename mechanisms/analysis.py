@@ -59,7 +59,7 @@ from .deadline import Deadline
 from .errors import AnalysisError
 from .modes import assign_ids, joint_functions, mode_data
 from .numerics import TrigFunctions, instantaneous_dof
-from .relations import linear_relations
+from .relations import linear_relations, reflected_relations
 from .report import Mode, Report, Section, Transition, roman
 from .sampling import SLICE_VALUES, admissible_fn, real_points
 from .transitions import transitions as find_transitions
@@ -194,20 +194,25 @@ def analyze(system, *, progress=None, digits=10, slice_budget=6, samples=2, time
     # the loop equations compiled from the ring (the transitions' Jacobian too): no
     # sympy differentiation of the system's expressions
     loops = TrigFunctions(R, eqs)
+    relations_of = {}   # id of a component -> its linear relations
     for k, P in enumerate(primes):
         # the components' own loops (slices, critical points) check the deadline too
         with dl.step("analyze"), dl.step(f"real points of component {k + 1} of {len(primes)}"):
             dl.check()
             # a component that is an earlier one reflected (a -> -a in some angles, checked on
             # the bases) reuses its trig generators' tests and its projections
-            P.reflection_of(primes[:k])
+            mirror = P.reflection_of(primes[:k])
             dof = P.dimension(timeout=dl.remaining())
             gens = P.trig_generators()
             if dof < 0:
                 continue
             member = P.contains         # P's basis converted once for all its membership tests
             # linear angle relations: exact data of the mode, and fewer angles to solve in
-            rels = linear_relations(R, P, system.angles, contains=member)
+            # a reflection of an earlier component has the images of its relations
+            rels = (reflected_relations(R, system.angles, relations_of[id(mirror[0])], mirror[1])
+                    if mirror is not None and id(mirror[0]) in relations_of
+                    else linear_relations(R, P, system.angles, contains=member))
+            relations_of[id(P)] = rels
             # the sample must be a generic point of its mode (kernel dimension = dof): never a
             # transition, so never shared with another mode
             generic = lambda p, dof=dof: instantaneous_dof(system, p, jacobian=loops.jacobian,

@@ -38,7 +38,7 @@ from fractions import Fraction
 
 from .deadline import Deadline
 
-__all__ = ["linear_relations", "relation_polys", "relation_elements", "Substitution", "Reduced",
+__all__ = ["linear_relations", "reflected_relations", "relation_polys", "relation_elements", "Substitution", "Reduced",
            "CertifiedPoint"]
 
 
@@ -121,6 +121,39 @@ def linear_relations(R, P, angles, contains=None):
             continue
         for c, tail, poly in coss:
             if contains(poly):
+                out.append((u + tail, (names, op, c)))
+    return out
+
+
+def reflected_relations(R, angles, relations, flipped):
+    """The linear relations of ``sigma(P)`` from those of ``P`` (:func:`linear_relations`).
+
+    ``sigma`` negates the angles ``flipped`` (the reflection of
+    :meth:`TrigIdeal.reflection_of <trigfactor.TrigIdeal.reflection_of>`, which may also
+    name ordinary variables: they are not in any relation).  ``a = c`` stays ``a = c``
+    (``c`` in ``{0, pi}`` is its own negative mod ``2 pi``); ``a +- b = c`` keeps its sign
+    when both or neither angle is negated and changes it when one is.  ``sigma(P)`` has
+    exactly the images (``sigma`` is an automorphism), listed in the order
+    :func:`linear_relations` finds them.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing
+    >>> R = TrigRing(["x", "y", "z"])
+    >>> rels = [("x + y", (("x", "y"), "+", 0)), ("z - pi", (("z",), "", 1))]
+    >>> reflected_relations(R, ["x", "y", "z"], rels, ("y",))
+    [('z - pi', (('z',), '', 1)), ('x - y', (('x', 'y'), '-', 0))]
+    """
+    flipped = set(flipped)
+    images = set()
+    for _, (names, op, c) in relations:
+        if len(names) == 2 and (names[0] in flipped) != (names[1] in flipped):
+            op = "-" if op == "+" else "+"
+        images.add((tuple(names), op, c))
+    out = []
+    for names, op, u, _, coss in _candidates(R, tuple(angles)):
+        for c, tail, _ in coss:
+            if (names, op, c) in images:
                 out.append((u + tail, (names, op, c)))
     return out
 

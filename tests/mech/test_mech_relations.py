@@ -122,3 +122,23 @@ def test_candidate_relations_are_the_parsed_ones():
         assert sin_u.poly == R.parse(f"sin({u})").poly, u
         for c, _, poly in coss:
             assert poly.poly == R.parse(relation_polys((names, op, c))[1]).poly, (u, c)
+
+
+def test_reflected_relations_are_the_ones_found_by_membership():
+    """A component that is an earlier one reflected gets the images of its relations: the
+    list linear_relations finds on it by membership, in the same order."""
+    import trigfactor as tf
+
+    from mechanisms.registry import get_linkage
+    from mechanisms.relations import reflected_relations
+    s = get_linkage("eight-link").build()
+    R = tf.TrigRing(list(s.angles), variables=list(s.variables))
+    primes = list(R.ideal(R.parse_all(s.equations)).minimal_primes())
+    found, mirrored = {}, 0
+    for k, P in enumerate(primes):
+        mirror = P.reflection_of(primes[:k])
+        found[id(P)] = linear_relations(R, P, s.angles)
+        if mirror is not None:
+            mirrored += 1
+            assert reflected_relations(R, s.angles, found[id(mirror[0])], mirror[1]) == found[id(P)]
+    assert mirrored >= 3
