@@ -357,6 +357,8 @@ def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None, scaled=Fal
     vals = np.asarray(vals, float)
     # d(theta) = c ds - s dc for theta = atan2(s, c), c^2 + s^2 = 1
     dtheta = vals[0::2, None] * g[1::2] - vals[1::2, None] * g[0::2]
+    # every revolute joint's largest rate at once (a maximum is exact: the same test)
+    still = (np.max(np.abs(dtheta), axis=1) < rtol).tolist()
     length = None
     out = []
     for i, j in enumerate(system.joints):
@@ -367,9 +369,9 @@ def inactive_joints(system, coords, tangents, rtol=1e-7, joints=None, scaled=Fal
                     from .numerics import length_scale
                     length = length_scale(system, x)
                 row = row / length
-        else:
-            row = dtheta[i]
-        if np.max(np.abs(row)) < rtol:
+            if np.max(np.abs(row)) < rtol:
+                out.append(j.name)
+        elif still[i]:
             out.append(j.name)
     return out
 
