@@ -369,8 +369,7 @@ class _MonomialTable:
         shifted = np.concatenate([b[1] for b in blocks]) if blocks else np.zeros((0, table.nvars))
         shifted = shifted.astype(np.int64).reshape(-1, table.nvars)
         if len(shifted):
-            monoms, inverse = np.unique(shifted, axis=0, return_inverse=True)
-            inverse = np.asarray(inverse).reshape(-1)
+            monoms, inverse = _unique_rows(shifted)
         else:
             monoms, inverse = shifted, np.zeros(0, dtype=np.int64)
         out = cls.__new__(cls)
@@ -410,8 +409,34 @@ class _MonomialTable:
         return np.abs(self.coefficients) @ np.abs(self.monomials(bases))
 
 
-def _row_scales(jac, x, unit_free=False):
-    J = np.atleast_2d(jac(x))
+def _unique_rows(rows):
+    """``np.unique(rows, axis=0, return_inverse=True)`` for non-negative integer rows.
+
+    The same rows in the same (lexicographic) order and the same inverse, from one
+    integer per row (the exponents as digits of a number, the first most significant):
+    sorting a one-dimensional array, not rows of a structured view, most of the time of
+    compiling a mode's generators.  Falls back to ``np.unique`` when the numbers would
+    not fit in 63 bits.
+
+    >>> rows = np.array([[1, 0, 2], [0, 3, 1], [1, 0, 2], [0, 0, 0]])
+    >>> monoms, inverse = _unique_rows(rows)
+    >>> monoms.tolist(), inverse.tolist()
+    ([[0, 0, 0], [0, 3, 1], [1, 0, 2]], [2, 1, 2, 0])
+    """
+    rows = np.asarray(rows, dtype=np.int64)
+    width = rows.shape[1]
+    base = int(rows.max()) + 1 if rows.size else 1
+    if rows.size and int(rows.min()) >= 0 and width * math.log2(base) < 62:
+        weights = base ** np.arange(width - 1, -1, -1, dtype=np.int64)
+        _, first, inverse = np.unique(rows @ weights, return_index=True, return_inverse=True)
+        return rows[first], np.asarray(inverse).reshape(-1)
+    monoms, inverse = np.unique(rows, axis=0, return_inverse=True)
+    return monoms, np.asarray(inverse).reshape(-1)
+
+
+def _row_scales(jac, x, unit_free=False, J=None):
+    # J: jac(x) when the caller has it
+    J = np.atleast_2d(jac(x)) if J is None else J
     if not J.size:
         return np.ones(0)
     norms = np.linalg.norm(J, axis=1)
@@ -443,16 +468,25 @@ def newton_project(fun, jac, x0, tol=1e-11, maxit=30, unit_free=False):
         If Newton does not converge within ``maxit`` steps.
     """
     x = np.array(x0, float)
-    w = _row_scales(jac, x, unit_free)
+    # the values and the Jacobian at a point are computed once each: the Jacobian at x0
+    # gives the row scales and the first step, the values after a short step both the
+    # convergence test and the next residual (the same numbers as computed again)
+    J = np.atleast_2d(jac(x))
+    w = _row_scales(jac, x, unit_free, J=J)
+    f = None
     for _ in range(maxit):
-        r = fun(x) / w
+        r = (fun(x) if f is None else f) / w
         size = tol * (1 + np.max(np.abs(x)))
         if r.size == 0 or np.max(np.abs(r)) < size:
             return x
-        dx = np.linalg.lstsq(np.atleast_2d(jac(x)) / w[:, None], -r, rcond=None)[0]
+        J = np.atleast_2d(jac(x)) if J is None else J
+        dx = np.linalg.lstsq(J / w[:, None], -r, rcond=None)[0]
         x = x + dx
-        if np.linalg.norm(dx) < size and np.max(np.abs(fun(x) / w)) < 1e-6:
-            return x
+        J = f = None
+        if np.linalg.norm(dx) < size:
+            f = fun(x)
+            if np.max(np.abs(f / w)) < 1e-6:
+                return x
     raise NumericsError(f"Newton projection did not converge from {np.round(x0, 6).tolist()}",
                         piece=x0)
 

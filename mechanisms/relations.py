@@ -38,7 +38,7 @@ from fractions import Fraction
 
 from .deadline import Deadline
 
-__all__ = ["linear_relations", "relation_polys", "relation_elements", "Substitution", "Reduced",
+__all__ = ["linear_relations", "reflected_relations", "relation_polys", "relation_elements", "Substitution", "Reduced",
            "CertifiedPoint"]
 
 
@@ -121,6 +121,39 @@ def linear_relations(R, P, angles, contains=None):
             continue
         for c, tail, poly in coss:
             if contains(poly):
+                out.append((u + tail, (names, op, c)))
+    return out
+
+
+def reflected_relations(R, angles, relations, flipped):
+    """The linear relations of ``sigma(P)`` from those of ``P`` (:func:`linear_relations`).
+
+    ``sigma`` negates the angles ``flipped`` (the reflection of
+    :meth:`TrigIdeal.reflection_of <trigfactor.TrigIdeal.reflection_of>`, which may also
+    name ordinary variables: they are not in any relation).  ``a = c`` stays ``a = c``
+    (``c`` in ``{0, pi}`` is its own negative mod ``2 pi``); ``a +- b = c`` keeps its sign
+    when both or neither angle is negated and changes it when one is.  ``sigma(P)`` has
+    exactly the images (``sigma`` is an automorphism), listed in the order
+    :func:`linear_relations` finds them.
+
+    Examples
+    --------
+    >>> from trigfactor import TrigRing
+    >>> R = TrigRing(["x", "y", "z"])
+    >>> rels = [("x + y", (("x", "y"), "+", 0)), ("z - pi", (("z",), "", 1))]
+    >>> reflected_relations(R, ["x", "y", "z"], rels, ("y",))
+    [('z - pi', (('z',), '', 1)), ('x - y', (('x', 'y'), '-', 0))]
+    """
+    flipped = set(flipped)
+    images = set()
+    for _, (names, op, c) in relations:
+        if len(names) == 2 and (names[0] in flipped) != (names[1] in flipped):
+            op = "-" if op == "+" else "+"
+        images.add((tuple(names), op, c))
+    out = []
+    for names, op, u, _, coss in _candidates(R, tuple(angles)):
+        for c, tail, _ in coss:
+            if (names, op, c) in images:
                 out.append((u + tail, (names, op, c)))
     return out
 
@@ -241,14 +274,19 @@ class Reduced:
         import flint
 
         import trigfactor as tf
-        R2 = self.ring = tf.TrigRing(free, variables=list(R.variables))
+        # one ring per set of free angles, kept on R: the slices and pairs of modes of an
+        # analysis share it, and with it its tables (powers of cos/sin, unit powers)
+        R2 = self.ring = R.memo(("mechanisms.relations", "ring", tuple(free)),
+                                lambda: tf.TrigRing(free, variables=list(R.variables)))
         gens2 = dict(zip(R2.generator_names, R2.ctx.gens()))
         images = {}
         for a, (c, s) in zip(R.angles, R.cs_pairs):
             if a not in sub.forms:
                 continue
             f, (zc, zs) = sub.forms[a]
-            C, S = _unit_power(R2, f)
+            # exact and canonical: the same polynomials whenever the form is the same
+            C, S = R2.memo(("mechanisms.relations", "unit power", tuple(f.items())),
+                           lambda f=f: _unit_power(R2, f))
             zc = flint.fmpq(zc.numerator, zc.denominator)
             zs = flint.fmpq(zs.numerator, zs.denominator)
             # products by constants and sums of canonical forms stay canonical: the

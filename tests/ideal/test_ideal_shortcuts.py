@@ -7,7 +7,7 @@ import pytest
 
 from trigfactor import TrigRing
 from trigfactor.groebner.bases import MonomialOrder, groebner
-from trigfactor.ideal.trig_ideal import TrigIdeal
+from trigfactor.ideal.trig_ideal import TrigIdeal, _substituted
 from trigfactor.groebner.membership import IntegerGrevlex
 from trigfactor.groebner.reflections import reflect, reflection_between
 
@@ -60,6 +60,30 @@ def test_projection_basis_is_the_groebner_basis(eq1):
             Pp = _fresh(R, P).projection(names)
             again = TrigIdeal(Pp.ring, list(Pp.generators))
             assert Pp._basis() == again._basis()
+
+
+def test_projection_with_substituted_binomials_is_the_plain_elimination(eq1):
+    """Projections that first replace eliminated generators by their linear binomials of
+    the basis (``c_psi_b -> c_phi_a`` on a curve): the reduced elimination basis of the
+    unsubstituted generators, element for element, for every set of kept names."""
+    import itertools
+
+    from trigfactor.groebner.ideal_ops import eliminate
+    R, primes = eq1
+    names = list(R.angles) + list(R.variables)
+    substituted = 0
+    for P in primes:
+        for k in (1, 2, 3):
+            for keep in itertools.combinations(names, k):
+                Pp = _fresh(R, P).projection(list(keep))
+                drop = [g for a, (c, s) in zip(R.angles, R.cs_pairs) if a not in keep
+                        for g in (s, c)] + [v for v in R.variables if v not in keep]
+                plain = eliminate(P.flint_generators(), drop, R.ctx)
+                kept = [i for i, n in enumerate(R.generator_names) if n in Pp.ring.generator_names]
+                assert [{tuple(e[i] for i in kept): c for e, c in g.to_dict().items()}
+                        for g in plain] == [g.to_dict() for g in Pp._basis()]
+                substituted += _substituted(P._basis(), drop, R.ctx) is not None
+    assert substituted > 20          # the curves' binomials were used
 
 
 def _random_ideal(rng, R):
@@ -166,6 +190,37 @@ def test_reduce_matches_the_engine_and_known_remainders(eq1):
             c = Fraction(rng.randint(-9, 9), rng.randint(1, 9))
             assert P.reduce(rng.choice(gens) * rng.choice(pool) + R.constant(c)) == R.constant(c)
         assert P.reduce(R.constant(0)).is_zero and P.reduce(R.constant(2)) == R.constant(2)
+
+
+def test_constant_modulo_against_known_constants_and_the_engine(eq1):
+    """constant_modulo: ``g*h + c`` (``g`` in the ideal) gives ``c``; on the 8-link's primes
+    it is a constant exactly when the engine's normal form is; hand-derived values."""
+    from fractions import Fraction
+
+    from trigfactor.groebner.reduction import reduce
+    R, primes = eq1
+    rng = random.Random(5)
+    pool = [R(t) for t in ("L", "cos(phi_a)", "sin(psi_b) - L/3", "cos(phi_a - psi_a)", "7/5")]
+    order = MonomialOrder.grevlex(list(R.generator_names))
+    for P in primes:
+        gens = list(P.generators)
+        for _ in range(6):
+            c = Fraction(rng.randint(-9, 9), rng.randint(1, 9))
+            assert P.constant_modulo(rng.choice(gens) * rng.choice(pool) + R.constant(c)) == c
+            q = rng.choice(pool) * rng.choice(pool + gens) + rng.choice(pool)
+            nf = reduce(q._poly, P._basis(), order)
+            want = None if not nf.is_constant() else (
+                Fraction(0) if nf.is_zero() else Fraction(int(nf.leading_coefficient().p),
+                                                          int(nf.leading_coefficient().q)))
+            assert P.constant_modulo(q) == want
+    # L = -25 and L = 25 on the double parallelograms (the paper's L1 = 25)
+    assert sorted(P.constant_modulo("L") for P in primes if P.dimension() == 2) == [-25, 25]
+    S = TrigRing(["x"], ["L"])
+    Q = S.ideal(["2*cos(x) - 1", "L - 3"])
+    assert Q.constant_modulo("L*cos(x)") == Fraction(3, 2)
+    assert Q.constant_modulo("sin(x)**2") == Fraction(3, 4)
+    assert Q.constant_modulo("sin(x)") is None            # sin(x) = +-sqrt(3)/2
+    assert S.ideal(["1"]).constant_modulo("sin(x)") == 0
 
 
 def test_reflected_normal_forms_are_the_converted_ones(eq1):

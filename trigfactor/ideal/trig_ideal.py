@@ -6,7 +6,8 @@ the circle relations ``c_k**2 + s_k**2 - 1`` (always included).  The methods
 are thin wrappers over the polynomial engine (:mod:`trigfactor.groebner.bases`,
 :mod:`trigfactor.groebner.ideal_ops`, :mod:`trigfactor.decompose.dispatch`) and convert back to
 trig form: :meth:`TrigIdeal.trig_generators` gives a short list of
-multiple-angle generators of the same ideal.
+multiple-angle generators of the same ideal.  Membership tests and normal forms
+(``contains``, ``reduce``, ``constant_modulo``) live in :mod:`trigfactor.ideal.membership`.
 """
 
 from __future__ import annotations
@@ -21,9 +22,9 @@ from trigfactor.errors import IdealError, TrigParseError, deadline_for, timeout_
 from trigfactor.groebner.bases import MonomialOrder, groebner
 from trigfactor.groebner.ideal_ops import (BasisMembership, dimension_of, eliminate, intersect,
                                            quotient, radical_contains, saturate)
-from trigfactor.groebner.reduction import BasisReducer
 from trigfactor.ideal.cs_polynomial import CSPolynomial
 from trigfactor.ideal.generators import GeneratorChoice, _monic_image
+from trigfactor.ideal.membership import Membership
 from trigfactor.ideal.principal import principal_primes
 from trigfactor.ideal.solve import real_solutions
 from trigfactor.isolation import hard_limit
@@ -34,6 +35,7 @@ if TYPE_CHECKING:
     import flint
     import sympy
 
+    from trigfactor.groebner.reduction import BasisReducer
     from trigfactor.ideal.solve import RealPoint
 
 __all__ = ["TrigIdeal", "CSPolynomial", "ComponentList"]
@@ -70,7 +72,7 @@ def _dimension_known(ideal, **kwargs):
     return ideal._dimension is not None or "grevlex" in ideal._gb_cache
 
 
-class TrigIdeal(GeneratorChoice):
+class TrigIdeal(GeneratorChoice, Membership):
     """An ideal of trig polynomials (circle relations always included).
 
     Parameters
@@ -106,7 +108,7 @@ class TrigIdeal(GeneratorChoice):
             self._gb_cache["grevlex"] = _basis
         self._prime = _prime
         self._trig_gens: tuple[TrigPoly, ...] | None = None
-        self._trig_work = None      # (sorted candidates, indices kept) of trig_generators
+        self._trig_work = None      # (sorted candidates, indices kept, their degrees) of trig_generators
         self._dimension: int | None = None
         self._mirror = None         # (other, flips): this ideal is other reflected (see below)
         self._peers = ()            # ideals whose trig generators' choice may carry over
@@ -214,46 +216,6 @@ class TrigIdeal(GeneratorChoice):
         basis = self._basis()
         return len(basis) == 1 and basis[0].is_constant() and not basis[0].is_zero()
 
-    def contains(self, p: object) -> bool:
-        """True when ``p`` lies in the ideal.
-
-        The reduced basis is converted to FLINT's integer form once per ideal
-        (:class:`~trigfactor.groebner.membership.BasisMembership`); each test is then one
-        reduction in C, so many tests on one ideal are cheap.
-
-        Parameters
-        ----------
-        p : TrigPoly or anything ``ring.parse`` reads
-
-        Returns
-        -------
-        bool
-
-        Examples
-        --------
-        >>> from trigfactor import TrigRing
-        >>> R = TrigRing(["x", "y"])
-        >>> P = R.ideal(["cos(x) - cos(y)", "sin(x) + sin(y)"])
-        >>> P.contains(R("sin(x + y)")), P.contains("sin(x - y)"), "0" in P
-        (True, False, True)
-        """
-        q = p if isinstance(p, TrigPoly) and p._ring is self._ring else self._coerce(p)
-        member = self._member
-        if member is None:
-            member = self._member = BasisMembership(self._basis(), self._ring.generator_names)
-        return member(q._poly)
-
-    def __contains__(self, p):
-        return self.contains(p)
-
-    def reduce(self, p: object) -> TrigPoly:
-        """Normal form of ``p`` modulo the grevlex basis, as a ring element."""
-        q = self._coerce(p)
-        if self._reducer is None:       # the basis in FLINT's integers once per ideal
-            self._reducer = BasisReducer(self._basis(), _order(self._ring, "grevlex", None),
-                                         self._ring.ctx)
-        return self._ring.from_flint(self._reducer(q._poly))
-
     def __eq__(self, other):
         """Mathematical equality: the same ideal of the same ring (compares reduced bases).
 
@@ -282,11 +244,6 @@ class TrigIdeal(GeneratorChoice):
         if isinstance(other, (list, tuple)):
             return TrigIdeal(self._ring, self._gens + tuple(self._coerce(p) for p in other))
         return TrigIdeal(self._ring, self._gens + (self._coerce(other),))
-
-    def issubset(self, other: TrigIdeal) -> bool:
-        """True when every generator of ``self`` lies in ``other``."""
-        self._ring.check_same(other._ring)
-        return all(other.contains(g) for g in self._gens)
 
     # -- dimension and structure ---------------------------------------------------
     @hard_limit(quick=_dimension_known)
@@ -388,7 +345,8 @@ class TrigIdeal(GeneratorChoice):
             kept = [_monic_image(ring, g, flips) for g in mirror[0]]
         else:
             d = deadline_for(timeout)
-            kept = (eliminate(self.flint_generators(), drop, ring.ctx, d) if drop
+            kept = (eliminate(_substituted(self._gb_cache.get("grevlex"), drop, ring.ctx)
+                              or self.flint_generators(), drop, ring.ctx, d) if drop
                     else self._basis(deadline=d))
         angles = [a for a in ring.angles if a in names]
         variables = [v for v in ring.variables if v in names]
@@ -511,7 +469,13 @@ class TrigIdeal(GeneratorChoice):
 
     def _component(self, comp):
         basis = _component_bases(comp)[1]
-        return self._from_basis(basis, prime=True)
+        out = self._from_basis(basis, prime=True)
+        # the decomposition knows each prime's dimension (Component.dimension): not read
+        # off the basis again
+        dim = getattr(comp, "dimension", None)
+        if isinstance(dim, int):
+            out._dimension = dim
+        return out
 
     # -- real points ----------------------------------------------------------------------
     @hard_limit()
@@ -570,6 +534,47 @@ class ComponentList(list):
         super().__init__(items)
         self.strategy = strategy
         self.stats = dict(stats or {})
+
+
+def _substituted(basis, drop, ctx):
+    """Generators of an ideal with the same elimination ideal onto the kept names, or None.
+
+    ``basis`` is the reduced grevlex basis (None when not computed).  An element
+    ``a*x + b*y`` (``x``, ``y`` single generators, ``x`` one to eliminate) lets ``x`` be
+    replaced by ``-b/a * y`` in every generator: the map is onto with kernel generated by
+    such elements of the ideal ``I``, so it is an isomorphism of ``Q[...]/I`` onto the
+    quotient by the images, the identity on the kept generators, and the elimination
+    ideals onto those are the same (so are their reduced bases, which
+    :func:`~trigfactor.groebner.ideal_ops.eliminate` returns: the same list).  A replaced
+    generator is never the image of another, so no chains.  The elimination then runs
+    in fewer generators (the 8-link's curves: 5 instead of 9).  None when no element
+    applies.
+    """
+    if not basis:
+        return None
+    gens = ctx.gens()
+    names = ctx.names()
+    drop = set(drop)
+    images = {}         # generator index -> (index of its image, factor)
+    targets = set()
+    for g in basis:
+        if len(g) != 2 or g.total_degree() != 1:
+            continue
+        (e0, e1), (c0, c1) = g.monoms(), g.coeffs()
+        if sum(e0) != 1 or sum(e1) != 1:
+            continue            # a constant term
+        i, j = list(e0).index(1), list(e1).index(1)
+        for x, y, cx, cy in ((j, i, c1, c0), (i, j, c0, c1)):
+            if names[x] in drop and x not in images and x not in targets and y not in images:
+                images[x] = (y, -cy / cx)
+                targets.add(y)
+                break
+    if not images:
+        return None
+    args = [gens[images[k][0]] * images[k][1] if k in images else gens[k]
+            for k in range(len(gens))]
+    # the images of the basis generate the image of the ideal (its circle relations too)
+    return [q for q in (p.compose(*args, ctx=ctx) for p in basis) if not q.is_zero()]
 
 
 def _component_bases(comp):
