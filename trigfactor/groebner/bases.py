@@ -26,7 +26,8 @@ from trigfactor.groebner.buchberger import buchberger as _buchberger
 from trigfactor.groebner.buchberger import interreduce as _interreduce
 from trigfactor.groebner.buchberger import naive_reduced_basis as _naive_reduced_basis
 from trigfactor.groebner.fglm import fglm, is_zero_dimensional
-from trigfactor.groebner.orders import MonomialOrder, _Realisation, as_order, context_of
+from trigfactor.groebner.orders import (MonomialOrder, _Realisation, as_order, context_of,
+                                        rational_twin)
 from trigfactor.groebner.reduction import (_remember_integers, integer_multiple, is_groebner,
                                            leading_monomial, leading_term, reduce)
 
@@ -130,15 +131,18 @@ def _groebner_pair(polys, order, ctx, deadline, method="auto", direct=False):
     own = real.identity and real.ctx.nvars() == ctx.nvars()
     if own and real.user_images(ctx)[0] is real.ctx:
         # the working context is ctx's integer twin: a change of coefficients only
-        basis = [flint.fmpq_mpoly(w) / flint.fmpq(w.leading_coefficient()) for w in work]
-        if basis[0].context() is not ctx:
-            basis = [real.from_work(w, ctx) for w in work]
+        basis = [_monic(rational_twin(w, ctx), w.leading_coefficient()) for w in work]
     else:
         basis = [real.from_work(w, ctx) for w in work]
     if own:
         _remember_integers(list(zip(basis, work)))
         return basis, work
     return basis, None
+
+
+def _monic(q, lc):
+    """``q / lc`` (``lc`` the leading coefficient, a nonzero ``fmpz``)."""
+    return q if lc == 1 else q / flint.fmpq(lc)
 
 
 def _groebner_work(polys, order, ctx, deadline, method="auto", direct=False):

@@ -15,15 +15,14 @@ correction, since FLINT's lcm of two images is not the image of the lcm.
 
 from __future__ import annotations
 
-import functools
 import itertools
 import operator
-import re
 from typing import TYPE_CHECKING
 
 import flint
 
 from trigfactor.errors import IdealError
+from trigfactor.groebner.flintctx import integer_context, names_of, plain_names, rational_twin
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Iterable, Sequence
@@ -301,7 +300,7 @@ class _Realisation:
         homogenising one, to 1)."""
         cached = self._user.get(user_ctx)
         if cached is None:
-            zctx = flint.fmpz_mpoly_ctx.get(tuple(user_ctx.names()), user_ctx.ordering())
+            zctx = integer_context(names_of(user_ctx), user_ctx.ordering())
             images = [zctx.constant(1)] * self.ctx.nvars()
             gens = zctx.gens()
             for c, i in enumerate(self.perm):
@@ -320,11 +319,7 @@ class _Realisation:
         zctx, default = self.user_images(user_ctx)
         if w.context() is not zctx:
             w = w.compose(*(images or default), ctx=zctx)
-        q = flint.fmpq_mpoly(w)
-        if q.context() is not user_ctx:
-            # (a context made outside the cache of ``get``: equal, not the same)
-            q = user_ctx.from_dict(q.to_dict())
-        return q
+        return rational_twin(w, user_ctx)
 
     # -- monomials ---------------------------------------------------------
     def _make_work_key(self):
@@ -391,22 +386,30 @@ class _Realisation:
         tuples and coefficients of the terms, built as Python objects and handed to
         ``from_dict``, cost 2.8x as much (376 against 135 us on a 74-term
         polynomial in 9 variables), and this conversion runs hundreds of times in a
-        small decomposition.
+        small decomposition.  Most polynomials met have integer coefficients already
+        (no ``/`` in the printed form): the denominator is looked for only otherwise.
 
         >>> import flint
         >>> q = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
         >>> x, y = q.gens()
         >>> _Realisation._integer_form(x / 2 - y / 3, flint.fmpz_mpoly_ctx.get(("y", "x"), "lex"))
         (-2*y + 3*x, 6)
+        >>> _Realisation._integer_form(4*x - y, flint.fmpz_mpoly_ctx.get(("x", "y"), "lex"))
+        (4*x - y, 1)
         """
+        if plain_names(p.context()) and plain_names(zctx):
+            text = p.str()
+            den = _ONE
+            if "/" in text:
+                den = flint.fmpq_poly(p.coeffs()).denom()
+                text = (p * den).str()
+            w = flint.fmpz_mpoly(text, zctx)
+            if len(w) == len(p):
+                return w, den
+        # A name that is not an identifier (``x+y``) would be read as an expression.
         coeffs = p.coeffs()
         den = flint.fmpq_poly(coeffs).denom() if coeffs else flint.fmpz(1)
         q = p * den if den != 1 else p
-        if _plain_names(p.context()) and _plain_names(zctx):
-            w = flint.fmpz_mpoly(q.str(), zctx)
-            if len(w) == len(q):
-                return w, den
-        # A name that is not an identifier (``x+y``) would be read as an expression.
         names = tuple(p.context().names())
         own = zctx if tuple(zctx.names()) == names else flint.fmpz_mpoly_ctx.get(names, "lex")
         w = own.from_dict(dict(zip(q.monoms(), [int(c) for c in q.coeffs()])))
@@ -423,7 +426,7 @@ class _Realisation:
             if self.identity:
                 w, den = self._integer_form(p, self.ctx)
             else:
-                zctx = flint.fmpz_mpoly_ctx.get(self.names, "lex")
+                zctx = integer_context(self.names, "lex")
                 w, den = self._integer_form(p, zctx)
                 w = w.compose(*self.uimages, ctx=self.ctx)
         elif p.context() is self.ctx:
@@ -453,15 +456,7 @@ class _Realisation:
 
 _REALISATIONS: dict = {}   # (order, names) -> _Realisation, shared by equal orders
 
-
-_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
-
-
-@functools.lru_cache(maxsize=1024)
-def _plain_names(ctx):
-    """Whether every generator name of the (interned, hashable) context ``ctx`` is an
-    identifier, so that FLINT's printer and parser round-trip its polynomials."""
-    return all(_IDENTIFIER.match(n) for n in ctx.names())
+_ONE = flint.fmpz(1)
 
 
 def context_of(polys):
@@ -484,7 +479,7 @@ def as_order(order, ctx):
     if isinstance(order, MonomialOrder):
         return order
     if isinstance(order, str) and order in _KINDS:
-        return MonomialOrder([(order, tuple(ctx.names()))])
+        return MonomialOrder([(order, names_of(ctx))])
     raise IdealError(
         f"order must be a MonomialOrder or one of {_KINDS!r}, not {order!r}", order)
 
