@@ -13,6 +13,7 @@ from functools import lru_cache
 import flint
 
 from trigfactor.errors import TimeoutExceeded
+from trigfactor.groebner.flintctx import names_of, plain_names, rational_context
 from trigfactor.groebner.orders import MonomialOrder
 
 __all__ = ["check_deadline", "working_context", "to_context", "fresh_name", "block_order",
@@ -35,7 +36,14 @@ def working_context(names):
     >>> working_context(["x", "y"]).ordering()
     <Ordering.degrevlex: 'degrevlex'>
     """
-    return flint.fmpq_mpoly_ctx.get(tuple(names), "degrevlex")
+    return rational_context(names, "degrevlex")
+
+
+#: Polynomials up to this many terms go between contexts through FLINT's printer and
+#: parser: python-flint's ``project_to_context`` first infers the generator mapping in
+#: Python (about 7 us), which the parser's C beats on short polynomials (4 terms in 9
+#: variables: 8 against 11 us); from about 10 terms on, the projection is the faster.
+_SHORT = 6
 
 
 def to_context(p, ctx):
@@ -45,9 +53,18 @@ def to_context(p, ctx):
     >>> x, y = a.gens()
     >>> to_context(x**2 + y, b)
     x^2 + y
+    >>> to_context((x + y)**9, b) == (b.gens()[2] + b.gens()[1])**9
+    True
     """
-    if p.context() is ctx:
+    pctx = p.context()
+    if pctx is ctx:
         return p
+    if (len(p) <= _SHORT and type(p) is flint.fmpq_mpoly and type(ctx) is flint.fmpq_mpoly_ctx
+            and plain_names(pctx) and plain_names(ctx)):
+        try:
+            return flint.fmpq_mpoly(p.str(), ctx)
+        except ValueError:
+            pass    # a generator that ctx lacks: the projection's own answer
     return p.project_to_context(ctx)
 
 
@@ -67,6 +84,9 @@ def fresh_name(base, taken):
 @lru_cache(maxsize=256)
 def _grevlex(names):
     return MonomialOrder.grevlex(list(names))
+
+
+_GREVLEX: dict = {}   # context -> its grevlex order (lru_cache hashes the names tuple)
 
 
 @lru_cache(maxsize=1024)
@@ -89,7 +109,12 @@ def grevlex_of(ctx):
     >>> grevlex_of(working_context(["a", "b"]))
     MonomialOrder.grevlex(['a', 'b'])
     """
-    return _grevlex(tuple(ctx.names()))
+    got = _GREVLEX.get(ctx)
+    if got is None:
+        if len(_GREVLEX) >= 1024:
+            _GREVLEX.clear()
+        got = _GREVLEX[ctx] = _grevlex(names_of(ctx))
+    return got
 
 
 def is_unit(basis):

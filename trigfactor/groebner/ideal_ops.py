@@ -47,6 +47,7 @@ from trigfactor.errors import IdealError, VerificationError, timeout_step
 from trigfactor.groebner.bases import _groebner_pair, groebner
 from trigfactor.groebner.contexts import (block_order, check_deadline, fresh_name, grevlex_of,
                                           is_unit, to_context, working_context)
+from trigfactor.groebner.flintctx import names_of
 from trigfactor.groebner.dimension import (dimension_of, independent_set, leading_exponents,
                                            maximal_independent_set, vector_space_dimension)
 from trigfactor.groebner.membership import (BasisMembership, IntegerGrevlex, _remember_integer_basis,
@@ -79,7 +80,7 @@ def gb(polys, ctx, order=None, deadline=None, memo=None):
     """
     if memo is not None:
         polys = list(polys)
-        key = ("gb", tuple(ctx.names()), order) + tuple(id(p) for p in polys)
+        key = ("gb", names_of(ctx), order) + tuple(id(p) for p in polys)
         hit = memo.get(key)
         if hit is None or any(a is not b for a, b in zip(hit[0], polys)):
             hit = memo[key] = (polys, gb(polys, ctx, order, deadline))

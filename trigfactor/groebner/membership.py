@@ -13,6 +13,7 @@ import flint
 
 from trigfactor.groebner.buchberger import NAIVE_LIMITS
 from trigfactor.groebner.contexts import grevlex_of, is_unit
+from trigfactor.groebner.flintctx import integer_context, names_of
 from trigfactor.groebner.reduction import integer_multiple
 from trigfactor.groebner.reduction import reduce as _gb_reduce
 
@@ -39,7 +40,7 @@ def integer_basis(basis, ctx):
     hit = _ZCACHE.get(id(basis))
     if hit is not None and hit[0] is basis:
         return hit[1]
-    zctx = flint.fmpz_mpoly_ctx.get(tuple(ctx.names()), "degrevlex")
+    zctx = integer_context(names_of(ctx))
     vec = flint.fmpz_mpoly_vec([integer_multiple(g, zctx) for g in basis], zctx)
     _remember_integer_basis(basis, vec)
     return vec
@@ -213,7 +214,7 @@ class IntegerGrevlex:
     """
 
     def __init__(self, names):
-        self.ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "degrevlex")
+        self.ctx = integer_context(names)
 
     def integral(self, p):
         """An integer multiple of the rational polynomial ``p``, in :attr:`ctx`."""
@@ -324,7 +325,7 @@ class BasisMembership:
     __slots__ = ("_ctx", "_unit", "_vec")
 
     def __init__(self, basis, names):
-        self._ctx = flint.fmpz_mpoly_ctx.get(tuple(names), "degrevlex")
+        self._ctx = integer_context(names)
         ints = [integer_multiple(g, self._ctx) for g in basis if not g.is_zero()]
         self._unit = any(w.is_constant() for w in ints)
         self._vec = flint.fmpz_mpoly_vec(ints, self._ctx) if ints else None
