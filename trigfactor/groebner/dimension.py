@@ -41,29 +41,35 @@ def independent_set(lead_exps, nvars, among=None):
     >>> independent_set([(1, 0), (0, 1)], 2)
     ()
     """
-    supports = [frozenset(i for i, e in enumerate(m) if e) for m in lead_exps]
-    if any(not s for s in supports):
-        return None                       # unit ideal
+    # supports and candidate sets as bit masks: "s is inside chosen" is one AND
+    supports = []
+    for m in lead_exps:
+        bits = 0
+        for i, e in enumerate(m):
+            if e:
+                bits |= 1 << i
+        if not bits:
+            return None                   # unit ideal
+        supports.append(bits)
+    supports = list(set(supports))
     cand = list(range(nvars)) if among is None else list(among)
     cand.reverse()
-    best = ()
+    masks = [1 << c for c in cand]
+    best_bits, best_len = 0, 0
 
-    def ok(chosen):
-        return all(not s <= chosen for s in supports)
-
-    def dfs(start, chosen):
-        nonlocal best
-        if len(chosen) > len(best):
-            best = tuple(sorted(chosen))
-        if len(chosen) + (len(cand) - start) <= len(best):
+    def dfs(start, chosen, size):
+        nonlocal best_bits, best_len
+        if size > best_len:
+            best_bits, best_len = chosen, size
+        if size + (len(cand) - start) <= best_len:
             return
         for pos in range(start, len(cand)):
-            nxt = chosen | {cand[pos]}
-            if ok(nxt):
-                dfs(pos + 1, nxt)
+            nxt = chosen | masks[pos]
+            if all(s & ~nxt for s in supports):
+                dfs(pos + 1, nxt, size + 1)
 
-    dfs(0, frozenset())
-    return best
+    dfs(0, 0, 0)
+    return tuple(i for i in range(best_bits.bit_length()) if best_bits >> i & 1)
 
 
 def dimension_of(basis, ctx):

@@ -11,7 +11,11 @@ import threading
 import flint
 
 from trigfactor.errors import IdealError
+from trigfactor.groebner.flintctx import names_of
 from trigfactor.groebner.orders import MonomialOrder, _Realisation, as_order, context_of  # noqa: F401 (doctests)
+
+_FLINT_OF = {"lex": flint.Ordering.lex, "deglex": flint.Ordering.deglex,
+             "grevlex": flint.Ordering.degrevlex}
 
 __all__ = ["reduce", "reduce_many", "BasisReducer", "leading_monomial", "leading_term",
            "is_groebner", "integer_multiple"]
@@ -183,7 +187,10 @@ def leading_monomial(p, order):
         raise IdealError("the zero polynomial has no leading monomial", p)
     ctx = p.context()
     order = as_order(order, ctx)
-    return max(p.monoms(), key=order.sort_key(tuple(ctx.names())))
+    real = _Realisation.get(order, names_of(ctx))
+    if real.identity and _FLINT_OF.get(order.kind) == ctx.ordering():
+        return p.monomial(0)            # FLINT stores the leading term first
+    return max(p.monoms(), key=real.lead_key())
 
 
 def leading_term(p, order):
