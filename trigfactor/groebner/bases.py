@@ -140,6 +140,31 @@ def _groebner_pair(polys, order, ctx, deadline, method="auto", direct=False):
     return basis, None
 
 
+def _reversed_exponents(item):
+    return item[0][::-1]
+
+
+def _degree(item):
+    return sum(item[0])
+
+
+def _by_leading(real, work):
+    """The working polynomials ``work`` sorted by leading monomial, ascending (stable).
+
+    Ascending grevlex is ascending degree, and at equal degree *descending* reversed
+    exponent tuples: two stable sorts on plain tuples, a quarter faster than one sort
+    on the negated key of :meth:`~trigfactor.groebner.orders._Realisation.work_key`
+    (a 74-element basis in 13 variables: 220 against 300 us, half of it reading the
+    leading monomials)."""
+    if real.native and real.order.kind == "grevlex":
+        keyed = [(w.monomial(0), w) for w in work]
+        keyed.sort(key=_reversed_exponents, reverse=True)
+        keyed.sort(key=_degree)
+        return [w for _, w in keyed]
+    key = real.work_key
+    return sorted(work, key=lambda w: key(w.monomial(0)))
+
+
 def _monic(q, lc):
     """``q / lc`` (``lc`` the leading coefficient, a nonzero ``fmpz``)."""
     return q if lc == 1 else q / flint.fmpq(lc)
@@ -183,7 +208,7 @@ def _groebner_work(polys, order, ctx, deadline, method="auto", direct=False):
                     return real, None
                 return real, _reduced_sorted(real, work, deadline)
             swork = (None if naive[0].is_constant()
-                     else sorted(naive, key=lambda w: sreal.work_key(w.monomial(0))))
+                     else _by_leading(sreal, naive))
         else:
             sreal, swork = _groebner_work(polys, source, ctx, deadline, method)
         if swork is None:
@@ -211,8 +236,6 @@ def _groebner_work(polys, order, ctx, deadline, method="auto", direct=False):
             work = [integer_multiple(p, real.ctx) for p in polys]
         else:
             work = [real.to_work(p) for p in polys]
-        # graded: the first term has the largest degree, the last the smallest
-        homogeneous = all(sum(w.monomial(0)) == sum(w.monomial(len(w) - 1)) for w in work)
         if method == "auto":
             # FLINT runs on the inputs as they are: its size limits, not a
             # homogenisation, keep the coefficient growth in check.
@@ -220,8 +243,9 @@ def _groebner_work(polys, order, ctx, deadline, method="auto", direct=False):
             if naive is not None:
                 if naive[0].is_constant():
                     return real, None
-                return real, sorted(naive, key=lambda w: real.work_key(w.monomial(0)))
-        if not homogeneous:
+                return real, _by_leading(real, naive)
+        # graded: the first term has the largest degree, the last the smallest
+        if not all(w.total_degree() == sum(w.monomial(len(w) - 1)) for w in work):
             # Homogeneous computations keep every reduction inside one degree;
             # run directly, sugar or not, small random 4-variable ideals went
             # through 10**5-bit coefficients (and past any deadline) to 100-bit
@@ -242,7 +266,7 @@ def _reduced_sorted(real, work, deadline):
     """The reduced basis of the Gröbner basis ``work``, sorted by leading monomial."""
     if deadline is not None and time.monotonic() > deadline:
         raise TimeoutExceeded("Gröbner basis computation ran past its deadline")
-    return sorted(_interreduce(real, work), key=lambda w: real.work_key(w.monomial(0)))
+    return _by_leading(real, _interreduce(real, work))
 
 
 def _homogenised_basis(terms, order, names, deadline):
