@@ -13,6 +13,8 @@ On the GTZ leaf of issue 15's first hanging ideal the six saturations by leading
 coefficients of degree up to 6 took 20 s; the six tests take 1 s.
 """
 
+import operator
+
 import flint
 
 from trigfactor.groebner.contexts import check_deadline, fresh_name, working_context
@@ -25,8 +27,14 @@ __all__ = ["hilbert_numerator", "minimal_monomials", "is_nonzerodivisor", "satur
 def minimal_monomials(ms):
     """The minimal elements (for divisibility) of the exponent tuples ``ms``, as a frozenset."""
     out = []
+    le = operator.le
     for m in sorted(set(ms), key=sum):
-        if not any(all(a <= b for a, b in zip(o, m)) for o in out):
+        # (map over the C comparison: this test runs tens of thousands of times in the
+        # Hilbert series of one non-zero-divisor test)
+        for o in out:
+            if all(map(le, o, m)):
+                break
+        else:
             out.append(m)
     return frozenset(out)
 

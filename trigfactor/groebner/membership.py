@@ -93,7 +93,11 @@ def same_ideal(a, b):
     >>> same_ideal(gb([x + y, x - y], ctx), gb([x, y], ctx))
     True
     """
-    return len(a) == len(b) and all(p == q for p, q in zip(sorted(a, key=str), sorted(b, key=str)))
+    if len(a) != len(b):
+        return False
+    if all(p == q for p, q in zip(a, b)):
+        return True     # (reduced bases sorted alike: no printing needed)
+    return all(p == q for p, q in zip(sorted(a, key=str), sorted(b, key=str)))
 
 
 def basis_key(basis):

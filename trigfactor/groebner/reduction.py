@@ -37,10 +37,12 @@ def _disjoint(a, b):
 
 #: id(p) -> (p, primitive integer multiple), for inputs met again.  Safe across threads:
 #: an entry keeps ``p`` alive (its id is not reused while it is there) and a hit is taken
-#: only when the stored object *is* ``p``; the lock makes "clear when full, then insert"
-#: one step, so a concurrent computation never sees a half-updated cache.
+#: only when the stored object *is* ``p``.  Inserts are single dict stores; the lock only
+#: keeps two threads from clearing the full cache at once (a clear between the inserts of
+#: another thread can lose entries, never make a wrong one).
 _INTEGERS = {}
 _INTEGERS_LOCK = threading.Lock()
+_INTEGERS_LIMIT = 4096
 
 
 def integer_multiple(p, zctx):
@@ -59,22 +61,25 @@ def integer_multiple(p, zctx):
     if hit is not None and hit[0] is p and hit[1].context() is zctx:
         return hit[1]
     w = _Realisation._integer_form(p, zctx)[0].primitive()[1]
-    _remember_integer(p, w)
+    if len(_INTEGERS) >= _INTEGERS_LIMIT:
+        _clear_integers(1)
+    _INTEGERS[id(p)] = (p, w)
     return w
 
 
-def _remember_integer(p, w):
-    _remember_integers([(p, w)])
+def _clear_integers(room):
+    with _INTEGERS_LOCK:
+        if len(_INTEGERS) + room > _INTEGERS_LIMIT:
+            _INTEGERS.clear()
 
 
 def _remember_integers(pairs):
-    """Remember ``(p, w)`` pairs (``w`` the integer form of ``p``) under one lock: a
-    basis is stored at once, not element by element."""
-    with _INTEGERS_LOCK:
-        if len(_INTEGERS) + len(pairs) > 4096:
-            _INTEGERS.clear()
-        for p, w in pairs:
-            _INTEGERS[id(p)] = (p, w)
+    """Remember ``(p, w)`` pairs (``w`` the integer form of ``p``): a basis at once."""
+    if len(_INTEGERS) + len(pairs) > _INTEGERS_LIMIT:
+        _clear_integers(len(pairs))
+    for p, w in pairs:
+        _INTEGERS[id(p)] = (p, w)
+
 
 def reduce(p, basis, order):
     """Normal form of ``p`` modulo the Gröbner basis ``basis``, exactly over Q.
@@ -136,7 +141,7 @@ class BasisReducer:
             # nothing to reduce by, or the unit ideal (every normal form zero)
             self._state = bool(basis)
             return
-        real = _Realisation.get(order, tuple(ctx.names()))
+        real = _Realisation.get(order, names_of(ctx))
         # FLINT's remainder is a primitive part, so known only up to a scalar.
         # Reducing w - u for a fresh variable u fixes the scalar: the term u is
         # irreducible (no leading monomial divides it) and keeps coefficient -1
@@ -163,8 +168,16 @@ class BasisReducer:
         if state is False or p.is_zero():
             return p
         real, up, ectx, vec, ugen, uexp, down = state
-        w, lam = real.to_work_scaled(p)          # w = lam * p
-        r = (w.compose(*up, ctx=ectx) - ugen).reduction_primitive_part(vec)
+        if real.identity and type(p) is flint.fmpq_mpoly:
+            # the working generators are p's, in p's order: p read straight into the
+            # extended context (one parse, no composition)
+            w, den = _Realisation._integer_form(p, ectx)
+            content, w = w.primitive()
+            lam = flint.fmpq(den) / flint.fmpq(content)      # w = lam * p
+        else:
+            w, lam = real.to_work_scaled(p)
+            w = w.compose(*up, ctx=ectx)
+        r = (w - ugen).reduction_primitive_part(vec)
         kappa = r[uexp]                          # r = (lam*NF(p) - u) * (-kappa)
         nf = real.to_user(r - kappa * ugen, self._ctx, down)
         return nf / (-flint.fmpq(kappa) * lam)
