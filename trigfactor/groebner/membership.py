@@ -97,6 +97,18 @@ def same_ideal(a, b):
         return False
     if all(p == q for p, q in zip(a, b)):
         return True     # (reduced bases sorted alike: no printing needed)
+    # Equal sets sort alike under a key that is one-to-one on them: the leading
+    # monomials (FLINT's first terms) usually are, and cost less than printing.
+    ka = {p.monomial(0): p for p in a}
+    if len(ka) == len(a):
+        kb = {}
+        for q in b:
+            m = q.monomial(0)
+            p = ka.get(m)
+            if p is None or m in kb or p != q:
+                return False
+            kb[m] = q
+        return True
     return all(p == q for p, q in zip(sorted(a, key=str), sorted(b, key=str)))
 
 
