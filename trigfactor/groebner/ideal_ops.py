@@ -155,7 +155,7 @@ def saturate(polys, h, ctx, deadline=None):
     if h.total_degree() == 1:
         return _saturate_linear(polys, h, ctx, deadline)
     big, (y,) = _extended(ctx, ["_y"])
-    yv = big.gens()[0]
+    yv = big.gen(0)
     lifted = [to_context(p, big) for p in polys] + [1 - yv * to_context(h, big)]
     order = block_order([[y], list(ctx.names())])
     G = groebner(lifted, order, deadline=deadline)
@@ -209,9 +209,9 @@ def _saturate_linear(basis, h, ctx, deadline=None):
         return G                                   # J : v^oo = J, so I : h^oo = I
     # divide out v, dehomogenise and undo the change of coordinates
     out = []
-    back = [ctx.gens()[names.index(n)] if n != w else ctx.constant(1) for n in hnames]
+    back = [gens[names.index(n)] if n != w else ctx.constant(1) for n in hnames]
     back[vi] = h
-    v = hctx.gens()[vi]
+    v = hctx.gen(vi)
     for p, k in zip(H, powers):
         q = p // v**k if k else p                  # exact: v**k divides every term
         out.append(q.compose(*back, ctx=ctx))
@@ -231,7 +231,7 @@ def intersect(a, b, ctx, deadline=None):
     if not a or not b:
         return []
     big, (t,) = _extended(ctx, ["_t"])
-    tv = big.gens()[0]
+    tv = big.gen(0)
     polys = [tv * to_context(p, big) for p in a] + [(1 - tv) * to_context(p, big) for p in b]
     order = block_order([[t], list(ctx.names())])
     # the homogenised generators completed directly when FLINT cannot give their grevlex
@@ -331,6 +331,6 @@ def radical_contains(basis, f, ctx, deadline=None):
     if f.is_zero() or small_power_in(f, basis, ctx):
         return True
     big, (y,) = _extended(ctx, ["_r"])
-    yv = big.gens()[0]
+    yv = big.gen(0)
     lifted = [to_context(p, big) for p in basis] + [1 - yv * to_context(f, big)]
     return is_unit(gb(lifted, big, deadline=deadline))

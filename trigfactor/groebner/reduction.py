@@ -156,8 +156,12 @@ class BasisReducer:
         # straight from the extended working context to the caller's (u is gone)
         zctx, images = real.user_images(ctx)
         down = list(images) + [zctx.constant(0)]
-        vec = flint.fmpz_mpoly_vec([real.to_work(g).compose(*up, ctx=ectx) for g in basis],
-                                   ectx)
+        if real.identity and all(type(g) is flint.fmpq_mpoly for g in basis):
+            # (the working generators are the caller's: read straight into ectx)
+            work = [_Realisation._integer_form(g, ectx)[0].primitive()[1] for g in basis]
+        else:
+            work = [real.to_work(g).compose(*up, ctx=ectx) for g in basis]
+        vec = flint.fmpz_mpoly_vec(work, ectx)
         self._state = (real, up, ectx, vec, ectx.gen(n), (0,) * n + (1,), down)
 
     def __call__(self, p):
