@@ -26,8 +26,8 @@ from trigfactor.groebner.buchberger import buchberger as _buchberger
 from trigfactor.groebner.buchberger import interreduce as _interreduce
 from trigfactor.groebner.buchberger import naive_reduced_basis as _naive_reduced_basis
 from trigfactor.groebner.fglm import fglm, is_zero_dimensional
-from trigfactor.groebner.orders import (MonomialOrder, _Realisation, as_order, context_of,
-                                        rational_twin)
+from trigfactor.groebner.flintctx import rational_twin
+from trigfactor.groebner.orders import MonomialOrder, _Realisation, as_order, context_of
 from trigfactor.groebner.reduction import (_remember_integers, integer_multiple, is_groebner,
                                            leading_monomial, leading_term, reduce)
 

@@ -3,9 +3,9 @@
 python-flint builds the tuple of generator names anew on every ``ctx.names()`` call and
 looks contexts up by name and ordering in ``fmpz_mpoly_ctx.get``; each costs 1-4 us, a
 conversion ``fmpq_mpoly(w)`` of an integer polynomial about 5 us of which the lookup of
-its rational context is most.  The engine makes thousands of these calls in a small
-decomposition (the paper's Eq. (1): about 500 conversions and 1500 lookups), on a few
-dozen contexts: here each answer is computed once per context.
+its rational context is most.  The engine makes these calls by the thousand in a
+small decomposition (the paper's Eq. (1) converts about 500 integer polynomials back to
+Q), on a few dozen contexts: here each answer is computed once per context.
 
 Contexts from ``get`` are interned by python-flint and live as long as the process; the
 caches below hold at most a few thousand entries and are cleared when full.  Every
