@@ -15,15 +15,14 @@ correction, since FLINT's lcm of two images is not the image of the lcm.
 
 from __future__ import annotations
 
-import functools
 import itertools
 import operator
-import re
 from typing import TYPE_CHECKING
 
 import flint
 
 from trigfactor.errors import IdealError
+from trigfactor.groebner.flintctx import integer_context, names_of, plain_names, rational_twin
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Iterable, Sequence
@@ -253,6 +252,7 @@ class _Realisation:
             self.xpos = tuple(xpos)
             self.ctx = flint.fmpz_mpoly_ctx.get(tuple(work_names), "lex")
         self.work_key = self._make_work_key()
+        self._lead_key = None
         self._images()
 
     @classmethod
@@ -301,7 +301,7 @@ class _Realisation:
         homogenising one, to 1)."""
         cached = self._user.get(user_ctx)
         if cached is None:
-            zctx = flint.fmpz_mpoly_ctx.get(tuple(user_ctx.names()), user_ctx.ordering())
+            zctx = integer_context(names_of(user_ctx), user_ctx.ordering())
             images = [zctx.constant(1)] * self.ctx.nvars()
             gens = zctx.gens()
             for c, i in enumerate(self.perm):
@@ -320,11 +320,7 @@ class _Realisation:
         zctx, default = self.user_images(user_ctx)
         if w.context() is not zctx:
             w = w.compose(*(images or default), ctx=zctx)
-        q = flint.fmpq_mpoly(w)
-        if q.context() is not user_ctx:
-            # (a context made outside the cache of ``get``: equal, not the same)
-            q = user_ctx.from_dict(q.to_dict())
-        return q
+        return rational_twin(w, user_ctx)
 
     # -- monomials ---------------------------------------------------------
     def _make_work_key(self):
@@ -372,6 +368,41 @@ class _Realisation:
                     f"{self.order!r} does not list it", self.names[i])
         return self.work_key(self.embed(tuple(e[i] for i in self.perm)))
 
+    def lead_key(self):
+        """A key on user exponent tuples that orders them as :meth:`user_key` does, built
+        for speed: per block, ``operator.itemgetter`` picks the exponents and the key is
+        the block degree (graded blocks) and the exponents, negated and reversed for
+        grevlex (the embedding's prefix sums compare in the same way; the tests check
+        the two keys against each other).  Unlisted generators are checked as there."""
+        cached = self._lead_key
+        if cached is not None:
+            return cached
+        index = {n: i for i, n in enumerate(self.names)}
+        parts = []
+        for kind, bnames in self.order.blocks:
+            idx = [index[v] for v in bnames]
+            if kind == "grevlex":
+                idx.reverse()
+            get = operator.itemgetter(*idx)
+            parts.append((kind, get if len(idx) > 1 else (lambda e, g=get: (g(e),))))
+        unlisted, user_key = self.unlisted, self.user_key
+
+        def key(e):
+            if unlisted:
+                user_key(e)     # (raises for an unlisted generator that occurs)
+            out = ()
+            for kind, get in parts:
+                vals = get(e)
+                if kind == "lex":
+                    out += vals
+                elif kind == "deglex":
+                    out += (sum(vals),) + vals
+                else:
+                    out += (sum(vals),) + tuple([-v for v in vals])
+            return out
+        self._lead_key = key
+        return key
+
     # -- polynomials -------------------------------------------------------
     def _check_listed(self, p):
         if self.unlisted:
@@ -391,22 +422,40 @@ class _Realisation:
         tuples and coefficients of the terms, built as Python objects and handed to
         ``from_dict``, cost 2.8x as much (376 against 135 us on a 74-term
         polynomial in 9 variables), and this conversion runs hundreds of times in a
-        small decomposition.
+        small decomposition.  Most polynomials met have integer coefficients already
+        (no ``/`` in the printed form): the denominator is looked for only otherwise.
+        The answers are remembered by the printed form: the decomposition builds equal
+        polynomials afresh (half of the 1200 converted on the 3-chain were met before),
+        and printing costs a third of printing and parsing.
 
         >>> import flint
         >>> q = flint.fmpq_mpoly_ctx.get(("x", "y"), "lex")
         >>> x, y = q.gens()
         >>> _Realisation._integer_form(x / 2 - y / 3, flint.fmpz_mpoly_ctx.get(("y", "x"), "lex"))
         (-2*y + 3*x, 6)
+        >>> _Realisation._integer_form(4*x - y, flint.fmpz_mpoly_ctx.get(("x", "y"), "lex"))
+        (4*x - y, 1)
         """
+        if plain_names(p.context()) and plain_names(zctx):
+            text = p.str()
+            key = (zctx, text)
+            hit = _PARSED.get(key)
+            if hit is not None:
+                return hit
+            den = _ONE
+            if "/" in text:
+                den = flint.fmpq_poly(p.coeffs()).denom()
+                text = (p * den).str()
+            w = flint.fmpz_mpoly(text, zctx)
+            if len(w) == len(p):
+                if len(_PARSED) >= 4096:
+                    _PARSED.clear()
+                _PARSED[key] = (w, den)     # (w is never changed in place)
+                return w, den
+        # A name that is not an identifier (``x+y``) would be read as an expression.
         coeffs = p.coeffs()
         den = flint.fmpq_poly(coeffs).denom() if coeffs else flint.fmpz(1)
         q = p * den if den != 1 else p
-        if _plain_names(p.context()) and _plain_names(zctx):
-            w = flint.fmpz_mpoly(q.str(), zctx)
-            if len(w) == len(q):
-                return w, den
-        # A name that is not an identifier (``x+y``) would be read as an expression.
         names = tuple(p.context().names())
         own = zctx if tuple(zctx.names()) == names else flint.fmpz_mpoly_ctx.get(names, "lex")
         w = own.from_dict(dict(zip(q.monoms(), [int(c) for c in q.coeffs()])))
@@ -423,7 +472,7 @@ class _Realisation:
             if self.identity:
                 w, den = self._integer_form(p, self.ctx)
             else:
-                zctx = flint.fmpz_mpoly_ctx.get(self.names, "lex")
+                zctx = integer_context(self.names, "lex")
                 w, den = self._integer_form(p, zctx)
                 w = w.compose(*self.uimages, ctx=self.ctx)
         elif p.context() is self.ctx:
@@ -453,15 +502,10 @@ class _Realisation:
 
 _REALISATIONS: dict = {}   # (order, names) -> _Realisation, shared by equal orders
 
+_ONE = flint.fmpz(1)
 
-_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
-
-
-@functools.lru_cache(maxsize=1024)
-def _plain_names(ctx):
-    """Whether every generator name of the (interned, hashable) context ``ctx`` is an
-    identifier, so that FLINT's printer and parser round-trip its polynomials."""
-    return all(_IDENTIFIER.match(n) for n in ctx.names())
+#: (integer context, printed rational polynomial) -> its integer form and denominator
+_PARSED: dict = {}
 
 
 def context_of(polys):
@@ -484,7 +528,7 @@ def as_order(order, ctx):
     if isinstance(order, MonomialOrder):
         return order
     if isinstance(order, str) and order in _KINDS:
-        return MonomialOrder([(order, tuple(ctx.names()))])
+        return MonomialOrder([(order, names_of(ctx))])
     raise IdealError(
         f"order must be a MonomialOrder or one of {_KINDS!r}, not {order!r}", order)
 
