@@ -39,6 +39,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))   # run from a c
 
 from trigfactor.backends import BackendError, get  # noqa: E402
 from trigfactor.errors import TimeoutExceeded  # noqa: E402
+from trigfactor.groebner import clear_memos  # noqa: E402
 
 __all__ = ["Measurement", "Case", "Row", "time_call", "peer", "best_order", "run_cases",
            "format_table", "print_table"]
@@ -85,16 +86,21 @@ def _check_clock(clock):
     return clock
 
 
-def time_call(fn, *args, repeat=5, warmup=1, clock="cpu", **kwargs):
+def time_call(fn, *args, repeat=5, warmup=1, clock="cpu", setup=None, **kwargs):
     """Median time of ``fn(*args, **kwargs)`` in this process.
 
     Parameters
     ----------
     fn : callable
     repeat : int, optional
-        Timed runs (after ``warmup`` untimed ones, which fill caches and imports).
+        Timed runs (after ``warmup`` untimed ones, which load modules and build contexts).
     clock : {"cpu", "wall"}, optional
         ``time.process_time`` or ``time.perf_counter``.
+    setup : callable, optional
+        Called before each timed run, off the clock.  :func:`run_cases` passes
+        :func:`trigfactor.groebner.clear_memos`: the engine remembers polynomial values
+        across calls, and the same computation run again would find the previous run's
+        answers there, which the peers never get.
 
     Returns
     -------
@@ -105,6 +111,8 @@ def time_call(fn, *args, repeat=5, warmup=1, clock="cpu", **kwargs):
         fn(*args, **kwargs)
     runs = []
     for _ in range(repeat):
+        if setup is not None:
+            setup()
         t0 = tick()
         fn(*args, **kwargs)
         runs.append(tick() - t0)
@@ -205,7 +213,8 @@ def run_cases(cases, repeat=5, clock="cpu", peer_repeat=3):
     rows = []
     done = {}       # one measurement per peer callable, however many cases show it
     for case in cases:
-        ours = time_call(case.ours, repeat=repeat, clock=clock) if case.ours else Measurement(
+        ours = time_call(case.ours, repeat=repeat, clock=clock,
+                         setup=clear_memos) if case.ours else Measurement(
             note="-")
         peers = {}
         for name, measure in case.peers.items():

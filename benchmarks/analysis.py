@@ -83,6 +83,8 @@ def cpu_steps(system):
         # one top-level message starts each step (indented ones are the engine's)
         if not msg.startswith((" ", "still")):
             marks.append(time.process_time())
+    from trigfactor.groebner import clear_memos
+    clear_memos()       # a first call's conversions, as run_cases measures (benchmarks._peers)
     t0 = time.process_time()
     report = analyze(system, progress=say)
     ends = marks[1:len(STEPS)] + [time.process_time()]
@@ -138,7 +140,8 @@ def main(argv=None):
                           peers={"Sing minAssGTZ(Eq. 1) best order": sing}))
     # Singular's clock moves in 10 ms steps and this machine's speed drifts: the mean of
     # three runs in a process, the median of three processes
-    print("ours: CPU time in this process (median after a warm-up); Singular: its own CPU clock "
+    print("ours: CPU time in this process (median after a warm-up, the engine's memos emptied "
+          "before each run); Singular: its own CPU clock "
           "around minAssGTZ alone\n(start-up, library loading and input parsing excluded), "
           "mean of 3 runs in a process, median of 3 processes.")
     print_table(run_cases(cases, repeat=args.repeat, peer_repeat=3))

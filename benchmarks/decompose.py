@@ -46,7 +46,8 @@ __all__ = ["appendix_b", "eq1", "appendix_b_trig", "eq1_trig", "triangular_trig"
            "peer_orders", "cases", "main"]
 
 #: printed above the table: what each side's time covers
-CLOCKS = ("ours: CPU time in this process, median of the timed runs after a warm-up, the "
+CLOCKS = ("ours: CPU time in this process, median of the timed runs after a warm-up (the engine's "
+          "memos of polynomial values emptied before each run), the "
           "mandatory verification included;\npeers: their own CPU clock around the "
           "computation alone (process start-up, library loading and input parsing "
           "excluded),\nmedian over fresh processes; 'best order' = the fastest of several "
