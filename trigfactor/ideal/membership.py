@@ -11,7 +11,7 @@ component are one reduction in C each.
 from __future__ import annotations
 
 from fractions import Fraction
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import flint
 
@@ -32,7 +32,17 @@ class Membership:
     A base class only: it works on the attributes a ``TrigIdeal`` sets up.
     """
 
-    __slots__ = ()
+    if TYPE_CHECKING:       # what TrigIdeal provides, declared for the type checker only
+        _ring: Any
+        _gens: Any
+        _member: Any
+        _reducer: Any
+
+        def _coerce(self, p: object) -> TrigPoly: ...
+
+        def _basis(self, *args: Any, **kwargs: Any) -> Any: ...
+
+        def is_unit(self, *args: Any, **kwargs: Any) -> bool: ...
 
     def contains(self, p: object) -> bool:
         """True when ``p`` lies in the ideal.
