@@ -52,6 +52,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--k", type=int, nargs="+", default=[2, 3, 4])
     ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--peer-repeat", type=int, default=1,
+                    help="Singular processes per order (median; this machine's speed drifts, "
+                         "so 3 where the ratio matters)")
     ap.add_argument("--timeout", type=float, default=120.0,
                     help="seconds per Singular process (a timeout is reported, not raised)")
     ap.add_argument("--ring-timeout", type=float, default=None,
@@ -82,7 +85,7 @@ def main(argv=None):
         if k in whole:
             cases.append(Case(f"{k} chains: whole analysis", peers=peers,
                               ours=lambda s=system, r=runs: r.append(analyze(s).timings)))
-    print_table(run_cases(cases, repeat=args.repeat, peer_repeat=1))
+    print_table(run_cases(cases, repeat=args.repeat, peer_repeat=args.peer_repeat))
     print("\nsteps of our analysis (median wall-clock seconds):")
     for k, runs in steps.items():
         if runs:
