@@ -54,6 +54,17 @@ def independent_set(lead_exps, nvars, among=None):
     supports = list(set(supports))
     cand = list(range(nvars)) if among is None else list(among)
     cand.reverse()
+    # A variable in no leading monomial belongs to every largest set, and the first
+    # largest set in the search's order is that of the others with these added: searching
+    # only the others keeps the answer and removes the exponential cost of the free ones.
+    held = 0
+    for bits in supports:
+        held |= bits
+    free = 0
+    for c in cand:
+        if not held >> c & 1:
+            free |= 1 << c
+    cand = [c for c in cand if held >> c & 1]
     masks = [1 << c for c in cand]
     best_bits, best_len = 0, 0
 
@@ -69,6 +80,7 @@ def independent_set(lead_exps, nvars, among=None):
                 dfs(pos + 1, nxt, size + 1)
 
     dfs(0, 0, 0)
+    best_bits |= free
     return tuple(i for i in range(best_bits.bit_length()) if best_bits >> i & 1)
 
 
