@@ -13,7 +13,7 @@ from functools import lru_cache
 import flint
 
 from trigfactor.errors import TimeoutExceeded
-from trigfactor.groebner.flintctx import names_of, plain_names, rational_context
+from trigfactor.groebner.flintctx import names_of, plain_names, rational_context, remember
 from trigfactor.groebner.orders import MonomialOrder
 
 __all__ = ["check_deadline", "working_context", "to_context", "fresh_name", "block_order",
@@ -76,9 +76,7 @@ def to_context(p, ctx):
             pass    # a generator that ctx lacks: the projection's own answer
     if q is None:
         q = p.project_to_context(ctx)
-    if len(_MOVED) >= 4096:
-        _MOVED.clear()
-    _MOVED[key] = (p, q)     # (the entry keeps p alive: its id is not reused meanwhile)
+    remember(_MOVED, key, (p, q))     # (the entry keeps p alive: its id is not reused meanwhile)
     return q
 
 
@@ -129,11 +127,7 @@ def grevlex_of(ctx):
     MonomialOrder.grevlex(['a', 'b'])
     """
     got = _GREVLEX.get(ctx)
-    if got is None:
-        if len(_GREVLEX) >= 1024:
-            _GREVLEX.clear()
-        got = _GREVLEX[ctx] = _grevlex(names_of(ctx))
-    return got
+    return got if got is not None else remember(_GREVLEX, ctx, _grevlex(names_of(ctx)), 1024)
 
 
 def is_unit(basis):

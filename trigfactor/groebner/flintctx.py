@@ -18,7 +18,8 @@ import flint
 
 from trigfactor.errors import IdealError
 
-__all__ = ["names_of", "integer_context", "rational_context", "rational_twin", "plain_names"]
+__all__ = ["names_of", "integer_context", "rational_context", "rational_twin", "plain_names",
+           "remember"]
 
 _LIMIT = 4096
 
@@ -29,8 +30,15 @@ _TWINS: dict = {}
 _PLAIN: dict = {}
 
 
-def _store(cache, key, value):
-    if len(cache) >= _LIMIT:
+def remember(cache, key, value, limit=_LIMIT):
+    """``cache[key] = value``, the dict emptied first when it holds ``limit`` entries (the
+    engine's caches are bounded so, not by recency); returns ``value``.
+
+    >>> c = {}
+    >>> remember(c, "a", 1, limit=1), remember(c, "b", 2, limit=1), c
+    (1, 2, {'b': 2})
+    """
+    if len(cache) >= limit:
         cache.clear()
     cache[key] = value
     return value
@@ -43,7 +51,7 @@ def names_of(ctx):
     ('x', 'y')
     """
     got = _NAMES.get(ctx)
-    return got if got is not None else _store(_NAMES, ctx, tuple(ctx.names()))
+    return got if got is not None else remember(_NAMES, ctx, tuple(ctx.names()))
 
 
 def integer_context(names, ordering="degrevlex"):
@@ -54,7 +62,7 @@ def integer_context(names, ordering="degrevlex"):
     """
     key = (tuple(names), ordering)
     got = _INTEGER.get(key)
-    return got if got is not None else _store(_INTEGER, key, flint.fmpz_mpoly_ctx.get(*key))
+    return got if got is not None else remember(_INTEGER, key, flint.fmpz_mpoly_ctx.get(*key))
 
 
 def rational_context(names, ordering="degrevlex"):
@@ -65,7 +73,7 @@ def rational_context(names, ordering="degrevlex"):
     """
     key = (tuple(names), ordering)
     got = _RATIONAL.get(key)
-    return got if got is not None else _store(_RATIONAL, key, flint.fmpq_mpoly_ctx.get(*key))
+    return got if got is not None else remember(_RATIONAL, key, flint.fmpq_mpoly_ctx.get(*key))
 
 
 def rational_twin(w, qctx):
@@ -89,7 +97,7 @@ def rational_twin(w, qctx):
     if _TWINS.get((zctx, qctx)) is None:
         if zctx.names() != qctx.names() or zctx.ordering() != qctx.ordering():
             raise IdealError(f"{qctx} is not the rational twin of {zctx}", qctx)
-        _store(_TWINS, (zctx, qctx), True)
+        remember(_TWINS, (zctx, qctx), True)
     return flint.fmpq_mpoly(w, qctx)
 
 
@@ -107,5 +115,5 @@ def plain_names(ctx):
     """
     got = _PLAIN.get(ctx)
     if got is None:
-        got = _store(_PLAIN, ctx, all(_IDENTIFIER.match(n) for n in names_of(ctx)))
+        got = remember(_PLAIN, ctx, all(_IDENTIFIER.match(n) for n in names_of(ctx)))
     return got

@@ -22,7 +22,8 @@ from typing import TYPE_CHECKING
 import flint
 
 from trigfactor.errors import IdealError
-from trigfactor.groebner.flintctx import integer_context, names_of, plain_names, rational_twin
+from trigfactor.groebner.flintctx import (integer_context, names_of, plain_names, rational_twin,
+                                          remember)
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Iterable, Sequence
@@ -448,10 +449,7 @@ class _Realisation:
                 text = (p * den).str()
             w = flint.fmpz_mpoly(text, zctx)
             if len(w) == len(p):
-                if len(_PARSED) >= 4096:
-                    _PARSED.clear()
-                _PARSED[key] = (w, den)     # (w is never changed in place)
-                return w, den
+                return remember(_PARSED, key, (w, den))     # (w is never changed in place)
         # A name that is not an identifier (``x+y``) would be read as an expression.
         coeffs = p.coeffs()
         den = flint.fmpq_poly(coeffs).denom() if coeffs else flint.fmpz(1)

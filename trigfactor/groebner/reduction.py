@@ -12,10 +12,8 @@ import flint
 
 from trigfactor.errors import IdealError
 from trigfactor.groebner.flintctx import names_of
-from trigfactor.groebner.orders import MonomialOrder, _Realisation, as_order, context_of  # noqa: F401 (doctests)
-
-_FLINT_OF = {"lex": flint.Ordering.lex, "deglex": flint.Ordering.deglex,
-             "grevlex": flint.Ordering.degrevlex}
+from trigfactor.groebner.orders import (_FLINT_ORDERING, MonomialOrder, _Realisation,  # noqa: F401 (doctests)
+                                        as_order, context_of)
 
 __all__ = ["reduce", "reduce_many", "BasisReducer", "leading_monomial", "leading_term",
            "is_groebner", "integer_multiple"]
@@ -205,7 +203,7 @@ def leading_monomial(p, order):
     ctx = p.context()
     order = as_order(order, ctx)
     real = _Realisation.get(order, names_of(ctx))
-    if real.identity and _FLINT_OF.get(order.kind) == ctx.ordering():
+    if real.identity and _FLINT_ORDERING.get(order.kind) == ctx.ordering().value:
         return p.monomial(0)            # FLINT stores the leading term first
     return max(p.monoms(), key=real.lead_key())
 
