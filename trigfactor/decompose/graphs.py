@@ -51,7 +51,7 @@ from trigfactor.groebner.bases import integer_multiple, leading_monomial
 from trigfactor.decompose.certify import certify_prime
 
 __all__ = ["graph_components", "graph_basis", "check_graph", "check_family", "degree_over",
-           "curve_degree", "candidate_order",
+           "curve_degree", "candidate_order", "signed_maps",
            "CIRCLE_ISOMETRIES", "MAX_MAPS"]
 
 #: ``(c', s')`` as ``((sign, 0 or 1), (sign, 0 or 1))``: ``c' = sign * (c, s)[index]``; the
@@ -253,19 +253,35 @@ def graph_basis(base, maps, ctx, base_names, deadline=None, memo=None, target=No
     True
     """
     names = ctx.names()
-    inside = {names.index(n) for n in base_names}
+    signed = signed_maps(maps, {names.index(n) for n in base_names})
+    if signed is None:
+        return gb(list(base) + list(maps), ctx, deadline=deadline)
+    return _graph_basis(base, maps, signed, ctx, deadline, memo, target)
+
+
+def signed_maps(maps, inside):
+    """``{y: (sign, x)}`` (variable indices) when every map is ``y - sign * x`` up to a
+    factor, ``sign`` = +-1, ``x`` in the index set ``inside``, distinct ``y`` outside it;
+    else ``None``.
+
+    >>> ctx = working_context(("c1", "s1", "c2", "s2")); c1, s1, c2, s2 = ctx.gens()
+    >>> signed_maps([c2 - c1, -s2 - s1], {0, 1})
+    {2: (1, 0), 3: (-1, 1)}
+    >>> signed_maps([c2 - 2 * c1], {0, 1}) is None
+    True
+    """
     signed = {}
     for q in maps:
         monoms, coeffs = q.monoms(), q.coeffs()
         if len(monoms) != 2 or any(sum(e) != 1 for e in monoms):
-            return gb(list(base) + list(maps), ctx, deadline=deadline)
+            return None
         (i, a), (j, b) = ((e.index(1), c) for e, c in zip(monoms, coeffs))
         if i in inside:
             (i, a), (j, b) = (j, b), (i, a)
         if i in inside or j not in inside or i in signed or a * a != 1 or b * b != 1:
-            return gb(list(base) + list(maps), ctx, deadline=deadline)
+            return None
         signed[i] = (-int(b / a), j)                 # y - sign x, up to the factor a
-    return _graph_basis(base, maps, signed, ctx, deadline, memo, target)
+    return signed
 
 
 @lru_cache(maxsize=64)

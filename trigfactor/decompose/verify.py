@@ -10,7 +10,7 @@ the product of the primes' separators lies in the radical), :func:`verify_primar
 from __future__ import annotations
 
 from trigfactor.decompose.certify import certified_prime, certify_prime, normalize
-from trigfactor.decompose.graphs import check_family, check_graph
+from trigfactor.decompose.graphs import check_family, check_graph, signed_maps
 from trigfactor.decompose.primary import is_primary_to
 from trigfactor.factoring.flint_factor import factor as flint_factor
 from trigfactor.errors import VerificationError, timeout_step
@@ -289,20 +289,13 @@ def _substituted_graph(P, base, names, maps, ctx, memo):
     bvars = [cnames.index(n) for n in names]          # the base's variables, in ctx
     inside = set(bvars)
     gens = ctx.gens()
+    signed = signed_maps(maps, inside)
+    if signed is None:
+        return False
     phi, images = {}, list(gens)
-    for q in maps:
-        if len(q) != 2:
-            return False
-        (ea, eb), (ca, cb) = q.monoms(), q.coeffs()
-        if sum(ea) != 1 or sum(eb) != 1:
-            return False
-        ya, xb = ea.index(1), eb.index(1)
-        if ya in inside:
-            (ya, ca), (xb, cb) = (xb, cb), (ya, ca)
-        if ya in inside or xb not in inside or ya in phi or ca * ca != 1 or cb * cb != 1:
-            return False
-        phi[ya] = (xb, -int(cb / ca))                 # q = ca (y + (cb / ca) x)
-        images[ya] = phi[ya][1] * gens[xb]
+    for y, (sign, x) in signed.items():
+        phi[y] = (x, sign)
+        images[y] = sign * gens[x]
     monic = lambda f: f * (1 / f.leading_coefficient())
     # tau: the base's variables that occur in it, in order, onto the last variables of
     # their groups (a variable and its copies y_i = s_i x_i), in order
